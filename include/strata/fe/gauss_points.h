@@ -1,0 +1,50 @@
+#pragma once
+
+#include <strata/fe/integration_points.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping.h>
+
+#include <functional>
+#include <memory>
+
+namespace strata::FE
+{
+  /**
+   * Gauss points with the material given by a function of position (the
+   * scene's material layout, or a benchmark's coefficient). The reference
+   * against which particle integration is measured.
+   *
+   * Not thread-safe: it reuses one FEValues object for the geometry.
+   */
+  template <int dim>
+  class GaussPoints : public IntegrationPointSource<dim>
+  {
+  public:
+    /**
+     * @p n_points_1d Gauss points per direction; @p material_at gives the
+     * material index at a physical point.
+     */
+    GaussPoints(const dealii::Mapping<dim>                          &mapping,
+                unsigned int                                         n_points_1d,
+                std::function<unsigned int(const dealii::Point<dim> &)> material_at);
+
+    void
+    fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+         CellIntegrationPoints<dim> &points) const override;
+
+    const dealii::Quadrature<dim> *
+    fixed_quadrature() const override
+    {
+      return &quadrature;
+    }
+
+  private:
+    const dealii::QGauss<dim>                               quadrature;
+    const dealii::FE_Q<dim>                                 geometry_fe;
+    mutable dealii::FEValues<dim>                           geometry;
+    std::function<unsigned int(const dealii::Point<dim> &)> material_at;
+  };
+} // namespace strata::FE

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/quadrature.h>
+#include <deal.II/grid/tria.h>
+
+#include <vector>
+
+namespace strata::FE
+{
+  /**
+   * The integration points of one cell: where the element integrals of the
+   * viscous block and the body force are evaluated, with their weights and
+   * the material that each point carries.
+   *
+   * Weights are physical (they already contain the Jacobian determinant), so
+   * that a weight scheme can integrate polynomials of the physical
+   * coordinates exactly on distorted cells.
+   */
+  template <int dim>
+  struct CellIntegrationPoints
+  {
+    /** Coordinates in the unit cell [0,1]^dim. */
+    std::vector<dealii::Point<dim>> reference;
+    /** Physical coordinates. */
+    std::vector<dealii::Point<dim>> position;
+    /** Physical weights: sum_q JxW[q] f(x_q) approximates int_K f dx. */
+    std::vector<double> JxW;
+    /** Material index of each point (into the scene's material list). */
+    std::vector<unsigned int> material;
+
+    unsigned int
+    size() const
+    {
+      return static_cast<unsigned int>(JxW.size());
+    }
+
+    void
+    resize(const unsigned int n)
+    {
+      reference.resize(n);
+      position.resize(n);
+      JxW.resize(n);
+      material.resize(n);
+    }
+  };
+
+  /**
+   * Where the integration points of each cell come from: Gauss points with
+   * the material of the initial layout, or the Lagrangian particles of the
+   * cell with fitted weights. The Stokes assembly sees only this interface.
+   */
+  template <int dim>
+  class IntegrationPointSource
+  {
+  public:
+    virtual ~IntegrationPointSource() = default;
+
+    /** Fill @p points for a locally owned active cell. */
+    virtual void
+    fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+         CellIntegrationPoints<dim> &points) const = 0;
+
+    /**
+     * When every cell uses the same reference points (Gauss rules), that
+     * rule, so that the assembly can reuse precomputed shape functions;
+     * nullptr when points differ from cell to cell.
+     */
+    virtual const dealii::Quadrature<dim> *
+    fixed_quadrature() const
+    {
+      return nullptr;
+    }
+  };
+} // namespace strata::FE

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <strata/fe/stokes_dofs.h>
+#include <strata/stokes/stokes_assembler.h>
+
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace strata::Output
+{
+  /**
+   * Writes the Stokes fields of an output step as VTU pieces (one per rank)
+   * with a PVTU record, and keeps the PVD time series `solution.pvd` in the
+   * output folder up to date. Point data: velocity, pressure,
+   * strain_rate_II = sqrt(eps:eps / 2); cell data: viscosity, density,
+   * material, rank.
+   */
+  template <int dim>
+  class FieldWriter
+  {
+  public:
+    FieldWriter(const std::string &output_directory, MPI_Comm comm);
+
+    /** Write step @p step at @p time; @p solution must be ghosted. */
+    void
+    write(unsigned int                                      step,
+          double                                            time,
+          const FE::StokesDofs<dim>                        &dofs,
+          const dealii::Mapping<dim>                       &mapping,
+          const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+          const Stokes::CellMaterialFields                 &cell_fields);
+
+  private:
+    std::string                                   directory;
+    MPI_Comm                                      comm;
+    std::vector<std::pair<double, std::string>>   records;
+  };
+} // namespace strata::Output

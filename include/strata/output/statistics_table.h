@@ -1,0 +1,40 @@
+#pragma once
+
+#include <mpi.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace strata::Output
+{
+  /**
+   * statistics.csv: one row per time step with named columns. Columns are
+   * kept in the order in which they first appear; a row that lacks a column
+   * leaves it empty. Rank 0 rewrites the whole file after each row (write a
+   * temporary, then rename), so the file on disk is always complete.
+   */
+  class StatisticsTable
+  {
+  public:
+    StatisticsTable(const std::string &filename, MPI_Comm comm);
+
+    /** Set a value in the current row. */
+    void
+    set(const std::string &column, double value);
+
+    void
+    set(const std::string &column, const std::string &value);
+
+    /** Close the current row and write the file. */
+    void
+    write_row();
+
+  private:
+    std::string                                     filename;
+    bool                                            is_root;
+    std::vector<std::string>                        columns;
+    std::vector<std::map<std::string, std::string>> rows;
+    std::map<std::string, std::string>              current;
+  };
+} // namespace strata::Output

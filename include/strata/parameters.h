@@ -1,0 +1,33 @@
+#pragma once
+
+#include <strata/core/prm_reader.h>
+#include <strata/core/run_parameters.h>
+#include <strata/fe/stokes_element.h>
+#include <strata/output/output_parameters.h>
+#include <strata/scenes/scene.h>
+#include <strata/stokes/solver_parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace strata
+{
+  /**
+   * Every parameter of a run: the registry that declares each module's
+   * subsection and parses it after the file has been read.
+   */
+  struct Parameters
+  {
+    Core::RunParameters       run;
+    FE::ElementParameters     element;
+    Scenes::SceneParameters   scene;
+    Stokes::SolverParameters  solver;
+    Output::OutputParameters  output;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /** Parse all subsections and check their combinations. */
+    void
+    parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader);
+  };
+} // namespace strata

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <strata/scenes/benchmark.h>
+
+#include <memory>
+
+namespace strata::Scenes
+{
+  /** SolCx: viscosity jump at x = 1/2, density sin(pi z) cos(pi x). */
+  std::unique_ptr<Benchmark<2>>
+  make_solcx(const BenchmarkParameters &parameters);
+
+  /** SolKz: viscosity exp(2 B z), density -sin(2 z) cos(3 pi x). */
+  std::unique_ptr<Benchmark<2>>
+  make_solkz(const BenchmarkParameters &parameters);
+
+  /** The manufactured free-slip solution with smooth variable viscosity. */
+  template <int dim>
+  std::unique_ptr<Benchmark<dim>>
+  make_manufactured(const BenchmarkParameters &parameters);
+} // namespace strata::Scenes

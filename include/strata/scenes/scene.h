@@ -1,0 +1,65 @@
+#pragma once
+
+#include <strata/core/prm_reader.h>
+#include <strata/fe/velocity_boundary.h>
+#include <strata/mesh/box.h>
+#include <strata/rheology/material_model.h>
+#include <strata/rheology/material_parameters.h>
+#include <strata/scenes/benchmark.h>
+#include <strata/scenes/boundary_parameters.h>
+#include <strata/scenes/material_layout.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/tensor.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace strata::Scenes
+{
+  /**
+   * What a run simulates: the materials and their law, the initial layout,
+   * the boundary conditions, gravity, and, for a benchmark, the exact
+   * solution. Built from the prm (or from a built-in benchmark) by
+   * make_scene(); the solver modules see only the pieces.
+   */
+  template <int dim>
+  struct Scene
+  {
+    std::string                                   benchmark_name = "none";
+    std::vector<std::string>                      material_names;
+    std::unique_ptr<Rheology::MaterialModel<dim>> material_model;
+    std::function<unsigned int(const dealii::Point<dim> &)> material_at;
+    FE::VelocityBoundary<dim>                     boundary;
+    dealii::Tensor<1, dim>                        gravity;
+    /** Exact (u, p) of a benchmark, nullptr otherwise. */
+    const dealii::Function<dim> *exact_solution = nullptr;
+    /** A representative viscosity (Pa s), for scaling. */
+    double reference_viscosity = 1;
+
+    // Owners of what the members above refer to.
+    std::unique_ptr<Benchmark<dim>>      benchmark;
+    std::unique_ptr<MaterialLayout<dim>> layout;
+  };
+
+  /** The parameters a scene is built from. */
+  struct SceneParameters
+  {
+    Mesh::BoxParameters          box;
+    Rheology::MaterialParameters materials;
+    BoundaryParameters           boundary;
+    GravityParameters            gravity;
+    BenchmarkParameters          benchmark;
+  };
+
+  /**
+   * Build the scene. With a benchmark, refuses (InputError) explicit
+   * settings that the benchmark defines itself: box size, materials,
+   * boundary conditions and gravity.
+   */
+  template <int dim>
+  Scene<dim>
+  make_scene(const SceneParameters &parameters, const Core::PrmReader &reader);
+} // namespace strata::Scenes

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <strata/core/prm_reader.h>
+#include <strata/fe/integration_points.h>
+#include <strata/fe/stokes_dofs.h>
+#include <strata/output/field_writer.h>
+#include <strata/output/statistics_table.h>
+#include <strata/parameters.h>
+#include <strata/scenes/scene.h>
+#include <strata/stokes/stokes_assembler.h>
+#include <strata/stokes/stokes_solver.h>
+#include <strata/stokes/stokes_system.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <memory>
+
+namespace strata
+{
+  /**
+   * The thin orchestrator of a run: it owns the modules, calls them in the
+   * order of a time step and passes each only what it needs.
+   *
+   * A step: boundary constraints at t, assembly at the integration points,
+   * Stokes solve, statistics, output, time step.
+   */
+  template <int dim>
+  class Simulator
+  {
+  public:
+    Simulator(const Parameters               &parameters,
+              const Core::PrmReader          &reader,
+              const dealii::ParameterHandler &resolved,
+              MPI_Comm                        comm);
+
+    void
+    run();
+
+  private:
+    /** Mesh, DoFs, matrices and integration points. */
+    void
+    setup();
+
+    /** Assemble and solve at @p time; stops the run on failure if asked. */
+    Stokes::SolveReport
+    solve_stokes(unsigned int step, double time);
+
+    /** Statistics row, progress line and (when due) field output. */
+    void
+    postprocess(unsigned int               step,
+                double                     time,
+                double                     dt,
+                const Stokes::SolveReport &report,
+                bool                       write_fields);
+
+    /** The next time step from the Courant condition or the fixed step. */
+    double
+    time_step(double time) const;
+
+    const Parameters          &parameters;
+    MPI_Comm                   comm;
+    dealii::ConditionalOStream pcout;
+    dealii::Timer              wall_clock;
+
+    dealii::parallel::distributed::Triangulation<dim> triangulation;
+    const dealii::MappingQ1<dim>                       mapping;
+    Scenes::Scene<dim>                                 scene;
+    FE::StokesDofs<dim>                                dofs;
+    Stokes::StokesSystem<dim>                          system;
+    std::unique_ptr<FE::IntegrationPointSource<dim>>   points;
+    std::unique_ptr<Stokes::StokesAssembler<dim>>      assembler;
+    std::unique_ptr<Stokes::StokesSolver<dim>>         solver;
+    dealii::TrilinosWrappers::MPI::BlockVector         solution, ghosted_solution;
+    Stokes::CellMaterialFields                         cell_fields;
+    Output::StatisticsTable                            statistics;
+    Output::FieldWriter<dim>                           fields;
+    double                                             last_crossing_time = 0;
+  };
+} // namespace strata

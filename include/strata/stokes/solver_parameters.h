@@ -1,0 +1,40 @@
+#pragma once
+
+#include <strata/core/prm_reader.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace strata::Stokes
+{
+  /** Parameters of subsection "Stokes solver". */
+  struct SolverParameters
+  {
+    enum class Method
+    {
+      /** FGMRES, right-preconditioned by the block-triangular
+       * [A B^T; 0 -S]^{-1} with AMG on A and the cell-wise inverse of the
+       * viscosity-weighted pressure mass matrix for S. */
+      fgmres,
+      /** The paper's scheme: CG on the pressure Schur complement
+       * B A^{-1} B^T with an inner CG/AMG solve for every application. */
+      uzawa
+    };
+
+    Method       method             = Method::fgmres;
+    double       tolerance          = 1e-8;
+    unsigned int max_iterations     = 1000;
+    /** Inner velocity solves in the preconditioner: a single AMG V-cycle
+     * (false) or CG preconditioned by AMG to inner_tolerance (true). */
+    bool         inner_cg           = true;
+    double       inner_tolerance    = 1e-2;
+    bool         stop_on_failure    = true;
+    unsigned int amg_smoother_sweeps = 2;
+    double       amg_threshold      = 0.02;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader);
+  };
+} // namespace strata::Stokes

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <strata/fe/stokes_dofs.h>
+#include <strata/stokes/solver_parameters.h>
+#include <strata/stokes/stokes_system.h>
+
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+
+#include <string>
+
+namespace strata::Stokes
+{
+  /** What a Stokes solve did. */
+  struct SolveReport
+  {
+    bool         converged        = false;
+    unsigned int outer_iterations = 0;
+    /** AMG V-cycles or inner CG iterations, summed over the solve. */
+    unsigned int inner_iterations = 0;
+    /** ||b - K x|| / ||b|| of the scaled system after the solve. */
+    double       relative_residual = 0;
+    /** Part of the continuity right-hand side along the constant pressure
+     * mode (removed; large values mean inconsistent boundary fluxes). */
+    double       removed_inconsistency = 0;
+    double       setup_seconds = 0;
+    double       solve_seconds = 0;
+  };
+
+  /**
+   * Solves the assembled Stokes system with the method of the prm, returning
+   * a solution with physical pressure units, constraints distributed, and
+   * (without an open boundary) a pressure of zero mean.
+   */
+  template <int dim>
+  class StokesSolver
+  {
+  public:
+    StokesSolver(const FE::StokesDofs<dim>  &dofs,
+                 const dealii::Mapping<dim> &mapping,
+                 const SolverParameters     &parameters);
+
+    /**
+     * @p solution (owned, physical pressure) is the initial guess on entry.
+     * Non-convergence is reported, not thrown: the caller decides.
+     */
+    SolveReport
+    solve(const StokesSystem<dim>                    &system,
+          bool                                        pressure_null_space,
+          dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
+
+  private:
+    const FE::StokesDofs<dim>  &dofs;
+    const dealii::Mapping<dim> &mapping;
+    const SolverParameters     &parameters;
+  };
+} // namespace strata::Stokes

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <strata/fe/stokes_dofs.h>
+#include <strata/stokes/cell_block_inverse.h>
+
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_block_sparse_matrix.h>
+
+#include <mpi.h>
+
+namespace strata::Stokes
+{
+  /**
+   * The discrete Stokes saddle-point system
+   *   [A  s B^T] [u  ]   [f  ]
+   *   [s B  0  ] [p/s] = [s g]
+   * with the pressure scaled by s (see pressure_scaling), the matching
+   * right-hand side, and the cell-wise inverse of the scaled Schur complement
+   * approximation s^2 M_p(1/eta).
+   */
+  template <int dim>
+  struct StokesSystem
+  {
+    /** Allocate for the DoFs and their constraints (after every mesh change). */
+    void
+    reinit(const FE::StokesDofs<dim> &dofs, MPI_Comm comm);
+
+    dealii::TrilinosWrappers::BlockSparseMatrix matrix;
+    dealii::TrilinosWrappers::MPI::BlockVector  rhs;
+    CellBlockInverse                            schur_inverse;
+
+    /**
+     * s = eta_ref / h: makes the continuity rows as large as the momentum
+     * rows, so that the residual of the solver weighs both alike.
+     */
+    double pressure_scaling = 1;
+  };
+} // namespace strata::Stokes

@@ -1,0 +1,420 @@
+#include <strata/core/input_error.h>
+#include <strata/core/nearest_name.h>
+#include <strata/core/prm_reader.h>
+
+#include <deal.II/base/exceptions.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace strata::Core
+{
+  namespace
+  {
+    std::string
+    trim(const std::string &s)
+    {
+      const auto first = s.find_first_not_of(" \t\r\n");
+      if (first == std::string::npos)
+        return "";
+      const auto last = s.find_last_not_of(" \t\r\n");
+      return s.substr(first, last - first + 1);
+    }
+
+    std::string
+    join(const std::vector<std::string> &parts, const std::string &name)
+    {
+      std::string out;
+      for (const auto &p : parts)
+        out += p + "/";
+      return out + name;
+    }
+
+    /** Remove a comment (an unescaped '#'), turning "\#" into "#". */
+    std::string
+    strip_comment(const std::string &line)
+    {
+      std::string out;
+      for (std::size_t i = 0; i < line.size(); ++i)
+        {
+          if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '#')
+            {
+              out.push_back('#');
+              ++i;
+            }
+          else if (line[i] == '#')
+            break;
+          else
+            out.push_back(line[i]);
+        }
+      return out;
+    }
+
+    /** The options of a "[Selection a|b|c ]" pattern description. */
+    std::vector<std::string>
+    selection_options(const std::string &description)
+    {
+      const std::string key = "[Selection ";
+      const auto        at  = description.find(key);
+      if (at == std::string::npos)
+        return {};
+      const auto  end  = description.find(']', at);
+      std::string body = trim(description.substr(at + key.size(),
+                                                 end - at - key.size()));
+      std::vector<std::string> options;
+      std::stringstream        ss(body);
+      for (std::string item; std::getline(ss, item, '|');)
+        options.push_back(trim(item));
+      return options;
+    }
+
+    /** The pattern description inside a deal.II pattern-mismatch message. */
+    std::string
+    pattern_from_message(const std::string &message)
+    {
+      const std::string key = "the given pattern <";
+      const auto        at  = message.find(key);
+      if (at == std::string::npos)
+        return trim(message);
+      const auto end = message.rfind('>');
+      return message.substr(at + key.size(), end - at - key.size());
+    }
+  } // namespace
+
+  PrmReader::PrmReader(dealii::ParameterHandler &prm)
+    : prm(prm)
+  {
+    // The declared tree, read back from the handler's own short output.
+    std::stringstream ss;
+    prm.print_parameters(ss, dealii::ParameterHandler::ShortPRM);
+    std::vector<Node *> stack{&declared};
+    for (std::string line; std::getline(ss, line);)
+      {
+        const std::string t = trim(line);
+        if (t.rfind("subsection ", 0) == 0)
+          stack.push_back(&stack.back()->subsections[trim(t.substr(11))]);
+        else if (t == "end")
+          stack.pop_back();
+        else if (t.rfind("set ", 0) == 0)
+          stack.back()->entries.insert(trim(t.substr(4, t.find('=') - 4)));
+      }
+  }
+
+  void
+  PrmReader::parse_file(const std::string &filename)
+  {
+    std::ifstream in(filename);
+    if (!in)
+      throw InputError("cannot open the parameter file '" + filename +
+                       "': " +
+                       (std::filesystem::exists(filename) ?
+                          "it exists but is not readable" :
+                          "no such file"));
+    if (main_filename.empty())
+      main_filename = filename;
+    parse_stream(in, filename, 0);
+  }
+
+  void
+  PrmReader::parse_string(const std::string &text, const std::string &name)
+  {
+    if (main_filename.empty())
+      main_filename = name;
+    std::istringstream in(text);
+    parse_stream(in, name, 0);
+  }
+
+  void
+  PrmReader::parse_stream(std::istream      &in,
+                          const std::string &name,
+                          const unsigned int depth)
+  {
+    if (depth > 16)
+      throw InputError(name + ": include files nested more than 16 deep "
+                              "(an include cycle?)");
+
+    std::vector<std::string>  path;
+    std::vector<unsigned int> opened_at;
+    std::map<std::string, unsigned int> set_here; // duplicates in this file
+    unsigned int line_number = 0;
+
+    for (std::string raw; std::getline(in, raw);)
+      {
+        ++line_number;
+        const unsigned int first_line = line_number;
+        std::string        line       = strip_comment(raw);
+        // A trailing backslash continues the line.
+        while (!trim(line).empty() && trim(line).back() == '\\')
+          {
+            line = trim(line);
+            line.pop_back();
+            std::string next;
+            if (!std::getline(in, next))
+              break;
+            ++line_number;
+            line += " " + trim(strip_comment(next));
+          }
+        const std::string t = trim(line);
+        if (t.empty())
+          continue;
+
+        const std::string location =
+          name + ":" + std::to_string(first_line) + ": ";
+        const Node *node = find_node(path);
+
+        if (t.rfind("subsection ", 0) == 0 || t == "subsection")
+          {
+            const std::string sub = trim(t.substr(10));
+            if (sub.empty())
+              throw InputError(location + "'subsection' needs a name");
+            if (node->subsections.count(sub) == 0)
+              {
+                std::vector<std::string> names;
+                for (const auto &s : node->subsections)
+                  names.push_back(s.first);
+                std::string hint = did_you_mean(sub, names);
+                if (hint.empty() && node->entries.count(sub))
+                  hint = " ('" + sub + "' is a parameter: write 'set " + sub +
+                         " = ...')";
+                throw InputError(location + "unknown subsection '" + sub +
+                                 "'" +
+                                 (path.empty() ? std::string(" at top level") :
+                                                 " in '" + join(path, "") +
+                                                   "'") +
+                                 hint);
+              }
+            path.push_back(sub);
+            opened_at.push_back(first_line);
+          }
+        else if (t == "end")
+          {
+            if (path.empty())
+              throw InputError(location +
+                               "'end' without a matching 'subsection'");
+            path.pop_back();
+            opened_at.pop_back();
+          }
+        else if (t.rfind("set ", 0) == 0)
+          {
+            const auto eq = t.find('=');
+            if (eq == std::string::npos)
+              throw InputError(location + "cannot parse '" + t +
+                               "': expected 'set NAME = VALUE'");
+            const std::string entry = trim(t.substr(4, eq - 4));
+            const std::string value = trim(t.substr(eq + 1));
+            const std::string full  = join(path, entry);
+            if (set_here.count(full))
+              throw InputError(location + "'" + full +
+                               "' is already set on line " +
+                               std::to_string(set_here[full]) +
+                               " of this file");
+            set_here[full] = first_line;
+            set_value(path, entry, value, location, {name, first_line});
+          }
+        else if (t.rfind("include ", 0) == 0)
+          {
+            std::filesystem::path file = trim(t.substr(8));
+            if (file.is_relative())
+              file = std::filesystem::path(name).parent_path() / file;
+            std::ifstream included(file);
+            if (!included)
+              throw InputError(location + "cannot open the included file '" +
+                               file.string() + "'");
+            if (!path.empty())
+              throw InputError(location +
+                               "'include' is only allowed at top level");
+            parse_stream(included, file.string(), depth + 1);
+          }
+        else
+          throw InputError(location + "cannot parse '" + t +
+                           "': expected 'set NAME = VALUE', "
+                           "'subsection NAME', 'end' or 'include FILE'");
+      }
+
+    if (!path.empty())
+      throw InputError(name + ":" + std::to_string(opened_at.back()) +
+                       ": subsection '" + path.back() +
+                       "' is not closed with 'end'");
+  }
+
+  const PrmReader::Node *
+  PrmReader::find_node(const std::vector<std::string> &path) const
+  {
+    const Node *node = &declared;
+    for (const auto &p : path)
+      {
+        const auto it = node->subsections.find(p);
+        if (it == node->subsections.end())
+          return nullptr;
+        node = &it->second;
+      }
+    return node;
+  }
+
+  void
+  PrmReader::set_value(const std::vector<std::string> &subsections,
+                       const std::string              &name,
+                       const std::string              &value,
+                       const std::string              &location,
+                       const Origin                   &origin)
+  {
+    const std::string full = join(subsections, name);
+    const Node       *node = find_node(subsections);
+    if (node == nullptr)
+      throw InputError(location + "unknown subsection in '" + full + "'");
+    if (node->entries.count(name) == 0)
+      {
+        std::vector<std::string> names(node->entries.begin(),
+                                       node->entries.end());
+        std::string hint = did_you_mean(name, names);
+        if (hint.empty())
+          {
+            // Perhaps the parameter exists, but in another subsection.
+            std::vector<std::pair<std::vector<std::string>, const Node *>>
+              todo{{{}, &declared}};
+            while (!todo.empty() && hint.empty())
+              {
+                auto [p, n] = todo.back();
+                todo.pop_back();
+                if (n->entries.count(name) && p != subsections)
+                  hint = " ('" + name + "' is a parameter of " +
+                         (p.empty() ? std::string("the top level") :
+                                      "subsection '" + join(p, "") + "'") +
+                         ")";
+                for (const auto &s : n->subsections)
+                  {
+                    auto q = p;
+                    q.push_back(s.first);
+                    todo.emplace_back(q, &s.second);
+                  }
+              }
+          }
+        throw InputError(location + "unknown parameter '" + name + "'" +
+                         (subsections.empty() ?
+                            std::string(" at top level") :
+                            " in subsection '" +
+                              full.substr(0, full.size() - name.size() - 1) +
+                              "'") +
+                         hint);
+      }
+
+    for (const auto &s : subsections)
+      prm.enter_subsection(s);
+    try
+      {
+        prm.set(name, value);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        for (unsigned int i = 0; i < subsections.size(); ++i)
+          prm.leave_subsection();
+        std::ostringstream info;
+        e.print_info(info);
+        const std::string pattern = pattern_from_message(info.str());
+        std::string       hint;
+        const auto        options = selection_options(pattern);
+        if (!options.empty())
+          hint = did_you_mean(value, options);
+        throw InputError(location + "invalid value '" + value + "' for '" +
+                         full + "': expected " + pattern + hint);
+      }
+    for (unsigned int i = 0; i < subsections.size(); ++i)
+      prm.leave_subsection();
+    origins[full] = origin;
+  }
+
+  void
+  PrmReader::apply_override(const std::string &assignment)
+  {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos)
+      throw InputError("--set '" + assignment +
+                       "': expected --set \"Subsection/Name=value\"");
+    const std::string        path_text = trim(assignment.substr(0, eq));
+    const std::string        value     = trim(assignment.substr(eq + 1));
+    std::vector<std::string> parts;
+    std::stringstream        ss(path_text);
+    for (std::string p; std::getline(ss, p, '/');)
+      parts.push_back(trim(p));
+    if (parts.empty() || parts.back().empty())
+      throw InputError("--set '" + assignment + "': empty parameter name");
+    const std::string name = parts.back();
+    parts.pop_back();
+
+    // Check the subsections one by one, for a precise message.
+    std::vector<std::string> prefix;
+    for (const auto &p : parts)
+      {
+        const Node *node = find_node(prefix);
+        if (node->subsections.count(p) == 0)
+          {
+            std::vector<std::string> names;
+            for (const auto &s : node->subsections)
+              names.push_back(s.first);
+            throw InputError("--set '" + assignment +
+                             "': unknown subsection '" + p + "'" +
+                             did_you_mean(p, names));
+          }
+        prefix.push_back(p);
+      }
+    set_value(parts, name, value, "--set '" + assignment + "': ", {"--set", 0});
+  }
+
+  bool
+  PrmReader::is_set(const std::string &path) const
+  {
+    return origins.count(path) > 0;
+  }
+
+  std::vector<std::string>
+  PrmReader::set_paths_under(const std::string &prefix) const
+  {
+    std::vector<std::string> out;
+    for (const auto &o : origins)
+      if (o.first.rfind(prefix, 0) == 0)
+        out.push_back(o.first);
+    return out;
+  }
+
+  std::string
+  PrmReader::where(const std::string &path) const
+  {
+    const auto it = origins.find(path);
+    if (it == origins.end())
+      return (main_filename.empty() ? std::string("input") : main_filename) +
+             ": '" + path + "' (default value)";
+    if (it->second.line == 0)
+      return "--set '" + path + "'";
+    return it->second.file + ":" + std::to_string(it->second.line) + ": '" +
+           path + "'";
+  }
+
+  const std::string &
+  PrmReader::main_file() const
+  {
+    return main_filename;
+  }
+
+  std::vector<std::string>
+  PrmReader::declared_entries(const std::string &subsection_path) const
+  {
+    std::vector<std::string> parts;
+    std::stringstream        ss(subsection_path);
+    for (std::string p; std::getline(ss, p, '/');)
+      if (!p.empty())
+        parts.push_back(p);
+    const Node *node = find_node(parts);
+    if (node == nullptr)
+      return {};
+    return {node->entries.begin(), node->entries.end()};
+  }
+
+  void
+  throw_input_error(const PrmReader   &reader,
+                    const std::string &path,
+                    const std::string &what)
+  {
+    throw InputError(reader.where(path) + ": " + what);
+  }
+} // namespace strata::Core

@@ -1,0 +1,140 @@
+#include <strata/fe/velocity_boundary.h>
+
+#include <deal.II/fe/component_mask.h>
+#include <deal.II/numerics/vector_tools_boundary.h>
+
+namespace strata::FE
+{
+  namespace
+  {
+    /**
+     * A function with the components of the whole Stokes system that returns
+     * @p inner (times @p sign) in the components starting at @p first and
+     * zero elsewhere.
+     */
+    template <int dim>
+    class Embedded : public dealii::Function<dim>
+    {
+    public:
+      Embedded(const dealii::Function<dim> &inner,
+               const unsigned int           first,
+               const double                 sign)
+        : dealii::Function<dim>(dim + 1)
+        , inner(inner)
+        , first(first)
+        , sign(sign)
+      {}
+
+      double
+      value(const dealii::Point<dim> &p,
+            const unsigned int        component) const override
+      {
+        if (component < first || component >= first + inner.n_components)
+          return 0.;
+        return sign * inner.value(p, component - first);
+      }
+
+    private:
+      const dealii::Function<dim> &inner;
+      const unsigned int           first;
+      const double                 sign;
+    };
+  } // namespace
+
+  std::string
+  to_string(const BoundaryKind kind)
+  {
+    switch (kind)
+      {
+        case BoundaryKind::free_slip:
+          return "free slip";
+        case BoundaryKind::no_slip:
+          return "no slip";
+        case BoundaryKind::velocity:
+          return "velocity";
+        case BoundaryKind::normal_velocity:
+          return "normal velocity";
+        case BoundaryKind::open:
+          return "open";
+      }
+    return "";
+  }
+
+  template <int dim>
+  VelocityBoundary<dim>::VelocityBoundary()
+    : kind(2 * dim, BoundaryKind::free_slip)
+    , function(2 * dim)
+  {}
+
+  template <int dim>
+  bool
+  VelocityBoundary<dim>::has_open_boundary() const
+  {
+    for (const auto k : kind)
+      if (k == BoundaryKind::open)
+        return true;
+    return false;
+  }
+
+  template <int dim>
+  void
+  VelocityBoundary<dim>::add_constraints(
+    const dealii::DoFHandler<dim>     &dof_handler,
+    const dealii::Mapping<dim>        &mapping,
+    const double                       time,
+    dealii::AffineConstraints<double> &constraints) const
+  {
+    const dealii::Functions::ZeroFunction<dim> zero(dim + 1);
+    const BoundaryKind                         order[] = {
+      BoundaryKind::velocity,
+      BoundaryKind::normal_velocity,
+      BoundaryKind::no_slip,
+      BoundaryKind::free_slip};
+
+    for (const BoundaryKind k : order)
+      for (unsigned int id = 0; id < kind.size(); ++id)
+        {
+          if (kind[id] != k)
+            continue;
+          const unsigned int normal = id / 2;
+          std::vector<bool>  mask(dim + 1, false);
+          switch (k)
+            {
+              case BoundaryKind::velocity:
+                {
+                  function[id]->set_time(time);
+                  const Embedded<dim> f(*function[id], 0, 1.);
+                  std::fill(mask.begin(), mask.begin() + dim, true);
+                  dealii::VectorTools::interpolate_boundary_values(
+                    mapping, dof_handler, id, f, constraints, mask);
+                  break;
+                }
+              case BoundaryKind::normal_velocity:
+                {
+                  function[id]->set_time(time);
+                  const double        outward = (id % 2 == 0) ? -1. : 1.;
+                  const Embedded<dim> f(*function[id], normal, outward);
+                  mask[normal] = true;
+                  dealii::VectorTools::interpolate_boundary_values(
+                    mapping, dof_handler, id, f, constraints, mask);
+                  break;
+                }
+              case BoundaryKind::no_slip:
+                std::fill(mask.begin(), mask.begin() + dim, true);
+                dealii::VectorTools::interpolate_boundary_values(
+                  mapping, dof_handler, id, zero, constraints, mask);
+                break;
+              case BoundaryKind::free_slip:
+                mask[normal] = true;
+                dealii::VectorTools::interpolate_boundary_values(
+                  mapping, dof_handler, id, zero, constraints, mask);
+                break;
+              case BoundaryKind::open:
+                break;
+            }
+        }
+  }
+
+  template struct VelocityBoundary<2>;
+  template struct VelocityBoundary<3>;
+} // namespace strata::FE

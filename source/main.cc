@@ -1,0 +1,140 @@
+// strata: run a scene from a parameter file.
+
+#include <strata/core/input_error.h>
+#include <strata/core/nearest_name.h>
+#include <strata/core/prm_reader.h>
+#include <strata/parameters.h>
+#include <strata/simulator.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  const char *usage =
+    "Usage: strata [options] FILE.prm\n"
+    "\n"
+    "Runs the scene described by FILE.prm (Stokes flow of rock on a box\n"
+    "mesh; see README.md and the prm/ folder for examples).\n"
+    "\n"
+    "Options:\n"
+    "  --set \"Subsection/Name=value\"  override one parameter (repeatable;\n"
+    "                                 applied after the file, in order)\n"
+    "  --print-parameters             print every parameter with its\n"
+    "                                 default, pattern and documentation\n"
+    "  --help                         this text\n"
+    "\n"
+    "Run in parallel with: mpirun -np N strata FILE.prm\n";
+
+  struct Options
+  {
+    bool                     help             = false;
+    bool                     print_parameters = false;
+    std::string              file;
+    std::vector<std::string> overrides;
+  };
+
+  Options
+  parse_command_line(const int argc, char **argv)
+  {
+    using strata::Core::InputError;
+    Options                        o;
+    const std::vector<std::string> known = {"--set",
+                                            "--print-parameters",
+                                            "--help"};
+    for (int i = 1; i < argc; ++i)
+      {
+        const std::string a = argv[i];
+        if (a == "--help" || a == "-h")
+          o.help = true;
+        else if (a == "--print-parameters")
+          o.print_parameters = true;
+        else if (a == "--set")
+          {
+            if (i + 1 >= argc)
+              throw InputError("--set needs an argument \"Subsection/Name=value\"");
+            o.overrides.emplace_back(argv[++i]);
+          }
+        else if (a.rfind("--set=", 0) == 0)
+          o.overrides.push_back(a.substr(6));
+        else if (a.rfind("-", 0) == 0)
+          throw InputError("unknown option '" + a + "'" +
+                           strata::Core::did_you_mean(a, known) +
+                           "; see strata --help");
+        else if (o.file.empty())
+          o.file = a;
+        else
+          throw InputError("more than one parameter file given ('" + o.file +
+                           "' and '" + a + "')");
+      }
+    return o;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm comm = MPI_COMM_WORLD;
+  const bool     root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+
+  try
+    {
+      const Options options = parse_command_line(argc, argv);
+      dealii::ParameterHandler prm;
+      strata::Parameters::declare_parameters(prm);
+
+      if (options.help)
+        {
+          if (root)
+            std::cout << usage;
+          return 0;
+        }
+      if (options.print_parameters)
+        {
+          if (root)
+            prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+          return 0;
+        }
+      if (options.file.empty())
+        throw strata::Core::InputError("no parameter file given\n\n" +
+                                       std::string(usage));
+
+      strata::Core::PrmReader reader(prm);
+      reader.parse_file(options.file);
+      for (const auto &o : options.overrides)
+        reader.apply_override(o);
+
+      strata::Parameters parameters;
+      parameters.parse_parameters(prm, reader);
+
+      if (parameters.run.dimension == 2)
+        strata::Simulator<2>(parameters, reader, prm, comm).run();
+      else
+        strata::Simulator<3>(parameters, reader, prm, comm).run();
+    }
+  catch (const strata::Core::InputError &e)
+    {
+      if (root)
+        std::cerr << "strata: error: " << e.what() << std::endl;
+      return 2;
+    }
+  catch (const strata::Core::RunError &e)
+    {
+      if (root)
+        std::cerr << "strata: the run stopped: " << e.what() << std::endl;
+      return 3;
+    }
+  catch (const std::exception &e)
+    {
+      // A programming error or an unexpected library failure.
+      std::cerr << "strata: internal error (please report it): " << e.what()
+                << std::endl;
+      return 4;
+    }
+  return 0;
+}

@@ -1,0 +1,142 @@
+#include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
+#include <strata/mesh/box.h>
+
+#include <deal.II/grid/grid_generator.h>
+
+namespace strata::Mesh
+{
+  void
+  BoxParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Geometry");
+    prm.declare_entry("Box origin",
+                      "0",
+                      dealii::Patterns::List(dealii::Patterns::Double(), 1, 3),
+                      "Lower corner of the box: one coordinate per "
+                      "dimension, or one value for all (length units of the scene, m for "
+                      "dimensional scenes). The last coordinate is vertical.");
+    prm.declare_entry("Box extent",
+                      "1",
+                      dealii::Patterns::List(dealii::Patterns::Double(0), 1, 3),
+                      "Size of the box in each direction, or one value for "
+                      "all (length units).");
+    prm.declare_entry("Cells per direction",
+                      "1",
+                      dealii::Patterns::List(dealii::Patterns::Integer(1), 1, 3),
+                      "Coarse cells in each direction (or one value for all) "
+                      "before global refinement; use it to keep cells square in an "
+                      "elongated box.");
+    prm.declare_entry("Global refinement",
+                      "4",
+                      dealii::Patterns::Integer(0, 12),
+                      "Number of times every coarse cell is split in 2^dim. "
+                      "The mesh has (Cells per direction) * 2^refinement "
+                      "cells per direction.");
+    prm.leave_subsection();
+  }
+
+  void
+  BoxParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                  const Core::PrmReader    &reader,
+                                  const unsigned int        dim)
+  {
+    prm.enter_subsection("Geometry");
+    auto o = Core::split_list(prm.get("Box origin"));
+    auto e = Core::split_list(prm.get("Box extent"));
+    auto c = Core::split_list(prm.get("Cells per direction"));
+    global_refinement = prm.get_integer("Global refinement");
+    prm.leave_subsection();
+
+    const auto check = [&](std::vector<std::string> &v,
+                           const std::string        &name) {
+      if (v.size() == 1)
+        v.resize(dim, v[0]);
+      if (v.size() != dim)
+        Core::throw_input_error(reader,
+                                "Geometry/" + name,
+                                "has " + std::to_string(v.size()) +
+                                  " entries, but 'Dimension = " +
+                                  std::to_string(dim) + "' needs " +
+                                  std::to_string(dim) + " (or one for all)");
+    };
+    check(o, "Box origin");
+    check(e, "Box extent");
+    check(c, "Cells per direction");
+
+    origin.clear();
+    extent.clear();
+    cells.clear();
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        origin.push_back(std::stod(o[d]));
+        extent.push_back(std::stod(e[d]));
+        cells.push_back(std::stoul(c[d]));
+        if (!(extent[d] > 0))
+          Core::throw_input_error(reader,
+                                  "Geometry/Box extent",
+                                  "must be positive in every direction");
+      }
+  }
+
+  unsigned int
+  BoxParameters::n_cells(const unsigned int direction) const
+  {
+    return cells[direction] << global_refinement;
+  }
+
+  std::string
+  face_name(const unsigned int boundary_id, const unsigned int dim)
+  {
+    static const char *names2[] = {"left", "right", "bottom", "top"};
+    static const char *names3[] = {
+      "left", "right", "front", "back", "bottom", "top"};
+    return dim == 2 ? names2[boundary_id] : names3[boundary_id];
+  }
+
+  std::string
+  face_key(const unsigned int boundary_id, const unsigned int dim)
+  {
+    std::string name = face_name(boundary_id, dim);
+    name[0]          = static_cast<char>(std::toupper(name[0]));
+    return name;
+  }
+
+  template <int dim>
+  std::pair<dealii::Point<dim>, dealii::Point<dim>>
+  box_corners(const BoxParameters &parameters)
+  {
+    dealii::Point<dim> lower, upper;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        lower[d] = parameters.origin[d];
+        upper[d] = parameters.origin[d] + parameters.extent[d];
+      }
+    return {lower, upper};
+  }
+
+  template <int dim>
+  void
+  create_box(const BoxParameters                               &parameters,
+             dealii::parallel::distributed::Triangulation<dim> &triangulation)
+  {
+    const auto [lower, upper] = box_corners<dim>(parameters);
+    dealii::GridGenerator::subdivided_hyper_rectangle(triangulation,
+                                                      parameters.cells,
+                                                      lower,
+                                                      upper,
+                                                      /*colorize=*/true);
+    triangulation.refine_global(parameters.global_refinement);
+  }
+
+  template std::pair<dealii::Point<2>, dealii::Point<2>>
+  box_corners<2>(const BoxParameters &);
+  template std::pair<dealii::Point<3>, dealii::Point<3>>
+  box_corners<3>(const BoxParameters &);
+  template void
+  create_box<2>(const BoxParameters &,
+                dealii::parallel::distributed::Triangulation<2> &);
+  template void
+  create_box<3>(const BoxParameters &,
+                dealii::parallel::distributed::Triangulation<3> &);
+} // namespace strata::Mesh

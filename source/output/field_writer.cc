@@ -1,0 +1,111 @@
+#include <strata/output/field_writer.h>
+
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/numerics/data_component_interpretation.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace strata::Output
+{
+  namespace
+  {
+    /** sqrt(eps:eps / 2), the second invariant of the strain rate. */
+    template <int dim>
+    class StrainRateInvariant : public dealii::DataPostprocessorScalar<dim>
+    {
+    public:
+      StrainRateInvariant()
+        : dealii::DataPostprocessorScalar<dim>("strain_rate_II",
+                                               dealii::update_gradients)
+      {}
+
+      void
+      evaluate_vector_field(
+        const dealii::DataPostprocessorInputs::Vector<dim> &in,
+        std::vector<dealii::Vector<double>> &out) const override
+      {
+        for (unsigned int q = 0; q < in.solution_gradients.size(); ++q)
+          {
+            double sum = 0;
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = 0; j < dim; ++j)
+                {
+                  const double e = 0.5 * (in.solution_gradients[q][i][j] +
+                                          in.solution_gradients[q][j][i]);
+                  sum += e * e;
+                }
+            out[q](0) = std::sqrt(0.5 * sum);
+          }
+      }
+    };
+  } // namespace
+
+  template <int dim>
+  FieldWriter<dim>::FieldWriter(const std::string &output_directory,
+                                MPI_Comm           comm)
+    : directory(output_directory)
+    , comm(comm)
+  {}
+
+  template <int dim>
+  void
+  FieldWriter<dim>::write(const unsigned int                                step,
+                          const double                                      time,
+                          const FE::StokesDofs<dim>                        &dofs,
+                          const dealii::Mapping<dim>                       &mapping,
+                          const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                          const Stokes::CellMaterialFields &cell_fields)
+  {
+    using namespace dealii::DataComponentInterpretation;
+    std::vector<std::string> names(dim, "velocity");
+    names.push_back("pressure");
+    std::vector<DataComponentInterpretation> interpretation(
+      dim, component_is_part_of_vector);
+    interpretation.push_back(component_is_scalar);
+
+    dealii::DataOut<dim> data_out;
+    data_out.attach_dof_handler(dofs.dof_handler());
+    data_out.add_data_vector(solution,
+                             names,
+                             dealii::DataOut<dim>::type_dof_data,
+                             interpretation);
+    const StrainRateInvariant<dim> strain_rate;
+    data_out.add_data_vector(solution, strain_rate);
+    data_out.add_data_vector(cell_fields.viscosity, "viscosity");
+    data_out.add_data_vector(cell_fields.density, "density");
+    data_out.add_data_vector(cell_fields.material, "material");
+    const auto &tria = dofs.dof_handler().get_triangulation();
+    dealii::Vector<float> rank(tria.n_active_cells());
+    rank = static_cast<float>(tria.locally_owned_subdomain());
+    data_out.add_data_vector(rank, "rank");
+
+    data_out.build_patches(mapping, dofs.fe().degree);
+
+    const std::string fields = directory + "/fields";
+    std::filesystem::create_directories(fields);
+    dealii::DataOutBase::VtkFlags flags;
+    flags.time  = time;
+    flags.cycle = step;
+    data_out.set_flags(flags);
+    const std::string pvtu = data_out.write_vtu_with_pvtu_record(
+      fields + "/", "solution", step, comm, 5);
+
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        records.emplace_back(time, "fields/" + pvtu);
+        const std::string pvd = directory + "/solution.pvd";
+        {
+          std::ofstream out(pvd + ".tmp");
+          dealii::DataOutBase::write_pvd_record(out, records);
+        }
+        std::rename((pvd + ".tmp").c_str(), pvd.c_str());
+      }
+  }
+
+  template class FieldWriter<2>;
+  template class FieldWriter<3>;
+} // namespace strata::Output

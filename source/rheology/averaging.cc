@@ -1,0 +1,83 @@
+#include <strata/rheology/averaging.h>
+
+#include <deal.II/base/exceptions.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace strata::Rheology
+{
+  Averaging
+  parse_averaging(const std::string &name)
+  {
+    if (name == "arithmetic")
+      return Averaging::arithmetic;
+    if (name == "harmonic")
+      return Averaging::harmonic;
+    if (name == "geometric")
+      return Averaging::geometric;
+    Assert(name == "none", dealii::ExcMessage("unknown averaging " + name));
+    return Averaging::none;
+  }
+
+  std::string
+  to_string(const Averaging averaging)
+  {
+    switch (averaging)
+      {
+        case Averaging::arithmetic:
+          return "arithmetic";
+        case Averaging::harmonic:
+          return "harmonic";
+        case Averaging::geometric:
+          return "geometric";
+        default:
+          return "none";
+      }
+  }
+
+  double
+  weighted_mean(const Averaging            averaging,
+                const std::vector<double> &weights,
+                const std::vector<double> &values)
+  {
+    AssertDimension(weights.size(), values.size());
+    double sum_w = 0, sum = 0;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      {
+        sum_w += weights[i];
+        switch (averaging)
+          {
+            case Averaging::harmonic:
+              sum += weights[i] / values[i];
+              break;
+            case Averaging::geometric:
+              sum += weights[i] * std::log(values[i]);
+              break;
+            default:
+              sum += weights[i] * values[i];
+          }
+      }
+    Assert(sum_w > 0, dealii::ExcMessage("weights must have a positive sum"));
+    switch (averaging)
+      {
+        case Averaging::harmonic:
+          return sum_w / sum;
+        case Averaging::geometric:
+          return std::exp(sum / sum_w);
+        default:
+          return sum / sum_w;
+      }
+  }
+
+  void
+  average_in_place(const Averaging            averaging,
+                   const std::vector<double> &weights,
+                   std::vector<double>       &values)
+  {
+    if (averaging == Averaging::none || values.empty())
+      return;
+    const double mean = weighted_mean(averaging, weights, values);
+    std::fill(values.begin(), values.end(), mean);
+  }
+} // namespace strata::Rheology

@@ -1,0 +1,92 @@
+#include <strata/scenes/benchmark.h>
+#include <strata/scenes/benchmarks.h>
+
+namespace strata::Scenes
+{
+  void
+  BenchmarkParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii::Patterns;
+    prm.enter_subsection("Benchmark");
+    prm.declare_entry(
+      "Name",
+      "none",
+      Selection("none|SolCx|SolKz|Manufactured"),
+      "A built-in benchmark with an analytic solution, on the unit square "
+      "(SolCx, SolKz: 2D only) or cube (Manufactured: 2D and 3D), with free "
+      "slip on every face. The benchmark supplies materials, boundary "
+      "conditions, gravity and the exact solution; error norms go to "
+      "statistics.csv. 'none': the scene of the other subsections.");
+    prm.enter_subsection("SolCx");
+    prm.declare_entry("Viscosity left",
+                      "1",
+                      Double(0),
+                      "Viscosity for x < 1/2 (Pa s, nondimensional here).");
+    prm.declare_entry("Viscosity right",
+                      "1e6",
+                      Double(0),
+                      "Viscosity for x > 1/2.");
+    prm.leave_subsection();
+    prm.enter_subsection("SolKz");
+    prm.declare_entry("Viscosity contrast",
+                      "1e6",
+                      Double(1),
+                      "eta(top) / eta(bottom); eta = exp(2 B z) with "
+                      "B = ln(contrast) / 2.");
+    prm.leave_subsection();
+    prm.enter_subsection("Manufactured");
+    prm.declare_entry("Viscosity contrast",
+                      "100",
+                      Double(1),
+                      "eta at the corner (1,..,1) over eta at the origin; "
+                      "eta = exp(ln(contrast) sum_i x_i / dim).");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  void
+  BenchmarkParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                        const Core::PrmReader &)
+  {
+    prm.enter_subsection("Benchmark");
+    name = prm.get("Name");
+    prm.enter_subsection("SolCx");
+    solcx_eta_left  = prm.get_double("Viscosity left");
+    solcx_eta_right = prm.get_double("Viscosity right");
+    prm.leave_subsection();
+    prm.enter_subsection("SolKz");
+    solkz_contrast = prm.get_double("Viscosity contrast");
+    prm.leave_subsection();
+    prm.enter_subsection("Manufactured");
+    manufactured_contrast = prm.get_double("Viscosity contrast");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  template <int dim>
+  std::unique_ptr<Benchmark<dim>>
+  make_benchmark(const BenchmarkParameters &parameters,
+                 const Core::PrmReader     &reader)
+  {
+    if (parameters.name == "none")
+      return nullptr;
+    if (parameters.name == "Manufactured")
+      return make_manufactured<dim>(parameters);
+    if constexpr (dim == 2)
+      {
+        if (parameters.name == "SolCx")
+          return make_solcx(parameters);
+        return make_solkz(parameters);
+      }
+    Core::throw_input_error(reader,
+                            "Benchmark/Name",
+                            parameters.name +
+                              " is a 2D benchmark; set 'Dimension = 2' or use "
+                              "'Manufactured' in 3D");
+  }
+
+  template std::unique_ptr<Benchmark<2>>
+  make_benchmark<2>(const BenchmarkParameters &, const Core::PrmReader &);
+  template std::unique_ptr<Benchmark<3>>
+  make_benchmark<3>(const BenchmarkParameters &, const Core::PrmReader &);
+} // namespace strata::Scenes

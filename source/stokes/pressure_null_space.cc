@@ -1,0 +1,85 @@
+#include <strata/stokes/pressure_null_space.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+
+namespace strata::Stokes
+{
+  template <int dim>
+  PressureNullSpace<dim>::PressureNullSpace(const FE::StokesDofs<dim>  &dofs,
+                                            const dealii::Mapping<dim> &mapping)
+  {
+    const auto    &owned = dofs.owned_partitioning()[1];
+    const MPI_Comm comm  = dofs.dof_handler().get_communicator();
+    constant_mode.reinit(owned, comm);
+    integrals.reinit(owned, comm);
+
+    // For a discontinuous pressure, the constant function is the first
+    // shape function of every cell (see DoFTools::extract_constant_modes).
+    std::vector<bool> mask(dim + 1, false);
+    mask[dim] = true;
+    std::vector<std::vector<bool>> modes;
+    dealii::DoFTools::extract_constant_modes(dofs.dof_handler(), mask, modes);
+    AssertDimension(modes.size(), 1);
+    AssertDimension(modes[0].size(), owned.n_elements());
+    for (unsigned int i = 0; i < modes[0].size(); ++i)
+      constant_mode[owned.nth_index_in_set(i)] = modes[0][i] ? 1. : 0.;
+
+    const dealii::QGauss<dim> quadrature(dofs.fe().degree + 1);
+    dealii::FEValues<dim>     values(mapping,
+                                 dofs.fe(),
+                                 quadrature,
+                                 dealii::update_values |
+                                   dealii::update_JxW_values);
+    std::vector<dealii::types::global_dof_index> local(dofs.fe().n_dofs_per_cell());
+    for (const auto &cell : dofs.dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values.reinit(cell);
+          cell->get_dof_indices(local);
+          for (unsigned int i = 0; i < local.size(); ++i)
+            if (dofs.fe().system_to_component_index(i).first == dim)
+              {
+                double integral = 0;
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  integral += values.shape_value(i, q) * values.JxW(q);
+                integrals[local[i] - dofs.n_velocity_dofs()] = integral;
+              }
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            volume += values.JxW(q);
+        }
+    constant_mode.compress(dealii::VectorOperation::insert);
+    integrals.compress(dealii::VectorOperation::insert);
+    volume = dealii::Utilities::MPI::sum(volume, comm);
+  }
+
+  template <int dim>
+  double
+  PressureNullSpace<dim>::filter(dealii::TrilinosWrappers::MPI::Vector &v) const
+  {
+    const double norm_before = v.l2_norm();
+    const double along       = (v * constant_mode) / constant_mode.norm_sqr();
+    v.add(-along, constant_mode);
+    return norm_before > 0 ?
+             std::abs(along) * constant_mode.l2_norm() / norm_before :
+             0.;
+  }
+
+  template <int dim>
+  double
+  PressureNullSpace<dim>::mean(const dealii::TrilinosWrappers::MPI::Vector &p) const
+  {
+    return (p * integrals) / volume;
+  }
+
+  template <int dim>
+  void
+  PressureNullSpace<dim>::normalise(dealii::TrilinosWrappers::MPI::Vector &p) const
+  {
+    p.add(-mean(p), constant_mode);
+  }
+
+  template class PressureNullSpace<2>;
+  template class PressureNullSpace<3>;
+} // namespace strata::Stokes

@@ -1,0 +1,79 @@
+#include <strata/stokes/solver_parameters.h>
+
+namespace strata::Stokes
+{
+  void
+  SolverParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii::Patterns;
+    prm.enter_subsection("Stokes solver");
+    prm.declare_entry(
+      "Method",
+      "FGMRES",
+      Selection("FGMRES|Uzawa"),
+      "FGMRES: flexible GMRES right-preconditioned by a block upper-"
+      "triangular preconditioner (AMG on the velocity block, the cell-wise "
+      "exact inverse of the 1/viscosity-weighted pressure mass matrix for "
+      "the Schur complement). Uzawa: the paper's scheme, conjugate gradients "
+      "on the pressure Schur complement with an inner velocity solve per "
+      "iteration; offered for comparison.");
+    prm.declare_entry("Relative tolerance",
+                      "1e-8",
+                      Double(1e-16, 1),
+                      "Stop when the residual norm of the whole system has "
+                      "dropped by this factor from the norm of the right-hand "
+                      "side (dimensionless).");
+    prm.declare_entry("Maximum iterations",
+                      "1000",
+                      Integer(1),
+                      "Outer iterations allowed before the solve counts as "
+                      "not converged.");
+    prm.declare_entry("Velocity block solve",
+                      "CG",
+                      Selection("V-cycle|CG"),
+                      "How the preconditioner applies the inverse of the "
+                      "velocity block: one AMG V-cycle (cheap per outer "
+                      "iteration, more outer iterations) or CG preconditioned "
+                      "by AMG to the inner tolerance. Uzawa always uses CG.");
+    prm.declare_entry("Inner tolerance",
+                      "1e-2",
+                      Double(1e-16, 1),
+                      "Relative tolerance of inner CG velocity solves in the "
+                      "FGMRES preconditioner. Uzawa uses a hundredth of the "
+                      "outer tolerance, as CG needs a fixed operator.");
+    prm.declare_entry("On nonconvergence",
+                      "stop",
+                      Selection("stop|warn"),
+                      "What happens when a solve does not reach its tolerance "
+                      "within the maximum iterations: stop the run with a "
+                      "message (output written so far is kept), or print a "
+                      "warning, flag the step in statistics.csv and go on.");
+    prm.declare_entry("AMG smoother sweeps",
+                      "2",
+                      Integer(1, 10),
+                      "Chebyshev smoother sweeps per level of the ML AMG "
+                      "preconditioner of the velocity block.");
+    prm.declare_entry("AMG aggregation threshold",
+                      "0.02",
+                      Double(0, 1),
+                      "Strength-of-connection threshold of the ML AMG "
+                      "aggregation (dimensionless).");
+    prm.leave_subsection();
+  }
+
+  void
+  SolverParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                     const Core::PrmReader &)
+  {
+    prm.enter_subsection("Stokes solver");
+    method = prm.get("Method") == "Uzawa" ? Method::uzawa : Method::fgmres;
+    tolerance           = prm.get_double("Relative tolerance");
+    max_iterations      = prm.get_integer("Maximum iterations");
+    inner_cg            = prm.get("Velocity block solve") == "CG";
+    inner_tolerance     = prm.get_double("Inner tolerance");
+    stop_on_failure     = prm.get("On nonconvergence") == "stop";
+    amg_smoother_sweeps = prm.get_integer("AMG smoother sweeps");
+    amg_threshold       = prm.get_double("AMG aggregation threshold");
+    prm.leave_subsection();
+  }
+} // namespace strata::Stokes

@@ -1,0 +1,215 @@
+#include <strata/core/input_error.h>
+#include <strata/stokes/stokes_assembler.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/lac/full_matrix.h>
+
+namespace strata::Stokes
+{
+  namespace
+  {
+    const dealii::UpdateFlags point_flags =
+      dealii::update_values | dealii::update_gradients;
+  }
+
+  template <int dim>
+  StokesAssembler<dim>::StokesAssembler(const FE::StokesDofs<dim>  &dofs,
+                                        const dealii::Mapping<dim> &mapping)
+    : dofs(dofs)
+    , mapping(mapping)
+    , gauss(FE::velocity_degree(dofs.element()) + 1)
+    , gauss_values(mapping,
+                   dofs.fe(),
+                   gauss,
+                   dealii::update_values | dealii::update_gradients |
+                     dealii::update_JxW_values)
+  {}
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::assemble(const AssemblyInputs<dim> &in,
+                                 StokesSystem<dim>         &system,
+                                 CellMaterialFields        *fields)
+  {
+    const auto &fe       = dofs.fe();
+    const auto &handler  = dofs.dof_handler();
+    const double s       = system.pressure_scaling;
+    const unsigned int n = fe.n_dofs_per_cell();
+
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const dealii::FEValuesExtractors::Scalar pressure(dim);
+
+    // Local DoFs split by field; the pressure ones are contiguous blocks.
+    std::vector<unsigned int> u_dofs, p_dofs;
+    for (unsigned int i = 0; i < n; ++i)
+      (fe.system_to_component_index(i).first < dim ? u_dofs : p_dofs)
+        .push_back(i);
+
+    if (const auto *rule = in.points->fixed_quadrature(); rule != fixed_rule)
+      {
+        fixed_rule = rule;
+        fixed_values.reset(
+          rule ? new dealii::FEValues<dim>(mapping, fe, *rule, point_flags) :
+                 nullptr);
+      }
+
+    system.matrix = 0;
+    system.rhs    = 0;
+    system.schur_inverse.reinit(dofs.owned_partitioning()[1]);
+    if (fields)
+      {
+        const auto n_cells = handler.get_triangulation().n_active_cells();
+        fields->viscosity.reinit(n_cells);
+        fields->density.reinit(n_cells);
+        fields->material.reinit(n_cells);
+      }
+
+    FE::CellIntegrationPoints<dim>                   points;
+    Rheology::MaterialInputs<dim>                    material_in;
+    Rheology::MaterialOutputs<dim>                   material_out;
+    dealii::FullMatrix<double>                       local_matrix(n, n);
+    dealii::Vector<double>                           local_rhs(n);
+    dealii::FullMatrix<double>                       local_mass(p_dofs.size(),
+                                               p_dofs.size());
+    std::vector<dealii::types::global_dof_index>     local_dofs(n);
+    std::vector<dealii::types::global_dof_index>     pressure_dofs(p_dofs.size());
+    std::vector<dealii::SymmetricTensor<2, dim>>     eps_phi(n);
+    std::vector<dealii::Tensor<1, dim>>              phi(n);
+    unsigned int                                     empty_cells = 0;
+
+    for (const auto &cell : handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        cell->get_dof_indices(local_dofs);
+        in.points->fill(cell, points);
+        const unsigned int n_q = points.size();
+        if (n_q == 0)
+          {
+            ++empty_cells;
+            continue;
+          }
+
+        // Shape functions at the integration points.
+        std::unique_ptr<dealii::FEValues<dim>> own_values;
+        dealii::FEValues<dim>                 *values = fixed_values.get();
+        if (values == nullptr)
+          {
+            own_values = std::make_unique<dealii::FEValues<dim>>(
+              mapping, fe, dealii::Quadrature<dim>(points.reference), point_flags);
+            values = own_values.get();
+          }
+        values->reinit(cell);
+
+        // Material at the points.
+        material_in.position = points.position;
+        material_in.material = points.material;
+        material_in.time     = in.time;
+        if (in.material->needs_strain_rate() && in.current_solution)
+          {
+            material_in.strain_rate.resize(n_q);
+            (*values)[velocities].get_function_symmetric_gradients(
+              *in.current_solution, material_in.strain_rate);
+          }
+        in.material->evaluate(material_in, material_out);
+        Rheology::average_in_place(in.averaging,
+                                   points.JxW,
+                                   material_out.viscosity);
+        const double eta_cell =
+          Rheology::weighted_mean(Rheology::Averaging::harmonic,
+                                  points.JxW,
+                                  material_out.viscosity);
+
+        local_matrix = 0;
+        local_rhs    = 0;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            for (const unsigned int i : u_dofs)
+              {
+                eps_phi[i] = (*values)[velocities].symmetric_gradient(i, q);
+                phi[i]     = (*values)[velocities].value(i, q);
+              }
+            const double eta_w = 2. * material_out.viscosity[q] * points.JxW[q];
+            dealii::Tensor<1, dim> force = material_out.density[q] * in.gravity;
+            if (!material_out.additional_force.empty())
+              force += material_out.additional_force[q];
+            for (const unsigned int i : u_dofs)
+              {
+                for (const unsigned int j : u_dofs)
+                  if (j <= i)
+                    local_matrix(i, j) += eta_w * (eps_phi[i] * eps_phi[j]);
+                local_rhs(i) += points.JxW[q] * (force * phi[i]);
+              }
+          }
+        for (const unsigned int i : u_dofs)
+          for (const unsigned int j : u_dofs)
+            if (j > i)
+              local_matrix(i, j) = local_matrix(j, i);
+
+        // Geometric blocks on Gauss points.
+        gauss_values.reinit(cell);
+        local_mass = 0;
+        for (unsigned int q = 0; q < gauss.size(); ++q)
+          {
+            const double w = gauss_values.JxW(q);
+            for (unsigned int a = 0; a < p_dofs.size(); ++a)
+              {
+                const double psi_a =
+                  gauss_values[pressure].value(p_dofs[a], q);
+                for (const unsigned int j : u_dofs)
+                  {
+                    const double b =
+                      -s * psi_a *
+                      gauss_values[velocities].divergence(j, q) * w;
+                    local_matrix(p_dofs[a], j) += b;
+                    local_matrix(j, p_dofs[a]) += b;
+                  }
+                for (unsigned int c = 0; c < p_dofs.size(); ++c)
+                  local_mass(a, c) +=
+                    s * s / eta_cell * psi_a *
+                    gauss_values[pressure].value(p_dofs[c], q) * w;
+              }
+          }
+
+        dofs.constraints().distribute_local_to_global(
+          local_matrix, local_rhs, local_dofs, system.matrix, system.rhs);
+        for (unsigned int a = 0; a < p_dofs.size(); ++a)
+          pressure_dofs[a] = local_dofs[p_dofs[a]] - dofs.n_velocity_dofs();
+        system.schur_inverse.add_inverse_of(pressure_dofs, local_mass);
+
+        if (fields)
+          {
+            const auto   c   = cell->active_cell_index();
+            double       rho = 0, w_sum = 0, w_best = -1;
+            unsigned int best = 0;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                rho += points.JxW[q] * material_out.density[q];
+                w_sum += points.JxW[q];
+                if (points.JxW[q] > w_best)
+                  {
+                    w_best = points.JxW[q];
+                    best   = points.material[q];
+                  }
+              }
+            fields->viscosity[c] = eta_cell;
+            fields->density[c]   = rho / w_sum;
+            fields->material[c]  = best;
+          }
+      }
+
+    system.matrix.compress(dealii::VectorOperation::add);
+    system.rhs.compress(dealii::VectorOperation::add);
+
+    const unsigned int total_empty =
+      dealii::Utilities::MPI::sum(empty_cells, handler.get_communicator());
+    if (total_empty > 0)
+      throw Core::RunError(std::to_string(total_empty) +
+                           " cells have no integration points; the viscous "
+                           "block cannot be assembled there");
+  }
+
+  template class StokesAssembler<2>;
+  template class StokesAssembler<3>;
+} // namespace strata::Stokes

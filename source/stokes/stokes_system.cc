@@ -1,0 +1,35 @@
+#include <strata/stokes/stokes_system.h>
+
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_tools.h>
+
+namespace strata::Stokes
+{
+  template <int dim>
+  void
+  StokesSystem<dim>::reinit(const FE::StokesDofs<dim> &dofs, MPI_Comm comm)
+  {
+    matrix.clear();
+    dealii::Table<2, dealii::DoFTools::Coupling> coupling(dim + 1, dim + 1);
+    for (unsigned int c = 0; c < dim + 1; ++c)
+      for (unsigned int d = 0; d < dim + 1; ++d)
+        coupling[c][d] = (c == dim && d == dim) ? dealii::DoFTools::none :
+                                                  dealii::DoFTools::always;
+
+    dealii::BlockDynamicSparsityPattern dsp(dofs.relevant_partitioning());
+    dealii::DoFTools::make_sparsity_pattern(
+      dofs.dof_handler(), coupling, dsp, dofs.constraints(), false);
+    dealii::SparsityTools::distribute_sparsity_pattern(
+      dsp,
+      dofs.dof_handler().locally_owned_dofs(),
+      comm,
+      dofs.locally_relevant_dofs());
+    matrix.reinit(dofs.owned_partitioning(), dsp, comm);
+    rhs.reinit(dofs.owned_partitioning(), comm);
+    schur_inverse.reinit(dofs.owned_partitioning()[1]);
+  }
+
+  template struct StokesSystem<2>;
+  template struct StokesSystem<3>;
+} // namespace strata::Stokes
