@@ -2,6 +2,7 @@
 
 #include <strata/core/input_error.h>
 #include <strata/core/nearest_name.h>
+#include <strata/core/parameter_printer.h>
 #include <strata/core/prm_reader.h>
 #include <strata/parameters.h>
 #include <strata/simulator.h>
@@ -97,7 +98,7 @@ main(int argc, char **argv)
       if (options.print_parameters)
         {
           if (root)
-            prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+            strata::Core::print_documented_parameters(prm, std::cout);
           return 0;
         }
       if (options.file.empty())

@@ -1,9 +1,11 @@
 #include <strata/core/input_error.h>
+#include <strata/core/parameter_printer.h>
 #include <strata/fe/gauss_points.h>
 #include <strata/postprocess/solution_norms.h>
 #include <strata/simulator.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
 
 #include <filesystem>
 #include <fstream>
@@ -63,9 +65,10 @@ namespace strata
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       {
         std::ofstream out(parameters.run.output_directory + "/parameters.prm");
-        out << "# The fully resolved parameters of this run (defaults "
-               "included).\n";
-        resolved.print_parameters(out, dealii::ParameterHandler::PRM);
+        out << "# The fully resolved parameters of this run: every parameter,\n"
+               "# with its default where the run changed it. Running strata on\n"
+               "# this file repeats the run.\n\n";
+        Core::print_documented_parameters(resolved, out);
       }
   }
 
@@ -123,7 +126,9 @@ namespace strata
     in.averaging        = parameters.scene.materials.averaging;
     in.time             = time;
     in.current_solution = &ghosted_solution;
+    dealii::Timer assembly_timer;
     assembler->assemble(in, system, &cell_fields);
+    assembly_seconds = assembly_timer.wall_time();
 
     const auto report = solver->solve(system,
                                       !scene.boundary.has_open_boundary(),
@@ -196,9 +201,16 @@ namespace strata
         statistics.set("p_L1", e.p_L1);
         statistics.set("p_L2", e.p_L2);
       }
-    statistics.set("assembly_and_solve_seconds",
-                   report.setup_seconds + report.solve_seconds);
+    if (step == 0)
+      statistics.set("setup_seconds", setup_seconds);
+    statistics.set("assembly_seconds", assembly_seconds);
+    statistics.set("preconditioner_seconds", report.setup_seconds);
+    statistics.set("solve_seconds", report.solve_seconds);
     statistics.set("wall_seconds", wall_clock.wall_time());
+    dealii::Utilities::System::MemoryStats memory;
+    dealii::Utilities::System::get_memory_stats(memory);
+    statistics.set("peak_memory_MB",
+                   dealii::Utilities::MPI::max(memory.VmHWM / 1024., comm));
     statistics.write_row();
 
     if (write_fields && parameters.output.write_fields)
@@ -222,6 +234,7 @@ namespace strata
   {
     wall_clock.restart();
     setup();
+    setup_seconds = wall_clock.wall_time();
     const auto  &run  = parameters.run;
     double       time = 0, dt = 0;
     unsigned int step = 0;

@@ -78,5 +78,6 @@ namespace strata
     Output::StatisticsTable                            statistics;
     Output::FieldWriter<dim>                           fields;
     double                                             last_crossing_time = 0;
+    double setup_seconds = 0, assembly_seconds = 0;
   };
 } // namespace strata

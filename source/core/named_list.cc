@@ -35,6 +35,15 @@ namespace strata::Core
     return out;
   }
 
+  std::string
+  format_number(const double value)
+  {
+    std::ostringstream s;
+    s.precision(12);
+    s << value;
+    return s.str();
+  }
+
   double
   parse_number(const std::string &text,
                const PrmReader   &reader,

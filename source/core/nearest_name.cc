@@ -53,6 +53,20 @@ namespace strata::Core
   std::string
   nearest_name(const std::string &name, const std::vector<std::string> &candidates)
   {
+    // A unique candidate that starts with the name (a truncated word) wins.
+    const std::string n = normalise(name);
+    std::string       prefix_match;
+    unsigned int      n_prefix = 0;
+    if (n.size() >= 2)
+      for (const auto &c : candidates)
+        if (normalise(c).rfind(n, 0) == 0)
+          {
+            prefix_match = c;
+            ++n_prefix;
+          }
+    if (n_prefix == 1)
+      return prefix_match;
+
     std::string  best;
     unsigned int best_distance = std::numeric_limits<unsigned int>::max();
     for (const auto &c : candidates)
@@ -64,8 +78,9 @@ namespace strata::Core
             best          = c;
           }
       }
-    const unsigned int allowed =
-      std::max<unsigned int>(2, static_cast<unsigned int>(name.size()) / 3);
+    // A third of the length, at least 2, but fewer edits than letters.
+    const auto         length  = static_cast<unsigned int>(n.size());
+    const unsigned int allowed = std::min(std::max(2u, length / 3), length - 1);
     return (best_distance <= allowed) ? best : std::string();
   }
 

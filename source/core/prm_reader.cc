@@ -28,6 +28,8 @@ namespace strata::Core
       std::string out;
       for (const auto &p : parts)
         out += p + "/";
+      if (name.empty() && !out.empty())
+        out.pop_back();
       return out + name;
     }
 
@@ -88,16 +90,28 @@ namespace strata::Core
     // The declared tree, read back from the handler's own short output.
     std::stringstream ss;
     prm.print_parameters(ss, dealii::ParameterHandler::ShortPRM);
-    std::vector<Node *> stack{&declared};
+    std::vector<Node *>      stack{&declared};
+    std::vector<std::string> path;
     for (std::string line; std::getline(ss, line);)
       {
         const std::string t = trim(line);
         if (t.rfind("subsection ", 0) == 0)
-          stack.push_back(&stack.back()->subsections[trim(t.substr(11))]);
+          {
+            path.push_back(trim(t.substr(11)));
+            stack.push_back(&stack.back()->subsections[path.back()]);
+          }
         else if (t == "end")
-          stack.pop_back();
+          {
+            stack.pop_back();
+            path.pop_back();
+          }
         else if (t.rfind("set ", 0) == 0)
-          stack.back()->entries.insert(trim(t.substr(4, t.find('=') - 4)));
+          {
+            const auto        eq   = t.find('=');
+            const std::string name = trim(t.substr(4, eq - 4));
+            stack.back()->entries.insert(name);
+            defaults[join(path, name)] = trim(t.substr(eq + 1));
+          }
       }
   }
 
@@ -322,6 +336,7 @@ namespace strata::Core
     for (unsigned int i = 0; i < subsections.size(); ++i)
       prm.leave_subsection();
     origins[full] = origin;
+    values[full]  = value;
   }
 
   void
@@ -367,12 +382,21 @@ namespace strata::Core
     return origins.count(path) > 0;
   }
 
+  bool
+  PrmReader::is_changed(const std::string &path) const
+  {
+    if (!is_set(path))
+      return false;
+    const auto d = defaults.find(path);
+    return d == defaults.end() || trim(values.at(path)) != d->second;
+  }
+
   std::vector<std::string>
   PrmReader::set_paths_under(const std::string &prefix) const
   {
     std::vector<std::string> out;
     for (const auto &o : origins)
-      if (o.first.rfind(prefix, 0) == 0)
+      if (o.first.rfind(prefix, 0) == 0 && is_changed(o.first))
         out.push_back(o.first);
     return out;
   }

@@ -99,7 +99,8 @@ namespace strata::Rheology
         Core::throw_input_error(reader,
                                 "Materials/Viscosity",
                                 "must be positive (material '" + names[m] +
-                                  "' has " + std::to_string(viscosity[m]) + ")");
+                                  "' has " + Core::format_number(viscosity[m]) +
+                                  ")");
 
     layout.clear();
     for (const auto &region : Core::split_list(layout_text, ';'))

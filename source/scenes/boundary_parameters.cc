@@ -82,10 +82,10 @@ namespace strata::Scenes
         const unsigned int id  = boundary_id(face, dim);
         if (id == dealii::numbers::invalid_unsigned_int)
           {
-            if (reader.is_set(path) || reader.is_set(path + " velocity"))
+            if (reader.is_changed(path) || reader.is_changed(path + " velocity"))
               Core::throw_input_error(reader,
-                                      reader.is_set(path) ? path :
-                                                            path + " velocity",
+                                      reader.is_changed(path) ? path :
+                                                                path + " velocity",
                                       "there is no " + face + " face in 2D "
                                       "(faces: Left, Right, Bottom, Top)");
             continue;
@@ -112,7 +112,7 @@ namespace strata::Scenes
                                   "velocity) for '" + face +
                                     " = normal velocity', found " +
                                     std::to_string(n_expressions));
-        if (!needs && reader.is_set(path + " velocity"))
+        if (!needs && reader.is_changed(path + " velocity"))
           Core::throw_input_error(reader,
                                   path + " velocity",
                                   "is set, but '" + face + " = " +

@@ -3,6 +3,8 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <cctype>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -21,19 +23,34 @@ namespace strata::Scenes
     c.emplace("pi", dealii::numbers::PI);
     const std::string variables = dim == 2 ? "x,y,t" : "x,y,z,t";
     auto              f = std::make_unique<dealii::FunctionParser<dim>>(n_components);
+    // muparser reports parse errors on std::cerr as well; keep them for the
+    // one message of rank 0.
+    std::ostringstream parser_output;
+    std::streambuf    *cerr_buffer = std::cerr.rdbuf(parser_output.rdbuf());
     try
       {
         f->initialize(variables, expression, c, /*time_dependent=*/true);
         for (unsigned int k = 0; k < n_components; ++k)
           f->value(probe, k);
+        std::cerr.rdbuf(cerr_buffer);
       }
     catch (const dealii::ExceptionBase &e)
       {
+        std::cerr.rdbuf(cerr_buffer);
         std::ostringstream info;
         e.print_info(info);
         std::string message = info.str();
-        while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-          message.pop_back();
+        const auto  said    = message.find("The parser said:");
+        if (said != std::string::npos)
+          message = message.substr(said + 16);
+        std::string clean;
+        for (const char ch : message)
+          if (!(std::isspace(static_cast<unsigned char>(ch)) &&
+                (clean.empty() || clean.back() == ' ')))
+            clean.push_back(std::isspace(static_cast<unsigned char>(ch)) ? ' ' : ch);
+        while (!clean.empty() && clean.back() == ' ')
+          clean.pop_back();
+        message = clean;
         Core::throw_input_error(reader,
                                 path,
                                 "cannot evaluate '" + expression +

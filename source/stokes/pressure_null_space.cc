@@ -1,7 +1,6 @@
 #include <strata/stokes/pressure_null_space.h>
 
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 
 namespace strata::Stokes
@@ -15,17 +14,9 @@ namespace strata::Stokes
     constant_mode.reinit(owned, comm);
     integrals.reinit(owned, comm);
 
-    // For a discontinuous pressure, the constant function is the first
-    // shape function of every cell (see DoFTools::extract_constant_modes).
-    std::vector<bool> mask(dim + 1, false);
-    mask[dim] = true;
-    std::vector<std::vector<bool>> modes;
-    dealii::DoFTools::extract_constant_modes(dofs.dof_handler(), mask, modes);
-    AssertDimension(modes.size(), 1);
-    AssertDimension(modes[0].size(), owned.n_elements());
-    for (unsigned int i = 0; i < modes[0].size(); ++i)
-      constant_mode[owned.nth_index_in_set(i)] = modes[0][i] ? 1. : 0.;
-
+    // FE_DGP's basis is a Legendre basis whose first function is the
+    // constant 1, so the constant mode is 1 on the first pressure DoF of
+    // every cell and 0 elsewhere.
     const dealii::QGauss<dim> quadrature(dofs.fe().degree + 1);
     dealii::FEValues<dim>     values(mapping,
                                  dofs.fe(),
@@ -41,6 +32,8 @@ namespace strata::Stokes
           for (unsigned int i = 0; i < local.size(); ++i)
             if (dofs.fe().system_to_component_index(i).first == dim)
               {
+                if (dofs.fe().system_to_component_index(i).second == 0)
+                  constant_mode[local[i] - dofs.n_velocity_dofs()] = 1.;
                 double integral = 0;
                 for (unsigned int q = 0; q < quadrature.size(); ++q)
                   integral += values.shape_value(i, q) * values.JxW(q);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <complex>
 #include <stdexcept>
 #include <utility>
 #include <vector>

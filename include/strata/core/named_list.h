@@ -34,6 +34,10 @@ namespace strata::Core
                         bool                            fallback_allowed = false,
                         double                          fallback = 0.);
 
+  /** A number as a user would write it (shortest form, e.g. 1e+21, -1). */
+  std::string
+  format_number(double value);
+
   /** Parse a number, throwing an InputError naming @p path if it is not one. */
   double
   parse_number(const std::string &text,

@@ -45,7 +45,15 @@ namespace strata::Core
     bool
     is_set(const std::string &path) const;
 
-    /** All paths that were set explicitly and begin with @p prefix. */
+    /**
+     * Whether @p path was set explicitly to something other than its
+     * default. Consistency checks use this, so that a resolved parameters.prm
+     * (which sets everything) can be run again.
+     */
+    bool
+    is_changed(const std::string &path) const;
+
+    /** All paths set to a non-default value that begin with @p prefix. */
     std::vector<std::string>
     set_paths_under(const std::string &prefix) const;
 
@@ -93,8 +101,10 @@ namespace strata::Core
 
     dealii::ParameterHandler     &prm;
     Node                          declared;
+    std::map<std::string, std::string> defaults;
     std::string                   main_filename;
     std::map<std::string, Origin> origins;
+    std::map<std::string, std::string> values; // as set, by path
   };
 
   /** Throw an InputError "<where(path)>: <what>". */

@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""Bad input gets one clear message from rank 0: exit status 2, the file and
+line or parameter named, the expected form or nearest valid name, no
+backtrace and no MPI abort noise, on 1 and on 2 MPI ranks."""
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(__file__))
+import strata_run  # noqa: E402
+
+# (name, prm text or None for no file, extra arguments, expected substrings)
+CASES = [
+    ("misspelt parameter",
+     "subsection Geometry\n  set Global refinment = 3\nend\n", [],
+     ["bad.prm:2:", "unknown parameter 'Global refinment'", "did you mean 'Global refinement'"]),
+    ("parameter in the wrong subsection",
+     "set Global refinement = 3\n", [], ["bad.prm:1:", "is a parameter of subsection 'Geometry'"]),
+    ("misspelt subsection",
+     "subsection Geometri\nend\n", [], ["bad.prm:1:", "did you mean 'Geometry'"]),
+    ("value not in a selection",
+     "subsection Discretization\n  set Stokes element = Q2-P1\nend\n", [],
+     ["bad.prm:2:", "invalid value 'Q2-P1'", "did you mean 'Q2-P1disc'"]),
+    ("unparsable number",
+     "subsection Geometry\n  set Global refinement = four\nend\n", [],
+     ["bad.prm:2:", "invalid value 'four'", "Integer"]),
+    ("bad number in a material list",
+     "subsection Materials\n  set Names = a, b\n  set Density = 1, x\nend\n", [],
+     ["bad.prm:3:", "'Materials/Density'", "'x' is not a finite number"]),
+    ("unknown material in a list",
+     "subsection Materials\n  set Names = fluid, block\n  set Viscosity = fluid: 1, blok: 2\nend\n", [],
+     ["bad.prm:3:", "unknown material 'blok'", "did you mean 'block'"]),
+    ("non-positive viscosity",
+     "subsection Materials\n  set Viscosity = -1\nend\n", [], ["bad.prm:2:", "must be positive"]),
+    ("missing end",
+     "subsection Geometry\n  set Global refinement = 3\n", [], ["bad.prm:1:", "not closed with 'end'"]),
+    ("line that is not a statement",
+     "Dimension = 2\n", [], ["bad.prm:1:", "cannot parse", "expected 'set NAME = VALUE'"]),
+    ("parameter set twice",
+     "set Dimension = 2\nset Dimension = 2\n", [], ["bad.prm:2:", "already set on line 1"]),
+    ("missing file", None, [], ["cannot open the parameter file", "no such file"]),
+    ("vector with the wrong dimension",
+     "set Dimension = 3\nsubsection Geometry\n  set Box extent = 1, 2\nend\n", [],
+     ["bad.prm:3:", "has 2 entries, but 'Dimension = 3' needs 3"]),
+    ("benchmark with its own materials overridden",
+     "subsection Benchmark\n  set Name = SolCx\nend\nsubsection Materials\n  set Viscosity = 3\nend\n", [],
+     ["bad.prm:5:", "is defined by 'Benchmark/Name = SolCx'"]),
+    ("2D benchmark in 3D",
+     "set Dimension = 3\nsubsection Benchmark\n  set Name = SolCx\nend\n", [],
+     ["bad.prm:3:", "is a 2D benchmark"]),
+    ("velocity with the wrong number of components",
+     "subsection Boundary conditions\n  set Top = velocity\n  set Top velocity = 1\nend\n", [],
+     ["bad.prm:3:", "needs 2 expressions"]),
+    ("velocity expression without a velocity condition",
+     "subsection Boundary conditions\n  set Top velocity = 1; 0\nend\n", [],
+     ["bad.prm:2:", "prescribes no velocity"]),
+    ("Front face in 2D",
+     "subsection Boundary conditions\n  set Front = no slip\nend\n", [],
+     ["bad.prm:2:", "no Front face in 2D"]),
+    ("expression that does not parse",
+     "subsection Materials\n  set Names = a, b\n  set Layout = b: x <* 0.5\nend\n", [],
+     ["bad.prm:3:", "'Materials/Layout'", "cannot evaluate"]),
+    ("layout naming an unknown material",
+     "subsection Materials\n  set Names = a, b\n  set Layout = c: x < 0.5\nend\n", [],
+     ["bad.prm:3:", "unknown material 'c'"]),
+    ("error inside an included file",
+     "include base.prm\n", [], ["base.prm:2:", "did you mean 'Global refinement'"]),
+    ("unknown command-line option", "", ["--sett", "Geometry/Global refinement=3"],
+     ["unknown option '--sett'", "did you mean '--set'"]),
+    ("misspelt override", "", ["--set", "Geometry/Global refinemnt=3"],
+     ["--set 'Geometry/Global refinemnt=3'", "did you mean 'Global refinement'"]),
+    ("unwritable output directory",
+     "set Output directory = /proc/strata-cannot-write-here\n", [],
+     ["'Output directory'", "cannot create or write"]),
+]
+
+FORBIDDEN = ["Stacktrace", "stacktrace", "terminate called", "MPI_ABORT", "Aborted",
+             "An error occurred in line", "internal error"]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--strata", required=True)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--mpiexec", default="mpiexec")
+    a = ap.parse_args()
+
+    failures = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, text, extra, expected in CASES:
+            prm = os.path.join(tmp, "bad.prm" if text is not None else "missing.prm")
+            if text is not None:
+                with open(prm, "w") as f:
+                    f.write(text)
+            with open(os.path.join(tmp, "base.prm"), "w") as f:
+                f.write("subsection Geometry\n  set Global refinemnt = 2\nend\n")
+            cmd = [a.strata] + extra + [prm]
+            if a.np > 1:
+                cmd = [a.mpiexec, "-n", str(a.np)] + cmd
+            # Run inside the temporary folder, so that any output lands there.
+            p = subprocess.run(cmd, capture_output=True, text=True,
+                               env=strata_run.environment(), cwd=tmp)
+            err = p.stderr
+            problems = []
+            if p.returncode != 2:
+                problems.append("exit status %d instead of 2" % p.returncode)
+            for part in expected:
+                if part not in err:
+                    problems.append("message lacks %r" % part)
+            for bad in FORBIDDEN:
+                if bad in err or bad in p.stdout:
+                    problems.append("output contains %r" % bad)
+            if err.count("strata: error:") != 1:
+                problems.append("the message appears %d times" % err.count("strata: error:"))
+            status = "ok  " if not problems else "FAIL"
+            print("%s %-48s %s" % (status, name, err.strip().splitlines()[0] if err.strip() else "(no message)"))
+            for pr in problems:
+                print("       " + pr)
+            failures += bool(problems)
+    print("%d failure(s) on %d rank(s)" % (failures, a.np))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Convergence study: run a prm at successive global refinements, compute the
+rates of the error norms in statistics.csv, and compare rates and values with
+expectations. Exit status 0 only if every check passes.
+
+  convergence.py --strata BIN --prm FILE --refinements 4 5 6 7
+                 --rate u_L2=3 --rate p_L2=2 [--min-rate p_L2=2]
+                 [--rate-tolerance 0.15] [--reference FILE.csv]
+                 [--reference-tolerance 1e-3] [--np 2] [--set A/B=v ...]
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(__file__))
+import strata_run  # noqa: E402
+
+NORMS = ["u_L1", "u_L2", "p_L1", "p_L2"]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--strata", required=True)
+    ap.add_argument("--prm", required=True)
+    ap.add_argument("--refinements", type=int, nargs="+", required=True)
+    ap.add_argument("--rate", action="append", default=[],
+                    help="NAME=R: every successive rate within tolerance of R")
+    ap.add_argument("--min-rate", action="append", default=[],
+                    help="NAME=R: the last rate at least R (1 - tolerance)")
+    ap.add_argument("--rate-tolerance", type=float, default=0.15)
+    ap.add_argument("--reference", help="CSV: refinement and norm columns")
+    ap.add_argument("--reference-tolerance", type=float, default=1e-3)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--mpiexec", default="mpiexec")
+    ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--workdir", default="convergence-output")
+    ap.add_argument("--write-reference",
+                    help="write the computed norms to this CSV (to create a reference)")
+    a = ap.parse_args()
+
+    errors = {}
+    for r in a.refinements:
+        out = os.path.join(a.workdir, "refinement-%d" % r)
+        sets = a.set + ["Geometry/Global refinement=%d" % r,
+                        "Output directory=" + out,
+                        "Output/Write fields=false"]
+        strata_run.run(a.strata, a.prm, a.np, a.mpiexec, sets)
+        row = strata_run.read_statistics(out)[-1]
+        errors[r] = {n: row[n] for n in NORMS}
+
+    failures = 0
+    print("%-10s" % "refinement" + "".join("%14s %6s" % (n, "rate") for n in NORMS))
+    rates = {n: [] for n in NORMS}
+    for i, r in enumerate(a.refinements):
+        line = "%-10d" % r
+        for n in NORMS:
+            rate = ""
+            if i > 0:
+                prev = a.refinements[i - 1]
+                factor = 2 ** (r - prev)
+                value = math.log(errors[prev][n] / errors[r][n]) / math.log(factor)
+                rates[n].append(value)
+                rate = "%.3f" % value
+            line += "%14.6e %6s" % (errors[r][n], rate)
+        print(line)
+
+    def check(ok, message):
+        nonlocal failures
+        print(("ok   " if ok else "FAIL ") + message)
+        if not ok:
+            failures += 1
+
+    for spec in a.rate:
+        name, expected = spec.split("=")
+        expected = float(expected)
+        for value in rates[name]:
+            check(abs(value - expected) <= a.rate_tolerance * expected,
+                  "%s rate %.3f within %.0f%% of %g" % (name, value, 100 * a.rate_tolerance, expected))
+    for spec in a.min_rate:
+        name, expected = spec.split("=")
+        expected = float(expected)
+        value = rates[name][-1]
+        check(value >= (1 - a.rate_tolerance) * expected,
+              "%s last rate %.3f at least %g (%.0f%% tolerance)" % (name, value, expected, 100 * a.rate_tolerance))
+
+    if a.write_reference:
+        with open(a.write_reference, "w") as f:
+            f.write("refinement," + ",".join(NORMS) + ",source\n")
+            for r in a.refinements:
+                f.write("%d," % r + ",".join("%.6e" % errors[r][n] for n in NORMS)
+                        + ",strata %s %s\n" % (os.path.basename(a.prm), " ".join(a.set)))
+    if a.reference:
+        with open(a.reference) as f:
+            reference = {int(row["refinement"]): row for row in csv.DictReader(f)}
+        for r in a.refinements:
+            if r not in reference:
+                continue
+            for n in NORMS:
+                if reference[r].get(n) in (None, ""):
+                    continue
+                ref = float(reference[r][n])
+                rel = abs(errors[r][n] - ref) / ref
+                check(rel <= a.reference_tolerance,
+                      "refinement %d %s = %.6e, reference %.6e (relative difference %.1e, tolerance %.0e)"
+                      % (r, n, errors[r][n], ref, rel, a.reference_tolerance))
+    print("%d failure(s)" % failures)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

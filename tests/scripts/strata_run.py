@@ -1,0 +1,42 @@
+"""Helpers shared by the test scripts: run strata (optionally under MPI) and
+read its statistics.csv. Standard library only."""
+
+import csv
+import os
+import subprocess
+
+
+def command(strata, prm, np=1, mpiexec="mpiexec", sets=()):
+    cmd = [strata, prm]
+    for s in sets:
+        cmd += ["--set", s]
+    if np > 1:
+        cmd = [mpiexec, "-n", str(np)] + cmd
+    return cmd
+
+
+def environment():
+    env = dict(os.environ)
+    # Open MPI refuses root and more ranks than cores without these.
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    return env
+
+
+def run(strata, prm, np=1, mpiexec="mpiexec", sets=(), check=True):
+    """Run strata; return the CompletedProcess (stdout and stderr as text)."""
+    p = subprocess.run(command(strata, prm, np, mpiexec, sets),
+                       capture_output=True, text=True, env=environment())
+    if check and p.returncode != 0:
+        raise RuntimeError("strata failed (exit %d):\n%s\n%s"
+                           % (p.returncode, p.stdout, p.stderr))
+    return p
+
+
+def read_statistics(directory):
+    """All rows of statistics.csv as dicts of floats (empty cells: None)."""
+    with open(os.path.join(directory, "statistics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return [{k: (float(v) if v not in ("", None) else None) for k, v in r.items()}
+            for r in rows]
