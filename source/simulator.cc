@@ -87,6 +87,7 @@ namespace strata
                        parameters.scene.box.extent[d] /
                          parameters.scene.box.n_cells(d));
     system.pressure_scaling = scene.reference_viscosity / h_min;
+    system.augmentation     = parameters.solver.augmentation;
 
     solution.reinit(dofs.owned_partitioning(), comm);
     ghosted_solution.reinit(dofs.owned_partitioning(),

@@ -54,10 +54,20 @@ namespace strata::Stokes
                       "Chebyshev smoother sweeps per level of the ML AMG "
                       "preconditioner of the velocity block.");
     prm.declare_entry("AMG aggregation threshold",
-                      "0.02",
+                      "0.001",
                       Double(0, 1),
                       "Strength-of-connection threshold of the ML AMG "
                       "aggregation (dimensionless).");
+    prm.declare_entry(
+      "Augmented Lagrangian",
+      "0",
+      Double(0),
+      "gamma >= 0: solve the equivalent system with the velocity block "
+      "A + gamma B^T W^{-1} B (W: the 1/viscosity-weighted pressure mass "
+      "matrix, block diagonal for the discontinuous pressure). The solution "
+      "is the same; larger gamma makes the Schur complement better "
+      "conditioned (fewer outer iterations, notably for the unstable Q1-P0 "
+      "element) and the velocity block harder for AMG (dimensionless).");
     prm.leave_subsection();
   }
 
@@ -74,6 +84,7 @@ namespace strata::Stokes
     stop_on_failure     = prm.get("On nonconvergence") == "stop";
     amg_smoother_sweeps = prm.get_integer("AMG smoother sweeps");
     amg_threshold       = prm.get_double("AMG aggregation threshold");
+    augmentation        = prm.get_double("Augmented Lagrangian");
     prm.leave_subsection();
   }
 } // namespace strata::Stokes

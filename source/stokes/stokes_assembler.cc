@@ -172,10 +172,31 @@ namespace strata::Stokes
               }
           }
 
+        // Augmented Lagrangian: A += gamma B_K^T W_K^{-1} B_K, cell by cell
+        // because the pressure is discontinuous. The solution is unchanged
+        // (B u = g); the Schur complement becomes better conditioned.
+        if (system.augmentation > 0)
+          {
+            dealii::FullMatrix<double> W_inverse(local_mass);
+            W_inverse.gauss_jordan();
+            for (const unsigned int i : u_dofs)
+              for (const unsigned int j : u_dofs)
+                {
+                  double sum = 0;
+                  for (unsigned int a = 0; a < p_dofs.size(); ++a)
+                    for (unsigned int c = 0; c < p_dofs.size(); ++c)
+                      sum += local_matrix(p_dofs[a], i) * W_inverse(a, c) *
+                             local_matrix(p_dofs[c], j);
+                  local_matrix(i, j) += system.augmentation * sum;
+                }
+          }
+
         dofs.constraints().distribute_local_to_global(
           local_matrix, local_rhs, local_dofs, system.matrix, system.rhs);
         for (unsigned int a = 0; a < p_dofs.size(); ++a)
           pressure_dofs[a] = local_dofs[p_dofs[a]] - dofs.n_velocity_dofs();
+        // With augmentation, S^{-1} ~ W^{-1} + gamma W^{-1}.
+        local_mass *= 1. / (1. + system.augmentation);
         system.schur_inverse.add_inverse_of(pressure_dofs, local_mass);
 
         if (fields)

@@ -210,8 +210,10 @@ namespace strata::Stokes
                                              system.schur_inverse);
         dealii::SolverControl control(parameters.max_iterations,
                                       parameters.tolerance * rhs_norm);
+        // 50 Krylov vectors (twice that stored by FGMRES): outer iterations
+        // stay below that with inner CG solves; memory is 100 vectors.
         dealii::SolverFGMRES<BlockVector> fgmres(
-          control, dealii::SolverFGMRES<BlockVector>::AdditionalData(100));
+          control, dealii::SolverFGMRES<BlockVector>::AdditionalData(50));
         try
           {
             fgmres.solve(system.matrix, x, rhs, preconditioner);

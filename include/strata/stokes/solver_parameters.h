@@ -29,7 +29,8 @@ namespace strata::Stokes
     double       inner_tolerance    = 1e-2;
     bool         stop_on_failure    = true;
     unsigned int amg_smoother_sweeps = 2;
-    double       amg_threshold      = 0.02;
+    double       amg_threshold      = 0.001;
+    double       augmentation       = 0;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

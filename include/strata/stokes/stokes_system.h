@@ -34,5 +34,11 @@ namespace strata::Stokes
      * rows, so that the residual of the solver weighs both alike.
      */
     double pressure_scaling = 1;
+
+    /**
+     * gamma of the augmented Lagrangian A + gamma B^T W^{-1} B (W: the
+     * 1/eta-weighted pressure mass matrix); 0 for none.
+     */
+    double augmentation = 0;
   };
 } // namespace strata::Stokes
