@@ -12,6 +12,7 @@ namespace strata
     Scenes::BoundaryParameters::declare_parameters(prm);
     Scenes::GravityParameters::declare_parameters(prm);
     Scenes::BenchmarkParameters::declare_parameters(prm);
+    Swarm::SwarmParameters::declare_parameters(prm);
     Stokes::SolverParameters::declare_parameters(prm);
     Output::OutputParameters::declare_parameters(prm);
   }
@@ -24,6 +25,7 @@ namespace strata
     const unsigned int dim = run.dimension;
     scene.box.parse_parameters(prm, reader, dim);
     element.parse_parameters(prm);
+    swarm.parse_parameters(prm, reader, element.element, dim);
     scene.materials.parse_parameters(prm, reader);
     scene.boundary.parse_parameters(prm, reader, dim);
     scene.gravity.parse_parameters(prm);

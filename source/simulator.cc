@@ -1,6 +1,7 @@
 #include <strata/core/input_error.h>
 #include <strata/core/parameter_printer.h>
 #include <strata/fe/gauss_points.h>
+#include <strata/output/particle_writer.h>
 #include <strata/postprocess/solution_norms.h>
 #include <strata/simulator.h>
 
@@ -60,6 +61,7 @@ namespace strata
     , dofs(triangulation, parameters.element.element)
     , statistics(parameters.run.output_directory + "/statistics.csv", comm)
     , fields(parameters.run.output_directory, comm)
+    , pvd(parameters.run.output_directory + "/solution.pvd")
   {
     prepare_output_directory(parameters.run.output_directory, reader, comm);
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
@@ -95,9 +97,33 @@ namespace strata
                             comm);
 
     const unsigned int n_gauss = FE::velocity_degree(dofs.element()) + 1;
-    points    = std::make_unique<FE::GaussPoints<dim>>(mapping,
-                                                    n_gauss,
-                                                    scene.material_at);
+    if (parameters.swarm.enabled())
+      {
+        std::vector<bool> open(2 * dim);
+        for (unsigned int id = 0; id < 2 * dim; ++id)
+          open[id] = scene.boundary.kind[id] == FE::BoundaryKind::open;
+        lagrangian = std::make_unique<Swarm::LagrangianPoints<dim>>(
+          triangulation,
+          mapping,
+          dofs.dof_handler(),
+          parameters.swarm,
+          n_gauss,
+          scene.material_at,
+          open);
+        census = lagrangian->generate();
+        points = &lagrangian->points();
+        triangulation.signals.weight.connect(
+          [this](const auto &cell, const auto status) {
+            return lagrangian->cell_weight(cell, status);
+          });
+      }
+    else
+      {
+        gauss_points = std::make_unique<FE::GaussPoints<dim>>(mapping,
+                                                              n_gauss,
+                                                              scene.material_at);
+        points       = gauss_points.get();
+      }
     assembler = std::make_unique<Stokes::StokesAssembler<dim>>(dofs, mapping);
     solver    = std::make_unique<Stokes::StokesSolver<dim>>(dofs,
                                                          mapping,
@@ -111,6 +137,9 @@ namespace strata
           << " MPI rank(s)";
     if (scene.benchmark_name != "none")
       pcout << ", benchmark " << scene.benchmark_name;
+    if (lagrangian)
+      pcout << ", " << census.n_particles << " particles ("
+            << Swarm::to_string(parameters.swarm.weights) << " weights)";
     pcout << std::endl;
   }
 
@@ -121,15 +150,18 @@ namespace strata
     dofs.make_constraints(scene.boundary, mapping, time);
 
     Stokes::AssemblyInputs<dim> in;
-    in.points           = points.get();
+    in.points           = points;
     in.material         = scene.material_model.get();
     in.gravity          = scene.gravity;
     in.averaging        = parameters.scene.materials.averaging;
     in.time             = time;
     in.current_solution = &ghosted_solution;
     dealii::Timer assembly_timer;
+    if (lagrangian)
+      lagrangian->points().reset_counters();
     assembler->assemble(in, system, &cell_fields);
     assembly_seconds = assembly_timer.wall_time();
+    report_fallback_cells(step);
 
     const auto report = solver->solve(system,
                                       !scene.boundary.has_open_boundary(),
@@ -191,6 +223,22 @@ namespace strata
     statistics.set("converged", report.converged ? 1. : 0.);
     statistics.set("vrms", velocity.vrms);
     statistics.set("max_velocity", velocity.max_speed);
+    if (lagrangian)
+      {
+        statistics.set("particles", static_cast<double>(census.n_particles));
+        statistics.set("particles_min_per_cell", census.min_per_cell);
+        statistics.set("particles_mean_per_cell", census.mean_per_cell);
+        statistics.set("particles_max_per_cell", census.max_per_cell);
+        statistics.set("particles_added", static_cast<double>(census.added));
+        statistics.set("particles_split", static_cast<double>(census.split));
+        statistics.set("particles_removed", static_cast<double>(census.removed));
+        statistics.set("particles_lost", static_cast<double>(census.lost));
+        statistics.set("particles_from_layout",
+                       static_cast<double>(census.from_layout));
+        statistics.set("cells_inexact_weights",
+                       static_cast<double>(dealii::Utilities::MPI::sum(
+                         lagrangian->points().n_inexact_cells(), comm)));
+      }
     if (scene.exact_solution)
       {
         const auto e = Postprocess::error_norms(dofs,
@@ -215,7 +263,16 @@ namespace strata
     statistics.write_row();
 
     if (write_fields && parameters.output.write_fields)
-      fields.write(step, time, dofs, mapping, ghosted_solution, cell_fields);
+      {
+        const std::string &dir = parameters.run.output_directory;
+        pvd.add(time, 0, fields.write(step, time, dofs, mapping, ghosted_solution, cell_fields));
+        if (lagrangian)
+          pvd.add(time,
+                  1,
+                  Output::write_particles(lagrangian->swarm(), dir, step, time, comm));
+        if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+          pvd.write();
+      }
 
     std::ostringstream line;
     line << "step " << std::setw(4) << step << "  t " << std::setw(10)
@@ -280,6 +337,14 @@ namespace strata
 
         // The step size needs this step's velocity (set by postprocess).
         dt = time_step(time);
+        if (lagrangian)
+          {
+            const auto [lower, upper] = Mesh::box_corners<dim>(parameters.scene.box);
+            census = lagrangian->move(ghosted_solution, dt, lower, upper);
+            const unsigned int interval = parameters.swarm.repartition_interval;
+            if (interval > 0 && (step + 1) % interval == 0)
+              repartition(time + dt);
+          }
         if (dt <= 0 && run.end_time > 0)
           throw Core::RunError("the time step at step " + std::to_string(step) +
                                " is zero (nothing moves and no 'Fixed time "
@@ -289,6 +354,55 @@ namespace strata
       }
     pcout << "Output in " << run.output_directory
           << "/ (statistics.csv, solution.pvd, parameters.prm)" << std::endl;
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::repartition(const double time)
+  {
+    if (dealii::Utilities::MPI::n_mpi_processes(comm) == 1)
+      return;
+    auto &handler = lagrangian->swarm().handler();
+    handler.prepare_for_coarsening_and_refinement();
+    triangulation.repartition();
+    handler.unpack_after_coarsening_and_refinement();
+
+    dofs.distribute();
+    dofs.make_constraints(scene.boundary, mapping, time);
+    system.reinit(dofs, comm);
+    solution.reinit(dofs.owned_partitioning(), comm);
+    ghosted_solution.reinit(dofs.owned_partitioning(),
+                            dofs.relevant_partitioning(),
+                            comm);
+    lagrangian->points().geometry_changed();
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::report_fallback_cells(const unsigned int step) const
+  {
+    if (!lagrangian)
+      return;
+    const auto  &local = lagrangian->points().fallback_cells();
+    const auto   n     = dealii::Utilities::MPI::sum(local.size(), comm);
+    if (n == 0)
+      return;
+    const auto firsts = dealii::Utilities::MPI::all_gather(
+      comm, local.empty() ? std::vector<dealii::Point<dim>>() :
+                            std::vector<dealii::Point<dim>>{local.front()});
+    for (const auto &f : firsts)
+      if (!f.empty())
+        {
+          pcout << "Warning: step " << step << ": " << n
+                << " cell(s) had no particles at assembly (the first centred "
+                   "at "
+                << f.front()
+                << "); they were integrated with Gauss points and the initial "
+                   "material layout. Raise 'Particles/Minimum particles per "
+                   "cell' or lower the Courant number."
+                << std::endl;
+          break;
+        }
   }
 
   template class Simulator<2>;

@@ -6,6 +6,7 @@
 #include <strata/output/output_parameters.h>
 #include <strata/scenes/scene.h>
 #include <strata/stokes/solver_parameters.h>
+#include <strata/swarm/swarm_parameters.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -20,6 +21,7 @@ namespace strata
     Core::RunParameters       run;
     FE::ElementParameters     element;
     Scenes::SceneParameters   scene;
+    Swarm::SwarmParameters    swarm;
     Stokes::SolverParameters  solver;
     Output::OutputParameters  output;
 

@@ -4,12 +4,14 @@
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/output/field_writer.h>
+#include <strata/output/pvd_series.h>
 #include <strata/output/statistics_table.h>
 #include <strata/parameters.h>
 #include <strata/scenes/scene.h>
 #include <strata/stokes/stokes_assembler.h>
 #include <strata/stokes/stokes_solver.h>
 #include <strata/stokes/stokes_system.h>
+#include <strata/swarm/lagrangian_points.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
@@ -60,6 +62,14 @@ namespace strata
     double
     time_step(double time) const;
 
+    /** Rebalance cells and particles over the ranks; rebuild the DoFs. */
+    void
+    repartition(double time);
+
+    /** Warn (rank 0) about cells that had to fall back to Gauss points. */
+    void
+    report_fallback_cells(unsigned int step) const;
+
     const Parameters          &parameters;
     MPI_Comm                   comm;
     dealii::ConditionalOStream pcout;
@@ -70,13 +80,18 @@ namespace strata
     Scenes::Scene<dim>                                 scene;
     FE::StokesDofs<dim>                                dofs;
     Stokes::StokesSystem<dim>                          system;
-    std::unique_ptr<FE::IntegrationPointSource<dim>>   points;
+    std::unique_ptr<FE::IntegrationPointSource<dim>>   gauss_points;
+    std::unique_ptr<Swarm::LagrangianPoints<dim>>      lagrangian;
+    /** gauss_points, or the particles of lagrangian. */
+    FE::IntegrationPointSource<dim>                   *points = nullptr;
+    Swarm::Census                                      census;
     std::unique_ptr<Stokes::StokesAssembler<dim>>      assembler;
     std::unique_ptr<Stokes::StokesSolver<dim>>         solver;
     dealii::TrilinosWrappers::MPI::BlockVector         solution, ghosted_solution;
     Stokes::CellMaterialFields                         cell_fields;
     Output::StatisticsTable                            statistics;
     Output::FieldWriter<dim>                           fields;
+    Output::PvdSeries                                  pvd;
     double                                             last_crossing_time = 0;
     double setup_seconds = 0, assembly_seconds = 0;
   };

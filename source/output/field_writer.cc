@@ -5,9 +5,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 namespace strata::Output
 {
@@ -52,7 +50,7 @@ namespace strata::Output
   {}
 
   template <int dim>
-  void
+  std::string
   FieldWriter<dim>::write(const unsigned int                                step,
                           const double                                      time,
                           const FE::StokesDofs<dim>                        &dofs,
@@ -94,16 +92,7 @@ namespace strata::Output
     const std::string pvtu = data_out.write_vtu_with_pvtu_record(
       fields + "/", "solution", step, comm, 5);
 
-    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      {
-        records.emplace_back(time, "fields/" + pvtu);
-        const std::string pvd = directory + "/solution.pvd";
-        {
-          std::ofstream out(pvd + ".tmp");
-          dealii::DataOutBase::write_pvd_record(out, records);
-        }
-        std::rename((pvd + ".tmp").c_str(), pvd.c_str());
-      }
+    return "fields/" + pvtu;
   }
 
   template class FieldWriter<2>;

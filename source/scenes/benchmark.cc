@@ -21,11 +21,18 @@ namespace strata::Scenes
     prm.declare_entry("Viscosity left",
                       "1",
                       Double(0),
-                      "Viscosity for x < 1/2 (Pa s, nondimensional here).");
+                      "Viscosity left of the jump (nondimensional).");
     prm.declare_entry("Viscosity right",
                       "1e6",
                       Double(0),
-                      "Viscosity for x > 1/2.");
+                      "Viscosity right of the jump.");
+    prm.declare_entry("Jump position",
+                      "0.5",
+                      Double(0.01, 0.99),
+                      "x where the viscosity jumps. The standard SolCx has "
+                      "1/2, a cell face of every 2^n mesh; 1/3 puts the jump "
+                      "inside cells of any such mesh (the analytic solution "
+                      "holds for any position).");
     prm.leave_subsection();
     prm.enter_subsection("SolKz");
     prm.declare_entry("Viscosity contrast",
@@ -53,6 +60,7 @@ namespace strata::Scenes
     prm.enter_subsection("SolCx");
     solcx_eta_left  = prm.get_double("Viscosity left");
     solcx_eta_right = prm.get_double("Viscosity right");
+    solcx_jump_position = prm.get_double("Jump position");
     prm.leave_subsection();
     prm.enter_subsection("SolKz");
     solkz_contrast = prm.get_double("Viscosity contrast");

@@ -56,7 +56,8 @@ namespace strata::Scenes
       explicit SolCx(const BenchmarkParameters &p)
         : eta_left(p.solcx_eta_left)
         , eta_right(p.solcx_eta_right)
-        , solution(eta_left, eta_right)
+        , x_jump(p.solcx_jump_position)
+        , solution(eta_left, eta_right, x_jump)
         , function(solution)
       {}
 
@@ -69,7 +70,7 @@ namespace strata::Scenes
       unsigned int
       material_at(const dealii::Point<2> &p) const override
       {
-        return p[0] < 0.5 ? 0 : 1;
+        return p[0] < x_jump ? 0 : 1;
       }
 
       std::unique_ptr<Rheology::MaterialModel<2>>
@@ -85,7 +86,7 @@ namespace strata::Scenes
       }
 
     private:
-      double        eta_left, eta_right;
+      double        eta_left, eta_right, x_jump;
       SolCxSolution solution;
       SolCxFunction function;
     };

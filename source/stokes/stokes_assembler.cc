@@ -7,12 +7,6 @@
 
 namespace strata::Stokes
 {
-  namespace
-  {
-    const dealii::UpdateFlags point_flags =
-      dealii::update_values | dealii::update_gradients;
-  }
-
   template <int dim>
   StokesAssembler<dim>::StokesAssembler(const FE::StokesDofs<dim>  &dofs,
                                         const dealii::Mapping<dim> &mapping)
@@ -24,6 +18,7 @@ namespace strata::Stokes
                    gauss,
                    dealii::update_values | dealii::update_gradients |
                      dealii::update_JxW_values)
+    , shapes(dofs.fe())
   {}
 
   template <int dim>
@@ -40,19 +35,11 @@ namespace strata::Stokes
     const dealii::FEValuesExtractors::Vector velocities(0);
     const dealii::FEValuesExtractors::Scalar pressure(dim);
 
-    // Local DoFs split by field; the pressure ones are contiguous blocks.
+    // Local DoFs split by field.
     std::vector<unsigned int> u_dofs, p_dofs;
     for (unsigned int i = 0; i < n; ++i)
       (fe.system_to_component_index(i).first < dim ? u_dofs : p_dofs)
         .push_back(i);
-
-    if (const auto *rule = in.points->fixed_quadrature(); rule != fixed_rule)
-      {
-        fixed_rule = rule;
-        fixed_values.reset(
-          rule ? new dealii::FEValues<dim>(mapping, fe, *rule, point_flags) :
-                 nullptr);
-      }
 
     system.matrix = 0;
     system.rhs    = 0;
@@ -65,18 +52,18 @@ namespace strata::Stokes
         fields->material.reinit(n_cells);
       }
 
-    FE::CellIntegrationPoints<dim>                   points;
-    Rheology::MaterialInputs<dim>                    material_in;
-    Rheology::MaterialOutputs<dim>                   material_out;
-    dealii::FullMatrix<double>                       local_matrix(n, n);
-    dealii::Vector<double>                           local_rhs(n);
-    dealii::FullMatrix<double>                       local_mass(p_dofs.size(),
+    const auto                                  &u_shape = shapes.dofs();
+    FE::CellIntegrationPoints<dim>               points;
+    Rheology::MaterialInputs<dim>                material_in;
+    Rheology::MaterialOutputs<dim>               material_out;
+    dealii::FullMatrix<double>                   local_matrix(n, n);
+    dealii::Vector<double>                       local_rhs(n);
+    dealii::FullMatrix<double>                   local_mass(p_dofs.size(),
                                                p_dofs.size());
-    std::vector<dealii::types::global_dof_index>     local_dofs(n);
-    std::vector<dealii::types::global_dof_index>     pressure_dofs(p_dofs.size());
-    std::vector<dealii::SymmetricTensor<2, dim>>     eps_phi(n);
-    std::vector<dealii::Tensor<1, dim>>              phi(n);
-    unsigned int                                     empty_cells = 0;
+    std::vector<dealii::types::global_dof_index> local_dofs(n);
+    std::vector<dealii::types::global_dof_index> pressure_dofs(p_dofs.size());
+    std::vector<double>                          cell_values(n);
+    unsigned int                                 empty_cells = 0;
 
     for (const auto &cell : handler.active_cell_iterators())
       {
@@ -91,16 +78,8 @@ namespace strata::Stokes
             continue;
           }
 
-        // Shape functions at the integration points.
-        std::unique_ptr<dealii::FEValues<dim>> own_values;
-        dealii::FEValues<dim>                 *values = fixed_values.get();
-        if (values == nullptr)
-          {
-            own_values = std::make_unique<dealii::FEValues<dim>>(
-              mapping, fe, dealii::Quadrature<dim>(points.reference), point_flags);
-            values = own_values.get();
-          }
-        values->reinit(cell);
+        // Velocity shape functions at the integration points.
+        shapes.reinit(cell, points.reference);
 
         // Material at the points.
         material_in.position = points.position;
@@ -108,9 +87,13 @@ namespace strata::Stokes
         material_in.time     = in.time;
         if (in.material->needs_strain_rate() && in.current_solution)
           {
+            cell->get_dof_values(*in.current_solution,
+                                 cell_values.begin(),
+                                 cell_values.end());
             material_in.strain_rate.resize(n_q);
-            (*values)[velocities].get_function_symmetric_gradients(
-              *in.current_solution, material_in.strain_rate);
+            for (unsigned int q = 0; q < n_q; ++q)
+              material_in.strain_rate[q] = dealii::symmetrize(
+                shapes.velocity_gradient(q, cell_values));
           }
         in.material->evaluate(material_in, material_out);
         Rheology::average_in_place(in.averaging,
@@ -121,31 +104,38 @@ namespace strata::Stokes
                                   points.JxW,
                                   material_out.viscosity);
 
+        // A_ij = sum_q w 2 eta eps(phi_i) : eps(phi_j) with phi = psi e_c:
+        // eps_i : eps_j = (delta_cd grad psi_a . grad psi_b
+        //                  + d_d psi_a d_c psi_b) / 2.
         local_matrix = 0;
         local_rhs    = 0;
         for (unsigned int q = 0; q < n_q; ++q)
           {
-            for (const unsigned int i : u_dofs)
-              {
-                eps_phi[i] = (*values)[velocities].symmetric_gradient(i, q);
-                phi[i]     = (*values)[velocities].value(i, q);
-              }
-            const double eta_w = 2. * material_out.viscosity[q] * points.JxW[q];
+            const double eta_w = material_out.viscosity[q] * points.JxW[q];
             dealii::Tensor<1, dim> force = material_out.density[q] * in.gravity;
             if (!material_out.additional_force.empty())
               force += material_out.additional_force[q];
-            for (const unsigned int i : u_dofs)
+            for (unsigned int a = 0; a < u_shape.size(); ++a)
               {
-                for (const unsigned int j : u_dofs)
-                  if (j <= i)
-                    local_matrix(i, j) += eta_w * (eps_phi[i] * eps_phi[j]);
-                local_rhs(i) += points.JxW[q] * (force * phi[i]);
+                const auto  &ia = u_shape[a];
+                const auto  &ga = shapes.gradient(ia.scalar, q);
+                for (unsigned int b = 0; b <= a; ++b)
+                  {
+                    const auto &ib = u_shape[b];
+                    const auto &gb = shapes.gradient(ib.scalar, q);
+                    double      v  = ga[ib.component] * gb[ia.component];
+                    if (ia.component == ib.component)
+                      v += ga * gb;
+                    local_matrix(ia.system_index, ib.system_index) += eta_w * v;
+                  }
+                local_rhs(ia.system_index) += points.JxW[q] * force[ia.component] *
+                                              shapes.value(ia.scalar, q);
               }
           }
-        for (const unsigned int i : u_dofs)
-          for (const unsigned int j : u_dofs)
-            if (j > i)
-              local_matrix(i, j) = local_matrix(j, i);
+        for (unsigned int a = 0; a < u_shape.size(); ++a)
+          for (unsigned int b = 0; b < a; ++b)
+            local_matrix(u_shape[b].system_index, u_shape[a].system_index) =
+              local_matrix(u_shape[a].system_index, u_shape[b].system_index);
 
         // Geometric blocks on Gauss points.
         gauss_values.reinit(cell);

@@ -35,12 +35,6 @@ namespace strata::FE
     fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
          CellIntegrationPoints<dim> &points) const override;
 
-    const dealii::Quadrature<dim> *
-    fixed_quadrature() const override
-    {
-      return &quadrature;
-    }
-
   private:
     const dealii::QGauss<dim>                               quadrature;
     const dealii::FE_Q<dim>                                 geometry_fe;

@@ -28,6 +28,12 @@ namespace strata::FE
     std::vector<double> JxW;
     /** Material index of each point (into the scene's material list). */
     std::vector<unsigned int> material;
+    /**
+     * The properties (history) carried by each point: the particle's
+     * property array, or nullptr for points without history (Gauss points
+     * of the layout). Their meaning is given by the swarm's property layout.
+     */
+    std::vector<const double *> properties;
 
     unsigned int
     size() const
@@ -42,6 +48,7 @@ namespace strata::FE
       position.resize(n);
       JxW.resize(n);
       material.resize(n);
+      properties.assign(n, nullptr);
     }
   };
 
@@ -61,15 +68,5 @@ namespace strata::FE
     fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
          CellIntegrationPoints<dim> &points) const = 0;
 
-    /**
-     * When every cell uses the same reference points (Gauss rules), that
-     * rule, so that the assembly can reuse precomputed shape functions;
-     * nullptr when points differ from cell to cell.
-     */
-    virtual const dealii::Quadrature<dim> *
-    fixed_quadrature() const
-    {
-      return nullptr;
-    }
   };
 } // namespace strata::FE

@@ -14,8 +14,8 @@ namespace strata::Output
 {
   /**
    * Writes the Stokes fields of an output step as VTU pieces (one per rank)
-   * with a PVTU record, and keeps the PVD time series `solution.pvd` in the
-   * output folder up to date. Point data: velocity, pressure,
+   * with a PVTU record into fields/ of the output folder and returns the
+   * record's name relative to the output folder. Point data: velocity, pressure,
    * strain_rate_II = sqrt(eps:eps / 2); cell data: viscosity, density,
    * material, rank.
    */
@@ -26,7 +26,7 @@ namespace strata::Output
     FieldWriter(const std::string &output_directory, MPI_Comm comm);
 
     /** Write step @p step at @p time; @p solution must be ghosted. */
-    void
+    std::string
     write(unsigned int                                      step,
           double                                            time,
           const FE::StokesDofs<dim>                        &dofs,
@@ -35,8 +35,7 @@ namespace strata::Output
           const Stokes::CellMaterialFields                 &cell_fields);
 
   private:
-    std::string                                   directory;
-    MPI_Comm                                      comm;
-    std::vector<std::pair<double, std::string>>   records;
+    std::string directory;
+    MPI_Comm    comm;
   };
 } // namespace strata::Output

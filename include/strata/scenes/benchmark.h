@@ -19,6 +19,7 @@ namespace strata::Scenes
     std::string name               = "none";
     double      solcx_eta_left     = 1;
     double      solcx_eta_right    = 1e6;
+    double      solcx_jump_position = 0.5;
     double      solkz_contrast     = 1e6;
     double      manufactured_contrast = 100;
 

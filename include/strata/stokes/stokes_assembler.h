@@ -2,6 +2,7 @@
 
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
+#include <strata/fe/velocity_shapes.h>
 #include <strata/rheology/averaging.h>
 #include <strata/rheology/material_model.h>
 #include <strata/stokes/stokes_system.h>
@@ -69,8 +70,7 @@ namespace strata::Stokes
     const dealii::Mapping<dim> &mapping;
     const dealii::QGauss<dim>   gauss;
     dealii::FEValues<dim>       gauss_values;
-    /** FEValues for a source with a fixed rule, built on first use. */
-    std::unique_ptr<dealii::FEValues<dim>> fixed_values;
-    const dealii::Quadrature<dim>         *fixed_rule = nullptr;
+    /** Velocity shape functions at the (per-cell) integration points. */
+    FE::VelocityShapes<dim>     shapes;
   };
 } // namespace strata::Stokes

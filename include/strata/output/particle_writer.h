@@ -1,0 +1,24 @@
+#pragma once
+
+#include <strata/swarm/swarm.h>
+
+#include <mpi.h>
+
+#include <string>
+
+namespace strata::Output
+{
+  /**
+   * Writes the particles of an output step (positions and every property:
+   * material, reference and current integration weight, and the history the
+   * scene carries) as VTU pieces with a PVTU record into fields/, and
+   * returns the record's name relative to the output folder.
+   */
+  template <int dim>
+  std::string
+  write_particles(const Swarm::Swarm<dim> &swarm,
+                  const std::string       &output_directory,
+                  unsigned int             step,
+                  double                   time,
+                  MPI_Comm                 comm);
+} // namespace strata::Output

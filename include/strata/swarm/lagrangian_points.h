@@ -1,0 +1,74 @@
+#pragma once
+
+#include <strata/swarm/advection.h>
+#include <strata/swarm/particle_points.h>
+#include <strata/swarm/population_control.h>
+#include <strata/swarm/swarm.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace strata::Swarm
+{
+  /**
+   * The Lagrangian integration points of a run, in one place for the
+   * orchestrator: the swarm, its advection, its population control and the
+   * integration points it provides to the Stokes assembly.
+   */
+  template <int dim>
+  class LagrangianPoints
+  {
+  public:
+    /**
+     * @p layout gives the initial material (and the last-resort material of
+     * refilled cells); @p open_faces, by boundary id, where particles may
+     * leave the box.
+     */
+    LagrangianPoints(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+                     const dealii::Mapping<dim>                              &mapping,
+                     const dealii::DoFHandler<dim>                           &dof_handler,
+                     const SwarmParameters                                   &parameters,
+                     unsigned int                                             n_gauss_1d,
+                     std::function<unsigned int(const dealii::Point<dim> &)>  layout,
+                     std::vector<bool>                                        open_faces);
+
+    /** Create the initial particles; returns their census. */
+    Census
+    generate();
+
+    /** Advect by @p dt, then split, thin out and fill; returns the census. */
+    Census
+    move(const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
+         double                                            dt,
+         const dealii::Point<dim>                         &lower,
+         const dealii::Point<dim>                         &upper);
+
+    /** The integration points for the Stokes assembly. */
+    ParticlePoints<dim> &
+    points()
+    {
+      return *integration_points;
+    }
+
+    Swarm<dim> &
+    swarm()
+    {
+      return particles;
+    }
+
+    /** Load-balancing weight of a cell: 1000 plus its particles' cost. */
+    unsigned int
+    cell_weight(const typename dealii::Triangulation<dim>::cell_iterator &cell,
+                typename dealii::Triangulation<dim>::CellStatus           status) const;
+
+  private:
+    std::function<unsigned int(const dealii::Point<dim> &)> layout;
+    Swarm<dim>                                              particles;
+    std::unique_ptr<ParticlePoints<dim>>                    integration_points;
+    Advector<dim>                                           advector;
+    PopulationControl<dim>                                  population;
+  };
+} // namespace strata::Swarm

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <strata/swarm/swarm.h>
+
+#include <deal.II/base/point.h>
+
+#include <functional>
+#include <set>
+#include <vector>
+
+namespace strata::Swarm
+{
+  /** The particle census of a step (global numbers). */
+  struct Census
+  {
+    unsigned long long n_particles  = 0;
+    unsigned int       min_per_cell = 0;
+    unsigned int       max_per_cell = 0;
+    double             mean_per_cell = 0;
+    unsigned long long added        = 0;
+    unsigned long long split        = 0;
+    unsigned long long removed      = 0;
+    /** Left the domain through open faces. */
+    unsigned long long lost         = 0;
+    /** Filled particles that took the initial layout's material because no
+     * particle was near (should stay 0). */
+    unsigned long long from_layout  = 0;
+  };
+
+  /**
+   * Keeps every cell populated after the particles moved (method.md
+   * section 4):
+   * - split particles whose local volume is stretched beyond the threshold
+   *   into two, at the centres of the halves of the stretched volume, with
+   *   the history copied and the weight shared;
+   * - remove the most crowded particles of cells above the maximum (one of
+   *   the closest pair, its weight going to the other);
+   * - fill cells below the minimum, and cells whose particles the weight
+   *   scheme cannot integrate with w >= 0, at the points of the cell farthest from
+   *   the particles already there, with the properties of the nearest
+   *   particle of the cell or, for an empty cell, of its neighbours.
+   * Decisions depend only on positions, so they are the same for any number
+   * of MPI ranks.
+   */
+  template <int dim>
+  class PopulationControl
+  {
+  public:
+    /** Whether the weight scheme can integrate a cell's particles. */
+    using Feasibility =
+      std::function<bool(const typename dealii::Triangulation<dim>::active_cell_iterator &)>;
+
+    /** @p layout: the material where no particle is near (last resort). */
+    PopulationControl(std::function<unsigned int(const dealii::Point<dim> &)> layout,
+                      std::vector<bool>                                       open_faces);
+
+    /**
+     * Split, thin out and fill (also cells whose particles the weight scheme
+     * cannot integrate, per @p feasible); returns the census after it.
+     */
+    Census
+    apply(Swarm<dim>               &swarm,
+          const Feasibility        &feasible,
+          const dealii::Point<dim> &lower,
+          const dealii::Point<dim> &upper);
+
+    /** The census without changing anything. */
+    static Census
+    count(const Swarm<dim> &swarm);
+
+  private:
+    unsigned long
+    split(Swarm<dim> &swarm, const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
+
+    unsigned long
+    thin_out(Swarm<dim> &swarm);
+
+    unsigned long
+    fill(Swarm<dim> &swarm, const Feasibility &feasible, unsigned long &from_layout);
+
+    /** Add @p n_new particles to @p cell where it is emptiest. */
+    void
+    add_particles(
+      Swarm<dim>                                                      &swarm,
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+      unsigned int                                                     n_new,
+      unsigned int                                                     n_candidates_1d,
+      const std::vector<std::set<typename dealii::Triangulation<dim>::active_cell_iterator>>
+                    &vertex_cells,
+      unsigned long &from_layout);
+
+    std::function<unsigned int(const dealii::Point<dim> &)> material_layout;
+    std::vector<bool>                                       open;
+  };
+} // namespace strata::Swarm

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <strata/swarm/swarm_parameters.h>
+
+#include <deal.II/base/numbers.h>
+
+#include <string>
+#include <vector>
+
+namespace strata::Swarm
+{
+  /** A named range of a particle's properties. */
+  struct Slot
+  {
+    unsigned int first = dealii::numbers::invalid_unsigned_int;
+    unsigned int size  = 0;
+
+    bool
+    present() const
+    {
+      return size > 0;
+    }
+  };
+
+  /**
+   * Which properties a particle carries, assembled from what the scene's
+   * physics needs: always its material, reference weight and last
+   * integration weight; the starting
+   * point of an advection step for multi-stage schemes; its deformation
+   * gradient when particles may split. Later physics (stress history,
+   * plastic strain) adds its own slots. Nothing is stored that the scene
+   * does not use.
+   */
+  struct PropertyLayout
+  {
+    Slot material;
+    Slot reference_weight;
+    /** The integration weight of the last assembly (for output). */
+    Slot weight;
+    /** Position at the start of the step (RK2, RK4). */
+    Slot origin;
+    /** Weighted sum of the stage velocities (RK4). */
+    Slot stage_sum;
+    /** Deformation gradient F since the particle was created (splitting). */
+    Slot deformation;
+
+    /** Append a slot of @p size numbers called @p name. */
+    Slot
+    add(const std::string &name, unsigned int size);
+
+    unsigned int
+    n_properties() const
+    {
+      return n;
+    }
+
+    /** Name of every property ("name" or "name_i"), for output. */
+    const std::vector<std::string> &
+    names() const
+    {
+      return property_names;
+    }
+
+  private:
+    unsigned int             n = 0;
+    std::vector<std::string> property_names;
+  };
+
+  /** The layout a scene needs in dimension @p dim. */
+  PropertyLayout
+  make_property_layout(const SwarmParameters &parameters, unsigned int dim);
+} // namespace strata::Swarm

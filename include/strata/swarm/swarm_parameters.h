@@ -1,0 +1,62 @@
+#pragma once
+
+#include <strata/core/prm_reader.h>
+#include <strata/fe/stokes_element.h>
+#include <strata/swarm/weight_fitting.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace strata::Swarm
+{
+  /** Time integration of particle paths. */
+  enum class AdvectionScheme
+  {
+    euler,
+    rk2,
+    rk4
+  };
+
+  /** Initial particle positions in each cell. */
+  enum class InitialLayout
+  {
+    regular,
+    random
+  };
+
+  /** Subsection "Particles". */
+  struct SwarmParameters
+  {
+    /** 0: no particles; the material is taken at Gauss points from the
+     * layout. */
+    unsigned int    particles_per_cell = 0;
+    InitialLayout   layout             = InitialLayout::regular;
+    unsigned int    seed               = 1;
+    WeightScheme    weights            = WeightScheme::linear;
+    unsigned int    min_per_cell       = 0;
+    unsigned int    max_per_cell       = 0;
+    /** Principal stretch of a particle's local volume beyond which it is
+     * split in two; 0: no splitting (and no deformation stored). */
+    double          split_stretch      = 0;
+    AdvectionScheme advection          = AdvectionScheme::rk2;
+    /** Steps between repartitionings that balance particles (0: never). */
+    unsigned int    repartition_interval = 10;
+    /** Cost of one particle relative to one cell, for load balancing. */
+    double          particle_cost      = 0.05;
+
+    bool
+    enabled() const
+    {
+      return particles_per_cell > 0;
+    }
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /** Parse and resolve the automatic choices for @p element and @p dim. */
+    void
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const Core::PrmReader    &reader,
+                     FE::StokesElement         element,
+                     unsigned int              dim);
+  };
+} // namespace strata::Swarm

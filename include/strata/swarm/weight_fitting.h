@@ -1,0 +1,74 @@
+#pragma once
+
+#include <deal.II/base/point.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace strata::Swarm
+{
+  /**
+   * How the weights of the particles of a cell are chosen (method.md
+   * section 3; doc/particles.md).
+   */
+  enum class WeightScheme
+  {
+    /** The particle's reference weight (its initial local volume), kept
+     * through time: mass conserving, like the material point method. */
+    fixed,
+    /** Reference weights rescaled so that they sum to the cell volume. */
+    constant,
+    /** Volume and first moments exact, w >= 0, closest to the reference
+     * weights (the paper's scheme). */
+    linear,
+    /** Volume, first and second moments exact, w >= 0: quadrature exact to
+     * degree 2 keeps the optimal rates of Q2 elements. */
+    quadratic,
+    /** Not particle weights: Gauss points carrying the material of the
+     * nearest particle of the cell. */
+    gauss
+  };
+
+  WeightScheme
+  parse_weight_scheme(const std::string &name);
+
+  std::string
+  to_string(WeightScheme scheme);
+
+  /** Exponents of the monomials whose integrals a scheme makes exact. */
+  template <int dim>
+  std::vector<std::array<unsigned int, dim>>
+  moment_exponents(WeightScheme scheme);
+
+  /** Particles a cell needs at least for the scheme's moments (1, dim + 1,
+   * (dim + 1)(dim + 2) / 2). */
+  unsigned int
+  required_particles(WeightScheme scheme, unsigned int dim);
+
+  /** x^alpha = prod_d x_d^alpha_d. */
+  template <int dim>
+  double
+  monomial(const dealii::Point<dim> &x, const std::array<unsigned int, dim> &alpha);
+
+  /**
+   * Fit weights to moment constraints: minimise sum_p (w_p - w0_p)^2
+   * subject to sum_p w_p m_k(x_p) = b_k for every monomial m_k, and
+   * w_p >= 0. Positions should be local, scaled coordinates (O(1)), with the
+   * targets b_k = int_K m_k over the cell in the same coordinates.
+   *
+   * Solved by projection onto the constraints, then repeatedly fixing
+   * negative weights at zero and projecting again. If the constraints
+   * cannot be met with w >= 0 (too few particles, or all on one side of the
+   * cell), the weights that match the moments best in the least-squares
+   * sense with w >= 0 are returned instead, rescaled so that the volume
+   * (the first target) is still exact, and the function returns false.
+   */
+  template <int dim>
+  bool
+  fit_weights(const std::vector<dealii::Point<dim>>            &positions,
+              const std::vector<double>                        &reference_weights,
+              const std::vector<std::array<unsigned int, dim>> &exponents,
+              const std::vector<double>                        &targets,
+              std::vector<double>                              &weights);
+} // namespace strata::Swarm

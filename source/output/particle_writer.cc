@@ -1,0 +1,41 @@
+#include <strata/output/particle_writer.h>
+
+#include <deal.II/particles/data_out.h>
+
+#include <filesystem>
+
+namespace strata::Output
+{
+  template <int dim>
+  std::string
+  write_particles(const Swarm::Swarm<dim> &swarm,
+                  const std::string       &output_directory,
+                  const unsigned int       step,
+                  const double             time,
+                  MPI_Comm                 comm)
+  {
+    dealii::Particles::DataOut<dim> data_out;
+    const auto                     &names = swarm.layout().names();
+    data_out.build_patches(
+      swarm.handler(),
+      names,
+      std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation>(
+        names.size(), dealii::DataComponentInterpretation::component_is_scalar));
+    dealii::DataOutBase::VtkFlags flags;
+    flags.time  = time;
+    flags.cycle = step;
+    data_out.set_flags(flags);
+    const std::string fields = output_directory + "/fields";
+    std::filesystem::create_directories(fields);
+    return "fields/" + data_out.write_vtu_with_pvtu_record(fields + "/",
+                                                           "particles",
+                                                           step,
+                                                           comm,
+                                                           5);
+  }
+
+  template std::string
+  write_particles<2>(const Swarm::Swarm<2> &, const std::string &, unsigned int, double, MPI_Comm);
+  template std::string
+  write_particles<3>(const Swarm::Swarm<3> &, const std::string &, unsigned int, double, MPI_Comm);
+} // namespace strata::Output

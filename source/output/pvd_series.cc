@@ -1,0 +1,39 @@
+#include <strata/core/input_error.h>
+#include <strata/output/pvd_series.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace strata::Output
+{
+  PvdSeries::PvdSeries(std::string filename)
+    : filename(std::move(filename))
+  {}
+
+  void
+  PvdSeries::add(const double time, const unsigned int part, const std::string &file)
+  {
+    entries.push_back({time, part, file});
+  }
+
+  void
+  PvdSeries::write() const
+  {
+    const std::string tmp = filename + ".tmp";
+    {
+      std::ofstream out(tmp);
+      out << "<?xml version=\"1.0\"?>\n"
+             "<VTKFile type=\"Collection\" version=\"0.1\" ByteOrder=\"LittleEndian\">\n"
+             "  <Collection>\n";
+      out.precision(16);
+      for (const auto &e : entries)
+        out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\""
+            << e.part << "\" file=\"" << e.file << "\"/>\n";
+      out << "  </Collection>\n</VTKFile>\n";
+      if (!out)
+        throw Core::RunError("cannot write " + tmp);
+    }
+    if (std::rename(tmp.c_str(), filename.c_str()) != 0)
+      throw Core::RunError("cannot replace " + filename);
+  }
+} // namespace strata::Output

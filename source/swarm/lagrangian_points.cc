@@ -1,0 +1,72 @@
+#include <strata/swarm/lagrangian_points.h>
+
+namespace strata::Swarm
+{
+  template <int dim>
+  LagrangianPoints<dim>::LagrangianPoints(
+    const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+    const dealii::Mapping<dim>                              &mapping,
+    const dealii::DoFHandler<dim>                           &dof_handler,
+    const SwarmParameters                                   &parameters,
+    const unsigned int                                       n_gauss_1d,
+    std::function<unsigned int(const dealii::Point<dim> &)>  layout,
+    std::vector<bool>                                        open_faces)
+    : layout(layout)
+    , particles(triangulation, mapping, parameters)
+    , integration_points(std::make_unique<ParticlePoints<dim>>(particles,
+                                                               parameters.weights,
+                                                               n_gauss_1d,
+                                                               layout))
+    , advector(dof_handler, open_faces)
+    , population(layout, open_faces)
+  {}
+
+  template <int dim>
+  Census
+  LagrangianPoints<dim>::generate()
+  {
+    particles.generate(layout);
+    return PopulationControl<dim>::count(particles);
+  }
+
+  template <int dim>
+  Census
+  LagrangianPoints<dim>::move(const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                              const double                                      dt,
+                              const dealii::Point<dim>                         &lower,
+                              const dealii::Point<dim>                         &upper)
+  {
+    advector.advect(particles, solution, dt, lower, upper);
+    const auto feasible = [this](const auto &cell) {
+      return integration_points->weights_feasible(cell);
+    };
+    return population.apply(particles, feasible, lower, upper);
+  }
+
+  template <int dim>
+  unsigned int
+  LagrangianPoints<dim>::cell_weight(
+    const typename dealii::Triangulation<dim>::cell_iterator &cell,
+    const typename dealii::Triangulation<dim>::CellStatus     status) const
+  {
+    const double cost = 1000. * particles.parameters().particle_cost;
+    unsigned int n    = 0;
+    switch (status)
+      {
+        case dealii::Triangulation<dim>::CELL_PERSIST:
+        case dealii::Triangulation<dim>::CELL_REFINE:
+          n = particles.handler().n_particles_in_cell(cell);
+          break;
+        case dealii::Triangulation<dim>::CELL_COARSEN:
+          for (const auto &child : cell->child_iterators())
+            n += particles.handler().n_particles_in_cell(child);
+          break;
+        default:
+          break;
+      }
+    return 1000 + static_cast<unsigned int>(cost * n);
+  }
+
+  template class LagrangianPoints<2>;
+  template class LagrangianPoints<3>;
+} // namespace strata::Swarm

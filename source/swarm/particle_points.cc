@@ -1,0 +1,196 @@
+#include <strata/swarm/particle_points.h>
+
+namespace strata::Swarm
+{
+  namespace
+  {
+    /** Centre and size of a cell for local coordinates (x - c) / h. */
+    template <int dim>
+    std::pair<dealii::Point<dim>, double>
+    local_frame(const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
+    {
+      return {cell->center(), cell->diameter()};
+    }
+  } // namespace
+
+  template <int dim>
+  ParticlePoints<dim>::ParticlePoints(
+    Swarm<dim>                                               &swarm,
+    const WeightScheme                                        scheme,
+    const unsigned int                                        n_gauss_1d,
+    std::function<unsigned int(const dealii::Point<dim> &)>   layout)
+    : swarm(swarm)
+    , scheme(scheme)
+    , exponents(moment_exponents<dim>(scheme))
+    , gauss(swarm.mapping(), n_gauss_1d, std::move(layout))
+    , moment_quadrature(3)
+    , geometry_fe(1)
+    , geometry(swarm.mapping(),
+               geometry_fe,
+               moment_quadrature,
+               dealii::update_quadrature_points | dealii::update_JxW_values)
+  {}
+
+  template <int dim>
+  void
+  ParticlePoints<dim>::geometry_changed()
+  {
+    moments.clear();
+  }
+
+  template <int dim>
+  void
+  ParticlePoints<dim>::reset_counters()
+  {
+    inexact = 0;
+    fallback_centres.clear();
+  }
+
+  template <int dim>
+  const std::vector<double> &
+  ParticlePoints<dim>::cell_moments(
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
+  {
+    const unsigned int n_cells = cell->get_triangulation().n_active_cells();
+    if (moments.size() != n_cells)
+      moments.assign(n_cells, {});
+    auto &m = moments[cell->active_cell_index()];
+    if (!m.empty())
+      return m;
+    const auto [c, h] = local_frame<dim>(cell);
+    geometry.reinit(cell);
+    m.assign(exponents.size(), 0.);
+    double volume = 0;
+    for (unsigned int q = 0; q < moment_quadrature.size(); ++q)
+      {
+        const dealii::Point<dim> xi(
+          (geometry.quadrature_point(q) - c) / h);
+        volume += geometry.JxW(q);
+        for (unsigned int k = 0; k < exponents.size(); ++k)
+          m[k] += monomial<dim>(xi, exponents[k]) * geometry.JxW(q);
+      }
+    for (double &v : m)
+      v /= volume;
+    return m;
+  }
+
+  template <int dim>
+  double
+  ParticlePoints<dim>::collect(
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+    FE::CellIntegrationPoints<dim>                                  *points) const
+  {
+    const auto  &layout = swarm.layout();
+    const auto   range  = swarm.handler().particles_in_cell(cell);
+    const auto [c, h]   = local_frame<dim>(cell);
+    local.clear();
+    w0.clear();
+    double       sum0 = 0;
+    unsigned int i    = 0;
+    for (const auto &particle : range)
+      {
+        const auto props = particle.get_properties();
+        w0.push_back(props[layout.reference_weight.first]);
+        local.emplace_back((particle.get_location() - c) / h);
+        sum0 += w0.back();
+        if (points)
+          {
+            points->reference[i]  = particle.get_reference_location();
+            points->position[i]   = particle.get_location();
+            points->material[i]   = static_cast<unsigned int>(props[layout.material.first]);
+            points->properties[i] = props.data();
+          }
+        ++i;
+      }
+    return sum0;
+  }
+
+  template <int dim>
+  bool
+  ParticlePoints<dim>::weights_feasible(
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
+  {
+    if (swarm.handler().n_particles_in_cell(cell) == 0)
+      return false;
+    if (scheme != WeightScheme::linear && scheme != WeightScheme::quadratic)
+      return true;
+    const double sum0 = collect(cell, nullptr);
+    for (double &v : w0)
+      v /= sum0;
+    return fit_weights<dim>(local, w0, exponents, cell_moments(cell), w);
+  }
+
+  template <int dim>
+  void
+  ParticlePoints<dim>::fill(
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+    FE::CellIntegrationPoints<dim>                                  &points) const
+  {
+    auto        &handler = swarm.handler();
+    const auto  &layout  = swarm.layout();
+    const auto   range   = handler.particles_in_cell(cell);
+    const auto   n       = static_cast<unsigned int>(std::distance(range.begin(), range.end()));
+
+    if (n == 0)
+      {
+        gauss.fill(cell, points);
+        fallback_centres.push_back(cell->center());
+        return;
+      }
+
+    if (scheme == WeightScheme::gauss)
+      {
+        // Gauss points, each with the material and history of the nearest
+        // particle of the cell.
+        gauss.fill(cell, points);
+        for (unsigned int q = 0; q < points.size(); ++q)
+          {
+            double best = std::numeric_limits<double>::max();
+            for (const auto &particle : range)
+              {
+                const double d = particle.get_location().distance_square(points.position[q]);
+                if (d < best)
+                  {
+                    best                 = d;
+                    const auto props     = particle.get_properties();
+                    points.material[q]   = static_cast<unsigned int>(props[layout.material.first]);
+                    points.properties[q] = props.data();
+                  }
+              }
+          }
+        return;
+      }
+
+    points.resize(n);
+    const double sum0 = collect(cell, &points);
+
+    const double volume = cell->measure();
+    switch (scheme)
+      {
+        case WeightScheme::fixed:
+          points.JxW = w0;
+          break;
+        case WeightScheme::constant:
+          for (unsigned int p = 0; p < n; ++p)
+            points.JxW[p] = w0[p] * volume / sum0;
+          break;
+        default:
+          {
+            for (double &v : w0)
+              v /= sum0;
+            if (!fit_weights<dim>(local, w0, exponents, cell_moments(cell), w))
+              ++inexact;
+            for (unsigned int p = 0; p < n; ++p)
+              points.JxW[p] = w[p] * volume;
+          }
+      }
+
+    // Record the weight on the particle, for output.
+    unsigned int i = 0;
+    for (auto particle = range.begin(); particle != range.end(); ++particle, ++i)
+      particle->get_properties()[layout.weight.first] = points.JxW[i];
+  }
+
+  template class ParticlePoints<2>;
+  template class ParticlePoints<3>;
+} // namespace strata::Swarm

@@ -1,0 +1,161 @@
+#include <strata/core/input_error.h>
+#include <strata/swarm/swarm_parameters.h>
+
+#include <cmath>
+
+namespace strata::Swarm
+{
+  void
+  SwarmParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii::Patterns;
+    prm.enter_subsection("Particles");
+    prm.declare_entry(
+      "Particles per cell",
+      "0",
+      Integer(0, 10000),
+      "Particles generated in each cell at the start. They carry the "
+      "material and its history and are the integration points of the "
+      "viscous block and the body force. 0: no particles; the material is "
+      "evaluated at Gauss points from the layout and does not move. A "
+      "regular layout needs n^dim (4, 9, 16, 25, ... in 2D; 8, 27, 64 in 3D).");
+    prm.declare_entry("Initial layout",
+                      "regular",
+                      Selection("regular|random"),
+                      "regular: an n^dim grid in each cell; random: uniform "
+                      "in each cell, reproducible from 'Random seed' and "
+                      "independent of the number of MPI ranks.");
+    prm.declare_entry("Random seed", "1", Integer(0), "Seed of the random layout.");
+    prm.declare_entry(
+      "Weights",
+      "automatic",
+      Selection("automatic|fixed|constant|linear|quadratic|gauss"),
+      "Integration weights of the particles of a cell. fixed: the initial "
+      "local volume, kept (mass conserving); constant: rescaled to sum to "
+      "the cell volume; linear: volume and first moments exact, w >= 0 "
+      "(the paper's scheme); quadratic: also second moments, as Q2 elements "
+      "need; gauss: Gauss points with the material of the nearest particle. "
+      "automatic: linear for Q1-P0, quadratic for Q2-P1disc.");
+    prm.declare_entry("Minimum particles per cell",
+                      "0",
+                      Integer(0),
+                      "After every move, cells with fewer particles are "
+                      "filled at well-spread positions. 0: automatic, half "
+                      "of 'Particles per cell' but at least what the weight "
+                      "scheme needs (dim + 1 for linear, (dim+1)(dim+2)/2 "
+                      "for quadratic).");
+    prm.declare_entry("Maximum particles per cell",
+                      "0",
+                      Integer(0),
+                      "Cells with more particles lose the most crowded ones "
+                      "(their weight goes to the nearest neighbour). 0: "
+                      "automatic, four times 'Particles per cell'.");
+    prm.declare_entry(
+      "Split stretch",
+      "0",
+      Double(0),
+      "Split a particle in two along its direction of largest stretch when "
+      "the principal stretch of its local volume exceeds this value "
+      "(e.g. 2), copying its history and sharing its weight. Needs the "
+      "deformation gradient on every particle (dim^2 numbers). 0: off.");
+    prm.declare_entry("Advection scheme",
+                      "RK2",
+                      Selection("Euler|RK2|RK4"),
+                      "Time integration of particle paths; the velocity is "
+                      "evaluated from the finite element solution at every "
+                      "stage, wherever the stage point lies. RK2 is the "
+                      "midpoint rule.");
+    prm.declare_entry("Repartition interval",
+                      "10",
+                      Integer(0),
+                      "Every this many steps the mesh is repartitioned so "
+                      "that every rank has a similar share of cells and "
+                      "particles. 0: never.");
+    prm.declare_entry("Particle cost",
+                      "0.05",
+                      Double(0),
+                      "The work of one particle relative to one cell, for "
+                      "load balancing (dimensionless).");
+    prm.leave_subsection();
+  }
+
+  void
+  SwarmParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                    const Core::PrmReader    &reader,
+                                    const FE::StokesElement   element,
+                                    const unsigned int        dim)
+  {
+    prm.enter_subsection("Particles");
+    particles_per_cell = prm.get_integer("Particles per cell");
+    layout = prm.get("Initial layout") == "random" ? InitialLayout::random :
+                                                     InitialLayout::regular;
+    seed                 = prm.get_integer("Random seed");
+    const std::string w  = prm.get("Weights");
+    min_per_cell         = prm.get_integer("Minimum particles per cell");
+    max_per_cell         = prm.get_integer("Maximum particles per cell");
+    split_stretch        = prm.get_double("Split stretch");
+    const std::string a  = prm.get("Advection scheme");
+    repartition_interval = prm.get_integer("Repartition interval");
+    particle_cost        = prm.get_double("Particle cost");
+    prm.leave_subsection();
+
+    advection = a == "Euler" ? AdvectionScheme::euler :
+                a == "RK4"   ? AdvectionScheme::rk4 :
+                               AdvectionScheme::rk2;
+    weights = w != "automatic" ? parse_weight_scheme(w) :
+              element == FE::StokesElement::q1_p0 ? WeightScheme::linear :
+                                                    WeightScheme::quadratic;
+    if (!enabled())
+      return;
+
+    if (layout == InitialLayout::regular)
+      {
+        const auto n = static_cast<unsigned int>(
+          std::round(std::pow(particles_per_cell, 1. / dim)));
+        if (std::pow(n, dim) != particles_per_cell)
+          {
+            const auto lo = static_cast<unsigned int>(std::pow(n, dim));
+            const auto hi = static_cast<unsigned int>(std::pow(n + 1, dim));
+            Core::throw_input_error(
+              reader,
+              "Particles/Particles per cell",
+              "is " + std::to_string(particles_per_cell) +
+                ", but a regular layout in " + std::to_string(dim) +
+                "D needs n^" + std::to_string(dim) + " particles (e.g. " +
+                std::to_string(lo == particles_per_cell ? hi : lo) + " or " +
+                std::to_string(hi) + "); or set 'Initial layout = random'");
+          }
+      }
+
+    const unsigned int needed = required_particles(weights, dim);
+    if (min_per_cell == 0)
+      min_per_cell = std::max(needed, (particles_per_cell + 1) / 2);
+    else if (min_per_cell < needed)
+      Core::throw_input_error(reader,
+                              "Particles/Minimum particles per cell",
+                              "is " + std::to_string(min_per_cell) + ", but '" +
+                                to_string(weights) + "' weights need at least " +
+                                std::to_string(needed) + " particles per cell in " +
+                                std::to_string(dim) + "D");
+    if (particles_per_cell < needed)
+      Core::throw_input_error(reader,
+                              "Particles/Particles per cell",
+                              "is " + std::to_string(particles_per_cell) +
+                                ", but '" + to_string(weights) +
+                                "' weights need at least " +
+                                std::to_string(needed) + " in " +
+                                std::to_string(dim) + "D");
+    if (max_per_cell == 0)
+      max_per_cell = 4 * particles_per_cell;
+    if (max_per_cell < min_per_cell + 1)
+      Core::throw_input_error(reader,
+                              "Particles/Maximum particles per cell",
+                              "must exceed the minimum (" +
+                                std::to_string(min_per_cell) + ")");
+    if (split_stretch != 0 && split_stretch <= 1)
+      Core::throw_input_error(reader,
+                              "Particles/Split stretch",
+                              "must be larger than 1 (a stretch), or 0 for no "
+                              "splitting");
+  }
+} // namespace strata::Swarm
