@@ -15,6 +15,7 @@ namespace strata
     Swarm::SwarmParameters::declare_parameters(prm);
     Stokes::SolverParameters::declare_parameters(prm);
     Output::OutputParameters::declare_parameters(prm);
+    Postprocess::PostprocessParameters::declare_parameters(prm);
   }
 
   void
@@ -31,6 +32,8 @@ namespace strata
     scene.gravity.parse_parameters(prm);
     scene.benchmark.parse_parameters(prm, reader);
     solver.parse_parameters(prm, reader);
+    solver.resolve(element.element, reader);
     output.parse_parameters(prm);
+    postprocess.parse_parameters(prm, reader);
   }
 } // namespace strata

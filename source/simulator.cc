@@ -64,6 +64,11 @@ namespace strata
     , pvd(parameters.run.output_directory + "/solution.pvd")
   {
     prepare_output_directory(parameters.run.output_directory, reader, comm);
+    if (!parameters.postprocess.reference_nodal_velocity.empty())
+      reference_velocity = std::make_unique<Postprocess::ReferenceVelocity<dim>>(
+        parameters.postprocess.reference_nodal_velocity,
+        reader,
+        "Postprocess/Reference nodal velocity");
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       {
         std::ofstream out(parameters.run.output_directory + "/parameters.prm");
@@ -110,7 +115,8 @@ namespace strata
           n_gauss,
           scene.material_at,
           open);
-        census = lagrangian->generate();
+        const auto [lower, upper] = Mesh::box_corners<dim>(parameters.scene.box);
+        census = lagrangian->generate(lower, upper);
         points = &lagrangian->points();
         triangulation.signals.weight.connect(
           [this](const auto &cell, const auto status) {
@@ -239,6 +245,15 @@ namespace strata
                        static_cast<double>(dealii::Utilities::MPI::sum(
                          lagrangian->points().n_inexact_cells(), comm)));
       }
+    if (reference_velocity)
+      statistics.set("velocity_error",
+                     reference_velocity->error(dofs, mapping, ghosted_solution));
+    if (step == 0 && parameters.postprocess.write_nodal_velocity)
+      Postprocess::write_nodal_velocity(dofs,
+                                        mapping,
+                                        ghosted_solution,
+                                        parameters.run.output_directory +
+                                          "/nodal_velocity.csv");
     if (scene.exact_solution)
       {
         const auto e = Postprocess::error_norms(dofs,

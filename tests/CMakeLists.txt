@@ -75,3 +75,76 @@ strata_script_test(stokes/solkz_q2_p1disc_np1 LABELS "stokes;fast"
   --reference ${STRATA_REFERENCE}/solkz-q2-p1disc.csv --reference-tolerance 1e-5)
 strata_script_test(output/vtk_readback_np2 NP 2 LABELS "output;fast"
   SCRIPT check_output.py ARGS --prm ${STRATA_PRM}/sinking-block.prm)
+
+# Particles as integration points (issue: Lagrangian integration points).
+set(_kz ${STRATA_PRM}/benchmarks/solkz.prm)
+set(_cx ${STRATA_PRM}/benchmarks/solcx.prm)
+set(_random "Particles/Initial layout=random")
+# SolKz: smooth coefficients, so only the particle quadrature limits the rates.
+strata_script_test(particles/solkz_q2_bicubic_random LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
+  --set "Particles/Particles per cell=16" --set "Particles/Weights=bicubic" --set ${_random}
+  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15)
+strata_script_test(particles/solkz_q2_quadratic_regular LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
+  --set "Particles/Particles per cell=16" --set "Particles/Weights=quadratic"
+  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15)
+foreach(_w linear bilinear)
+  strata_script_test(particles/solkz_q1_${_w}_random LABELS "particles;fast"
+    SCRIPT convergence.py ARGS --prm ${_kz} --refinements 4 5 6 7
+    --set "Discretization/Stokes element=Q1-P0"
+    --set "Particles/Particles per cell=16" --set "Particles/Weights=${_w}" --set ${_random}
+    --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15)
+endforeach()
+# SolCx from particles: on cell faces (x = 1/2) the material of every cell
+# is pure, so the full rates stay; inside cells (x = 1/3, harmonic
+# averaging) the rates drop to about 1 (velocity) and 1/2 (pressure).
+strata_script_test(particles/solcx_face_q1_bilinear LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${_cx} --refinements 4 5 6 7
+  --set "Discretization/Stokes element=Q1-P0"
+  --set "Particles/Particles per cell=16" --set ${_random}
+  --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15)
+# Fixed and constant weights (random layout): the velocity converges, the
+# pressure does not (measured: p_L2 stays near 2e-2; doc/particles.md).
+foreach(_w fixed constant linear bilinear quadratic gauss)
+  if(_w STREQUAL "fixed" OR _w STREQUAL "constant")
+    set(_rates --fit-rate u_L2=1)
+  else()
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5)
+  endif()
+  strata_script_test(particles/solcx_inside_q1_${_w} LABELS "particles;fast"
+    SCRIPT convergence.py ARGS --prm ${_cx} --refinements 4 5 6 7
+    --set "Discretization/Stokes element=Q1-P0" --set "Benchmark/SolCx/Jump position=0.3333333333333333"
+    --set "Materials/Viscosity averaging=harmonic"
+    --set "Particles/Particles per cell=16" --set "Particles/Weights=${_w}" --set ${_random}
+    ${_rates} --rate-tolerance 0.15)
+endforeach()
+strata_script_test(particles/solcx_inside_q2_bicubic LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${_cx} --refinements 3 4 5 6
+  --set "Benchmark/SolCx/Jump position=0.3333333333333333"
+  --set "Materials/Viscosity averaging=harmonic"
+  --set "Particles/Particles per cell=16" --set ${_random}
+  --fit-rate u_L2=1 --fit-rate p_L2=0.5 --rate-tolerance 0.15)
+# Hydrostatic balance: round-off velocity when the weights integrate the
+# element's shape functions exactly (Q1: bilinear; Q2: bicubic).
+strata_script_test(particles/hydrostatic_q1 LABELS "particles;fast"
+  SCRIPT hydrostatic.py ARGS --prm ${STRATA_PRM}/hydrostatic.prm --element Q1-P0
+  --set "Materials/Layout=dense: y < 0.5"
+  --exact none bilinear gauss --report fixed constant linear quadratic)
+strata_script_test(particles/hydrostatic_q2 LABELS "particles;fast"
+  SCRIPT hydrostatic.py ARGS --prm ${STRATA_PRM}/hydrostatic.prm --element Q2-P1disc
+  --set "Materials/Layout=dense: y < 0.5"
+  --exact none bicubic gauss --report fixed linear quadratic)
+# The paper's driven cavity, shortened: 24 x 24 against 96 x 96, 100 steps.
+strata_script_test(particles/driven_cavity_short LABELS "particles;fast"
+  SCRIPT ../../contrib/driven_cavity_study.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
+  --cells 24 --steps 100 --ppc 4 --weights fixed linear --jobs 1 --no-plots
+  --out ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short --check 1.1)
+# 1 and 2 ranks: the same particle census, the same statistics.
+strata_script_test(particles/ranks_agree NP 2 LABELS "particles;fast"
+  SCRIPT compare_ranks.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --set "Geometry/Global refinement=4" --set "Particles/Particles per cell=16"
+  --set "Time/Maximum number of steps=20" --set "Time/End time=0"
+  --exact particles particles_added particles_removed particles_split
+          particles_min_per_cell particles_max_per_cell
+  --close vrms time --tolerance 1e-6)

@@ -4,6 +4,7 @@
 #include <strata/core/run_parameters.h>
 #include <strata/fe/stokes_element.h>
 #include <strata/output/output_parameters.h>
+#include <strata/postprocess/nodal_velocity.h>
 #include <strata/scenes/scene.h>
 #include <strata/stokes/solver_parameters.h>
 #include <strata/swarm/swarm_parameters.h>
@@ -24,6 +25,7 @@ namespace strata
     Swarm::SwarmParameters    swarm;
     Stokes::SolverParameters  solver;
     Output::OutputParameters  output;
+    Postprocess::PostprocessParameters postprocess;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

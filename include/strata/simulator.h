@@ -7,6 +7,7 @@
 #include <strata/output/pvd_series.h>
 #include <strata/output/statistics_table.h>
 #include <strata/parameters.h>
+#include <strata/postprocess/nodal_velocity.h>
 #include <strata/scenes/scene.h>
 #include <strata/stokes/stokes_assembler.h>
 #include <strata/stokes/stokes_solver.h>
@@ -85,6 +86,7 @@ namespace strata
     /** gauss_points, or the particles of lagrangian. */
     FE::IntegrationPointSource<dim>                   *points = nullptr;
     Swarm::Census                                      census;
+    std::unique_ptr<Postprocess::ReferenceVelocity<dim>> reference_velocity;
     std::unique_ptr<Stokes::StokesAssembler<dim>>      assembler;
     std::unique_ptr<Stokes::StokesSolver<dim>>         solver;
     dealii::TrilinosWrappers::MPI::BlockVector         solution, ghosted_solution;

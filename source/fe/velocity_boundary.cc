@@ -1,5 +1,6 @@
 #include <strata/fe/velocity_boundary.h>
 
+#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/component_mask.h>
 #include <deal.II/numerics/vector_tools_boundary.h>
 
@@ -41,6 +42,35 @@ namespace strata::FE
     };
   } // namespace
 
+  template <int dim>
+  std::map<dealii::types::global_dof_index, dealii::Point<dim>>
+  velocity_support_points(const dealii::DoFHandler<dim> &dof_handler,
+                          const dealii::Mapping<dim>    &mapping)
+  {
+    const auto &fe      = dof_handler.get_fe();
+    const auto &unit    = fe.base_element(0).get_unit_support_points();
+    std::vector<dealii::types::global_dof_index> local(fe.n_dofs_per_cell());
+    std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (!cell->is_artificial())
+        {
+          cell->get_dof_indices(local);
+          for (unsigned int i = 0; i < local.size(); ++i)
+            {
+              const auto base = fe.system_to_base_index(i);
+              if (base.first.first == 0 && support.count(local[i]) == 0)
+                support[local[i]] =
+                  mapping.transform_unit_to_real_cell(cell, unit[base.second]);
+            }
+        }
+    return support;
+  }
+
+  template std::map<dealii::types::global_dof_index, dealii::Point<2>>
+  velocity_support_points<2>(const dealii::DoFHandler<2> &, const dealii::Mapping<2> &);
+  template std::map<dealii::types::global_dof_index, dealii::Point<3>>
+  velocity_support_points<3>(const dealii::DoFHandler<3> &, const dealii::Mapping<3> &);
+
   std::string
   to_string(const BoundaryKind kind)
   {
@@ -64,6 +94,7 @@ namespace strata::FE
   VelocityBoundary<dim>::VelocityBoundary()
     : kind(2 * dim, BoundaryKind::free_slip)
     , function(2 * dim)
+    , region(2 * dim)
   {}
 
   template <int dim>
@@ -104,6 +135,11 @@ namespace strata::FE
                 {
                   function[id]->set_time(time);
                   const Embedded<dim> f(*function[id], 0, 1.);
+                  if (region[id])
+                    {
+                      add_region_constraints(dof_handler, mapping, time, id, f, constraints);
+                      break;
+                    }
                   std::fill(mask.begin(), mask.begin() + dim, true);
                   dealii::VectorTools::interpolate_boundary_values(
                     mapping, dof_handler, id, f, constraints, mask);
@@ -133,6 +169,40 @@ namespace strata::FE
                 break;
             }
         }
+  }
+
+  template <int dim>
+  void
+  VelocityBoundary<dim>::add_region_constraints(
+    const dealii::DoFHandler<dim>     &dof_handler,
+    const dealii::Mapping<dim>        &mapping,
+    const double                       time,
+    const unsigned int                 id,
+    const dealii::Function<dim>       &velocity,
+    dealii::AffineConstraints<double> &constraints) const
+  {
+    region[id]->set_time(time);
+    const auto support = velocity_support_points(dof_handler, mapping);
+    const unsigned int normal = id / 2;
+    for (unsigned int c = 0; c < dim; ++c)
+      {
+        std::vector<bool> mask(dim + 1, false);
+        mask[c] = true;
+        std::map<dealii::types::global_dof_index, double> values;
+        dealii::VectorTools::interpolate_boundary_values(
+          mapping, dof_handler, id, velocity, values, mask);
+        for (const auto &[dof, value] : values)
+          {
+            if (!constraints.can_store_line(dof) || constraints.is_constrained(dof))
+              continue;
+            const bool inside = region[id]->value(support.at(dof)) != 0.;
+            if (inside || c == normal)
+              {
+                constraints.add_line(dof);
+                constraints.set_inhomogeneity(dof, inside ? value : 0.);
+              }
+          }
+      }
   }
 
   template struct VelocityBoundary<2>;

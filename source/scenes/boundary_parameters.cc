@@ -63,6 +63,14 @@ namespace strata::Scenes
           "separated by ';' (m/s); for 'normal velocity': one expression, "
           "positive outward. Variables x, y, (z,) t; constants from "
           "'Materials/Constants'.");
+        prm.declare_entry(
+          face + " velocity region",
+          "",
+          dealii::Patterns::Anything(),
+          "For 'velocity' only: a muparser condition of x, y, (z,) t. The "
+          "velocity is prescribed where it is nonzero; the rest of the face is "
+          "free slip (the driven-cavity lid of Moresi et al. 2003: a velocity "
+          "over part of the top). Empty: the whole face.");
       }
     prm.leave_subsection();
   }
@@ -74,6 +82,7 @@ namespace strata::Scenes
   {
     kind.assign(2 * dim, FE::BoundaryKind::free_slip);
     expression.assign(2 * dim, "");
+    region.assign(2 * dim, "");
     prm.enter_subsection("Boundary conditions");
     for (const char *key : face_keys)
       {
@@ -82,16 +91,23 @@ namespace strata::Scenes
         const unsigned int id  = boundary_id(face, dim);
         if (id == dealii::numbers::invalid_unsigned_int)
           {
-            if (reader.is_changed(path) || reader.is_changed(path + " velocity"))
-              Core::throw_input_error(reader,
-                                      reader.is_changed(path) ? path :
-                                                                path + " velocity",
+            for (const std::string key : {path, path + " velocity", path + " velocity region"})
+              if (reader.is_changed(key))
+                Core::throw_input_error(reader,
+                                      key,
                                       "there is no " + face + " face in 2D "
                                       "(faces: Left, Right, Bottom, Top)");
             continue;
           }
         kind[id]       = parse_kind(prm.get(face));
         expression[id] = prm.get(face + " velocity");
+        region[id]     = prm.get(face + " velocity region");
+        if (!region[id].empty() && kind[id] != FE::BoundaryKind::velocity)
+          Core::throw_input_error(reader,
+                                  path + " velocity region",
+                                  "only applies to '" + face +
+                                    " = velocity' (here '" +
+                                    FE::to_string(kind[id]) + "')");
 
         const bool needs = kind[id] == FE::BoundaryKind::velocity ||
                            kind[id] == FE::BoundaryKind::normal_velocity;

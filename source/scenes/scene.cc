@@ -96,6 +96,14 @@ namespace strata::Scenes
             reader,
             "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity",
             centre);
+        if (!p.boundary.region[id].empty())
+          scene.boundary.region[id] = make_parsed_function<dim>(
+            p.boundary.region[id],
+            1,
+            m.constants,
+            reader,
+            "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity region",
+            centre);
       }
     return scene;
   }

@@ -1,3 +1,4 @@
+#include <strata/core/named_list.h>
 #include <strata/stokes/solver_parameters.h>
 
 namespace strata::Stokes
@@ -60,15 +61,34 @@ namespace strata::Stokes
                       "aggregation (dimensionless).");
     prm.declare_entry(
       "Augmented Lagrangian",
-      "0",
-      Double(0),
-      "gamma >= 0: solve the equivalent system with the velocity block "
+      "automatic",
+      Anything(),
+      "gamma >= 0, or 'automatic' (10 for Q1-P0, 0 for Q2-P1disc): solve "
+      "the equivalent system with the velocity block "
       "A + gamma B^T W^{-1} B (W: the 1/viscosity-weighted pressure mass "
       "matrix, block diagonal for the discontinuous pressure). The solution "
       "is the same; larger gamma makes the Schur complement better "
       "conditioned (fewer outer iterations, notably for the unstable Q1-P0 "
       "element) and the velocity block harder for AMG (dimensionless).");
     prm.leave_subsection();
+  }
+
+  void
+  SolverParameters::resolve(const FE::StokesElement element,
+                            const Core::PrmReader  &reader)
+  {
+    if (augmentation_text == "automatic")
+      augmentation = element == FE::StokesElement::q1_p0 ? 10. : 0.;
+    else
+      {
+        augmentation = Core::parse_number(augmentation_text,
+                                          reader,
+                                          "Stokes solver/Augmented Lagrangian");
+        if (augmentation < 0)
+          Core::throw_input_error(reader,
+                                  "Stokes solver/Augmented Lagrangian",
+                                  "must be 'automatic' or a number >= 0");
+      }
   }
 
   void
@@ -84,7 +104,7 @@ namespace strata::Stokes
     stop_on_failure     = prm.get("On nonconvergence") == "stop";
     amg_smoother_sweeps = prm.get_integer("AMG smoother sweeps");
     amg_threshold       = prm.get_double("AMG aggregation threshold");
-    augmentation        = prm.get_double("Augmented Lagrangian");
+    augmentation_text   = prm.get("Augmented Lagrangian");
     prm.leave_subsection();
   }
 } // namespace strata::Stokes

@@ -23,10 +23,16 @@ namespace strata::Swarm
 
   template <int dim>
   Census
-  LagrangianPoints<dim>::generate()
+  LagrangianPoints<dim>::generate(const dealii::Point<dim> &lower,
+                                  const dealii::Point<dim> &upper)
   {
     particles.generate(layout);
-    return PopulationControl<dim>::count(particles);
+    // A random layout can leave clustered cells that the weights cannot
+    // integrate: the population control guarantees them from the start.
+    const auto feasible = [this](const auto &cell) {
+      return integration_points->weights_feasible(cell);
+    };
+    return population.apply(particles, feasible, lower, upper);
   }
 
   template <int dim>

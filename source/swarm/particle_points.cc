@@ -1,5 +1,7 @@
 #include <strata/swarm/particle_points.h>
 
+#include <algorithm>
+
 namespace strata::Swarm
 {
   namespace
@@ -80,27 +82,40 @@ namespace strata::Swarm
     const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
     FE::CellIntegrationPoints<dim>                                  *points) const
   {
-    const auto  &layout = swarm.layout();
-    const auto   range  = swarm.handler().particles_in_cell(cell);
-    const auto [c, h]   = local_frame<dim>(cell);
+    const auto &layout = swarm.layout();
+    const auto  range  = swarm.handler().particles_in_cell(cell);
+    const auto [c, h]  = local_frame<dim>(cell);
+
+    // In the order of their positions, so that the arithmetic (and any
+    // borderline decision) does not depend on how particles are stored,
+    // which differs with the number of MPI ranks.
+    order.clear();
+    for (auto p = range.begin(); p != range.end(); ++p)
+      order.push_back(p);
+    std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
+      const auto x = a->get_location(), y = b->get_location();
+      for (unsigned int d = 0; d < dim; ++d)
+        if (x[d] != y[d])
+          return x[d] < y[d];
+      return false;
+    });
+
     local.clear();
     w0.clear();
-    double       sum0 = 0;
-    unsigned int i    = 0;
-    for (const auto &particle : range)
+    double sum0 = 0;
+    for (unsigned int i = 0; i < order.size(); ++i)
       {
-        const auto props = particle.get_properties();
+        const auto props = order[i]->get_properties();
         w0.push_back(props[layout.reference_weight.first]);
-        local.emplace_back((particle.get_location() - c) / h);
+        local.emplace_back((order[i]->get_location() - c) / h);
         sum0 += w0.back();
         if (points)
           {
-            points->reference[i]  = particle.get_reference_location();
-            points->position[i]   = particle.get_location();
+            points->reference[i]  = order[i]->get_reference_location();
+            points->position[i]   = order[i]->get_location();
             points->material[i]   = static_cast<unsigned int>(props[layout.material.first]);
             points->properties[i] = props.data();
           }
-        ++i;
       }
     return sum0;
   }
@@ -112,7 +127,8 @@ namespace strata::Swarm
   {
     if (swarm.handler().n_particles_in_cell(cell) == 0)
       return false;
-    if (scheme != WeightScheme::linear && scheme != WeightScheme::quadratic)
+    if (scheme == WeightScheme::fixed || scheme == WeightScheme::constant ||
+        scheme == WeightScheme::gauss)
       return true;
     const double sum0 = collect(cell, nullptr);
     for (double &v : w0)
@@ -186,9 +202,8 @@ namespace strata::Swarm
       }
 
     // Record the weight on the particle, for output.
-    unsigned int i = 0;
-    for (auto particle = range.begin(); particle != range.end(); ++particle, ++i)
-      particle->get_properties()[layout.weight.first] = points.JxW[i];
+    for (unsigned int i = 0; i < n; ++i)
+      order[i]->get_properties()[layout.weight.first] = points.JxW[i];
   }
 
   template class ParticlePoints<2>;

@@ -29,21 +29,26 @@ namespace strata::Swarm
     prm.declare_entry(
       "Weights",
       "automatic",
-      Selection("automatic|fixed|constant|linear|quadratic|gauss"),
-      "Integration weights of the particles of a cell. fixed: the initial "
-      "local volume, kept (mass conserving); constant: rescaled to sum to "
-      "the cell volume; linear: volume and first moments exact, w >= 0 "
-      "(the paper's scheme); quadratic: also second moments, as Q2 elements "
-      "need; gauss: Gauss points with the material of the nearest particle. "
-      "automatic: linear for Q1-P0, quadratic for Q2-P1disc.");
+      Selection("automatic|fixed|constant|linear|quadratic|bilinear|bicubic|gauss"),
+      "Integration weights of the particles of a cell, all w >= 0. fixed: "
+      "the initial local volume, kept (mass conserving); constant: rescaled "
+      "to sum to the cell volume; linear: volume and first moments exact "
+      "(the paper's scheme); quadratic: also the second moments; bilinear: "
+      "every monomial of Q1 exact (1, x, y, xy; 8 in 3D); bicubic: every "
+      "monomial of Q3 exact (16 in 2D, 64 in 3D); gauss: Gauss points with "
+      "the material of the nearest particle. automatic: bilinear for Q1-P0 "
+      "and bicubic for Q2-P1disc, the exactness of a k-point Gauss rule per "
+      "direction that Q_k elements need for their optimal rates and for an "
+      "exact hydrostatic balance (doc/particles.md).");
     prm.declare_entry("Minimum particles per cell",
                       "0",
                       Integer(0),
                       "After every move, cells with fewer particles are "
-                      "filled at well-spread positions. 0: automatic, half "
-                      "of 'Particles per cell' but at least what the weight "
-                      "scheme needs (dim + 1 for linear, (dim+1)(dim+2)/2 "
-                      "for quadratic).");
+                      "filled at well-spread positions; cells whose "
+                      "particles the weights cannot integrate get more. 0: "
+                      "automatic, half of 'Particles per cell' but at least "
+                      "the number of moments of the weight scheme (dim + 1 "
+                      "for linear, 2^dim for bilinear, 4^dim for bicubic).");
     prm.declare_entry("Maximum particles per cell",
                       "0",
                       Integer(0),
@@ -102,9 +107,12 @@ namespace strata::Swarm
     advection = a == "Euler" ? AdvectionScheme::euler :
                 a == "RK4"   ? AdvectionScheme::rk4 :
                                AdvectionScheme::rk2;
+    // The moments a k-point Gauss rule per direction integrates exactly
+    // (tensor-product Q_{2k-1}), which is what Q_k elements need
+    // (doc/particles.md has the measurements).
     weights = w != "automatic" ? parse_weight_scheme(w) :
-              element == FE::StokesElement::q1_p0 ? WeightScheme::linear :
-                                                    WeightScheme::quadratic;
+              element == FE::StokesElement::q1_p0 ? WeightScheme::bilinear :
+                                                    WeightScheme::bicubic;
     if (!enabled())
       return;
 

@@ -160,6 +160,10 @@ namespace strata::Swarm
       return WeightScheme::quadratic;
     if (name == "gauss")
       return WeightScheme::gauss;
+    if (name == "bilinear")
+      return WeightScheme::bilinear;
+    if (name == "bicubic")
+      return WeightScheme::bicubic;
     Assert(name == "linear", dealii::ExcMessage("unknown weight scheme " + name));
     return WeightScheme::linear;
   }
@@ -179,6 +183,10 @@ namespace strata::Swarm
           return "quadratic";
         case WeightScheme::gauss:
           return "gauss";
+        case WeightScheme::bilinear:
+          return "bilinear";
+        case WeightScheme::bicubic:
+          return "bicubic";
       }
     return "";
   }
@@ -189,6 +197,22 @@ namespace strata::Swarm
   {
     std::vector<std::array<unsigned int, dim>> out;
     std::array<unsigned int, dim>              alpha{};
+    if (scheme == WeightScheme::bilinear || scheme == WeightScheme::bicubic)
+      {
+        // Tensor-product space: every exponent up to the degree.
+        const unsigned int n = scheme == WeightScheme::bilinear ? 2 : 4;
+        for (unsigned int i = 0; i < std::pow(n, dim); ++i)
+          {
+            unsigned int index = i;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                alpha[d] = index % n;
+                index /= n;
+              }
+            out.push_back(alpha);
+          }
+        return out;
+      }
     out.push_back(alpha);
     if (scheme == WeightScheme::linear || scheme == WeightScheme::quadratic)
       for (unsigned int d = 0; d < dim; ++d)
@@ -212,15 +236,8 @@ namespace strata::Swarm
   unsigned int
   required_particles(const WeightScheme scheme, const unsigned int dim)
   {
-    switch (scheme)
-      {
-        case WeightScheme::linear:
-          return dim + 1;
-        case WeightScheme::quadratic:
-          return (dim + 1) * (dim + 2) / 2;
-        default:
-          return 1;
-      }
+    return dim == 2 ? moment_exponents<2>(scheme).size() :
+                      moment_exponents<3>(scheme).size();
   }
 
   template <int dim>
@@ -249,66 +266,122 @@ namespace strata::Swarm
       for (unsigned int k = 0; k < M; ++k)
         A[p][k] = monomial<dim>(positions[p], exponents[k]);
 
-    // Projection onto {A w = b} restricted to the free particles, fixing
-    // at zero those that come out negative, until none does.
-    std::vector<bool> free(N, true);
-    weights = w0;
-    for (unsigned int round = 0; round <= N; ++round)
-      {
-        unsigned int n_free = 0;
-        for (unsigned int p = 0; p < N; ++p)
-          n_free += free[p];
-        if (n_free < M)
-          break;
-        std::vector<double> G(M * M, 0.), r(targets);
-        for (unsigned int p = 0; p < N; ++p)
-          if (free[p])
-            for (unsigned int k = 0; k < M; ++k)
-              {
-                r[k] -= A[p][k] * w0[p];
-                for (unsigned int l = 0; l < M; ++l)
-                  G[k * M + l] += A[p][k] * A[p][l];
-              }
-        if (!cholesky_solve(G, r, M))
-          break;
-        bool any_negative = false;
-        for (unsigned int p = 0; p < N; ++p)
+    // Minimiser of |w - w0|^2 on {A_F w_F = b, w_Z = 0} for the free set F:
+    // w_F = w0_F + A_F^T lambda, (A_F A_F^T) lambda = b - A_F w0_F.
+    std::vector<double> lambda(M);
+    const auto          project = [&](const std::vector<bool> &free,
+                             std::vector<double>     &out) {
+      std::vector<double> G(M * M, 0.);
+      lambda = targets;
+      for (unsigned int p = 0; p < N; ++p)
+        if (free[p])
+          for (unsigned int k = 0; k < M; ++k)
+            {
+              lambda[k] -= A[p][k] * w0[p];
+              for (unsigned int l = 0; l < M; ++l)
+                G[k * M + l] += A[p][k] * A[p][l];
+            }
+      if (!cholesky_solve(G, lambda, M))
+        return false;
+      out.assign(N, 0.);
+      for (unsigned int p = 0; p < N; ++p)
+        if (free[p])
           {
-            if (!free[p])
-              {
-                weights[p] = 0;
-                continue;
-              }
-            double w = w0[p];
+            out[p] = w0[p];
             for (unsigned int k = 0; k < M; ++k)
-              w += A[p][k] * r[k];
-            weights[p] = w;
-            any_negative |= (w < 0);
+              out[p] += A[p][k] * lambda[k];
           }
-        if (!any_negative)
-          return true;
-        for (unsigned int p = 0; p < N; ++p)
-          if (free[p] && weights[p] < 0)
-            free[p] = false;
-      }
+      return true;
+    };
 
-    // Infeasible: best moments with w >= 0, then the exact volume.
-    weights    = nnls(A, targets);
-    double sum = 0;
-    for (const double w : weights)
-      sum += w;
-    if (sum > 0)
-      for (double &w : weights)
-        w *= targets[0] / sum;
-    else
+    // 1. Most often the projection is already non-negative.
+    std::vector<bool> free(N, true);
+    if (N >= M && project(free, weights) &&
+        std::all_of(weights.begin(), weights.end(), [](double v) { return v >= 0; }))
+      return true;
+
+    // 2. A feasible point: non-negative least squares on the moments.
+    weights = nnls(A, targets);
+    double residual = 0, scale = 0;
+    for (unsigned int k = 0; k < M; ++k)
       {
+        double r = targets[k];
+        for (unsigned int p = 0; p < N; ++p)
+          r -= A[p][k] * weights[p];
+        residual += r * r;
+        scale += targets[k] * targets[k];
+      }
+    if (residual > 1e-14 * std::max(scale, 1.))
+      {
+        // Infeasible: keep the best moments, with the exact volume.
+        double sum = 0;
+        for (const double w : weights)
+          sum += w;
         double sum0 = 0;
         for (const double w : w0)
           sum0 += w;
         for (unsigned int p = 0; p < N; ++p)
-          weights[p] = w0[p] * targets[0] / sum0;
+          weights[p] = sum > 0 ? weights[p] * targets[0] / sum : w0[p] * targets[0] / sum0;
+        return false;
       }
-    return false;
+
+    // 3. Primal active-set iteration for min |w - w0|^2, A w = b, w >= 0,
+    // from that feasible point (Nocedal & Wright, section 16.5).
+    for (unsigned int p = 0; p < N; ++p)
+      free[p] = weights[p] > 0;
+    std::vector<double> target_w;
+    for (unsigned int iteration = 0; iteration < 4 * N + 10; ++iteration)
+      {
+        if (!project(free, target_w))
+          break; // degenerate free set: the feasible point is kept
+        double alpha = 1, step = 0;
+        int    blocking = -1;
+        for (unsigned int p = 0; p < N; ++p)
+          if (free[p])
+            {
+              const double d = target_w[p] - weights[p];
+              step           = std::max(step, std::abs(d));
+              if (d < 0 && -weights[p] / d < alpha)
+                {
+                  alpha    = -weights[p] / d;
+                  blocking = p;
+                }
+            }
+        if (step > 1e-15)
+          {
+            for (unsigned int p = 0; p < N; ++p)
+              if (free[p])
+                weights[p] += alpha * (target_w[p] - weights[p]);
+            if (blocking >= 0)
+              {
+                weights[blocking] = 0;
+                free[blocking]    = false;
+              }
+            continue;
+          }
+        // Stationary: release the bound with the most negative multiplier
+        // mu_p = (w_p - w0_p) - A_p^T lambda, or stop if none is negative.
+        int    release = -1;
+        double most    = -1e-14;
+        for (unsigned int p = 0; p < N; ++p)
+          if (!free[p])
+            {
+              double mu = -w0[p];
+              for (unsigned int k = 0; k < M; ++k)
+                mu -= A[p][k] * lambda[k];
+              if (mu < most)
+                {
+                  most    = mu;
+                  release = p;
+                }
+            }
+        if (release < 0)
+          break;
+        free[release] = true;
+      }
+    for (double &w : weights)
+      w = std::max(w, 0.);
+    return true;
   }
 
   template std::vector<std::array<unsigned int, 2>>

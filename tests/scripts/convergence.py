@@ -30,6 +30,8 @@ def main():
                     help="NAME=R: every successive rate within tolerance of R")
     ap.add_argument("--min-rate", action="append", default=[],
                     help="NAME=R: the last rate at least R (1 - tolerance)")
+    ap.add_argument("--fit-rate", action="append", default=[],
+                    help="NAME=R: the least-squares slope over all refinements at least R (1 - tolerance)")
     ap.add_argument("--rate-tolerance", type=float, default=0.15)
     ap.add_argument("--reference", help="CSV: refinement and norm columns")
     ap.add_argument("--reference-tolerance", type=float, default=1e-3)
@@ -85,6 +87,18 @@ def main():
         value = rates[name][-1]
         check(value >= (1 - a.rate_tolerance) * expected,
               "%s last rate %.3f at least %g (%.0f%% tolerance)" % (name, value, expected, 100 * a.rate_tolerance))
+
+    for spec in a.fit_rate:
+        name, expected = spec.split("=")
+        expected = float(expected)
+        xs = [r * math.log(2) for r in a.refinements]
+        ys = [-math.log(errors[r][name]) for r in a.refinements]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        slope = (sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+                 / sum((x - mx) ** 2 for x in xs))
+        check(slope >= (1 - a.rate_tolerance) * expected,
+              "%s fitted rate %.3f at least %g (%.0f%% tolerance)"
+              % (name, slope, expected, 100 * a.rate_tolerance))
 
     if a.write_reference:
         with open(a.write_reference, "w") as f:

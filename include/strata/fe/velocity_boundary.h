@@ -5,6 +5,7 @@
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,16 @@ namespace strata::FE
     open
   };
 
+  /**
+   * The support points of the velocity DoFs of the locally owned and ghost
+   * cells (the FESystem as a whole has none, because of its discontinuous
+   * pressure).
+   */
+  template <int dim>
+  std::map<dealii::types::global_dof_index, dealii::Point<dim>>
+  velocity_support_points(const dealii::DoFHandler<dim> &dof_handler,
+                          const dealii::Mapping<dim>    &mapping);
+
   /** The prm spelling of a boundary kind. */
   std::string
   to_string(BoundaryKind kind);
@@ -47,6 +58,13 @@ namespace strata::FE
     std::vector<BoundaryKind> kind;
     /** For `velocity`: dim components; for `normal velocity`: one. */
     std::vector<std::shared_ptr<dealii::Function<dim>>> function;
+    /**
+     * For `velocity`, optionally: where this function is nonzero the
+     * velocity is prescribed; elsewhere on the face the condition is free
+     * slip (e.g. a lid driven over part of the top only). nullptr: the whole
+     * face.
+     */
+    std::vector<std::shared_ptr<dealii::Function<dim>>> region;
 
     /** Whether some face has zero traction (the pressure is then unique). */
     bool
@@ -61,5 +79,15 @@ namespace strata::FE
                     const dealii::Mapping<dim>        &mapping,
                     double                             time,
                     dealii::AffineConstraints<double> &constraints) const;
+
+  private:
+    /** `velocity` inside region[id], free slip elsewhere on face @p id. */
+    void
+    add_region_constraints(const dealii::DoFHandler<dim>     &dof_handler,
+                           const dealii::Mapping<dim>        &mapping,
+                           double                             time,
+                           unsigned int                       id,
+                           const dealii::Function<dim>       &velocity,
+                           dealii::AffineConstraints<double> &constraints) const;
   };
 } // namespace strata::FE

@@ -25,6 +25,8 @@ namespace strata::Scenes
     /** Kind and expression text by boundary id (2 * dim entries). */
     std::vector<FE::BoundaryKind> kind;
     std::vector<std::string>      expression;
+    /** Optional region of a `velocity` face (free slip outside it). */
+    std::vector<std::string>      region;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

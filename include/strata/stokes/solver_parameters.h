@@ -1,6 +1,9 @@
 #pragma once
 
 #include <strata/core/prm_reader.h>
+#include <strata/fe/stokes_element.h>
+
+#include <string>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -31,11 +34,16 @@ namespace strata::Stokes
     unsigned int amg_smoother_sweeps = 2;
     double       amg_threshold      = 0.001;
     double       augmentation       = 0;
+    std::string  augmentation_text  = "automatic";
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
     void
     parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader);
+
+    /** Resolve the automatic choices for @p element. */
+    void
+    resolve(FE::StokesElement element, const Core::PrmReader &reader);
   };
 } // namespace strata::Stokes

@@ -35,9 +35,10 @@ namespace strata::Swarm
                      std::function<unsigned int(const dealii::Point<dim> &)>  layout,
                      std::vector<bool>                                        open_faces);
 
-    /** Create the initial particles; returns their census. */
+    /** Create the initial particles (and fill cells that the weights
+     * cannot integrate); returns their census. */
     Census
-    generate();
+    generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
 
     /** Advect by @p dt, then split, thin out and fill; returns the census. */
     Census

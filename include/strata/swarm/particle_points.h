@@ -90,5 +90,7 @@ namespace strata::Swarm
     // Scratch.
     mutable std::vector<dealii::Point<dim>> local;
     mutable std::vector<double>             w0, w;
+    mutable std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator>
+      order;
   };
 } // namespace strata::Swarm

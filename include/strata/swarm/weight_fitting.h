@@ -22,9 +22,15 @@ namespace strata::Swarm
     /** Volume and first moments exact, w >= 0, closest to the reference
      * weights (the paper's scheme). */
     linear,
-    /** Volume, first and second moments exact, w >= 0: quadrature exact to
-     * degree 2 keeps the optimal rates of Q2 elements. */
+    /** Volume, first and second moments exact, w >= 0 (total degree 2). */
     quadratic,
+    /** Every monomial of the tensor-product space Q1 exact (1, x, y, xy in
+     * 2D; 8 in 3D), w >= 0: what Q1 elements need. */
+    bilinear,
+    /** Every monomial of the tensor-product space Q3 exact (16 in 2D, 64 in
+     * 3D), w >= 0: the exactness of a 2-point Gauss rule per direction, which
+     * Q2 elements need for their optimal rates with irregular particles. */
+    bicubic,
     /** Not particle weights: Gauss points carrying the material of the
      * nearest particle of the cell. */
     gauss
@@ -41,8 +47,7 @@ namespace strata::Swarm
   std::vector<std::array<unsigned int, dim>>
   moment_exponents(WeightScheme scheme);
 
-  /** Particles a cell needs at least for the scheme's moments (1, dim + 1,
-   * (dim + 1)(dim + 2) / 2). */
+  /** Particles a cell needs at least: the number of its moments. */
   unsigned int
   required_particles(WeightScheme scheme, unsigned int dim);
 

@@ -1,0 +1,200 @@
+#include <strata/core/input_error.h>
+#include <strata/fe/velocity_boundary.h>
+#include <strata/postprocess/nodal_velocity.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace strata::Postprocess
+{
+  namespace
+  {
+    /** Coordinates rounded to 1e-9: the key that matches nodes of nested meshes. */
+    template <int dim>
+    std::array<long long, dim>
+    key(const dealii::Point<dim> &x)
+    {
+      std::array<long long, dim> k;
+      for (unsigned int d = 0; d < dim; ++d)
+        k[d] = std::llround(x[d] * 1e9);
+      return k;
+    }
+
+    /**
+     * For each velocity node owned by this rank (the owner of its first
+     * component's DoF), its position and velocity.
+     */
+    template <int dim>
+    std::vector<std::pair<dealii::Point<dim>, std::array<double, dim>>>
+    owned_nodes(const FE::StokesDofs<dim>                        &dofs,
+                const dealii::Mapping<dim>                       &mapping,
+                const dealii::TrilinosWrappers::MPI::BlockVector &solution)
+    {
+      const auto support = FE::velocity_support_points(dofs.dof_handler(), mapping);
+      std::map<std::array<long long, dim>, std::pair<dealii::Point<dim>, std::array<double, dim>>> nodes;
+      std::map<std::array<long long, dim>, bool> owned;
+      const auto &fe = dofs.fe();
+      std::vector<dealii::types::global_dof_index> local(fe.n_dofs_per_cell());
+      const auto &owned_dofs = dofs.dof_handler().locally_owned_dofs();
+      for (const auto &cell : dofs.dof_handler().active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(local);
+            for (unsigned int i = 0; i < local.size(); ++i)
+              {
+                const unsigned int c = fe.system_to_component_index(i).first;
+                if (c >= dim)
+                  continue;
+                const auto k = key(support.at(local[i]));
+                auto      &n = nodes[k];
+                n.first      = support.at(local[i]);
+                n.second[c]  = solution(local[i]);
+                if (c == 0)
+                  owned[k] = owned_dofs.is_element(local[i]);
+              }
+          }
+      std::vector<std::pair<dealii::Point<dim>, std::array<double, dim>>> out;
+      for (const auto &[k, n] : nodes)
+        if (owned[k])
+          out.push_back(n);
+      return out;
+    }
+  } // namespace
+
+  void
+  PostprocessParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Postprocess");
+    prm.declare_entry("Write nodal velocity",
+                      "false",
+                      dealii::Patterns::Bool(),
+                      "Write nodal_velocity.csv into the output folder at the "
+                      "first step: the velocity at every velocity node "
+                      "(m/s), to be the reference of other runs.");
+    prm.declare_entry("Reference nodal velocity",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "A nodal_velocity.csv of another run whose mesh contains "
+                      "every velocity node of this one (e.g. four times finer). "
+                      "Every step, statistics.csv then gets velocity_error = "
+                      "sqrt(sum |V - v|^2 / sum |V|^2) over the nodes "
+                      "(Moresi et al. 2003, eq. 16). Relative to the working "
+                      "directory.");
+    prm.leave_subsection();
+  }
+
+  void
+  PostprocessParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                          const Core::PrmReader &)
+  {
+    prm.enter_subsection("Postprocess");
+    write_nodal_velocity     = prm.get_bool("Write nodal velocity");
+    reference_nodal_velocity = prm.get("Reference nodal velocity");
+    prm.leave_subsection();
+  }
+
+  template <int dim>
+  void
+  write_nodal_velocity(const FE::StokesDofs<dim>                        &dofs,
+                       const dealii::Mapping<dim>                       &mapping,
+                       const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                       const std::string                                &filename)
+  {
+    const MPI_Comm comm  = dofs.dof_handler().get_communicator();
+    const auto     all   = dealii::Utilities::MPI::gather(comm, owned_nodes(dofs, mapping, solution), 0);
+    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    std::ofstream out(filename);
+    out << (dim == 2 ? "x,y,u,v\n" : "x,y,z,u,v,w\n");
+    out.precision(17);
+    for (const auto &part : all)
+      for (const auto &[x, u] : part)
+        {
+          for (unsigned int d = 0; d < dim; ++d)
+            out << x[d] << ",";
+          for (unsigned int d = 0; d < dim; ++d)
+            out << u[d] << (d + 1 < dim ? "," : "\n");
+        }
+    if (!out)
+      throw Core::RunError("cannot write " + filename);
+  }
+
+  template <int dim>
+  ReferenceVelocity<dim>::ReferenceVelocity(const std::string     &filename,
+                                            const Core::PrmReader &reader,
+                                            const std::string     &path)
+    : filename(filename)
+  {
+    std::ifstream in(filename);
+    if (!in)
+      Core::throw_input_error(reader, path, "cannot open '" + filename + "'");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line))
+      {
+        std::istringstream        s(line);
+        std::vector<double>       v;
+        for (std::string item; std::getline(s, item, ',');)
+          v.push_back(std::stod(item));
+        if (v.size() != 2 * dim)
+          Core::throw_input_error(reader,
+                                  path,
+                                  "'" + filename + "' does not have " +
+                                    std::to_string(2 * dim) + " columns per line "
+                                    "(a nodal_velocity.csv of a " +
+                                    std::to_string(dim) + "D run)");
+        dealii::Point<dim>     x;
+        std::array<double, dim> u;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            x[d] = v[d];
+            u[d] = v[dim + d];
+          }
+        velocity[key(x)] = u;
+      }
+  }
+
+  template <int dim>
+  double
+  ReferenceVelocity<dim>::error(const FE::StokesDofs<dim>                        &dofs,
+                                const dealii::Mapping<dim>                       &mapping,
+                                const dealii::TrilinosWrappers::MPI::BlockVector &solution) const
+  {
+    double       difference = 0, norm = 0;
+    unsigned int missing    = 0;
+    for (const auto &[x, u] : owned_nodes(dofs, mapping, solution))
+      {
+        const auto it = velocity.find(key(x));
+        if (it == velocity.end())
+          {
+            ++missing;
+            continue;
+          }
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            difference += (it->second[d] - u[d]) * (it->second[d] - u[d]);
+            norm += it->second[d] * it->second[d];
+          }
+      }
+    const MPI_Comm comm = dofs.dof_handler().get_communicator();
+    if (dealii::Utilities::MPI::sum(missing, comm) > 0)
+      throw Core::RunError("the reference nodal velocity '" + filename +
+                           "' lacks nodes of this mesh; it must come from a "
+                           "mesh that contains every velocity node of this one");
+    return std::sqrt(dealii::Utilities::MPI::sum(difference, comm) /
+                     dealii::Utilities::MPI::sum(norm, comm));
+  }
+
+  template void
+  write_nodal_velocity<2>(const FE::StokesDofs<2> &, const dealii::Mapping<2> &,
+                          const dealii::TrilinosWrappers::MPI::BlockVector &, const std::string &);
+  template void
+  write_nodal_velocity<3>(const FE::StokesDofs<3> &, const dealii::Mapping<3> &,
+                          const dealii::TrilinosWrappers::MPI::BlockVector &, const std::string &);
+  template class ReferenceVelocity<2>;
+  template class ReferenceVelocity<3>;
+} // namespace strata::Postprocess
