@@ -140,6 +140,15 @@ strata_script_test(particles/driven_cavity_short LABELS "particles;fast"
   SCRIPT ../../contrib/driven_cavity_study.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
   --cells 24 --steps 100 --ppc 4 --weights fixed linear --jobs 1 --no-plots
   --out ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short --check 1.1)
+# Particles leave through an open outlet and are refilled at the inlet; no
+# cell ever drops below the minimum.
+strata_script_test(particles/channel_census_np2 NP 2 LABELS "particles;fast"
+  SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/channel.prm
+  --min-per-cell 16 --expect-lost --expect-added)
+strata_script_test(particles/driven_cavity_census LABELS "particles;fast"
+  SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
+  --set "Geometry/Cells per direction=24" --set "Time/Maximum number of steps=100"
+  --set "Particles/Particles per cell=4" --min-per-cell 3)
 # 1 and 2 ranks: the same particle census, the same statistics.
 strata_script_test(particles/ranks_agree NP 2 LABELS "particles;fast"
   SCRIPT compare_ranks.py ARGS --prm ${STRATA_PRM}/sinking-block.prm

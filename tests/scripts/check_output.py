@@ -34,16 +34,27 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "run")
         refinement = 4
+        steps = 2
         strata_run.run(a.strata, a.prm, a.np, a.mpiexec,
                        ["Output directory=" + out,
-                        "Geometry/Global refinement=%d" % refinement])
+                        "Geometry/Global refinement=%d" % refinement,
+                        "Time/Maximum number of steps=%d" % steps,
+                        "Output/Interval=1"])
 
         pvd = os.path.join(out, "solution.pvd")
         check(os.path.exists(pvd), "solution.pvd written")
         datasets = ET.parse(pvd).getroot().findall(".//DataSet")
-        check(len(datasets) == 1, "the PVD lists %d output step(s)" % len(datasets))
+        parts = sorted({d.get("part") for d in datasets})
+        check(len(datasets) == 2 * (steps + 1) and parts == ["0", "1"],
+              "the PVD lists %d datasets in parts %s (fields and particles of %d steps)"
+              % (len(datasets), parts, steps + 1))
+        times = [float(d.get("timestep")) for d in datasets if d.get("part") == "0"]
+        check(times == sorted(times) and len(set(times)) == steps + 1,
+              "the PVD times increase: %s" % times)
+        for d in datasets:
+            check(os.path.exists(os.path.join(out, d.get("file"))),
+                  "the PVD points at an existing %s" % d.get("file"))
         pvtu = os.path.join(out, datasets[0].get("file"))
-        check(os.path.exists(pvtu), "the PVD points at an existing %s" % datasets[0].get("file"))
 
         reader = vtk.vtkXMLPUnstructuredGridReader()
         reader.SetFileName(pvtu)
@@ -79,19 +90,39 @@ def main():
         speed = data.GetArray("velocity").GetMaxNorm()
         check(speed > 0, "the block moves (max |u| = %.3e)" % speed)
 
+        # The particles of the last step.
+        particle_file = [d.get("file") for d in datasets if d.get("part") == "1"][-1]
+        reader = vtk.vtkXMLPUnstructuredGridReader()
+        reader.SetFileName(os.path.join(out, particle_file))
+        reader.Update()
+        particles = reader.GetOutput()
         rows = strata_run.read_statistics(out)
-        check(len(rows) == 1, "statistics.csv has one row")
+        check(particles.GetNumberOfPoints() == int(rows[-1]["particles"]),
+              "VTK reads %d particles, as statistics.csv counts"
+              % particles.GetNumberOfPoints())
+        pdata = particles.GetPointData()
+        for name in ["material", "reference_weight", "weight"]:
+            array = pdata.GetArray(name)
+            check(array is not None and array.GetNumberOfTuples() == particles.GetNumberOfPoints(),
+                  "particle property %s on every particle" % name)
+        weights = pdata.GetArray("weight")
+        total = sum(weights.GetValue(i) for i in range(weights.GetNumberOfTuples()))
+        check(abs(total - 1.0) < 1e-6,  # VTU stores 32-bit floats
+              "the particle weights add up to the box volume (%.9f)" % total)
+
+        check(len(rows) == steps + 1, "statistics.csv has a row per step")
         for column in ["step", "time", "dofs", "outer_iterations", "inner_iterations",
-                       "residual", "vrms"]:
+                       "residual", "vrms", "particles", "particles_min_per_cell",
+                       "particles_added", "particles_lost"]:
             check(column in rows[0], "statistics.csv has column %s" % column)
 
         # The resolved parameters reproduce the run.
         again = os.path.join(tmp, "again")
         strata_run.run(a.strata, os.path.join(out, "parameters.prm"), 1, a.mpiexec,
                        ["Output directory=" + again])
-        vrms = strata_run.read_statistics(again)[0]["vrms"]
-        check(abs(vrms - rows[0]["vrms"]) <= 1e-6 * rows[0]["vrms"],
-              "parameters.prm runs again to the same vrms (%.8e vs %.8e)" % (vrms, rows[0]["vrms"]))
+        vrms = strata_run.read_statistics(again)[-1]["vrms"]
+        check(abs(vrms - rows[-1]["vrms"]) <= 1e-6 * rows[-1]["vrms"],
+              "parameters.prm runs again to the same vrms (%.8e vs %.8e)" % (vrms, rows[-1]["vrms"]))
     print("%d failure(s)" % failures)
     return 1 if failures else 0
 

@@ -102,6 +102,27 @@ main(int argc, char **argv)
       check_near("no inexact cell" + tag, points.n_inexact_cells(), 0, 0);
     }
 
+  // A cell without particles is integrated with Gauss points and reported.
+  {
+    Swarm::SwarmParameters parameters;
+    parameters.particles_per_cell = 4;
+    parameters.advection          = Swarm::AdvectionScheme::euler;
+    Swarm::Swarm<2> swarm(tria, mapping, parameters);
+    swarm.generate([](const dealii::Point<2> &) { return 1u; });
+    swarm.handler().clear_particles();
+    Swarm::ParticlePoints<2> points(swarm, Swarm::WeightScheme::bilinear, 2,
+                                    [](const auto &) { return 0u; });
+    FE::CellIntegrationPoints<2> cell_points;
+    points.fill(cell, cell_points);
+    double sum = 0;
+    for (const double w : cell_points.JxW)
+      sum += w;
+    check_near("empty cell: reported", points.fallback_cells().size(), 1, 0);
+    check_near("empty cell: 2 x 2 Gauss points", cell_points.size(), 4, 0);
+    check_relative("empty cell: Gauss weights sum to the volume", sum, cell->measure(), 1e-13);
+    check_near("empty cell: material from the layout", cell_points.material[0], 0, 0);
+  }
+
   // Infeasible constraints: particles in one corner, or too few of them.
   {
     const auto        exponents = Swarm::moment_exponents<2>(Swarm::WeightScheme::linear);
