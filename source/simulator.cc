@@ -241,6 +241,11 @@ namespace strata
         statistics.set("particles_lost", static_cast<double>(census.lost));
         statistics.set("particles_from_layout",
                        static_cast<double>(census.from_layout));
+        statistics.set("particle_advect_seconds", census.advect_seconds);
+        statistics.set("particle_sort_seconds", census.sort_seconds);
+        statistics.set("particle_control_seconds", census.control_seconds);
+        statistics.set("particle_weights_seconds",
+                       dealii::Utilities::MPI::max(lagrangian->points().fit_seconds(), comm));
         statistics.set("cells_inexact_weights",
                        static_cast<double>(dealii::Utilities::MPI::sum(
                          lagrangian->points().n_inexact_cells(), comm)));

@@ -54,11 +54,13 @@ foreach(_np 1 2)
     --reference ${STRATA_REFERENCE}/solcx-q2-p1disc.csv --reference-tolerance 1e-3)
   strata_script_test(stokes/solcx_q1_p0_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
-    --set "Discretization/Stokes element=Q1-P0" --refinements 4 5 6 7
+    --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
+    --refinements 4 5 6 7
     --rate u_L1=2 --rate u_L2=2 --rate p_L1=1 --rate p_L2=1 --rate-tolerance 0.15
     --reference ${STRATA_REFERENCE}/solcx-q1-p0.csv --reference-tolerance 1e-5)
   strata_script_test(stokes/manufactured_3d_q2_p1disc_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+    --set "Stokes solver/Relative tolerance=1e-12"
     --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
     --reference ${STRATA_REFERENCE}/manufactured-3d-q2-p1disc.csv --reference-tolerance 1e-5)
   strata_script_test(input/bad_input_np${_np} NP ${_np} LABELS "input;fast"
@@ -66,7 +68,8 @@ foreach(_np 1 2)
 endforeach()
 strata_script_test(stokes/manufactured_3d_q1_p0_np1 LABELS "stokes;fast"
   SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
-  --set "Discretization/Stokes element=Q1-P0" --refinements 2 3 4
+  --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
+  --refinements 2 3 4
   --min-rate u_L2=2 --min-rate p_L2=1 --rate-tolerance 0.15
   --reference ${STRATA_REFERENCE}/manufactured-3d-q1-p0.csv --reference-tolerance 1e-5)
 strata_script_test(stokes/solkz_q2_p1disc_np1 LABELS "stokes;fast"

@@ -21,6 +21,9 @@ namespace strata::Scenes
     , sigma(sigma)
   {
     using C = std::complex<double>;
+    // Re(mu_0) = Re(root) - B > 0 grows with z and Re(mu_1) < 0 decays: the
+    // basis uses e^{mu_0 (z - 1)} and e^{mu_1 z}, both at most 1 in [0, 1],
+    // which keeps the 4 x 4 system well conditioned.
     const C root = std::sqrt(C(B * B + k * k, 2. * B * k));
     mu[0]        = -B + root;
     mu[1]        = -B - root;
@@ -40,8 +43,8 @@ namespace strata::Scenes
     for (const double z : {0., 1.})
       for (const unsigned int d : {0u, 2u})
         {
-          const C e0 = std::pow(mu[0], d) * std::exp(mu[0] * z);
-          const C e1 = std::pow(mu[1], d) * std::exp(mu[1] * (z - 1.));
+          const C e0 = std::pow(mu[0], d) * std::exp(mu[0] * (z - 1.));
+          const C e1 = std::pow(mu[1], d) * std::exp(mu[1] * z);
           M.push_back({e0.real(), e0.imag(), e1.real(), e1.imag()});
           rhs.push_back(-(A * std::pow(lambda, d) * std::exp(lambda * z)).imag());
         }
@@ -53,8 +56,8 @@ namespace strata::Scenes
   double
   SolKzSolution::Phi(const double z, const unsigned int n) const
   {
-    const auto e0 = std::pow(mu[0], n) * std::exp(mu[0] * z);
-    const auto e1 = std::pow(mu[1], n) * std::exp(mu[1] * (z - 1.));
+    const auto e0 = std::pow(mu[0], n) * std::exp(mu[0] * (z - 1.));
+    const auto e1 = std::pow(mu[1], n) * std::exp(mu[1] * z);
     return c[0] * e0.real() + c[1] * e0.imag() + c[2] * e1.real() +
            c[3] * e1.imag() +
            (A * std::pow(lambda, n) * std::exp(lambda * z)).imag();

@@ -1,5 +1,8 @@
 #include <strata/swarm/lagrangian_points.h>
 
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
 namespace strata::Swarm
 {
   template <int dim>
@@ -42,11 +45,21 @@ namespace strata::Swarm
                               const dealii::Point<dim>                         &lower,
                               const dealii::Point<dim>                         &upper)
   {
+    const MPI_Comm comm = particles.triangulation().get_communicator();
+    dealii::Timer  timer;
+    particles.take_sort_seconds();
     advector.advect(particles, solution, dt, lower, upper);
+    const double advect = timer.wall_time();
+    const double sort   = particles.take_sort_seconds();
+    timer.restart();
     const auto feasible = [this](const auto &cell) {
       return integration_points->weights_feasible(cell);
     };
-    return population.apply(particles, feasible, lower, upper);
+    Census census          = population.apply(particles, feasible, lower, upper);
+    census.control_seconds = dealii::Utilities::MPI::max(timer.wall_time(), comm);
+    census.advect_seconds  = dealii::Utilities::MPI::max(advect - sort, comm);
+    census.sort_seconds    = dealii::Utilities::MPI::max(sort, comm);
+    return census;
   }
 
   template <int dim>

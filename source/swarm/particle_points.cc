@@ -1,5 +1,7 @@
 #include <strata/swarm/particle_points.h>
 
+#include <deal.II/base/timer.h>
+
 #include <algorithm>
 
 namespace strata::Swarm
@@ -44,7 +46,8 @@ namespace strata::Swarm
   void
   ParticlePoints<dim>::reset_counters()
   {
-    inexact = 0;
+    inexact      = 0;
+    fitting_time = 0;
     fallback_centres.clear();
   }
 
@@ -133,7 +136,7 @@ namespace strata::Swarm
     const double sum0 = collect(cell, nullptr);
     for (double &v : w0)
       v /= sum0;
-    return fit_weights<dim>(local, w0, exponents, cell_moments(cell), w);
+    return fit_weights<dim>(local, w0, exponents, cell_moments(cell), w, false);
   }
 
   template <int dim>
@@ -177,6 +180,7 @@ namespace strata::Swarm
         return;
       }
 
+    dealii::Timer timer;
     points.resize(n);
     const double sum0 = collect(cell, &points);
 
@@ -204,6 +208,7 @@ namespace strata::Swarm
     // Record the weight on the particle, for output.
     for (unsigned int i = 0; i < n; ++i)
       order[i]->get_properties()[layout.weight.first] = points.JxW[i];
+    fitting_time += timer.wall_time();
   }
 
   template class ParticlePoints<2>;

@@ -1,6 +1,7 @@
 #include <strata/swarm/swarm.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
 
 #include <cmath>
 #include <functional>
@@ -85,7 +86,18 @@ namespace strata::Swarm
   void
   Swarm<dim>::sort()
   {
+    dealii::Timer timer;
     particles.sort_particles_into_subdomains_and_cells();
+    sort_seconds += timer.wall_time();
+  }
+
+  template <int dim>
+  double
+  Swarm<dim>::take_sort_seconds()
+  {
+    const double s = sort_seconds;
+    sort_seconds   = 0;
+    return s;
   }
 
   template <int dim>

@@ -257,131 +257,136 @@ namespace strata::Swarm
               const std::vector<double>                        &w0,
               const std::vector<std::array<unsigned int, dim>> &exponents,
               const std::vector<double>                        &targets,
-              std::vector<double>                              &weights)
+              std::vector<double>                              &weights,
+              const bool                                        best_effort)
   {
     const unsigned int N = positions.size(), M = exponents.size();
     AssertDimension(targets.size(), M);
-    std::vector<std::vector<double>> A(N, std::vector<double>(M));
+    // Scratch reused between calls (one set per thread).
+    thread_local std::vector<double> A, lambda, delta, r, G, v, trial;
+    A.resize(N * M);
     for (unsigned int p = 0; p < N; ++p)
       for (unsigned int k = 0; k < M; ++k)
-        A[p][k] = monomial<dim>(positions[p], exponents[k]);
+        A[p * M + k] = monomial<dim>(positions[p], exponents[k]);
+    double target_norm = 0;
+    for (const double b : targets)
+      target_norm += b * b;
+    target_norm = std::sqrt(target_norm);
 
-    // Minimiser of |w - w0|^2 on {A_F w_F = b, w_Z = 0} for the free set F:
-    // w_F = w0_F + A_F^T lambda, (A_F A_F^T) lambda = b - A_F w0_F.
-    std::vector<double> lambda(M);
-    const auto          project = [&](const std::vector<bool> &free,
-                             std::vector<double>     &out) {
-      std::vector<double> G(M * M, 0.);
-      lambda = targets;
+    // The minimiser of |w - w0|^2 on {A w = b, w >= 0} is
+    // w = max(0, w0 + A^T lambda), where lambda minimises the convex dual
+    // theta(lambda) = |max(0, w0 + A^T lambda)|^2 / 2 - b . lambda, whose
+    // gradient is -(b - A w) = -r. Semismooth Newton on lambda with an
+    // Armijo line search on theta.
+    const auto evaluate = [&](const std::vector<double> &l,
+                              std::vector<double>       &w,
+                              std::vector<double>       &residual,
+                              double                    &norm) {
+      w.resize(N);
+      residual = targets;
+      double theta = 0;
+      for (unsigned int k = 0; k < M; ++k)
+        theta -= targets[k] * l[k];
       for (unsigned int p = 0; p < N; ++p)
-        if (free[p])
+        {
+          double value = w0[p];
           for (unsigned int k = 0; k < M; ++k)
-            {
-              lambda[k] -= A[p][k] * w0[p];
-              for (unsigned int l = 0; l < M; ++l)
-                G[k * M + l] += A[p][k] * A[p][l];
-            }
-      if (!cholesky_solve(G, lambda, M))
-        return false;
-      out.assign(N, 0.);
-      for (unsigned int p = 0; p < N; ++p)
-        if (free[p])
-          {
-            out[p] = w0[p];
-            for (unsigned int k = 0; k < M; ++k)
-              out[p] += A[p][k] * lambda[k];
-          }
-      return true;
+            value += A[p * M + k] * l[k];
+          w[p] = std::max(value, 0.);
+          theta += 0.5 * w[p] * w[p];
+          for (unsigned int k = 0; k < M; ++k)
+            residual[k] -= A[p * M + k] * w[p];
+        }
+      norm = 0;
+      for (const double x : residual)
+        norm += x * x;
+      norm = std::sqrt(norm);
+      return theta;
     };
 
-    // 1. Most often the projection is already non-negative.
-    std::vector<bool> free(N, true);
-    if (N >= M && project(free, weights) &&
-        std::all_of(weights.begin(), weights.end(), [](double v) { return v >= 0; }))
+    lambda.assign(M, 0.);
+    double residual = 0, trial_residual = 0;
+    double theta    = evaluate(lambda, weights, r, residual);
+    for (unsigned int iteration = 0; iteration < 50 && N >= M; ++iteration)
+      {
+        if (residual <= 1e-13 * target_norm)
+          return true;
+        // Generalised Hessian A_P A_P^T over the particles with w > 0.
+        G.assign(M * M, 0.);
+        for (unsigned int p = 0; p < N; ++p)
+          if (weights[p] > 0)
+            for (unsigned int k = 0; k < M; ++k)
+              for (unsigned int l = 0; l <= k; ++l)
+                G[k * M + l] += A[p * M + k] * A[p * M + l];
+        for (unsigned int k = 0; k < M; ++k)
+          for (unsigned int l = 0; l < k; ++l)
+            G[l * M + k] = G[k * M + l];
+        delta = r;
+        if (!cholesky_solve(G, delta, M))
+          break; // too few particles with positive weight
+        double slope = 0;
+        for (unsigned int k = 0; k < M; ++k)
+          slope += delta[k] * r[k];
+        double step     = 1;
+        bool   improved = false;
+        for (unsigned int halving = 0; halving < 20; ++halving, step *= 0.5)
+          {
+            trial = lambda;
+            for (unsigned int k = 0; k < M; ++k)
+              trial[k] += step * delta[k];
+            std::vector<double> trial_r;
+            const double trial_theta = evaluate(trial, v, trial_r, trial_residual);
+            if (trial_theta <= theta - 1e-4 * step * slope)
+              {
+                lambda   = trial;
+                weights  = v;
+                r        = trial_r;
+                theta    = trial_theta;
+                residual = trial_residual;
+                improved = true;
+                break;
+              }
+          }
+        if (!improved)
+          break;
+        // An infeasible primal has an unbounded dual: theta falls without
+        // limit while the residual stays.
+        if (theta < -1e8 * (1 + target_norm))
+          break;
+      }
+    if (residual <= 1e-13 * target_norm)
+      return true;
+    if (!best_effort)
+      return false;
+    if (residual <= 1e-13 * target_norm)
       return true;
 
-    // 2. A feasible point: non-negative least squares on the moments.
-    weights = nnls(A, targets);
-    double residual = 0, scale = 0;
+    // Infeasible (or Newton stalled): the best moments with w >= 0, from
+    // non-negative least squares.
+    std::vector<std::vector<double>> columns(N, std::vector<double>(M));
+    for (unsigned int p = 0; p < N; ++p)
+      for (unsigned int k = 0; k < M; ++k)
+        columns[p][k] = A[p * M + k];
+    weights = nnls(columns, targets);
+    double moment_residual = 0;
     for (unsigned int k = 0; k < M; ++k)
       {
-        double r = targets[k];
+        double x = targets[k];
         for (unsigned int p = 0; p < N; ++p)
-          r -= A[p][k] * weights[p];
-        residual += r * r;
-        scale += targets[k] * targets[k];
+          x -= A[p * M + k] * weights[p];
+        moment_residual += x * x;
       }
-    if (residual > 1e-14 * std::max(scale, 1.))
-      {
-        // Infeasible: keep the best moments, with the exact volume.
-        double sum = 0;
-        for (const double w : weights)
-          sum += w;
-        double sum0 = 0;
-        for (const double w : w0)
-          sum0 += w;
-        for (unsigned int p = 0; p < N; ++p)
-          weights[p] = sum > 0 ? weights[p] * targets[0] / sum : w0[p] * targets[0] / sum0;
-        return false;
-      }
-
-    // 3. Primal active-set iteration for min |w - w0|^2, A w = b, w >= 0,
-    // from that feasible point (Nocedal & Wright, section 16.5).
+    double sum = 0, sum0 = 0;
     for (unsigned int p = 0; p < N; ++p)
-      free[p] = weights[p] > 0;
-    std::vector<double> target_w;
-    for (unsigned int iteration = 0; iteration < 4 * N + 10; ++iteration)
       {
-        if (!project(free, target_w))
-          break; // degenerate free set: the feasible point is kept
-        double alpha = 1, step = 0;
-        int    blocking = -1;
-        for (unsigned int p = 0; p < N; ++p)
-          if (free[p])
-            {
-              const double d = target_w[p] - weights[p];
-              step           = std::max(step, std::abs(d));
-              if (d < 0 && -weights[p] / d < alpha)
-                {
-                  alpha    = -weights[p] / d;
-                  blocking = p;
-                }
-            }
-        if (step > 1e-15)
-          {
-            for (unsigned int p = 0; p < N; ++p)
-              if (free[p])
-                weights[p] += alpha * (target_w[p] - weights[p]);
-            if (blocking >= 0)
-              {
-                weights[blocking] = 0;
-                free[blocking]    = false;
-              }
-            continue;
-          }
-        // Stationary: release the bound with the most negative multiplier
-        // mu_p = (w_p - w0_p) - A_p^T lambda, or stop if none is negative.
-        int    release = -1;
-        double most    = -1e-14;
-        for (unsigned int p = 0; p < N; ++p)
-          if (!free[p])
-            {
-              double mu = -w0[p];
-              for (unsigned int k = 0; k < M; ++k)
-                mu -= A[p][k] * lambda[k];
-              if (mu < most)
-                {
-                  most    = mu;
-                  release = p;
-                }
-            }
-        if (release < 0)
-          break;
-        free[release] = true;
+        sum += weights[p];
+        sum0 += w0[p];
       }
-    for (double &w : weights)
-      w = std::max(w, 0.);
-    return true;
+    for (unsigned int p = 0; p < N; ++p)
+      weights[p] = sum > 0 ? weights[p] * targets[0] / sum : w0[p] * targets[0] / sum0;
+    // Feasible after all (the Newton iteration had stalled): exact moments,
+    // though not the weights closest to w0.
+    return std::sqrt(moment_residual) <= 1e-9 * target_norm;
   }
 
   template std::vector<std::array<unsigned int, 2>>
@@ -397,11 +402,13 @@ namespace strata::Swarm
                  const std::vector<double> &,
                  const std::vector<std::array<unsigned int, 2>> &,
                  const std::vector<double> &,
-                 std::vector<double> &);
+                 std::vector<double> &,
+                 bool);
   template bool
   fit_weights<3>(const std::vector<dealii::Point<3>> &,
                  const std::vector<double> &,
                  const std::vector<std::array<unsigned int, 3>> &,
                  const std::vector<double> &,
-                 std::vector<double> &);
+                 std::vector<double> &,
+                 bool);
 } // namespace strata::Swarm

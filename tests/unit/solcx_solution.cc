@@ -14,14 +14,14 @@ using namespace strata::test;
 int
 main()
 {
-  for (const double jump : {1e2, 1e6})
+  for (const auto [jump, xj] : {std::pair{1e2, 0.5}, std::pair{1e6, 0.5}, std::pair{1e6, 1. / 3}})
     {
-      const SolCxSolution s(1., jump);
-      const std::string   tag = " (jump " + std::to_string(jump) + ")";
+      const SolCxSolution s(1., jump, xj);
+      const std::string   tag = " (jump " + std::to_string(jump) + " at " + std::to_string(xj) + ")";
       const double        h   = 1e-4;
       double max_div = 0, max_momentum = 0, scale = 0, max_bc = 0;
 
-      for (double x : {0.1, 0.23, 0.37, 0.46, 0.54, 0.66, 0.81, 0.93})
+      for (double x : {0.1, 0.23, 0.31, 0.37, 0.46, 0.54, 0.66, 0.81, 0.93})
         for (double z : {0.07, 0.31, 0.5, 0.72, 0.95})
           {
             const double eta = s.viscosity(x);
@@ -56,9 +56,9 @@ main()
       check_near("max momentum residual / max term" + tag, max_momentum / scale, 0, 1e-5);
       check_near("free slip residual" + tag, max_bc, 0, 1e-12);
 
-      // Interface: velocity and traction continuous at x = 0.5.
+      // Interface: velocity and traction continuous at the jump.
       const double e = 1e-12, z = 0.3, pi = M_PI;
-      const double l = 0.5 - e, r = 0.5 + e;
+      const double l = xj - e, r = xj + e;
       const auto   ul = s.velocity(l, z), ur = s.velocity(r, z);
       check_near("jump of u at the interface" + tag, ul[0] - ur[0], 0, 1e-10);
       check_near("jump of w at the interface" + tag, ul[1] - ur[1], 0, 1e-10);

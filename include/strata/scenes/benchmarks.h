@@ -6,7 +6,8 @@
 
 namespace strata::Scenes
 {
-  /** SolCx: viscosity jump at x = 1/2, density sin(pi z) cos(pi x). */
+  /** SolCx: a viscosity jump (at x = 1/2 unless set otherwise), density
+   * sin(pi z) cos(pi x). */
   std::unique_ptr<Benchmark<2>>
   make_solcx(const BenchmarkParameters &parameters);
 

@@ -46,8 +46,8 @@ namespace strata::Scenes
 
   private:
     double               B, k_m, k, sigma;
-    std::complex<double> mu[2];     // e^{mu_0 z}, e^{mu_1 (z - 1)}
+    std::complex<double> mu[2];     // e^{mu_0 (z - 1)}, e^{mu_1 z}
     std::complex<double> lambda, A; // particular: Im(A e^{lambda z})
-    std::array<double, 4> c;        // Re/Im e^{mu_0 z}, Re/Im e^{mu_1 (z-1)}
+    std::array<double, 4> c;        // Re/Im e^{mu_0 (z-1)}, Re/Im e^{mu_1 z}
   };
 } // namespace strata::Scenes

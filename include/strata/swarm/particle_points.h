@@ -56,6 +56,13 @@ namespace strata::Swarm
       return inexact;
     }
 
+    /** Wall seconds spent fitting weights since reset(), this rank. */
+    double
+    fit_seconds() const
+    {
+      return fitting_time;
+    }
+
     /** Centres of cells that had no particles since reset(). */
     const std::vector<dealii::Point<dim>> &
     fallback_cells() const
@@ -86,6 +93,7 @@ namespace strata::Swarm
     mutable dealii::FEValues<dim>                     geometry;
     mutable std::vector<std::vector<double>>          moments;
     mutable unsigned long                             inexact = 0;
+    mutable double                                    fitting_time = 0;
     mutable std::vector<dealii::Point<dim>>           fallback_centres;
     // Scratch.
     mutable std::vector<dealii::Point<dim>> local;

@@ -25,6 +25,12 @@ namespace strata::Swarm
     /** Filled particles that took the initial layout's material because no
      * particle was near (should stay 0). */
     unsigned long long from_layout  = 0;
+    /** Wall seconds (largest over the ranks) of the last move: advection
+     * (velocity evaluation and position updates), sorting into cells and
+     * ranks, and population control. */
+    double advect_seconds  = 0;
+    double sort_seconds    = 0;
+    double control_seconds = 0;
   };
 
   /**

@@ -74,6 +74,10 @@ namespace strata::Swarm
       return tria;
     }
 
+    /** Seconds spent in sort() since the last call, this rank. */
+    double
+    take_sort_seconds();
+
     /** Particles lost (left the domain) since the last call, this rank. */
     unsigned long
     take_lost();
@@ -92,6 +96,7 @@ namespace strata::Swarm
     PropertyLayout                           property_layout;
     dealii::Particles::ParticleHandler<dim>  particles;
     unsigned long                            lost = 0;
+    double                                   sort_seconds = 0;
     dealii::types::particle_index            next_id = 0;
     unsigned int                             rank = 0, n_ranks = 1;
   };

@@ -62,12 +62,14 @@ namespace strata::Swarm
    * w_p >= 0. Positions should be local, scaled coordinates (O(1)), with the
    * targets b_k = int_K m_k over the cell in the same coordinates.
    *
-   * Solved by projection onto the constraints, then repeatedly fixing
-   * negative weights at zero and projecting again. If the constraints
+   * Solved through the dual: w = max(0, w0 + A^T lambda), with lambda from a
+   * semismooth Newton iteration on the convex dual function. If the constraints
    * cannot be met with w >= 0 (too few particles, or all on one side of the
    * cell), the weights that match the moments best in the least-squares
    * sense with w >= 0 are returned instead, rescaled so that the volume
    * (the first target) is still exact, and the function returns false.
+   * With @p best_effort false, it returns false as soon as the constraints
+   * look infeasible, without computing those weights (a cheap test).
    */
   template <int dim>
   bool
@@ -75,5 +77,6 @@ namespace strata::Swarm
               const std::vector<double>                        &reference_weights,
               const std::vector<std::array<unsigned int, dim>> &exponents,
               const std::vector<double>                        &targets,
-              std::vector<double>                              &weights);
+              std::vector<double>                              &weights,
+              bool                                              best_effort = true);
 } // namespace strata::Swarm
