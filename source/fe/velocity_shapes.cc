@@ -131,6 +131,59 @@ namespace strata::FE
   }
 
   template <int dim>
+  dealii::Point<dim>
+  VelocityShapes<dim>::reference_point(
+    const typename dealii::Triangulation<dim>::cell_iterator &cell,
+    const dealii::Point<dim>                                 &x)
+  {
+    constexpr unsigned int n_vertices = 1u << dim;
+    dealii::Point<dim>     xi;
+    for (unsigned int d = 0; d < dim; ++d)
+      xi[d] = 0.5;
+    // For a parallelogram (parallelepiped) the map is affine: one Newton
+    // step is exact.
+    bool affine = (cell->vertex(0) + cell->vertex(3)).distance(cell->vertex(1) + cell->vertex(2)) <
+                  1e-12 * cell->diameter();
+    if (dim == 3 && affine)
+      affine = (cell->vertex(0) + cell->vertex(5)).distance(cell->vertex(1) + cell->vertex(4)) <
+                 1e-12 * cell->diameter() &&
+               (cell->vertex(0) + cell->vertex(6)).distance(cell->vertex(2) + cell->vertex(4)) <
+                 1e-12 * cell->diameter();
+    for (unsigned int iteration = 0; iteration < 20; ++iteration)
+      {
+        dealii::Tensor<2, dim> J;
+        dealii::Point<dim>     y;
+        for (unsigned int v = 0; v < n_vertices; ++v)
+          {
+            double                 phi = 1;
+            dealii::Tensor<1, dim> grad_phi;
+            for (unsigned int d = 0; d < dim; ++d)
+              grad_phi[d] = 1;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const bool   upper = (v >> d) & 1;
+                const double f     = upper ? xi[d] : 1 - xi[d];
+                phi *= f;
+                for (unsigned int e = 0; e < dim; ++e)
+                  grad_phi[e] *= (e == d) ? (upper ? 1. : -1.) : f;
+              }
+            const auto &X = cell->vertex(v);
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                y[a] += phi * X[a];
+                for (unsigned int d = 0; d < dim; ++d)
+                  J[a][d] += X[a] * grad_phi[d];
+              }
+          }
+        const dealii::Tensor<1, dim> step = dealii::invert(J) * (x - y);
+        xi += step;
+        if (affine || step.norm() < 1e-13)
+          break;
+      }
+    return xi;
+  }
+
+  template <int dim>
   dealii::Tensor<1, dim>
   VelocityShapes<dim>::velocity(const unsigned int         q,
                                 const std::vector<double> &cell_values) const

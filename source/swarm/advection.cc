@@ -8,35 +8,80 @@ namespace strata::Swarm
     : dof_handler(dof_handler)
     , shapes(dof_handler.get_fe())
     , open(std::move(open_faces))
+    , values(dof_handler.get_fe().n_dofs_per_cell())
   {}
 
   template <int dim>
   void
-  Advector<dim>::for_each_particle(
-    Swarm<dim>                                       &swarm,
-    const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-    const std::function<void(typename dealii::Particles::ParticleHandler<dim>::particle_iterator &,
-                             const dealii::Tensor<1, dim> &,
-                             const dealii::Tensor<2, dim> &)> &action)
+  Advector<dim>::evaluate(const cell_iterator                              &cell,
+                          const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                          const unsigned int                                first,
+                          const unsigned int                                last,
+                          const std::vector<dealii::Point<dim>>            *known)
   {
-    auto                           &handler = swarm.handler();
-    std::vector<double>             values(dof_handler.get_fe().n_dofs_per_cell());
+    // Points inside the cell are evaluated together; the others one by one
+    // in the cell that holds them.
     std::vector<dealii::Point<dim>> reference;
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    std::vector<unsigned int>       inside, outside;
+    for (unsigned int i = first; i < last; ++i)
       {
-        if (!cell->is_locally_owned())
-          continue;
-        const auto range = handler.particles_in_cell(cell);
-        if (range.begin() == range.end())
-          continue;
-        reference.clear();
-        for (const auto &p : range)
-          reference.push_back(p.get_reference_location());
+        const auto xi =
+          known ? (*known)[i] : FE::VelocityShapes<dim>::reference_point(cell, x[i]);
+        if (dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
+          {
+            reference.push_back(xi);
+            inside.push_back(i);
+          }
+        else
+          outside.push_back(i);
+      }
+    if (!inside.empty())
+      {
         shapes.reinit(cell, reference);
         cell->get_dof_values(solution, values.begin(), values.end());
-        unsigned int q = 0;
-        for (auto p = range.begin(); p != range.end(); ++p, ++q)
-          action(p, shapes.velocity(q, values), shapes.velocity_gradient(q, values));
+        for (unsigned int q = 0; q < inside.size(); ++q)
+          {
+            u[inside[q]]      = shapes.velocity(q, values);
+            grad_u[inside[q]] = shapes.velocity_gradient(q, values);
+          }
+      }
+    for (const unsigned int i : outside)
+      {
+        // Walk across faces towards the point (it is at most a cell away
+        // for Courant numbers below 1); at the boundary, clamp.
+        cell_iterator      c  = cell;
+        dealii::Point<dim> xi = FE::VelocityShapes<dim>::reference_point(c, x[i]);
+        for (unsigned int hop = 0; hop < 4; ++hop)
+          {
+            if (dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
+              break;
+            unsigned int direction = 0;
+            double       worst     = 0;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const double violation = std::max(-xi[d], xi[d] - 1);
+                if (violation > worst)
+                  {
+                    worst     = violation;
+                    direction = d;
+                  }
+              }
+            const unsigned int face = 2 * direction + (xi[direction] > 1 ? 1 : 0);
+            if (c->at_boundary(face) || c->neighbor(face)->is_artificial() ||
+                c->neighbor(face)->has_children())
+              {
+                xi[direction] = std::clamp(xi[direction], 0., 1.);
+                continue;
+              }
+            c  = c->neighbor(face);
+            xi = FE::VelocityShapes<dim>::reference_point(c, x[i]);
+          }
+        for (unsigned int d = 0; d < dim; ++d)
+          xi[d] = std::clamp(xi[d], 0., 1.);
+        shapes.reinit(c, {xi});
+        c->get_dof_values(solution, values.begin(), values.end());
+        u[i]      = shapes.velocity(0, values);
+        grad_u[i] = shapes.velocity_gradient(0, values);
       }
   }
 
@@ -48,98 +93,99 @@ namespace strata::Swarm
                         const dealii::Point<dim>                         &lower,
                         const dealii::Point<dim>                         &upper)
   {
-    const auto &layout = swarm.layout();
-    // Keep points inside closed faces: a hair inside the box.
-    const auto inside = [&](dealii::Point<dim> x) {
-      for (unsigned int d = 0; d < dim; ++d)
+    auto       &handler = swarm.handler();
+    const auto &layout  = swarm.layout();
+
+    // The particles of this rank in cell order, with their cells.
+    std::vector<cell_iterator>                                                 cells;
+    std::vector<unsigned int>                                                  start{0};
+    std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> particles;
+    std::vector<dealii::Point<dim>>                                            x0, xi0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
         {
-          const double margin = 1e-10 * (upper[d] - lower[d]);
-          if (x[d] < lower[d] && !open[2 * d])
-            x[d] = lower[d] + margin;
-          if (x[d] > upper[d] && !open[2 * d + 1])
-            x[d] = upper[d] - margin;
+          const auto range = handler.particles_in_cell(cell);
+          if (range.begin() == range.end())
+            continue;
+          for (auto p = range.begin(); p != range.end(); ++p)
+            {
+              particles.push_back(p);
+              x0.push_back(p->get_location());
+              xi0.push_back(p->get_reference_location());
+            }
+          cells.push_back(cell);
+          start.push_back(particles.size());
         }
-      return x;
-    };
-    const auto origin = [&](auto &p) {
-      dealii::Point<dim> x;
-      const auto         props = p->get_properties();
-      for (unsigned int d = 0; d < dim; ++d)
-        x[d] = props[layout.origin.first + d];
-      return x;
-    };
-    const auto deform = [&](auto &p, const dealii::Tensor<2, dim> &L) {
-      if (!layout.deformation.present())
-        return;
-      auto                   props = p->get_properties();
-      dealii::Tensor<2, dim> F;
-      for (unsigned int i = 0; i < dim; ++i)
-        for (unsigned int j = 0; j < dim; ++j)
-          F[i][j] = props[layout.deformation.first + i * dim + j];
-      const dealii::Tensor<2, dim> G = F + dt * L * F;
-      for (unsigned int i = 0; i < dim; ++i)
-        for (unsigned int j = 0; j < dim; ++j)
-          props[layout.deformation.first + i * dim + j] = G[i][j];
-    };
-    const auto store = [&](auto &p, const Slot &slot, const dealii::Tensor<1, dim> &v) {
-      auto props = p->get_properties();
-      for (unsigned int d = 0; d < dim; ++d)
-        props[slot.first + d] = v[d];
+    const unsigned int n = particles.size();
+    u.resize(n);
+    grad_u.resize(n);
+
+    const auto stage = [&](const double h, const std::vector<dealii::Tensor<1, dim>> *k) {
+      x.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        x[i] = k ? x0[i] + h * (*k)[i] : x0[i];
+      for (unsigned int c = 0; c < cells.size(); ++c)
+        evaluate(cells[c], solution, start[c], start[c + 1], k ? nullptr : &xi0);
     };
 
+    std::vector<dealii::Tensor<1, dim>> step(n), k;
     switch (swarm.parameters().advection)
       {
         case AdvectionScheme::euler:
-          for_each_particle(swarm, solution, [&](auto &p, const auto &u, const auto &L) {
-            deform(p, L);
-            p->set_location(inside(p->get_location() + dt * u));
-          });
-          swarm.sort();
+          stage(0, nullptr);
+          step = u;
           break;
-
         case AdvectionScheme::rk2:
-          for_each_particle(swarm, solution, [&](auto &p, const auto &u, const auto &) {
-            const auto x = p->get_location();
-            store(p, layout.origin, x);
-            p->set_location(inside(x + 0.5 * dt * u));
-          });
-          swarm.sort();
-          for_each_particle(swarm, solution, [&](auto &p, const auto &u, const auto &L) {
-            deform(p, L);
-            p->set_location(inside(origin(p) + dt * u));
-          });
-          swarm.sort();
+          stage(0, nullptr);
+          k = u;
+          stage(0.5 * dt, &k);
+          step = u;
           break;
-
         case AdvectionScheme::rk4:
           {
-            const double stage_step[3] = {0.5 * dt, 0.5 * dt, dt};
-            const double stage_weight[3] = {1., 2., 2.};
-            for (unsigned int stage = 0; stage < 3; ++stage)
+            stage(0, nullptr);
+            k = u;
+            for (unsigned int i = 0; i < n; ++i)
+              step[i] = u[i] / 6.;
+            const double h[3] = {0.5 * dt, 0.5 * dt, dt}, w[3] = {1. / 3, 1. / 3, 1. / 6};
+            for (unsigned int s = 0; s < 3; ++s)
               {
-                for_each_particle(swarm, solution, [&](auto &p, const auto &u, const auto &) {
-                  dealii::Tensor<1, dim> sum;
-                  if (stage == 0)
-                    store(p, layout.origin, p->get_location());
-                  else
-                    for (unsigned int d = 0; d < dim; ++d)
-                      sum[d] = p->get_properties()[layout.stage_sum.first + d];
-                  store(p, layout.stage_sum, sum + stage_weight[stage] * u);
-                  p->set_location(inside(origin(p) + stage_step[stage] * u));
-                });
-                swarm.sort();
+                stage(h[s], &k);
+                k = u;
+                for (unsigned int i = 0; i < n; ++i)
+                  step[i] += w[s] * u[i];
               }
-            for_each_particle(swarm, solution, [&](auto &p, const auto &u, const auto &L) {
-              dealii::Tensor<1, dim> sum;
-              for (unsigned int d = 0; d < dim; ++d)
-                sum[d] = p->get_properties()[layout.stage_sum.first + d];
-              deform(p, L);
-              p->set_location(inside(origin(p) + dt / 6. * (sum + u)));
-            });
-            swarm.sort();
             break;
           }
       }
+
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        dealii::Point<dim> y = x0[i] + dt * step[i];
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            // Closed faces keep particles a hair inside the box.
+            const double margin = 1e-10 * (upper[d] - lower[d]);
+            if (y[d] < lower[d] && !open[2 * d])
+              y[d] = lower[d] + margin;
+            if (y[d] > upper[d] && !open[2 * d + 1])
+              y[d] = upper[d] - margin;
+          }
+        particles[i]->set_location(y);
+        if (layout.deformation.present())
+          {
+            auto                   props = particles[i]->get_properties();
+            dealii::Tensor<2, dim> F;
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = 0; b < dim; ++b)
+                F[a][b] = props[layout.deformation.first + a * dim + b];
+            const dealii::Tensor<2, dim> G = F + dt * grad_u[i] * F;
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = 0; b < dim; ++b)
+                props[layout.deformation.first + a * dim + b] = G[a][b];
+          }
+      }
+    swarm.sort();
   }
 
   template class Advector<2>;

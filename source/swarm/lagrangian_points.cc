@@ -30,6 +30,7 @@ namespace strata::Swarm
                                   const dealii::Point<dim> &upper)
   {
     particles.generate(layout);
+    integration_points->particles_changed();
     // A random layout can leave clustered cells that the weights cannot
     // integrate: the population control guarantees them from the start.
     const auto feasible = [this](const auto &cell) {
@@ -48,6 +49,7 @@ namespace strata::Swarm
     const MPI_Comm comm = particles.triangulation().get_communicator();
     dealii::Timer  timer;
     particles.take_sort_seconds();
+    integration_points->particles_changed();
     advector.advect(particles, solution, dt, lower, upper);
     const double advect = timer.wall_time();
     const double sort   = particles.take_sort_seconds();

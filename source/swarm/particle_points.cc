@@ -40,6 +40,14 @@ namespace strata::Swarm
   ParticlePoints<dim>::geometry_changed()
   {
     moments.clear();
+    fresh.clear();
+  }
+
+  template <int dim>
+  void
+  ParticlePoints<dim>::particles_changed()
+  {
+    fresh.clear();
   }
 
   template <int dim>
@@ -136,7 +144,20 @@ namespace strata::Swarm
     const double sum0 = collect(cell, nullptr);
     for (double &v : w0)
       v /= sum0;
-    return fit_weights<dim>(local, w0, exponents, cell_moments(cell), w, false);
+    const bool feasible = fit_weights<dim>(local, w0, exponents, cell_moments(cell), w, false);
+    if (feasible)
+      {
+        // Keep the weights for the assembly that follows.
+        const auto   &layout = swarm.layout();
+        const double  volume = cell->measure();
+        for (unsigned int i = 0; i < order.size(); ++i)
+          order[i]->get_properties()[layout.weight.first] = w[i] * volume;
+        const unsigned int n_cells = cell->get_triangulation().n_active_cells();
+        if (fresh.size() != n_cells)
+          fresh.assign(n_cells, 0);
+        fresh[cell->active_cell_index()] = 1;
+      }
+    return feasible;
   }
 
   template <int dim>
@@ -196,6 +217,14 @@ namespace strata::Swarm
           break;
         default:
           {
+            const unsigned int c = cell->active_cell_index();
+            if (c < fresh.size() && fresh[c])
+              {
+                // Fitted by weights_feasible() since the particles last moved.
+                for (unsigned int p = 0; p < n; ++p)
+                  points.JxW[p] = order[p]->get_properties()[layout.weight.first];
+                break;
+              }
             for (double &v : w0)
               v /= sum0;
             if (!fit_weights<dim>(local, w0, exponents, cell_moments(cell), w))

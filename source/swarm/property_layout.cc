@@ -19,10 +19,6 @@ namespace strata::Swarm
     layout.material         = layout.add("material", 1);
     layout.reference_weight = layout.add("reference_weight", 1);
     layout.weight           = layout.add("weight", 1);
-    if (parameters.advection != AdvectionScheme::euler)
-      layout.origin = layout.add("origin", dim);
-    if (parameters.advection == AdvectionScheme::rk4)
-      layout.stage_sum = layout.add("stage_sum", dim);
     if (parameters.split_stretch > 0)
       layout.deformation = layout.add("deformation", dim * dim);
     return layout;

@@ -7,7 +7,6 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 
-#include <functional>
 #include <vector>
 
 namespace strata::Swarm
@@ -16,14 +15,16 @@ namespace strata::Swarm
    * Moves the particles with the finite element velocity (method.md
    * section 4, eq. 2): forward Euler, the RK2 midpoint rule or classical
    * RK4. The velocity of every stage is evaluated where the stage point
-   * lies: after each stage the particles are sorted into their new cells
-   * (and ranks), so stage points may cross cell and rank boundaries.
+   * lies: in the particle's cell, or in the neighbouring cell (owned or
+   * ghost) that contains the stage point, found by walking across faces.
+   * The particles themselves move once, at the end of the step, and are
+   * then sorted into their new cells and ranks.
    *
-   * Particles that a stage would carry through a closed face (by the
+   * Particles that a step would carry through a closed face (by the
    * curvature of the flow) are put back just inside; only faces marked open
    * let particles leave, and those are counted as lost by the Swarm.
    * With splitting, the deformation gradient is advanced as well,
-   * F <- (I + dt L) F with L = grad u at the particle.
+   * F <- (I + dt L) F with L = grad u at the last stage point.
    */
   template <int dim>
   class Advector
@@ -42,17 +43,28 @@ namespace strata::Swarm
            const dealii::Point<dim>                         &upper);
 
   private:
-    /** Call @p action(particle, u, grad u) for every locally owned particle. */
+    using cell_iterator = typename dealii::DoFHandler<dim>::active_cell_iterator;
+
+    /**
+     * u and grad u at the points x[first..last), which start in @p cell;
+     * @p known: their unit-cell coordinates there (the particles' own), or
+     * nullptr to compute them.
+     */
     void
-    for_each_particle(
-      Swarm<dim>                                       &swarm,
-      const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-      const std::function<void(typename dealii::Particles::ParticleHandler<dim>::particle_iterator &,
-                               const dealii::Tensor<1, dim> &,
-                               const dealii::Tensor<2, dim> &)> &action);
+    evaluate(const cell_iterator                              &cell,
+             const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+             unsigned int                                      first,
+             unsigned int                                      last,
+             const std::vector<dealii::Point<dim>>            *known);
 
     const dealii::DoFHandler<dim> &dof_handler;
     FE::VelocityShapes<dim>        shapes;
     std::vector<bool>              open;
+
+    // Per particle of this rank, in cell order.
+    std::vector<dealii::Point<dim>>     x;
+    std::vector<dealii::Tensor<1, dim>> u;
+    std::vector<dealii::Tensor<2, dim>> grad_u;
+    std::vector<double>                 values;
   };
 } // namespace strata::Swarm

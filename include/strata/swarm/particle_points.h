@@ -40,12 +40,18 @@ namespace strata::Swarm
     /**
      * Whether the particles now in @p cell meet the scheme's moment
      * constraints with w >= 0 (always true for fixed, constant and gauss
-     * weights when the cell has particles).
+     * weights when the cell has particles). When they do, the weights are
+     * kept on the particles and reused by fill() until
+     * particles_changed().
      */
     bool
     weights_feasible(const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const;
 
-    /** Forget cached cell moments (after the mesh has moved). */
+    /** Forget the kept weights (after particles moved). */
+    void
+    particles_changed();
+
+    /** Forget cached cell moments and weights (after the mesh changed). */
     void
     geometry_changed();
 
@@ -92,6 +98,8 @@ namespace strata::Swarm
     const dealii::FE_Q<dim>                           geometry_fe;
     mutable dealii::FEValues<dim>                     geometry;
     mutable std::vector<std::vector<double>>          moments;
+    /** Per active cell: the particles' weight slots hold valid weights. */
+    mutable std::vector<unsigned char>                fresh;
     mutable unsigned long                             inexact = 0;
     mutable double                                    fitting_time = 0;
     mutable std::vector<dealii::Point<dim>>           fallback_centres;

@@ -25,9 +25,7 @@ namespace strata::Swarm
   /**
    * Which properties a particle carries, assembled from what the scene's
    * physics needs: always its material, reference weight and last
-   * integration weight; the starting
-   * point of an advection step for multi-stage schemes; its deformation
-   * gradient when particles may split. Later physics (stress history,
+   * integration weight; its deformation gradient when particles may split. Later physics (stress history,
    * plastic strain) adds its own slots. Nothing is stored that the scene
    * does not use.
    */
@@ -37,10 +35,6 @@ namespace strata::Swarm
     Slot reference_weight;
     /** The integration weight of the last assembly (for output). */
     Slot weight;
-    /** Position at the start of the step (RK2, RK4). */
-    Slot origin;
-    /** Weighted sum of the stage velocities (RK4). */
-    Slot stage_sum;
     /** Deformation gradient F since the particle was created (splitting). */
     Slot deformation;
 
