@@ -45,6 +45,8 @@ def main():
     ap.add_argument("--ppc", type=int, nargs="+", default=[4, 16])
     ap.add_argument("--weights", nargs="+", default=["fixed", "constant", "linear", "bilinear"])
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "figures", "driven-cavity"))
+    ap.add_argument("--work", default=os.path.join(ROOT, "output", "driven-cavity-study"),
+                    help="folder for the runs' own output")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--mpiexec", default="mpiexec")
@@ -53,7 +55,7 @@ def main():
     ap.add_argument("--no-plots", action="store_true")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    work = os.path.join(a.out, "runs")
+    work = a.work
 
     reference_dir = os.path.join(work, "reference")
     run(a.strata, a.prm, reference_dir,

@@ -14,6 +14,7 @@ namespace strata
     Scenes::BenchmarkParameters::declare_parameters(prm);
     Swarm::SwarmParameters::declare_parameters(prm);
     Stokes::SolverParameters::declare_parameters(prm);
+    Stokes::NonlinearParameters::declare_parameters(prm);
     Output::OutputParameters::declare_parameters(prm);
     Postprocess::PostprocessParameters::declare_parameters(prm);
   }
@@ -33,7 +34,25 @@ namespace strata
     scene.benchmark.parse_parameters(prm, reader);
     solver.parse_parameters(prm, reader);
     solver.resolve(element.element, reader);
+    nonlinear.parse_parameters(prm);
+
+    // Viscoelastic laws need an elastic time step before the first solve.
+    const auto &m = scene.materials;
+    if (m.any_elastic() && scene.benchmark.name == "none" && m.elastic_time_step == 0 &&
+        run.fixed_time_step == 0)
+      Core::throw_input_error(reader,
+                              "Materials/Elastic time step",
+                              "is 0 (follow the advection step), but the advection step "
+                              "comes from the Courant condition, known only after the "
+                              "first solve; elastic materials need 'Materials/Elastic "
+                              "time step' or 'Time/Fixed time step'");
+    if ((m.any_elastic() || m.any_plastic()) && scene.benchmark.name == "none" &&
+        !swarm.enabled())
+      Core::throw_input_error(reader,
+                              "Particles/Particles per cell",
+                              "is 0, but elastic and plastic materials keep their stress "
+                              "and plastic strain on particles; set it (e.g. 16)");
     output.parse_parameters(prm);
-    postprocess.parse_parameters(prm, reader);
+    postprocess.parse_parameters(prm, reader, dim);
   }
 } // namespace strata

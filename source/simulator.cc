@@ -1,16 +1,13 @@
 #include <strata/core/input_error.h>
 #include <strata/core/parameter_printer.h>
 #include <strata/fe/gauss_points.h>
-#include <strata/output/particle_writer.h>
-#include <strata/postprocess/solution_norms.h>
 #include <strata/simulator.h>
+#include <strata/stokes/history_update.h>
 
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/utilities.h>
 
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -46,6 +43,55 @@ namespace strata
       if (!problem.empty())
         Core::throw_input_error(reader, "Output directory", problem);
     }
+
+    /**
+     * The outward velocity of each face with a prescribed normal velocity
+     * (such faces move, and the mesh follows), checked to be uniform over
+     * the face.
+     */
+    template <int dim>
+    std::vector<std::function<double(double)>>
+    moving_faces(const Scenes::Scene<dim>     &scene,
+                 const Mesh::BoxParameters    &box,
+                 const Core::PrmReader        &reader)
+    {
+      const auto [lower, upper] = Mesh::box_corners<dim>(box);
+      std::vector<std::function<double(double)>> velocity(2 * dim);
+      for (unsigned int id = 0; id < 2 * dim; ++id)
+        {
+          if (scene.boundary.kind[id] != FE::BoundaryKind::normal_velocity)
+            continue;
+          const unsigned int normal = id / 2;
+          auto               f      = scene.boundary.function[id];
+          // The face centre and corners.
+          std::vector<dealii::Point<dim>> points(1, 0.5 * (lower + upper));
+          for (unsigned int c = 0; c < (1u << dim); ++c)
+            {
+              dealii::Point<dim> x;
+              for (unsigned int d = 0; d < dim; ++d)
+                x[d] = ((c >> d) & 1) ? upper[d] : lower[d];
+              points.push_back(x);
+            }
+          for (auto &x : points)
+            x[normal] = (id % 2 == 0) ? lower[normal] : upper[normal];
+          f->set_time(0);
+          const double v0 = f->value(points[0]);
+          for (const auto &x : points)
+            if (std::abs(f->value(x) - v0) > 1e-12 * (1 + std::abs(v0)))
+              Core::throw_input_error(
+                reader,
+                "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity",
+                "must be uniform over the face: a face with a prescribed normal "
+                "velocity moves, and the mesh follows it as a box (use 'velocity' "
+                "for in- or outflow through a fixed face)");
+          const dealii::Point<dim> centre = points[0];
+          velocity[id] = [f, centre](const double t) {
+            f->set_time(t);
+            return f->value(centre);
+          };
+        }
+      return velocity;
+    }
   } // namespace
 
   template <int dim>
@@ -57,8 +103,15 @@ namespace strata
     , comm(comm)
     , pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     , triangulation(comm)
-    , scene(Scenes::make_scene<dim>(parameters.scene, reader))
+    , properties(Swarm::make_property_layout(parameters.swarm,
+                                             dim,
+                                             Scenes::history_fields(parameters.scene, dim)))
+    , scene(Scenes::make_scene<dim>(parameters.scene,
+                                    reader,
+                                    parameters.swarm.enabled() ? &properties : nullptr))
     , dofs(triangulation, parameters.element.element)
+    , box(std::make_unique<Mesh::MovingBox<dim>>(parameters.scene.box,
+                                                 moving_faces(scene, parameters.scene.box, reader)))
     , statistics(parameters.run.output_directory + "/statistics.csv", comm)
     , fields(parameters.run.output_directory, comm)
     , pvd(parameters.run.output_directory + "/solution.pvd")
@@ -69,6 +122,29 @@ namespace strata
         parameters.postprocess.reference_nodal_velocity,
         reader,
         "Postprocess/Reference nodal velocity");
+    const auto &pp = parameters.postprocess;
+    if (!pp.tracer_names.empty())
+      {
+        std::vector<dealii::Point<dim>> points;
+        for (const auto &x : pp.tracer_points)
+          {
+            dealii::Point<dim> p;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                p[d] = x[d];
+                const auto &b = parameters.scene.box;
+                if (!(x[d] >= b.origin[d] && x[d] <= b.origin[d] + b.extent[d]))
+                  Core::throw_input_error(reader,
+                                          "Postprocess/Tracer points",
+                                          "has a point outside the box (coordinate " +
+                                            std::to_string(d) + " = " + std::to_string(x[d]) +
+                                            ")");
+              }
+            points.push_back(p);
+          }
+        tracers = std::make_unique<Postprocess::Tracers<dim>>(
+          pp.tracer_names, points, parameters.run.output_directory + "/tracers.csv", comm);
+      }
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       {
         std::ofstream out(parameters.run.output_directory + "/parameters.prm");
@@ -77,6 +153,14 @@ namespace strata
                "# this file repeats the run.\n\n";
         Core::print_documented_parameters(resolved, out);
       }
+  }
+
+  template <int dim>
+  double
+  Simulator<dim>::elastic_time_step() const
+  {
+    const double dte = parameters.scene.materials.elastic_time_step;
+    return dte > 0 ? dte : parameters.run.fixed_time_step;
   }
 
   template <int dim>
@@ -91,15 +175,12 @@ namespace strata
     double h_min = std::numeric_limits<double>::max();
     for (unsigned int d = 0; d < dim; ++d)
       h_min = std::min(h_min,
-                       parameters.scene.box.extent[d] /
-                         parameters.scene.box.n_cells(d));
+                       parameters.scene.box.extent[d] / parameters.scene.box.n_cells(d));
     system.pressure_scaling = scene.reference_viscosity / h_min;
     system.augmentation     = parameters.solver.augmentation;
 
     solution.reinit(dofs.owned_partitioning(), comm);
-    ghosted_solution.reinit(dofs.owned_partitioning(),
-                            dofs.relevant_partitioning(),
-                            comm);
+    ghosted_solution.reinit(dofs.owned_partitioning(), dofs.relevant_partitioning(), comm);
 
     const unsigned int n_gauss = FE::velocity_degree(dofs.element()) + 1;
     if (parameters.swarm.enabled())
@@ -107,40 +188,35 @@ namespace strata
         std::vector<bool> open(2 * dim);
         for (unsigned int id = 0; id < 2 * dim; ++id)
           open[id] = scene.boundary.kind[id] == FE::BoundaryKind::open;
-        lagrangian = std::make_unique<Swarm::LagrangianPoints<dim>>(
-          triangulation,
-          mapping,
-          dofs.dof_handler(),
-          parameters.swarm,
-          n_gauss,
-          scene.material_at,
-          open);
-        const auto [lower, upper] = Mesh::box_corners<dim>(parameters.scene.box);
-        census = lagrangian->generate(lower, upper);
+        lagrangian = std::make_unique<Swarm::LagrangianPoints<dim>>(triangulation,
+                                                                    mapping,
+                                                                    dofs.dof_handler(),
+                                                                    parameters.swarm,
+                                                                    n_gauss,
+                                                                    scene.material_at,
+                                                                    open,
+                                                                    properties,
+                                                                    scene.initial_history);
+        census = lagrangian->generate(box->lower(), box->upper());
         points = &lagrangian->points();
-        triangulation.signals.weight.connect(
-          [this](const auto &cell, const auto status) {
-            return lagrangian->cell_weight(cell, status);
-          });
+        triangulation.signals.weight.connect([this](const auto &cell, const auto status) {
+          return lagrangian->cell_weight(cell, status);
+        });
       }
     else
       {
-        gauss_points = std::make_unique<FE::GaussPoints<dim>>(mapping,
-                                                              n_gauss,
-                                                              scene.material_at);
-        points       = gauss_points.get();
+        gauss_points =
+          std::make_unique<FE::GaussPoints<dim>>(mapping, n_gauss, scene.material_at);
+        points = gauss_points.get();
       }
     assembler = std::make_unique<Stokes::StokesAssembler<dim>>(dofs, mapping);
-    solver    = std::make_unique<Stokes::StokesSolver<dim>>(dofs,
-                                                         mapping,
-                                                         parameters.solver);
+    solver = std::make_unique<Stokes::StokesSolver<dim>>(dofs, mapping, parameters.solver);
 
-    pcout << "Strata: " << dim << "D, " << FE::to_string(dofs.element())
-          << ", " << triangulation.n_global_active_cells() << " cells, "
-          << dofs.dof_handler().n_dofs() << " DoFs ("
-          << dofs.n_velocity_dofs() << " velocity, " << dofs.n_pressure_dofs()
-          << " pressure), " << dealii::Utilities::MPI::n_mpi_processes(comm)
-          << " MPI rank(s)";
+    pcout << "Strata: " << dim << "D, " << FE::to_string(dofs.element()) << ", "
+          << triangulation.n_global_active_cells() << " cells, "
+          << dofs.dof_handler().n_dofs() << " DoFs (" << dofs.n_velocity_dofs()
+          << " velocity, " << dofs.n_pressure_dofs() << " pressure), "
+          << dealii::Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)";
     if (scene.benchmark_name != "none")
       pcout << ", benchmark " << scene.benchmark_name;
     if (lagrangian)
@@ -150,42 +226,71 @@ namespace strata
   }
 
   template <int dim>
-  Stokes::SolveReport
-  Simulator<dim>::solve_stokes(const unsigned int step, const double time)
+  StepReport
+  Simulator<dim>::solve(const unsigned int step, const double time)
   {
     dofs.make_constraints(scene.boundary, mapping, time);
 
     Stokes::AssemblyInputs<dim> in;
-    in.points           = points;
-    in.material         = scene.material_model.get();
-    in.gravity          = scene.gravity;
-    in.averaging        = parameters.scene.materials.averaging;
-    in.time             = time;
-    in.current_solution = &ghosted_solution;
-    dealii::Timer assembly_timer;
-    if (lagrangian)
-      lagrangian->points().reset_counters();
-    assembler->assemble(in, system, &cell_fields);
-    assembly_seconds = assembly_timer.wall_time();
-    report_fallback_cells(step);
+    in.points            = points;
+    in.material          = scene.material_model.get();
+    in.gravity           = scene.gravity;
+    in.averaging         = parameters.scene.materials.averaging;
+    in.time              = time;
+    in.current_solution  = &ghosted_solution;
+    in.elastic_time_step = elastic_time_step();
 
-    const auto report = solver->solve(system,
-                                      !scene.boundary.has_open_boundary(),
-                                      solution);
-    ghosted_solution = solution;
+    const bool         nonlinear = scene.material_model->is_nonlinear();
+    const unsigned int max_iterations =
+      nonlinear ? parameters.nonlinear.max_iterations : 1;
+    const bool null_space =
+      !scene.boundary.has_open_boundary() && !scene.material_model->is_compressible();
 
-    if (!std::isfinite(report.relative_residual))
-      throw Core::RunError("the Stokes solution of step " +
-                           std::to_string(step) +
-                           " contains NaN or Inf values; check the material "
-                           "properties and boundary conditions");
-    if (report.removed_inconsistency > 1e-6)
-      pcout << "Warning: the prescribed boundary velocities have a net "
-               "flux through the closed box ("
-            << report.removed_inconsistency
-            << " of the continuity right-hand side); incompressible flow "
-               "cannot satisfy them and the solver used the nearest "
-               "consistent data. Open a boundary or balance the fluxes."
+    StepReport report;
+    assembly_seconds = 0;
+    for (unsigned int iteration = 1; iteration <= max_iterations; ++iteration)
+      {
+        dealii::Timer assembly_timer;
+        if (lagrangian)
+          lagrangian->points().reset_counters();
+        assembler->assemble(in, system, &cell_fields);
+        assembly_seconds += assembly_timer.wall_time();
+        report_fallback_cells(step);
+
+        const dealii::TrilinosWrappers::MPI::Vector previous = solution.block(0);
+        report.linear = solver->solve(system, null_space, solution);
+        report.outer_total += report.linear.outer_iterations;
+        report.inner_total += report.linear.inner_iterations;
+        ghosted_solution = solution;
+
+        if (!std::isfinite(report.linear.relative_residual))
+          throw Core::RunError("the Stokes solution of step " + std::to_string(step) +
+                               " contains NaN or Inf values; check the material "
+                               "properties and boundary conditions");
+        if (!nonlinear)
+          break;
+
+        dealii::TrilinosWrappers::MPI::Vector change = solution.block(0);
+        change -= previous;
+        const double norm      = solution.block(0).l2_norm();
+        report.nonlinear_change = norm > 0 ? change.l2_norm() / norm : 0.;
+        report.nonlinear_iterations = iteration;
+        std::ostringstream h;
+        h.precision(3);
+        h << (report.nonlinear_history.empty() ? "" : ";") << report.nonlinear_change;
+        report.nonlinear_history += h.str();
+        report.nonlinear_converged = report.nonlinear_change < parameters.nonlinear.tolerance;
+        if (report.nonlinear_converged)
+          break;
+      }
+
+    if (report.linear.removed_inconsistency > 1e-6)
+      pcout << "Warning: the prescribed boundary velocities have a net flux through "
+               "the closed box ("
+            << report.linear.removed_inconsistency
+            << " of the continuity right-hand side); incompressible flow cannot satisfy "
+               "them and the solver used the nearest consistent data. Open a boundary, "
+               "balance the fluxes, or give a material a bulk viscosity."
             << std::endl;
     return report;
   }
@@ -195,11 +300,14 @@ namespace strata
   Simulator<dim>::time_step(const double time) const
   {
     const auto &run = parameters.run;
-    double      dt  = run.fixed_time_step > 0 ?
-                        run.fixed_time_step :
-                        run.courant_number * last_crossing_time;
+    double      dt =
+      run.fixed_time_step > 0 ? run.fixed_time_step : run.courant_number * last_crossing_time;
     if (run.max_time_step > 0)
       dt = std::min(dt, run.max_time_step);
+    // The stored elastic stress advances by dt/dte of an elastic step
+    // (eq. 30): the advection step never exceeds dte.
+    if (parameters.scene.materials.any_elastic() && elastic_time_step() > 0)
+      dt = std::min(dt, elastic_time_step());
     if (run.end_time > 0)
       dt = std::min(dt, run.end_time - time);
     if (!std::isfinite(dt))
@@ -209,101 +317,63 @@ namespace strata
 
   template <int dim>
   void
-  Simulator<dim>::postprocess(const unsigned int         step,
-                              const double               time,
-                              const double               dt,
-                              const Stokes::SolveReport &report,
-                              const bool                 write_fields)
+  Simulator<dim>::advance(const unsigned int step, const double time, const double dt)
   {
-    const auto velocity =
-      Postprocess::velocity_statistics(dofs, mapping, ghosted_solution);
-    last_crossing_time = velocity.min_crossing_time;
-
-    statistics.set("step", step);
-    statistics.set("time", time);
-    statistics.set("dt", dt);
-    statistics.set("dofs", static_cast<double>(dofs.dof_handler().n_dofs()));
-    statistics.set("outer_iterations", report.outer_iterations);
-    statistics.set("inner_iterations", report.inner_iterations);
-    statistics.set("residual", report.relative_residual);
-    statistics.set("converged", report.converged ? 1. : 0.);
-    statistics.set("vrms", velocity.vrms);
-    statistics.set("max_velocity", velocity.max_speed);
-    if (lagrangian)
+    if (tracers)
+      tracers->advance(dofs.dof_handler(), mapping, ghosted_solution, dt);
+    if (!lagrangian)
       {
-        statistics.set("particles", static_cast<double>(census.n_particles));
-        statistics.set("particles_min_per_cell", census.min_per_cell);
-        statistics.set("particles_mean_per_cell", census.mean_per_cell);
-        statistics.set("particles_max_per_cell", census.max_per_cell);
-        statistics.set("particles_added", static_cast<double>(census.added));
-        statistics.set("particles_split", static_cast<double>(census.split));
-        statistics.set("particles_removed", static_cast<double>(census.removed));
-        statistics.set("particles_lost", static_cast<double>(census.lost));
-        statistics.set("particles_from_layout",
-                       static_cast<double>(census.from_layout));
-        statistics.set("particle_advect_seconds", census.advect_seconds);
-        statistics.set("particle_sort_seconds", census.sort_seconds);
-        statistics.set("particle_control_seconds", census.control_seconds);
-        statistics.set("particle_weights_seconds",
-                       dealii::Utilities::MPI::max(lagrangian->points().fit_seconds(), comm));
-        statistics.set("cells_inexact_weights",
-                       static_cast<double>(dealii::Utilities::MPI::sum(
-                         lagrangian->points().n_inexact_cells(), comm)));
+        if (box->moves())
+          {
+            const auto [lower, upper] = box->next(time, dt);
+            box->move_to(triangulation, lower, upper);
+            assembler->geometry_changed();
+            static_cast<FE::GaussPoints<dim> &>(*gauss_points).geometry_changed();
+          }
+        return;
       }
-    if (reference_velocity)
-      statistics.set("velocity_error",
-                     reference_velocity->error(dofs, mapping, ghosted_solution));
-    if (step == 0 && parameters.postprocess.write_nodal_velocity)
-      Postprocess::write_nodal_velocity(dofs,
-                                        mapping,
-                                        ghosted_solution,
-                                        parameters.run.output_directory +
-                                          "/nodal_velocity.csv");
-    if (scene.exact_solution)
-      {
-        const auto e = Postprocess::error_norms(dofs,
-                                                mapping,
-                                                ghosted_solution,
-                                                *scene.exact_solution);
-        statistics.set("u_L1", e.u_L1);
-        statistics.set("u_L2", e.u_L2);
-        statistics.set("p_L1", e.p_L1);
-        statistics.set("p_L2", e.p_L2);
-      }
-    if (step == 0)
-      statistics.set("setup_seconds", setup_seconds);
-    statistics.set("assembly_seconds", assembly_seconds);
-    statistics.set("preconditioner_seconds", report.setup_seconds);
-    statistics.set("solve_seconds", report.solve_seconds);
-    statistics.set("wall_seconds", wall_clock.wall_time());
-    dealii::Utilities::System::MemoryStats memory;
-    dealii::Utilities::System::get_memory_stats(memory);
-    statistics.set("peak_memory_MB",
-                   dealii::Utilities::MPI::max(memory.VmHWM / 1024., comm));
-    statistics.write_row();
+    Stokes::update_particle_history(dofs,
+                                    ghosted_solution,
+                                    lagrangian->swarm(),
+                                    *scene.material_model,
+                                    time,
+                                    dt,
+                                    elastic_time_step());
+    const auto [lower, upper] = box->next(time, dt);
+    std::function<void()> move_mesh;
+    if (box->moves())
+      move_mesh = [&, lower = lower, upper = upper]() {
+        box->move_to(triangulation, lower, upper);
+      };
+    census = lagrangian->move(ghosted_solution, dt, lower, upper, move_mesh);
+    if (box->moves())
+      assembler->geometry_changed();
 
-    if (write_fields && parameters.output.write_fields)
-      {
-        const std::string &dir = parameters.run.output_directory;
-        pvd.add(time, 0, fields.write(step, time, dofs, mapping, ghosted_solution, cell_fields));
-        if (lagrangian)
-          pvd.add(time,
-                  1,
-                  Output::write_particles(lagrangian->swarm(), dir, step, time, comm));
-        if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-          pvd.write();
-      }
+    const unsigned int interval = parameters.swarm.repartition_interval;
+    if (interval > 0 && (step + 1) % interval == 0)
+      repartition(time + dt);
+  }
 
-    std::ostringstream line;
-    line << "step " << std::setw(4) << step << "  t " << std::setw(10)
-         << std::setprecision(4) << time << "  dt " << std::setw(10) << dt
-         << "  solver " << std::setw(3) << report.outer_iterations << " ("
-         << report.inner_iterations << " inner, residual "
-         << std::setprecision(2) << std::scientific << report.relative_residual
-         << std::defaultfloat << ")  vrms " << std::setprecision(5)
-         << velocity.vrms << "  wall " << std::fixed << std::setprecision(1)
-         << wall_clock.wall_time() << " s" << std::defaultfloat;
-    pcout << line.str() << std::endl;
+  template <int dim>
+  void
+  Simulator<dim>::repartition(const double time)
+  {
+    if (dealii::Utilities::MPI::n_mpi_processes(comm) == 1)
+      return;
+    auto &handler = lagrangian->swarm().handler();
+    handler.prepare_for_coarsening_and_refinement();
+    // The coarse-mesh vertices moved with the rest, so the cells p4est
+    // rebuilds are already in the moved geometry.
+    triangulation.repartition();
+    handler.unpack_after_coarsening_and_refinement();
+
+    dofs.distribute();
+    dofs.make_constraints(scene.boundary, mapping, time);
+    system.reinit(dofs, comm);
+    solution.reinit(dofs.owned_partitioning(), comm);
+    ghosted_solution.reinit(dofs.owned_partitioning(), dofs.relevant_partitioning(), comm);
+    lagrangian->points().geometry_changed();
+    assembler->geometry_changed();
   }
 
   template <int dim>
@@ -318,38 +388,43 @@ namespace strata
     unsigned int step = 0;
     while (true)
       {
-        const auto report = solve_stokes(step, time);
+        const StepReport report = solve(step, time);
 
-        // Decide whether this is the last step before writing it.
         const bool steps_done = run.max_steps > 0 && step >= run.max_steps;
-        const bool time_done  = run.end_time > 0 ?
-                                  time >= run.end_time * (1 - 1e-12) :
-                                  run.max_steps == 0;
-        const bool last = steps_done || time_done;
+        const bool time_done =
+          run.end_time > 0 ? time >= run.end_time * (1 - 1e-12) : run.max_steps == 0;
+        const bool last   = steps_done || time_done;
+        const bool failed = !report.linear.converged || !report.nonlinear_converged;
 
         // Always write a step whose solve failed, so that it can be seen.
-        postprocess(step,
-                    time,
-                    dt,
-                    report,
-                    last || !report.converged ||
-                      step % parameters.output.interval == 0);
+        postprocess(step, time, dt, report,
+                    last || failed || step % parameters.output.interval == 0);
 
-        if (!report.converged)
+        if (!report.linear.converged)
           {
             std::ostringstream message;
             message << "the Stokes solve of step " << step << " (t = " << time
-                    << ") did not converge: " << report.outer_iterations
-                    << " iterations, relative residual "
-                    << report.relative_residual << " (tolerance "
-                    << parameters.solver.tolerance
-                    << "). Raise 'Stokes solver/Maximum iterations', check "
-                       "the viscosity contrast (try 'Materials/Viscosity "
-                       "averaging = harmonic'), or set 'Stokes solver/On "
-                       "nonconvergence = warn'";
+                    << ") did not converge: " << report.linear.outer_iterations
+                    << " iterations, relative residual " << report.linear.relative_residual
+                    << " (tolerance " << parameters.solver.tolerance
+                    << "). Raise 'Stokes solver/Maximum iterations', check the viscosity "
+                       "contrast (try 'Materials/Viscosity averaging = harmonic'), or set "
+                       "'Stokes solver/On nonconvergence = warn'";
             if (parameters.solver.stop_on_failure)
-              throw Core::RunError(message.str() +
-                                   ". The output of this step was written.");
+              throw Core::RunError(message.str() + ". The output of this step was written.");
+            pcout << "Warning: " << message.str() << std::endl;
+          }
+        if (!report.nonlinear_converged)
+          {
+            std::ostringstream message;
+            message << "the nonlinear iterations of step " << step << " (t = " << time
+                    << ") did not converge: velocity change " << report.nonlinear_change
+                    << " after " << report.nonlinear_iterations << " iterations (tolerance "
+                    << parameters.nonlinear.tolerance << "; history " << report.nonlinear_history
+                    << "). Raise 'Nonlinear solver/Maximum iterations', shorten the time "
+                       "step, or set 'Nonlinear solver/On nonconvergence = warn'";
+            if (parameters.nonlinear.stop_on_failure)
+              throw Core::RunError(message.str() + ". The output of this step was written.");
             pcout << "Warning: " << message.str() << std::endl;
           }
         if (last)
@@ -357,72 +432,16 @@ namespace strata
 
         // The step size needs this step's velocity (set by postprocess).
         dt = time_step(time);
-        if (lagrangian)
-          {
-            const auto [lower, upper] = Mesh::box_corners<dim>(parameters.scene.box);
-            census = lagrangian->move(ghosted_solution, dt, lower, upper);
-            const unsigned int interval = parameters.swarm.repartition_interval;
-            if (interval > 0 && (step + 1) % interval == 0)
-              repartition(time + dt);
-          }
         if (dt <= 0 && run.end_time > 0)
           throw Core::RunError("the time step at step " + std::to_string(step) +
-                               " is zero (nothing moves and no 'Fixed time "
-                               "step' is set), so 'End time' cannot be reached");
+                               " is zero (nothing moves and no 'Fixed time step' is set), "
+                               "so 'End time' cannot be reached");
+        advance(step, time, dt);
         time += dt;
         ++step;
       }
     pcout << "Output in " << run.output_directory
           << "/ (statistics.csv, solution.pvd, parameters.prm)" << std::endl;
-  }
-
-  template <int dim>
-  void
-  Simulator<dim>::repartition(const double time)
-  {
-    if (dealii::Utilities::MPI::n_mpi_processes(comm) == 1)
-      return;
-    auto &handler = lagrangian->swarm().handler();
-    handler.prepare_for_coarsening_and_refinement();
-    triangulation.repartition();
-    handler.unpack_after_coarsening_and_refinement();
-
-    dofs.distribute();
-    dofs.make_constraints(scene.boundary, mapping, time);
-    system.reinit(dofs, comm);
-    solution.reinit(dofs.owned_partitioning(), comm);
-    ghosted_solution.reinit(dofs.owned_partitioning(),
-                            dofs.relevant_partitioning(),
-                            comm);
-    lagrangian->points().geometry_changed();
-  }
-
-  template <int dim>
-  void
-  Simulator<dim>::report_fallback_cells(const unsigned int step) const
-  {
-    if (!lagrangian)
-      return;
-    const auto  &local = lagrangian->points().fallback_cells();
-    const auto   n     = dealii::Utilities::MPI::sum(local.size(), comm);
-    if (n == 0)
-      return;
-    const auto firsts = dealii::Utilities::MPI::all_gather(
-      comm, local.empty() ? std::vector<dealii::Point<dim>>() :
-                            std::vector<dealii::Point<dim>>{local.front()});
-    for (const auto &f : firsts)
-      if (!f.empty())
-        {
-          pcout << "Warning: step " << step << ": " << n
-                << " cell(s) had no particles at assembly (the first centred "
-                   "at "
-                << f.front()
-                << "); they were integrated with Gauss points and the initial "
-                   "material layout. Raise 'Particles/Minimum particles per "
-                   "cell' or lower the Courant number."
-                << std::endl;
-          break;
-        }
   }
 
   template class Simulator<2>;

@@ -142,7 +142,8 @@ strata_script_test(particles/hydrostatic_q2 LABELS "particles;fast"
 strata_script_test(particles/driven_cavity_short LABELS "particles;fast"
   SCRIPT ../../contrib/driven_cavity_study.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
   --cells 24 --steps 100 --ppc 4 --weights fixed linear --jobs 1 --no-plots
-  --out ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short --check 1.1)
+  --out ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short
+  --work ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short/runs --check 1.1)
 # Particles leave through an open outlet and are refilled at the inlet; no
 # cell ever drops below the minimum.
 strata_script_test(particles/channel_census_np2 NP 2 LABELS "particles;fast"
@@ -160,3 +161,26 @@ strata_script_test(particles/ranks_agree NP 2 LABELS "particles;fast"
   --exact particles particles_added particles_removed particles_split
           particles_min_per_cell particles_max_per_cell
   --close vrms time --tolerance 1e-6)
+
+# Viscoelasticity with the stress on particles (issue: rheology).
+set(_mx ${STRATA_PRM}/maxwell-buildup.prm)
+strata_script_test(rheology/maxwell_buildup_exponential LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --max-error 1e-8)
+strata_script_test(rheology/maxwell_buildup_paper_order LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme paper --dt 0.05 0.025 0.01 --order 1 --order-tolerance 0.15)
+strata_script_test(rheology/maxwell_buildup_yield LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --yield-stress 1e-3 --max-error 1e-8)
+strata_script_test(rheology/maxwell_relaxation_exponential LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --mode relax --scheme exponential --dt 0.05 --max-error 1e-8)
+strata_script_test(rheology/maxwell_relaxation_paper_order LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --mode relax --scheme paper --dt 0.05 0.025 --order 1 --order-tolerance 0.15)
+strata_script_test(rheology/maxwell_buildup_np2 NP 2 LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --max-error 1e-8
+  --set "Geometry/Global refinement=3")
+# The Jaumann rate: a pre-stressed body in rigid rotation.
+strata_script_test(rheology/jaumann_rotation_exponential LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/jaumann-rotation.prm --mode rotation --alpha 1e6
+  --scheme exponential --dt 0.06283185307179587 --max-error 1e-5)
+strata_script_test(rheology/jaumann_rotation_paper_order LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/jaumann-rotation.prm --mode rotation --alpha 1e6
+  --scheme paper --dt 0.06283185307179587 0.031415926535897934 --order 1 --order-tolerance 0.2)

@@ -4,8 +4,9 @@
 #include <strata/core/run_parameters.h>
 #include <strata/fe/stokes_element.h>
 #include <strata/output/output_parameters.h>
-#include <strata/postprocess/nodal_velocity.h>
+#include <strata/postprocess/postprocess_parameters.h>
 #include <strata/scenes/scene.h>
+#include <strata/stokes/nonlinear_parameters.h>
 #include <strata/stokes/solver_parameters.h>
 #include <strata/swarm/swarm_parameters.h>
 
@@ -24,6 +25,7 @@ namespace strata
     Scenes::SceneParameters   scene;
     Swarm::SwarmParameters    swarm;
     Stokes::SolverParameters  solver;
+    Stokes::NonlinearParameters nonlinear;
     Output::OutputParameters  output;
     Postprocess::PostprocessParameters postprocess;
 

@@ -3,16 +3,19 @@
 #include <strata/core/prm_reader.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
+#include <strata/mesh/moving_box.h>
 #include <strata/output/field_writer.h>
 #include <strata/output/pvd_series.h>
 #include <strata/output/statistics_table.h>
 #include <strata/parameters.h>
 #include <strata/postprocess/nodal_velocity.h>
+#include <strata/postprocess/tracers.h>
 #include <strata/scenes/scene.h>
 #include <strata/stokes/stokes_assembler.h>
 #include <strata/stokes/stokes_solver.h>
 #include <strata/stokes/stokes_system.h>
 #include <strata/swarm/lagrangian_points.h>
+#include <strata/swarm/property_layout.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
@@ -20,15 +23,30 @@
 #include <deal.II/fe/mapping_q1.h>
 
 #include <memory>
+#include <string>
 
 namespace strata
 {
+  /** What the Stokes solve of one step did, Picard iterations included. */
+  struct StepReport
+  {
+    Stokes::SolveReport linear;       // of the last iteration
+    unsigned int        outer_total   = 0;
+    unsigned int        inner_total   = 0;
+    unsigned int        nonlinear_iterations = 1;
+    double              nonlinear_change     = 0;
+    std::string         nonlinear_history;
+    bool                nonlinear_converged = true;
+  };
+
   /**
    * The thin orchestrator of a run: it owns the modules, calls them in the
    * order of a time step and passes each only what it needs.
    *
-   * A step: boundary constraints at t, assembly at the integration points,
-   * Stokes solve, statistics, output, time step.
+   * A step: constraints at t, assembly at the integration points and Stokes
+   * solve (repeated for nonlinear laws), statistics and output, the time
+   * step, the history of the particles, particle motion with the mesh
+   * following moving faces.
    */
   template <int dim>
   class Simulator
@@ -43,25 +61,25 @@ namespace strata
     run();
 
   private:
-    /** Mesh, DoFs, matrices and integration points. */
     void
     setup();
 
-    /** Assemble and solve at @p time; stops the run on failure if asked. */
-    Stokes::SolveReport
-    solve_stokes(unsigned int step, double time);
+    /** Assemble and solve at @p time (Picard iterations if nonlinear). */
+    StepReport
+    solve(unsigned int step, double time);
 
     /** Statistics row, progress line and (when due) field output. */
     void
-    postprocess(unsigned int               step,
-                double                     time,
-                double                     dt,
-                const Stokes::SolveReport &report,
-                bool                       write_fields);
+    postprocess(unsigned int step, double time, double dt, const StepReport &report,
+                bool write_fields);
 
     /** The next time step from the Courant condition or the fixed step. */
     double
     time_step(double time) const;
+
+    /** Advance the particles' history, move them (and the mesh) by dt. */
+    void
+    advance(unsigned int step, double time, double dt);
 
     /** Rebalance cells and particles over the ranks; rebuild the DoFs. */
     void
@@ -71,6 +89,10 @@ namespace strata
     void
     report_fallback_cells(unsigned int step) const;
 
+    /** The elastic time step dte. */
+    double
+    elastic_time_step() const;
+
     const Parameters          &parameters;
     MPI_Comm                   comm;
     dealii::ConditionalOStream pcout;
@@ -78,23 +100,25 @@ namespace strata
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;
     const dealii::MappingQ1<dim>                       mapping;
+    const Swarm::PropertyLayout                        properties;
     Scenes::Scene<dim>                                 scene;
     FE::StokesDofs<dim>                                dofs;
     Stokes::StokesSystem<dim>                          system;
+    std::unique_ptr<Mesh::MovingBox<dim>>              box;
     std::unique_ptr<FE::IntegrationPointSource<dim>>   gauss_points;
     std::unique_ptr<Swarm::LagrangianPoints<dim>>      lagrangian;
     /** gauss_points, or the particles of lagrangian. */
     FE::IntegrationPointSource<dim>                   *points = nullptr;
-    Swarm::Census                                      census;
-    std::unique_ptr<Postprocess::ReferenceVelocity<dim>> reference_velocity;
     std::unique_ptr<Stokes::StokesAssembler<dim>>      assembler;
     std::unique_ptr<Stokes::StokesSolver<dim>>         solver;
     dealii::TrilinosWrappers::MPI::BlockVector         solution, ghosted_solution;
     Stokes::CellMaterialFields                         cell_fields;
+    Swarm::Census                                      census;
+    std::unique_ptr<Postprocess::ReferenceVelocity<dim>> reference_velocity;
+    std::unique_ptr<Postprocess::Tracers<dim>>           tracers;
     Output::StatisticsTable                            statistics;
     Output::FieldWriter<dim>                           fields;
     Output::PvdSeries                                  pvd;
-    double                                             last_crossing_time = 0;
-    double setup_seconds = 0, assembly_seconds = 0;
+    double last_crossing_time = 0, setup_seconds = 0, assembly_seconds = 0;
   };
 } // namespace strata

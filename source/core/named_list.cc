@@ -66,6 +66,50 @@ namespace strata::Core
     return value;
   }
 
+  std::vector<std::string>
+  parse_material_words(const std::string              &text,
+                       const std::vector<std::string> &names,
+                       const PrmReader                &reader,
+                       const std::string              &path,
+                       const std::string              &fallback)
+  {
+    const std::vector<std::string> items = split_list(text);
+    if (items.empty())
+      return std::vector<std::string>(names.size(), fallback);
+    const bool named = std::any_of(items.begin(), items.end(), [](auto &s) {
+      return s.find(':') != std::string::npos;
+    });
+    if (!named)
+      {
+        if (items.size() == 1)
+          return std::vector<std::string>(names.size(), items[0]);
+        if (items.size() != names.size())
+          throw_input_error(reader,
+                            path,
+                            "has " + std::to_string(items.size()) + " entries for " +
+                              std::to_string(names.size()) +
+                              " materials; give one, one per material, or "
+                              "'name: value' entries");
+        return items;
+      }
+    std::vector<std::string> words(names.size(), fallback);
+    for (const auto &item : items)
+      {
+        const auto colon = item.find(':');
+        if (colon == std::string::npos)
+          throw_input_error(reader, path,
+                            "mixes named and unnamed entries ('" + item + "')");
+        const std::string name = trim(item.substr(0, colon));
+        const auto        it   = std::find(names.begin(), names.end(), name);
+        if (it == names.end())
+          throw_input_error(reader, path,
+                            "names an unknown material '" + name + "'" +
+                              did_you_mean(name, names));
+        words[it - names.begin()] = trim(item.substr(colon + 1));
+      }
+    return words;
+  }
+
   std::vector<double>
   parse_material_values(const std::string              &text,
                         const std::vector<std::string> &names,

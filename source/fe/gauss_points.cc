@@ -7,14 +7,22 @@ namespace strata::FE
     const dealii::Mapping<dim>                              &mapping,
     const unsigned int                                       n_points_1d,
     std::function<unsigned int(const dealii::Point<dim> &)> material_at)
-    : quadrature(n_points_1d)
+    : mapping(mapping)
+    , quadrature(n_points_1d)
     , geometry_fe(1)
-    , geometry(mapping,
-               geometry_fe,
-               quadrature,
-               dealii::update_quadrature_points | dealii::update_JxW_values)
     , material_at(std::move(material_at))
-  {}
+  {
+    geometry_changed();
+  }
+
+  template <int dim>
+  void
+  GaussPoints<dim>::geometry_changed()
+  {
+    geometry = std::make_unique<dealii::FEValues<dim>>(
+      mapping, geometry_fe, quadrature,
+      dealii::update_quadrature_points | dealii::update_JxW_values);
+  }
 
   template <int dim>
   void
@@ -22,14 +30,14 @@ namespace strata::FE
     const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
     CellIntegrationPoints<dim> &points) const
   {
-    geometry.reinit(cell);
+    geometry->reinit(cell);
     const unsigned int n = quadrature.size();
     points.resize(n);
     for (unsigned int q = 0; q < n; ++q)
       {
         points.reference[q] = quadrature.point(q);
-        points.position[q]  = geometry.quadrature_point(q);
-        points.JxW[q]       = geometry.JxW(q);
+        points.position[q]  = geometry->quadrature_point(q);
+        points.JxW[q]       = geometry->JxW(q);
         points.material[q]  = material_at(points.position[q]);
       }
   }

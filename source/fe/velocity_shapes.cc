@@ -6,6 +6,24 @@
 
 namespace strata::FE
 {
+  namespace
+  {
+    /** Whether the cell is a box with faces normal to the axes. */
+    template <int dim>
+    bool
+    is_axis_aligned_box(const typename dealii::Triangulation<dim>::cell_iterator &cell)
+    {
+      const auto  &a   = cell->vertex(0);
+      const auto  &b   = cell->vertex((1u << dim) - 1);
+      const double tol = 1e-12 * (b - a).norm();
+      for (unsigned int v = 1; v < (1u << dim) - 1; ++v)
+        for (unsigned int d = 0; d < dim; ++d)
+          if (std::abs(cell->vertex(v)[d] - (((v >> d) & 1) ? b[d] : a[d])) > tol)
+            return false;
+      return true;
+    }
+  } // namespace
+
   template <int dim>
   VelocityShapes<dim>::VelocityShapes(const dealii::FiniteElement<dim> &fe)
   {
@@ -59,6 +77,15 @@ namespace strata::FE
 
     const unsigned int n1 = nodes.size();
     std::vector<double> L(dim * n1), dL(dim * n1);
+    const bool          box = is_axis_aligned_box<dim>(cell);
+    dealii::Tensor<1, dim> box_extent;
+    double                 box_det = 1;
+    if (box)
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          box_extent[d] = X[n_vertices - 1][d] - X[0][d];
+          box_det *= box_extent[d];
+        }
 
     for (unsigned int q = 0; q < n_q; ++q)
       {
@@ -82,6 +109,33 @@ namespace strata::FE
               L[d * n1 + j]  = value;
               dL[d * n1 + j] = derivative;
             }
+
+        if (box)
+          {
+            // A box: the map is x = X_0 + diag(extent) xi.
+            for (unsigned int d = 0; d < dim; ++d)
+              positions[q][d] = X[0][d] + box_extent[d] * xi[d];
+            det_J[q] = box_det;
+            for (unsigned int s = 0; s < n_s; ++s)
+              {
+                double                 value = 1;
+                dealii::Tensor<1, dim> g;
+                for (unsigned int d = 0; d < dim; ++d)
+                  g[d] = 1;
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    const unsigned int j = index[s][d];
+                    value *= L[d * n1 + j];
+                    for (unsigned int e = 0; e < dim; ++e)
+                      g[e] *= (e == d) ? dL[d * n1 + j] : L[d * n1 + j];
+                  }
+                for (unsigned int d = 0; d < dim; ++d)
+                  g[d] /= box_extent[d];
+                values[q * n_s + s]    = value;
+                gradients[q * n_s + s] = g;
+              }
+            continue;
+          }
 
         // The multilinear geometry: x(xi) and its Jacobian.
         dealii::Tensor<2, dim> J;
@@ -138,6 +192,13 @@ namespace strata::FE
   {
     constexpr unsigned int n_vertices = 1u << dim;
     dealii::Point<dim>     xi;
+    if (is_axis_aligned_box<dim>(cell))
+      {
+        const auto &a = cell->vertex(0), &b = cell->vertex(n_vertices - 1);
+        for (unsigned int d = 0; d < dim; ++d)
+          xi[d] = (x[d] - a[d]) / (b[d] - a[d]);
+        return xi;
+      }
     for (unsigned int d = 0; d < dim; ++d)
       xi[d] = 0.5;
     // For a parallelogram (parallelepiped) the map is affine: one Newton

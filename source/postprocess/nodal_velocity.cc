@@ -65,38 +65,6 @@ namespace strata::Postprocess
     }
   } // namespace
 
-  void
-  PostprocessParameters::declare_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Postprocess");
-    prm.declare_entry("Write nodal velocity",
-                      "false",
-                      dealii::Patterns::Bool(),
-                      "Write nodal_velocity.csv into the output folder at the "
-                      "first step: the velocity at every velocity node "
-                      "(m/s), to be the reference of other runs.");
-    prm.declare_entry("Reference nodal velocity",
-                      "",
-                      dealii::Patterns::Anything(),
-                      "A nodal_velocity.csv of another run whose mesh contains "
-                      "every velocity node of this one (e.g. four times finer). "
-                      "Every step, statistics.csv then gets velocity_error = "
-                      "sqrt(sum |V - v|^2 / sum |V|^2) over the nodes "
-                      "(Moresi et al. 2003, eq. 16). Relative to the working "
-                      "directory.");
-    prm.leave_subsection();
-  }
-
-  void
-  PostprocessParameters::parse_parameters(dealii::ParameterHandler &prm,
-                                          const Core::PrmReader &)
-  {
-    prm.enter_subsection("Postprocess");
-    write_nodal_velocity     = prm.get_bool("Write nodal velocity");
-    reference_nodal_velocity = prm.get("Reference nodal velocity");
-    prm.leave_subsection();
-  }
-
   template <int dim>
   void
   write_nodal_velocity(const FE::StokesDofs<dim>                        &dofs,

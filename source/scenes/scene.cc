@@ -1,6 +1,8 @@
 #include <strata/core/input_error.h>
-#include <strata/rheology/constant_materials.h>
+#include <strata/rheology/composite_materials.h>
 #include <strata/scenes/scene.h>
+
+#include <strata/core/named_list.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,9 +35,27 @@ namespace strata::Scenes
     }
   } // namespace
 
+  std::vector<std::pair<std::string, unsigned int>>
+  history_fields(const SceneParameters &p, const unsigned int dim)
+  {
+    std::vector<std::pair<std::string, unsigned int>> fields;
+    if (p.benchmark.name != "none")
+      return fields;
+    if (p.materials.any_elastic())
+      fields.emplace_back("stress", dim * (dim + 1) / 2);
+    if (p.materials.any_plastic())
+      {
+        fields.emplace_back("plastic_strain", 1);
+        fields.emplace_back("yielding", 1);
+      }
+    return fields;
+  }
+
   template <int dim>
   Scene<dim>
-  make_scene(const SceneParameters &p, const Core::PrmReader &reader)
+  make_scene(const SceneParameters       &p,
+             const Core::PrmReader       &reader,
+             const Swarm::PropertyLayout *properties)
   {
     Scene<dim> scene;
     const auto [lower, upper] = Mesh::box_corners<dim>(p.box);
@@ -69,8 +89,53 @@ namespace strata::Scenes
 
     const auto &m        = p.materials;
     scene.material_names = m.names;
-    scene.material_model =
-      std::make_unique<Rheology::ConstantMaterials<dim>>(m.density, m.viscosity);
+    Rheology::HistorySlots slots;
+    if (properties)
+      {
+        slots.stress         = properties->find("stress").first;
+        slots.plastic_strain = properties->find("plastic_strain").first;
+        slots.yielding       = properties->find("yielding").first;
+      }
+    if ((m.any_elastic() || m.any_plastic()) && properties == nullptr)
+      Core::throw_input_error(reader,
+                              "Materials/Rheology",
+                              "names elastic or plastic materials, whose stress history "
+                              "lives on particles; set 'Particles/Particles per cell'");
+    scene.material_model = std::make_unique<Rheology::CompositeMaterials<dim>>(m, slots);
+
+    if (!m.initial_stress.empty())
+      {
+        if (!m.any_elastic())
+          Core::throw_input_error(reader,
+                                  "Materials/Initial stress",
+                                  "is set, but no material is elastic");
+        constexpr unsigned int n = dim * (dim + 1) / 2;
+        const auto parts = Core::split_list(m.initial_stress, ';');
+        if (parts.size() != n)
+          Core::throw_input_error(reader,
+                                  "Materials/Initial stress",
+                                  "needs " + std::to_string(n) +
+                                    " expressions separated by ';' (" +
+                                    (dim == 2 ? "xx; yy; xy" : "xx; yy; zz; xy; xz; yz") + ")");
+        for (const auto &part : parts)
+          scene.initial_stress.push_back(make_parsed_function<dim>(
+            part, 1, m.constants, reader, "Materials/Initial stress", centre));
+        // The parsers live on the heap, owned by the scene; moving the
+        // scene keeps these pointers valid.
+        std::vector<const dealii::FunctionParser<dim> *> functions;
+        for (const auto &f : scene.initial_stress)
+          functions.push_back(f.get());
+        const unsigned int first         = slots.stress;
+        const auto         elastic       = m.elastic;
+        const unsigned int material_slot = properties->material.first;
+        scene.initial_history = [functions, first, elastic, material_slot](
+                                  const dealii::Point<dim> &x, dealii::ArrayView<double> props) {
+          if (!elastic[static_cast<unsigned int>(props[material_slot])])
+            return;
+          for (unsigned int k = 0; k < functions.size(); ++k)
+            props[first + k] = functions[k]->value(x);
+        };
+      }
     scene.layout = std::make_unique<MaterialLayout<dim>>(m, reader, centre);
     const MaterialLayout<dim> *layout = scene.layout.get();
     scene.material_at = [layout](const dealii::Point<dim> &x) {
@@ -109,7 +174,7 @@ namespace strata::Scenes
   }
 
   template Scene<2>
-  make_scene<2>(const SceneParameters &, const Core::PrmReader &);
+  make_scene<2>(const SceneParameters &, const Core::PrmReader &, const Swarm::PropertyLayout *);
   template Scene<3>
-  make_scene<3>(const SceneParameters &, const Core::PrmReader &);
+  make_scene<3>(const SceneParameters &, const Core::PrmReader &, const Swarm::PropertyLayout *);
 } // namespace strata::Scenes

@@ -13,13 +13,22 @@ namespace strata::Stokes
     : dofs(dofs)
     , mapping(mapping)
     , gauss(FE::velocity_degree(dofs.element()) + 1)
-    , gauss_values(mapping,
-                   dofs.fe(),
-                   gauss,
-                   dealii::update_values | dealii::update_gradients |
-                     dealii::update_JxW_values)
     , shapes(dofs.fe())
-  {}
+    , pressure_shapes(dofs.fe())
+  {
+    geometry_changed();
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::geometry_changed()
+  {
+    gauss_values_storage = std::make_unique<dealii::FEValues<dim>>(
+      mapping,
+      dofs.fe(),
+      gauss,
+      dealii::update_values | dealii::update_gradients | dealii::update_JxW_values);
+  }
 
   template <int dim>
   void
@@ -27,8 +36,9 @@ namespace strata::Stokes
                                  StokesSystem<dim>         &system,
                                  CellMaterialFields        *fields)
   {
-    const auto &fe       = dofs.fe();
-    const auto &handler  = dofs.dof_handler();
+    const auto &fe           = dofs.fe();
+    const auto &handler      = dofs.dof_handler();
+    auto       &gauss_values = *gauss_values_storage;
     const double s       = system.pressure_scaling;
     const unsigned int n = fe.n_dofs_per_cell();
 
@@ -82,18 +92,27 @@ namespace strata::Stokes
         shapes.reinit(cell, points.reference);
 
         // Material at the points.
-        material_in.position = points.position;
-        material_in.material = points.material;
-        material_in.time     = in.time;
+        material_in.position          = points.position;
+        material_in.material          = points.material;
+        material_in.history           = points.properties;
+        material_in.time              = in.time;
+        material_in.elastic_time_step = in.elastic_time_step;
         if (in.material->needs_strain_rate() && in.current_solution)
           {
             cell->get_dof_values(*in.current_solution,
                                  cell_values.begin(),
                                  cell_values.end());
+            pressure_shapes.reinit(points.reference);
             material_in.strain_rate.resize(n_q);
+            material_in.spin.resize(n_q);
+            material_in.pressure.resize(n_q);
             for (unsigned int q = 0; q < n_q; ++q)
-              material_in.strain_rate[q] = dealii::symmetrize(
-                shapes.velocity_gradient(q, cell_values));
+              {
+                const auto G               = shapes.velocity_gradient(q, cell_values);
+                material_in.strain_rate[q] = dealii::symmetrize(G);
+                material_in.spin[q]        = 0.5 * (G - dealii::transpose(G));
+                material_in.pressure[q]    = pressure_shapes.pressure(q, cell_values);
+              }
           }
         in.material->evaluate(material_in, material_out);
         Rheology::average_in_place(in.averaging,
@@ -130,6 +149,14 @@ namespace strata::Stokes
                   }
                 local_rhs(ia.system_index) += points.JxW[q] * force[ia.component] *
                                               shapes.value(ia.scalar, q);
+                if (!material_out.stress_memory.empty())
+                  {
+                    // - S : eps(phi) = - sum_j S_cj d_j psi.
+                    double s_eps = 0;
+                    for (unsigned int j = 0; j < dim; ++j)
+                      s_eps += material_out.stress_memory[q][ia.component][j] * ga[j];
+                    local_rhs(ia.system_index) -= points.JxW[q] * s_eps;
+                  }
               }
           }
         for (unsigned int a = 0; a < u_shape.size(); ++a)
@@ -137,9 +164,17 @@ namespace strata::Stokes
             local_matrix(u_shape[b].system_index, u_shape[a].system_index) =
               local_matrix(u_shape[a].system_index, u_shape[b].system_index);
 
+        // 1 / bulk viscosity of the cell (0 where incompressible).
+        double inverse_bulk = 0;
+        if (!material_out.inverse_bulk_viscosity.empty())
+          inverse_bulk = Rheology::weighted_mean(Rheology::Averaging::arithmetic,
+                                                 points.JxW,
+                                                 material_out.inverse_bulk_viscosity);
+
         // Geometric blocks on Gauss points.
         gauss_values.reinit(cell);
         local_mass = 0;
+        dealii::FullMatrix<double> compressibility(p_dofs.size(), p_dofs.size());
         for (unsigned int q = 0; q < gauss.size(); ++q)
           {
             const double w = gauss_values.JxW(q);
@@ -156,16 +191,19 @@ namespace strata::Stokes
                     local_matrix(j, p_dofs[a]) += b;
                   }
                 for (unsigned int c = 0; c < p_dofs.size(); ++c)
-                  local_mass(a, c) +=
-                    s * s / eta_cell * psi_a *
-                    gauss_values[pressure].value(p_dofs[c], q) * w;
+                  {
+                    const double m = s * s * psi_a *
+                                     gauss_values[pressure].value(p_dofs[c], q) * w;
+                    local_mass(a, c) += m / eta_cell;
+                    compressibility(a, c) += m * inverse_bulk;
+                  }
               }
           }
 
         // Augmented Lagrangian: A += gamma B_K^T W_K^{-1} B_K, cell by cell
         // because the pressure is discontinuous. The solution is unchanged
         // (B u = g); the Schur complement becomes better conditioned.
-        if (system.augmentation > 0)
+        if (system.augmentation > 0 && inverse_bulk == 0)
           {
             dealii::FullMatrix<double> W_inverse(local_mass);
             W_inverse.gauss_jordan();
@@ -180,6 +218,15 @@ namespace strata::Stokes
                   local_matrix(i, j) += system.augmentation * sum;
                 }
           }
+
+        // Compressible cells: the pressure block -C and S ~ B A^-1 B^T + C.
+        if (inverse_bulk > 0)
+          for (unsigned int a = 0; a < p_dofs.size(); ++a)
+            for (unsigned int c = 0; c < p_dofs.size(); ++c)
+              {
+                local_matrix(p_dofs[a], p_dofs[c]) -= compressibility(a, c);
+                local_mass(a, c) += compressibility(a, c);
+              }
 
         dofs.constraints().distribute_local_to_global(
           local_matrix, local_rhs, local_dofs, system.matrix, system.rhs);

@@ -112,12 +112,16 @@ namespace strata::Stokes
         K.block(0, 1).vmult(u1, src);
         A_inverse.vmult(u2, u1);
         K.block(1, 0).vmult(dst, u2);
+        // S = B A^-1 B^T - K_pp (K_pp = -C in compressible cells).
+        p1.reinit(dst, true);
+        K.block(1, 1).vmult(p1, src);
+        dst -= p1;
       }
 
     private:
       const dealii::TrilinosWrappers::BlockSparseMatrix &K;
       const VelocityInverse                            &A_inverse;
-      mutable Vector                                    u1, u2;
+      mutable Vector                                    u1, u2, p1;
     };
 
     /** The Schur preconditioner with the constant mode filtered out. */

@@ -12,10 +12,11 @@ namespace strata::Stokes
   {
     matrix.clear();
     dealii::Table<2, dealii::DoFTools::Coupling> coupling(dim + 1, dim + 1);
+    // Pressure-pressure couplings exist within a cell only (the pressure
+    // is discontinuous): the block of compressible materials.
     for (unsigned int c = 0; c < dim + 1; ++c)
       for (unsigned int d = 0; d < dim + 1; ++d)
-        coupling[c][d] = (c == dim && d == dim) ? dealii::DoFTools::none :
-                                                  dealii::DoFTools::always;
+        coupling[c][d] = dealii::DoFTools::always;
 
     dealii::BlockDynamicSparsityPattern dsp(dofs.relevant_partitioning());
     dealii::DoFTools::make_sparsity_pattern(

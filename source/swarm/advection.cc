@@ -185,7 +185,6 @@ namespace strata::Swarm
                 props[layout.deformation.first + a * dim + b] = G[a][b];
           }
       }
-    swarm.sort();
   }
 
   template class Advector<2>;

@@ -13,9 +13,12 @@ namespace strata::Swarm
     const SwarmParameters                                   &parameters,
     const unsigned int                                       n_gauss_1d,
     std::function<unsigned int(const dealii::Point<dim> &)>  layout,
-    std::vector<bool>                                        open_faces)
+    std::vector<bool>                                        open_faces,
+    PropertyLayout                                           properties,
+    typename Swarm<dim>::Initializer                         initial_history)
     : layout(layout)
-    , particles(triangulation, mapping, parameters)
+    , initial_history(std::move(initial_history))
+    , particles(triangulation, mapping, parameters, std::move(properties))
     , integration_points(std::make_unique<ParticlePoints<dim>>(particles,
                                                                parameters.weights,
                                                                n_gauss_1d,
@@ -29,7 +32,7 @@ namespace strata::Swarm
   LagrangianPoints<dim>::generate(const dealii::Point<dim> &lower,
                                   const dealii::Point<dim> &upper)
   {
-    particles.generate(layout);
+    particles.generate(layout, initial_history);
     integration_points->particles_changed();
     // A random layout can leave clustered cells that the weights cannot
     // integrate: the population control guarantees them from the start.
@@ -44,13 +47,20 @@ namespace strata::Swarm
   LagrangianPoints<dim>::move(const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                               const double                                      dt,
                               const dealii::Point<dim>                         &lower,
-                              const dealii::Point<dim>                         &upper)
+                              const dealii::Point<dim>                         &upper,
+                              const std::function<void()>                      &move_mesh)
   {
     const MPI_Comm comm = particles.triangulation().get_communicator();
     dealii::Timer  timer;
     particles.take_sort_seconds();
     integration_points->particles_changed();
     advector.advect(particles, solution, dt, lower, upper);
+    if (move_mesh)
+      {
+        move_mesh();
+        integration_points->geometry_changed();
+      }
+    particles.sort();
     const double advect = timer.wall_time();
     const double sort   = particles.take_sort_seconds();
     timer.restart();

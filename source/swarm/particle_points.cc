@@ -29,11 +29,9 @@ namespace strata::Swarm
     , gauss(swarm.mapping(), n_gauss_1d, std::move(layout))
     , moment_quadrature(3)
     , geometry_fe(1)
-    , geometry(swarm.mapping(),
-               geometry_fe,
-               moment_quadrature,
-               dealii::update_quadrature_points | dealii::update_JxW_values)
-  {}
+  {
+    geometry_changed();
+  }
 
   template <int dim>
   void
@@ -41,6 +39,12 @@ namespace strata::Swarm
   {
     moments.clear();
     fresh.clear();
+    // FEValues reuses the geometry of a translated cell (cell similarity),
+    // wrong once vertices moved: rebuild it.
+    geometry = std::make_unique<dealii::FEValues<dim>>(
+      swarm.mapping(), geometry_fe, moment_quadrature,
+      dealii::update_quadrature_points | dealii::update_JxW_values);
+    gauss.geometry_changed();
   }
 
   template <int dim>
@@ -71,16 +75,15 @@ namespace strata::Swarm
     if (!m.empty())
       return m;
     const auto [c, h] = local_frame<dim>(cell);
-    geometry.reinit(cell);
+    geometry->reinit(cell);
     m.assign(exponents.size(), 0.);
     double volume = 0;
     for (unsigned int q = 0; q < moment_quadrature.size(); ++q)
       {
-        const dealii::Point<dim> xi(
-          (geometry.quadrature_point(q) - c) / h);
-        volume += geometry.JxW(q);
+        const dealii::Point<dim> xi((geometry->quadrature_point(q) - c) / h);
+        volume += geometry->JxW(q);
         for (unsigned int k = 0; k < exponents.size(); ++k)
-          m[k] += monomial<dim>(xi, exponents[k]) * geometry.JxW(q);
+          m[k] += monomial<dim>(xi, exponents[k]) * geometry->JxW(q);
       }
     for (double &v : m)
       v /= volume;

@@ -6,14 +6,26 @@ namespace strata::Swarm
   PropertyLayout::add(const std::string &name, const unsigned int size)
   {
     Slot slot{n, size};
+    slots.emplace_back(name, slot);
     for (unsigned int i = 0; i < size; ++i)
       property_names.push_back(size == 1 ? name : name + "_" + std::to_string(i));
     n += size;
     return slot;
   }
 
+  Slot
+  PropertyLayout::find(const std::string &name) const
+  {
+    for (const auto &[n, slot] : slots)
+      if (n == name)
+        return slot;
+    return Slot();
+  }
+
   PropertyLayout
-  make_property_layout(const SwarmParameters &parameters, const unsigned int dim)
+  make_property_layout(const SwarmParameters                                   &parameters,
+                       const unsigned int                                       dim,
+                       const std::vector<std::pair<std::string, unsigned int>> &history)
   {
     PropertyLayout layout;
     layout.material         = layout.add("material", 1);
@@ -21,6 +33,8 @@ namespace strata::Swarm
     layout.weight           = layout.add("weight", 1);
     if (parameters.split_stretch > 0)
       layout.deformation = layout.add("deformation", dim * dim);
+    for (const auto &[name, size] : history)
+      layout.add(name, size);
     return layout;
   }
 } // namespace strata::Swarm

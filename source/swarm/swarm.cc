@@ -13,11 +13,12 @@ namespace strata::Swarm
   Swarm<dim>::Swarm(
     const dealii::parallel::distributed::Triangulation<dim> &triangulation,
     const dealii::Mapping<dim>                              &mapping,
-    const SwarmParameters                                   &parameters)
+    const SwarmParameters                                   &parameters,
+    PropertyLayout                                           layout)
     : prm(parameters)
     , tria(triangulation)
     , geometry(mapping)
-    , property_layout(make_property_layout(parameters, dim))
+    , property_layout(std::move(layout))
     , particles(triangulation, mapping, property_layout.n_properties())
   {
     rank    = dealii::Utilities::MPI::this_mpi_process(triangulation.get_communicator());
@@ -36,7 +37,8 @@ namespace strata::Swarm
   template <int dim>
   void
   Swarm<dim>::generate(
-    const std::function<unsigned int(const dealii::Point<dim> &)> &material_at)
+    const std::function<unsigned int(const dealii::Point<dim> &)> &material_at,
+    const Initializer                                             &initial_history)
   {
     const unsigned int n = prm.particles_per_cell;
     const auto         n1 =
@@ -76,6 +78,8 @@ namespace strata::Swarm
             if (property_layout.deformation.present())
               for (unsigned int d = 0; d < dim; ++d)
                 properties[property_layout.deformation.first + d * dim + d] = 1.;
+            if (initial_history)
+              initial_history(x, dealii::ArrayView<double>(properties));
             particles.insert_particle(x, reference, new_particle_id(), cell, properties);
           }
       }

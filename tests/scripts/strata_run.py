@@ -34,9 +34,18 @@ def run(strata, prm, np=1, mpiexec="mpiexec", sets=(), check=True):
     return p
 
 
+def _value(v):
+    if v in ("", None):
+        return None
+    try:
+        return float(v)
+    except ValueError:
+        return v  # e.g. the nonlinear residual history "0.1;0.002"
+
+
 def read_statistics(directory):
-    """All rows of statistics.csv as dicts of floats (empty cells: None)."""
+    """All rows of statistics.csv as dicts of floats (empty cells: None;
+    text cells stay text)."""
     with open(os.path.join(directory, "statistics.csv")) as f:
         rows = list(csv.DictReader(f))
-    return [{k: (float(v) if v not in ("", None) else None) for k, v in r.items()}
-            for r in rows]
+    return [{k: _value(v) for k, v in r.items()} for r in rows]

@@ -66,7 +66,8 @@ main(int argc, char **argv)
       parameters.layout             = Swarm::InitialLayout::random;
       parameters.weights            = scheme;
       parameters.advection          = Swarm::AdvectionScheme::euler;
-      Swarm::Swarm<2> swarm(tria, mapping, parameters);
+      Swarm::Swarm<2> swarm(tria, mapping, parameters,
+                            Swarm::make_property_layout(parameters, 2));
       swarm.generate([](const dealii::Point<2> &) { return 0u; });
       // Uneven reference weights, as after some deformation.
       std::mt19937 random(3);
@@ -107,7 +108,8 @@ main(int argc, char **argv)
     Swarm::SwarmParameters parameters;
     parameters.particles_per_cell = 4;
     parameters.advection          = Swarm::AdvectionScheme::euler;
-    Swarm::Swarm<2> swarm(tria, mapping, parameters);
+    Swarm::Swarm<2> swarm(tria, mapping, parameters,
+                          Swarm::make_property_layout(parameters, 2));
     swarm.generate([](const dealii::Point<2> &) { return 1u; });
     swarm.handler().clear_particles();
     Swarm::ParticlePoints<2> points(swarm, Swarm::WeightScheme::bilinear, 2,

@@ -34,6 +34,18 @@ namespace strata::Core
                         bool                            fallback_allowed = false,
                         double                          fallback = 0.);
 
+  /**
+   * The same forms as parse_material_values(), for words (e.g. model
+   * names): one for all, one per material, or 'name: word' entries; unnamed
+   * materials take @p fallback.
+   */
+  std::vector<std::string>
+  parse_material_words(const std::string              &text,
+                       const std::vector<std::string> &names,
+                       const PrmReader                &reader,
+                       const std::string              &path,
+                       const std::string              &fallback);
+
   /** A number as a user would write it (shortest form, e.g. 1e+21, -1). */
   std::string
   format_number(double value);

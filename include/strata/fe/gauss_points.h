@@ -35,10 +35,16 @@ namespace strata::FE
     fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
          CellIntegrationPoints<dim> &points) const override;
 
+    /** The mesh moved: rebuild the geometry FEValues (see
+     * StokesAssembler::geometry_changed()). */
+    void
+    geometry_changed();
+
   private:
+    const dealii::Mapping<dim>                             &mapping;
     const dealii::QGauss<dim>                               quadrature;
     const dealii::FE_Q<dim>                                 geometry_fe;
-    mutable dealii::FEValues<dim>                           geometry;
+    mutable std::unique_ptr<dealii::FEValues<dim>>          geometry;
     std::function<unsigned int(const dealii::Point<dim> &)> material_at;
   };
 } // namespace strata::FE

@@ -13,22 +13,6 @@
 
 namespace strata::Postprocess
 {
-  /** Subsection "Postprocess". */
-  struct PostprocessParameters
-  {
-    /** Write nodal_velocity.csv (the velocity at every velocity node) at
-     * the first step, to serve as a reference for other runs. */
-    bool        write_nodal_velocity = false;
-    /** A nodal_velocity.csv to compare with at every step. */
-    std::string reference_nodal_velocity;
-
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
-
-    void
-    parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader);
-  };
-
   /** Write the velocity at the support points of the velocity DoFs (rank 0
    * writes; columns x, y, (z,) u, v, (w)). @p solution must be ghosted. */
   template <int dim>

@@ -18,9 +18,19 @@ namespace strata::Rheology
   {
     std::vector<dealii::Point<dim>>                  position;
     std::vector<unsigned int>                        material;
+    /** Strain rate D = sym grad u (1/s). */
     std::vector<dealii::SymmetricTensor<2, dim>>     strain_rate;
+    /** Spin W = (grad u - grad u^T) / 2 (1/s). */
+    std::vector<dealii::Tensor<2, dim>>              spin;
+    /** Pressure (Pa), positive in compression. */
     std::vector<double>                              pressure;
+    /** Temperature (K or nondimensional). */
+    std::vector<double>                              temperature;
+    /** Each point's history (a particle's properties) or nullptr. */
+    std::vector<const double *>                      history;
     double                                           time = 0;
+    /** The elastic time step dte (s) of viscoelastic laws. */
+    double                                           elastic_time_step = 0;
 
     unsigned int
     size() const
@@ -39,6 +49,12 @@ namespace strata::Rheology
     std::vector<double> density;
     /** A body force added to density * gravity (N/m^3); empty if none. */
     std::vector<dealii::Tensor<1, dim>> additional_force;
+    /** The known part S of the stress, tau = 2 eta D + S (Pa): the memory
+     * of viscoelastic materials; empty if none. */
+    std::vector<dealii::SymmetricTensor<2, dim>> stress_memory;
+    /** 1 / bulk viscosity (1/(Pa s)) of compressible materials, 0 where
+     * incompressible; empty if no material is compressible. */
+    std::vector<double> inverse_bulk_viscosity;
 
     void
     resize(const unsigned int n)
@@ -62,11 +78,44 @@ namespace strata::Rheology
     virtual void
     evaluate(const MaterialInputs<dim> &in, MaterialOutputs<dim> &out) const = 0;
 
-    /** Whether evaluate() reads the strain rate (a nonlinear law). */
+    /** Whether evaluate() reads the strain rate, spin and pressure. */
     virtual bool
     needs_strain_rate() const
     {
       return false;
     }
+
+    /** Whether some material has a bulk viscosity (then the pressure is
+     * determined even in a closed box). */
+    virtual bool
+    is_compressible() const
+    {
+      return false;
+    }
+
+    /** Whether the law depends on the solution (Picard iterations). */
+    virtual bool
+    is_nonlinear() const
+    {
+      return false;
+    }
+
+    /** Whether points carry a history that update_history() advances. */
+    virtual bool
+    has_history() const
+    {
+      return false;
+    }
+
+    /**
+     * Advance the history of the points after a converged step of length
+     * @p dt: the inputs as for evaluate(), @p history the writable property
+     * arrays of the points (same order).
+     */
+    virtual void
+    update_history(const MaterialInputs<dim> &,
+                   double,
+                   const std::vector<double *> &) const
+    {}
   };
 } // namespace strata::Rheology

@@ -2,9 +2,12 @@
 
 #include <strata/core/prm_reader.h>
 #include <strata/rheology/averaging.h>
+#include <strata/rheology/plasticity.h>
+#include <strata/rheology/viscoelasticity.h>
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,10 +33,45 @@ namespace strata::Rheology
     std::vector<std::pair<std::string, double>> constants;
     Averaging averaging = Averaging::none;
 
+    /** Per material: the parts of the law (viscous always). */
+    std::vector<bool> elastic, plastic;
+    /** Per material: mu (Pa) of elastic materials. */
+    std::vector<double> shear_modulus;
+    /** Per material: yield parameters of plastic materials. */
+    std::vector<YieldParameters> yield;
+    /** Per material: power-law exponent n and reference strain rate (1/s):
+     * eta = eta0 (eps_II / eps_ref)^(1/n - 1). */
+    std::vector<double> stress_exponent, reference_strain_rate;
+    /** Per material: b in eta = eta0 exp(-b T) (1/K). */
+    std::vector<double> temperature_factor;
+    /** Per material: bulk viscosity zeta (Pa s) of compressible materials,
+     * 0 for incompressible ones. */
+    std::vector<double> bulk_viscosity;
+    /** Bounds on every effective viscosity (Pa s); 0: none. */
+    double minimum_viscosity = 0, maximum_viscosity = 0;
+    StressUpdate stress_update = StressUpdate::exponential;
+    /** The elastic time step dte (s); 0: the advection time step. */
+    double elastic_time_step = 0;
+    /** Expressions of the initial deviatoric stress components (xx; yy; xy
+     * in 2D, xx; yy; zz; xy; xz; yz in 3D); empty: zero. */
+    std::string initial_stress;
+
+    bool
+    any_elastic() const;
+
+    bool
+    any_plastic() const;
+
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
     void
     parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader);
+
+  private:
+    void
+    parse_rheology(const std::string                        &rheology_text,
+                   const std::map<std::string, std::string> &text,
+                   const Core::PrmReader                    &reader);
   };
 } // namespace strata::Rheology

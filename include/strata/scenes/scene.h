@@ -8,6 +8,8 @@
 #include <strata/scenes/benchmark.h>
 #include <strata/scenes/boundary_parameters.h>
 #include <strata/scenes/material_layout.h>
+#include <strata/swarm/property_layout.h>
+#include <strata/swarm/swarm.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/tensor.h>
@@ -38,10 +40,13 @@ namespace strata::Scenes
     const dealii::Function<dim> *exact_solution = nullptr;
     /** A representative viscosity (Pa s), for scaling. */
     double reference_viscosity = 1;
+    /** Sets the history (initial stress) of a new particle. */
+    typename Swarm::Swarm<dim>::Initializer initial_history;
 
     // Owners of what the members above refer to.
     std::unique_ptr<Benchmark<dim>>      benchmark;
     std::unique_ptr<MaterialLayout<dim>> layout;
+    std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> initial_stress;
   };
 
   /** The parameters a scene is built from. */
@@ -55,11 +60,22 @@ namespace strata::Scenes
   };
 
   /**
-   * Build the scene. With a benchmark, refuses (InputError) explicit
-   * settings that the benchmark defines itself: box size, materials,
-   * boundary conditions and gravity.
+   * The history fields the scene's physics needs on each particle (name,
+   * number of values): the stress of elastic materials, the plastic strain
+   * and yield flag of plastic ones.
+   */
+  std::vector<std::pair<std::string, unsigned int>>
+  history_fields(const SceneParameters &parameters, unsigned int dim);
+
+  /**
+   * Build the scene; its material law finds its history in @p properties
+   * (the particles' layout, or nullptr without particles). With a
+   * benchmark, refuses (InputError) explicit settings that the benchmark
+   * defines itself: box size, materials, boundary conditions and gravity.
    */
   template <int dim>
   Scene<dim>
-  make_scene(const SceneParameters &parameters, const Core::PrmReader &reader);
+  make_scene(const SceneParameters        &parameters,
+             const Core::PrmReader        &reader,
+             const Swarm::PropertyLayout  *properties);
 } // namespace strata::Scenes

@@ -2,6 +2,7 @@
 
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
+#include <strata/fe/pressure_shapes.h>
 #include <strata/fe/velocity_shapes.h>
 #include <strata/rheology/averaging.h>
 #include <strata/rheology/material_model.h>
@@ -26,8 +27,11 @@ namespace strata::Stokes
     dealii::Tensor<1, dim>                 gravity;
     Rheology::Averaging                    averaging = Rheology::Averaging::none;
     double                                 time      = 0;
-    /** Ghosted current solution, for laws that depend on the strain rate. */
+    /** Ghosted current solution, for laws that depend on the strain rate,
+     * spin or pressure. */
     const dealii::TrilinosWrappers::MPI::BlockVector *current_solution = nullptr;
+    /** The elastic time step dte for viscoelastic laws. */
+    double elastic_time_step = 0;
   };
 
   /** Per-cell material summaries for output (indexed by active cell). */
@@ -41,8 +45,11 @@ namespace strata::Stokes
   /**
    * Assembles the Stokes system cell by cell:
    * - the viscous block  A_ij = sum_q w_q 2 eta_q eps(phi_i) : eps(phi_j) and
-   *   the body force     f_i  = sum_q w_q (rho_q g + f_q) . phi_i
-   *   at the cell's integration points (Gauss points or particles);
+   *   the body force     f_i  = sum_q w_q ((rho_q g + f_q) . phi_i
+   *                                        - S_q : eps(phi_i))
+   *   at the cell's integration points (Gauss points or particles), S being
+   *   the known stress of viscoelastic laws;
+   * - for compressible materials the pressure block -int psi_i psi_j / zeta;
    * - the divergence block B_ij = -int psi_i div phi_j and the Schur
    *   complement approximation int psi_i psi_j / eta_K on Gauss points, since
    *   they are purely geometric (eta_K: the weighted harmonic mean of the
@@ -65,12 +72,21 @@ namespace strata::Stokes
              StokesSystem<dim>         &system,
              CellMaterialFields        *fields = nullptr);
 
+    /**
+     * The mesh has moved. FEValues reuses the geometry of the previous
+     * cell when the new one is a translation of it (deal.II's cell
+     * similarity), which is wrong after the vertices moved: rebuild it.
+     */
+    void
+    geometry_changed();
+
   private:
     const FE::StokesDofs<dim>  &dofs;
     const dealii::Mapping<dim> &mapping;
-    const dealii::QGauss<dim>   gauss;
-    dealii::FEValues<dim>       gauss_values;
-    /** Velocity shape functions at the (per-cell) integration points. */
+    const dealii::QGauss<dim>              gauss;
+    std::unique_ptr<dealii::FEValues<dim>> gauss_values_storage;
+    /** Velocity and pressure shape functions at the integration points. */
     FE::VelocityShapes<dim>     shapes;
+    FE::PressureShapes<dim>     pressure_shapes;
   };
 } // namespace strata::Stokes

@@ -17,8 +17,9 @@ namespace strata::Swarm
    * RK4. The velocity of every stage is evaluated where the stage point
    * lies: in the particle's cell, or in the neighbouring cell (owned or
    * ghost) that contains the stage point, found by walking across faces.
-   * The particles themselves move once, at the end of the step, and are
-   * then sorted into their new cells and ranks.
+   * The particles themselves move once, at the end of the step; the caller
+   * then sorts them into their new cells and ranks (after moving the mesh,
+   * if its faces move).
    *
    * Particles that a step would carry through a closed face (by the
    * curvature of the flow) are put back just inside; only faces marked open

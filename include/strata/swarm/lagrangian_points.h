@@ -33,19 +33,26 @@ namespace strata::Swarm
                      const SwarmParameters                                   &parameters,
                      unsigned int                                             n_gauss_1d,
                      std::function<unsigned int(const dealii::Point<dim> &)>  layout,
-                     std::vector<bool>                                        open_faces);
+                     std::vector<bool>                                        open_faces,
+                     PropertyLayout                                           properties,
+                     typename Swarm<dim>::Initializer                         initial_history);
 
     /** Create the initial particles (and fill cells that the weights
      * cannot integrate); returns their census. */
     Census
     generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
 
-    /** Advect by @p dt, then split, thin out and fill; returns the census. */
+    /**
+     * Advect by @p dt within the box [@p lower, @p upper] of the end of the
+     * step, call @p move_mesh (if given: the mesh follows moving faces),
+     * sort, then split, thin out and fill; returns the census.
+     */
     Census
     move(const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
          double                                            dt,
          const dealii::Point<dim>                         &lower,
-         const dealii::Point<dim>                         &upper);
+         const dealii::Point<dim>                         &upper,
+         const std::function<void()>                      &move_mesh = {});
 
     /** The integration points for the Stokes assembly. */
     ParticlePoints<dim> &
@@ -67,6 +74,7 @@ namespace strata::Swarm
 
   private:
     std::function<unsigned int(const dealii::Point<dim> &)> layout;
+    typename Swarm<dim>::Initializer                        initial_history;
     Swarm<dim>                                              particles;
     std::unique_ptr<ParticlePoints<dim>>                    integration_points;
     Advector<dim>                                           advector;

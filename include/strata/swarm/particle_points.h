@@ -96,7 +96,7 @@ namespace strata::Swarm
     FE::GaussPoints<dim>                              gauss;
     const dealii::QGauss<dim>                         moment_quadrature;
     const dealii::FE_Q<dim>                           geometry_fe;
-    mutable dealii::FEValues<dim>                     geometry;
+    mutable std::unique_ptr<dealii::FEValues<dim>>    geometry;
     mutable std::vector<std::vector<double>>          moments;
     /** Per active cell: the particles' weight slots hold valid weights. */
     mutable std::vector<unsigned char>                fresh;

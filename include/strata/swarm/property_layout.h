@@ -48,6 +48,10 @@ namespace strata::Swarm
       return n;
     }
 
+    /** The slot called @p name (absent: size 0). */
+    Slot
+    find(const std::string &name) const;
+
     /** Name of every property ("name" or "name_i"), for output. */
     const std::vector<std::string> &
     names() const
@@ -56,11 +60,18 @@ namespace strata::Swarm
     }
 
   private:
-    unsigned int             n = 0;
-    std::vector<std::string> property_names;
+    unsigned int                                n = 0;
+    std::vector<std::string>                    property_names;
+    std::vector<std::pair<std::string, Slot>>   slots;
   };
 
-  /** The layout a scene needs in dimension @p dim. */
+  /**
+   * The layout a scene needs in dimension @p dim: the swarm's own slots,
+   * then @p history (name and size of each field the physics carries, e.g.
+   * the stress of viscoelastic materials).
+   */
   PropertyLayout
-  make_property_layout(const SwarmParameters &parameters, unsigned int dim);
+  make_property_layout(const SwarmParameters                              &parameters,
+                       unsigned int                                        dim,
+                       const std::vector<std::pair<std::string, unsigned int>> &history = {});
 } // namespace strata::Swarm

@@ -24,7 +24,12 @@ namespace strata::Swarm
   public:
     Swarm(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
           const dealii::Mapping<dim>                              &mapping,
-          const SwarmParameters                                   &parameters);
+          const SwarmParameters                                   &parameters,
+          PropertyLayout                                           layout);
+
+    /** Sets the history properties of a new particle at a position. */
+    using Initializer =
+      std::function<void(const dealii::Point<dim> &, dealii::ArrayView<double>)>;
 
     /**
      * Create the initial particles of every locally owned cell, with the
@@ -32,7 +37,8 @@ namespace strata::Swarm
      * on the cell and the seed, not on the number of MPI ranks.
      */
     void
-    generate(const std::function<unsigned int(const dealii::Point<dim> &)> &material_at);
+    generate(const std::function<unsigned int(const dealii::Point<dim> &)> &material_at,
+             const Initializer &initial_history = {});
 
     /** Put particles into the cells (and onto the ranks) where they are now. */
     void

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <deal.II/base/point.h>
+#include <deal.II/fe/fe.h>
+
+#include <utility>
+#include <vector>
+
+namespace strata::FE
+{
+  /**
+   * Values of the discontinuous pressure of a Stokes FESystem (base element
+   * 1, FE_DGP) at arbitrary reference points of a cell. FE_DGP is defined
+   * on the reference cell, so no geometry is needed.
+   */
+  template <int dim>
+  class PressureShapes
+  {
+  public:
+    explicit PressureShapes(const dealii::FiniteElement<dim> &fe);
+
+    void
+    reinit(const std::vector<dealii::Point<dim>> &reference);
+
+    /** p(x_q) from the cell's DoF values (all system DoFs of the cell). */
+    double
+    pressure(unsigned int q, const std::vector<double> &cell_values) const;
+
+  private:
+    const dealii::FiniteElement<dim>                   &base;
+    std::vector<std::pair<unsigned int, unsigned int>> dofs; // system, base
+    std::vector<double>                                 values;
+  };
+} // namespace strata::FE

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <strata/swarm/swarm.h>
+
+#include <deal.II/base/symmetric_tensor.h>
+
+namespace strata::Postprocess
+{
+  /** Statistics of the history the particles carry (global). */
+  template <int dim>
+  struct ParticleHistoryStatistics
+  {
+    /** Weight-averaged deviatoric stress (Pa). */
+    dealii::SymmetricTensor<2, dim> mean_stress;
+    /** Largest second invariant sqrt(tau : tau / 2) (Pa). */
+    double max_stress_II = 0;
+    /** Volume fraction of the particles that yielded in the last step. */
+    double yielding_fraction = 0;
+    /** Largest accumulated plastic strain. */
+    double max_plastic_strain = 0;
+  };
+
+  /** The statistics over all particles; fields the swarm does not carry
+   * stay zero. */
+  template <int dim>
+  ParticleHistoryStatistics<dim>
+  particle_history_statistics(const Swarm::Swarm<dim> &swarm);
+} // namespace strata::Postprocess

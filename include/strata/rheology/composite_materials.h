@@ -1,0 +1,82 @@
+#pragma once
+
+#include <strata/rheology/material_model.h>
+#include <strata/rheology/material_parameters.h>
+
+#include <deal.II/base/numbers.h>
+
+namespace strata::Rheology
+{
+  /** Where a point's history lives in its property array. */
+  struct HistorySlots
+  {
+    /** Deviatoric stress, dim (dim + 1) / 2 components in the order of
+     * SymmetricTensor's unrolled index. */
+    unsigned int stress = dealii::numbers::invalid_unsigned_int;
+    /** Accumulated plastic strain. */
+    unsigned int plastic_strain = dealii::numbers::invalid_unsigned_int;
+    /** 1 if the point yielded in the last step, else 0. */
+    unsigned int yielding = dealii::numbers::invalid_unsigned_int;
+  };
+
+  /**
+   * The materials of a prm scene, each composed of a viscous law (constant,
+   * temperature dependent, power law), optionally Maxwell elasticity and
+   * plasticity, and optionally a bulk viscosity (method.md sections 5, 6):
+   *   eta_v   = eta0 exp(-b T) (eps_II / eps_ref)^(1/n - 1),
+   *   eta_eff, S from the Maxwell update over dte (elastic materials),
+   *   eta', S' from the yield return (plastic materials),
+   * so that tau = 2 eta' D + S' and the solve sees the viscosity eta' and
+   * the known stress S'.
+   */
+  template <int dim>
+  class CompositeMaterials : public MaterialModel<dim>
+  {
+  public:
+    CompositeMaterials(const MaterialParameters &parameters, HistorySlots slots);
+
+    void
+    evaluate(const MaterialInputs<dim> &in, MaterialOutputs<dim> &out) const override;
+
+    bool
+    needs_strain_rate() const override;
+
+    bool
+    is_nonlinear() const override;
+
+    bool
+    is_compressible() const override
+    {
+      return compressible;
+    }
+
+    bool
+    has_history() const override;
+
+    /** New stress (averaged over dt/dte, eq. 30), plastic strain, yield flag. */
+    void
+    update_history(const MaterialInputs<dim>   &in,
+                   double                       dt,
+                   const std::vector<double *> &history) const override;
+
+  private:
+    /** eta', S' and the yield state at point q of @p in. */
+    struct PointLaw
+    {
+      double                          viscosity;
+      dealii::SymmetricTensor<2, dim> memory;
+      bool                            yielding;
+      double                          plastic_strain_rate;
+    };
+
+    PointLaw
+    at_point(const MaterialInputs<dim> &in, unsigned int q) const;
+
+    dealii::SymmetricTensor<2, dim>
+    stored_stress(const double *history) const;
+
+    const MaterialParameters parameters;
+    const HistorySlots       slots;
+    bool                     nonlinear = false, compressible = false;
+  };
+} // namespace strata::Rheology

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""Maxwell viscoelastic stress on particles against analytic curves
+(prm/maxwell-buildup.prm, nondimensional: eta = mu = 1, strain rate e).
+
+Modes:
+  buildup: tau_xx(t) = 2 eta e (1 - exp(-t/alpha)), capped at --yield;
+  relax:   tau_xx(t) = tau0 exp(-t/alpha) at zero strain rate;
+  rotation: tau0 = diag(s, -s), s = 1e-3, rotating rigidly at omega = 1 with
+           relaxation time --alpha: tau_xx = s cos(2t) e^(-t/alpha),
+           tau_xy = s sin(2t) e^(-t/alpha); the error is relative to s
+           (prm/jaumann-rotation.prm).
+For each time step in --dt the largest relative error over the curve
+(t > 0) is printed; --max-error asserts a bound for every dt, --order
+asserts the observed order between the first two dt values."""
+
+import argparse
+import math
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(__file__))
+import strata_run  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--strata", required=True)
+    ap.add_argument("--prm", required=True)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--mpiexec", default="mpiexec")
+    ap.add_argument("--mode", choices=["buildup", "relax", "rotation"], default="buildup")
+    ap.add_argument("--alpha", type=float, default=1.0, help="relaxation time (rotation mode)")
+    ap.add_argument("--scheme", default="exponential")
+    ap.add_argument("--dt", type=float, nargs="+", required=True, help="in units of alpha")
+    ap.add_argument("--strain-rate", type=float, default=1e-3)
+    ap.add_argument("--yield-stress", type=float, default=0)
+    ap.add_argument("--max-error", type=float)
+    ap.add_argument("--order", type=float)
+    ap.add_argument("--order-tolerance", type=float, default=0.15)
+    ap.add_argument("--set", action="append", default=[])
+    a = ap.parse_args()
+    e, tau0 = a.strain_rate, 1.0
+    failures = 0
+    errors = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for dt in a.dt:
+            sets = a.set + ["Materials/Stress update=" + a.scheme,
+                            "Time/Fixed time step=%.17g" % dt, "Output directory=" + tmp]
+            if a.mode == "rotation":
+                sets = a.set + ["Materials/Stress update=" + a.scheme,
+                                "Time/Fixed time step=%.17g" % dt, "Output directory=" + tmp]
+            if a.mode == "relax":
+                sets += ["Materials/Initial stress=1; -1; 0"]
+                for face in ["Left", "Right", "Bottom", "Top"]:
+                    sets += ["Boundary conditions/%s=free slip" % face,
+                             "Boundary conditions/%s velocity=" % face]
+            if a.yield_stress > 0:
+                sets += ["Materials/Rheology=viscous+elastic+plastic",
+                         "Materials/Yield stress=%g" % a.yield_stress]
+            strata_run.run(a.strata, a.prm, a.np, a.mpiexec, sets)
+            worst, at = 0.0, 0.0
+            for r in strata_run.read_statistics(tmp):
+                t = r["time"]
+                if t <= 0:
+                    continue
+                if a.mode == "rotation":
+                    decay = math.exp(-t / a.alpha)
+                    s0 = 1e-3
+                    err = math.hypot(r["stress_xx_mean"] - s0 * math.cos(2 * t) * decay,
+                                     r["stress_xy_mean"] - s0 * math.sin(2 * t) * decay) / s0
+                    if err > worst:
+                        worst, at = err, t
+                    continue
+                if a.mode == "buildup":
+                    exact = 2 * e * (1 - math.exp(-t))
+                    if a.yield_stress > 0:
+                        exact = min(exact, a.yield_stress)
+                else:
+                    exact = tau0 * math.exp(-t)
+                err = abs(r["stress_xx_mean"] - exact) / abs(exact)
+                if err > worst:
+                    worst, at = err, t
+            errors.append(worst)
+            print("dt = %.4g: largest relative error %.3e (at t = %.4g)" % (dt, worst, at))
+            if a.max_error is not None:
+                ok = worst <= a.max_error
+                failures += not ok
+                print("%s at most %.1e" % ("ok  " if ok else "FAIL", a.max_error))
+    if a.order is not None and len(errors) >= 2:
+        order = math.log(errors[0] / errors[1]) / math.log(a.dt[0] / a.dt[1])
+        ok = abs(order - a.order) <= a.order_tolerance * a.order
+        failures += not ok
+        print("%s observed order %.3f, expected %g within %.0f%%"
+              % ("ok  " if ok else "FAIL", order, a.order, 100 * a.order_tolerance))
+    print("%d failure(s)" % failures)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
