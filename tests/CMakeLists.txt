@@ -184,3 +184,12 @@ strata_script_test(rheology/jaumann_rotation_exponential LABELS "rheology;fast"
 strata_script_test(rheology/jaumann_rotation_paper_order LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/jaumann-rotation.prm --mode rotation --alpha 1e6
   --scheme paper --dt 0.06283185307179587 0.031415926535897934 --order 1 --order-tolerance 0.2)
+# The paper's extension with yield, shortened (48 x 16 cells, to t = 0.11):
+# elastic loading at the predicted rate, then saturation at the yield
+# stress; no particle lost at the moving face. On 1 and 2 ranks.
+set(_ext_short --set "Geometry/Global refinement=4" --set "Time/End time=0.11"
+  --set "Particles/Particles per cell=9" --set "Output/Write fields=false")
+strata_script_test(rheology/extension_short LABELS "rheology;fast"
+  SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})
+strata_script_test(rheology/extension_short_np2 NP 2 LABELS "rheology;fast"
+  SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})

@@ -43,9 +43,10 @@ def _value(v):
         return v  # e.g. the nonlinear residual history "0.1;0.002"
 
 
-def read_statistics(directory):
-    """All rows of statistics.csv as dicts of floats (empty cells: None;
-    text cells stay text)."""
-    with open(os.path.join(directory, "statistics.csv")) as f:
+def read_statistics(directory, filename="statistics.csv"):
+    """All rows of statistics.csv (or another table of the run, e.g.
+    tracers.csv) as dicts of floats (empty cells: None; text cells stay
+    text)."""
+    with open(os.path.join(directory, filename)) as f:
         rows = list(csv.DictReader(f))
     return [{k: _value(v) for k, v in r.items()} for r in rows]
