@@ -5,8 +5,8 @@ element, viscosity jump and viscosity averaging.
 For each combination it runs build/strata once and records DoFs, setup /
 assembly / AMG set-up / solve seconds, outer and inner iterations, peak
 memory and the error norms. The jump lies on a cell face for 2^r cells per
-direction and inside the middle column of cells for 3 * 2^r, where
-averaging matters.
+direction (x = 1/2) and inside cells at x = 1/3, which no face of the
+2^r-cell mesh meets, where averaging matters.
 
   contrib/benchmark_stokes.py [--quick] [--np 1] [--out doc/benchmarks]
 
@@ -47,6 +47,8 @@ def main():
     ap.add_argument("--set", action="append", default=[],
                     help="extra --set for every run, e.g. 'Stokes solver/Augmented Lagrangian=10'")
     ap.add_argument("--name", default="stokes-solver")
+    ap.add_argument("--jumps", type=float, nargs="+", default=JUMPS,
+                    help="viscosity jumps (default %s)" % JUMPS)
     a = ap.parse_args()
     prm = os.path.join(ROOT, "prm", "benchmarks", "solcx.prm")
 
@@ -57,7 +59,7 @@ def main():
                 if a.quick:
                     refinements = refinements[:3]
                 averagings = ["none"] if position == "face" else ["none", "harmonic"]
-                for jump, averaging, r in itertools.product(JUMPS, averagings, refinements):
+                for jump, averaging, r in itertools.product(a.jumps, averagings, refinements):
                     out = os.path.join(tmp, "run")
                     sets = a.set + [
                         "Discretization/Stokes element=" + element,

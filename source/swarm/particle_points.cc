@@ -17,6 +17,31 @@ namespace strata::Swarm
     }
   } // namespace
 
+  namespace
+  {
+    /**
+     * Gauss points per direction that integrate every moment exactly on any
+     * cell of a multilinear mesh: in reference coordinates x^a has degree
+     * |a| in each direction and det J degree dim - 1, so the integrand has
+     * degree max|a| + dim - 1 per direction.
+     */
+    template <int dim>
+    unsigned int
+    moment_gauss_points(const std::vector<std::array<unsigned int, dim>> &exponents)
+    {
+      unsigned int degree = 0;
+      for (const auto &e : exponents)
+        {
+          unsigned int total = 0;
+          for (const unsigned int k : e)
+            total += k;
+          degree = std::max(degree, total);
+        }
+      degree += dim - 1;
+      return std::max(2u, (degree + 2) / 2); // 2n - 1 >= degree
+    }
+  } // namespace
+
   template <int dim>
   ParticlePoints<dim>::ParticlePoints(
     Swarm<dim>                                               &swarm,
@@ -27,7 +52,7 @@ namespace strata::Swarm
     , scheme(scheme)
     , exponents(moment_exponents<dim>(scheme))
     , gauss(swarm.mapping(), n_gauss_1d, std::move(layout))
-    , moment_quadrature(3)
+    , moment_quadrature(moment_gauss_points<dim>(exponents))
     , geometry_fe(1)
   {
     geometry_changed();

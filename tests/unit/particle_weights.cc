@@ -58,12 +58,18 @@ main(int argc, char **argv)
   const dealii::MappingQ1<2> mapping;
   const auto                 cell = tria.begin_active();
 
-  for (const auto scheme : {Swarm::WeightScheme::linear, Swarm::WeightScheme::quadratic})
+  for (const auto scheme : {Swarm::WeightScheme::linear,
+                             Swarm::WeightScheme::quadratic,
+                             Swarm::WeightScheme::bicubic})
     {
       const std::string tag = " (" + Swarm::to_string(scheme) + ")";
       Swarm::SwarmParameters parameters;
-      parameters.particles_per_cell = 16;
-      parameters.layout             = Swarm::InitialLayout::random;
+            parameters.particles_per_cell = scheme == Swarm::WeightScheme::bicubic ? 36 : 16;
+      // Random for the low-order schemes; the 16 moments of bicubic need
+      // the particles spread over the whole cell, as population control
+      // ensures in a run.
+      parameters.layout = scheme == Swarm::WeightScheme::bicubic ? Swarm::InitialLayout::regular :
+                                                                   Swarm::InitialLayout::random;
       parameters.weights            = scheme;
       parameters.advection          = Swarm::AdvectionScheme::euler;
       Swarm::Swarm<2> swarm(tria, mapping, parameters,
@@ -93,9 +99,18 @@ main(int argc, char **argv)
       check_relative("sum of weights = cell volume" + tag, sum(one), cell->measure(), 1e-13);
       check_relative("a linear function is integrated exactly" + tag,
                      sum(linear), integral(cell, mapping, linear), 1e-12);
-      if (scheme == Swarm::WeightScheme::quadratic)
+      if (scheme != Swarm::WeightScheme::linear)
         check_relative("a quadratic function is integrated exactly" + tag,
                        sum(quad), integral(cell, mapping, quad), 1e-12);
+      // Q3 tensor monomials on the distorted cell: degree 7 per direction
+      // in reference coordinates with det J.
+      const auto cubic = [](const dealii::Point<2> &x) {
+        return 0.3 + x[0] * x[0] * x[0] * x[1] * x[1] * x[1] - 0.6 * x[0] * x[1] * x[1] * x[1] +
+               0.9 * x[0] * x[0] * x[0];
+      };
+      if (scheme == Swarm::WeightScheme::bicubic)
+        check_relative("a Q3 function is integrated exactly" + tag,
+                       sum(cubic), integral(cell, mapping, cubic), 1e-11);
       double min_w = 1;
       for (const double w : cell_points.JxW)
         min_w = std::min(min_w, w);
