@@ -13,6 +13,8 @@ namespace strata
     Scenes::GravityParameters::declare_parameters(prm);
     Scenes::BenchmarkParameters::declare_parameters(prm);
     Swarm::SwarmParameters::declare_parameters(prm);
+    Energy::TemperatureParameters::declare_parameters(prm);
+    Scenes::TimedChangesParameters::declare_parameters(prm);
     Stokes::SolverParameters::declare_parameters(prm);
     Stokes::NonlinearParameters::declare_parameters(prm);
     Output::OutputParameters::declare_parameters(prm);
@@ -29,6 +31,7 @@ namespace strata
     element.parse_parameters(prm);
     swarm.parse_parameters(prm, reader, element.element, dim);
     scene.materials.parse_parameters(prm, reader);
+    scene.timed.parse_parameters(prm, reader, scene.materials);
     scene.boundary.parse_parameters(prm, reader, dim);
     scene.gravity.parse_parameters(prm);
     scene.benchmark.parse_parameters(prm, reader);
@@ -52,6 +55,17 @@ namespace strata
                               "Particles/Particles per cell",
                               "is 0, but elastic and plastic materials keep their stress "
                               "and plastic strain on particles; set it (e.g. 16)");
+    temperature.parse_parameters(prm, reader, dim);
+    for (const double b : m.temperature_factor)
+      if (b != 0 && !temperature.enabled)
+        Core::throw_input_error(reader,
+                                "Materials/Temperature factor",
+                                "makes a viscosity depend on temperature, but the scene has "
+                                "none; set 'Temperature/Model temperature = true'");
+    if (temperature.thermal_expansion != 0 && !temperature.enabled)
+      Core::throw_input_error(reader,
+                              "Temperature/Thermal expansion",
+                              "is set, but 'Temperature/Model temperature' is false");
     output.parse_parameters(prm);
     postprocess.parse_parameters(prm, reader, dim);
   }

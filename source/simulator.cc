@@ -122,6 +122,19 @@ namespace strata
         parameters.postprocess.reference_nodal_velocity,
         reader,
         "Postprocess/Reference nodal velocity");
+    if (parameters.temperature.enabled && box->moves())
+      Core::throw_input_error(reader,
+                              "Temperature/Model temperature",
+                              "is true in a scene whose box faces move; the temperature "
+                              "on a moving mesh needs the mesh velocity in its advection "
+                              "term, which Strata does not have yet");
+    if (parameters.temperature.enabled)
+      temperature = std::make_unique<Energy::TemperatureSolver<dim>>(
+        parameters.temperature,
+        triangulation,
+        mapping,
+        FE::velocity_degree(parameters.element.element),
+        reader);
     const auto &pp = parameters.postprocess;
     if (!pp.tracer_names.empty())
       {
@@ -153,6 +166,36 @@ namespace strata
                "# this file repeats the run.\n\n";
         Core::print_documented_parameters(resolved, out);
       }
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::apply_timed_changes(const double time)
+  {
+    const auto &changes = parameters.scene.timed.changes;
+    bool        changed = false;
+    while (next_change < changes.size() && changes[next_change].time <= time * (1 + 1e-12))
+      {
+        pcout << "t = " << time << ": timed change '" << changes[next_change].text << "'"
+              << std::endl;
+        ++next_change;
+        changed = true;
+      }
+    if (changed)
+      scene.material_model = Scenes::make_material_model<dim>(
+        changes[next_change - 1].materials, parameters.swarm.enabled() ? &properties : nullptr);
+  }
+
+  template <int dim>
+  Energy::TemperatureAt<dim>
+  Simulator<dim>::temperature_at() const
+  {
+    if (!temperature)
+      return {};
+    const Energy::TemperatureSolver<dim> *t = temperature.get();
+    return [t](const auto &cell, const auto &reference, auto &values) {
+      t->values(cell, reference, values);
+    };
   }
 
   template <int dim>
@@ -209,6 +252,11 @@ namespace strata
           std::make_unique<FE::GaussPoints<dim>>(mapping, n_gauss, scene.material_at);
         points = gauss_points.get();
       }
+    if (temperature)
+      {
+        temperature->setup();
+        temperature->initialize();
+      }
     assembler = std::make_unique<Stokes::StokesAssembler<dim>>(dofs, mapping);
     solver = std::make_unique<Stokes::StokesSolver<dim>>(dofs, mapping, parameters.solver);
 
@@ -222,6 +270,9 @@ namespace strata
     if (lagrangian)
       pcout << ", " << census.n_particles << " particles ("
             << Swarm::to_string(parameters.swarm.weights) << " weights)";
+    if (temperature)
+      pcout << ", temperature Q" << temperature->dof_handler().get_fe().degree << " ("
+            << temperature->dof_handler().n_dofs() << " DoFs)";
     pcout << std::endl;
   }
 
@@ -239,6 +290,10 @@ namespace strata
     in.time              = time;
     in.current_solution  = &ghosted_solution;
     in.elastic_time_step = elastic_time_step();
+    in.temperature       = temperature_at();
+    in.buoyancy          = {parameters.temperature.thermal_expansion,
+                            parameters.temperature.reference_density,
+                            parameters.temperature.reference_temperature};
 
     const bool         nonlinear = scene.material_model->is_nonlinear();
     const unsigned int max_iterations =
@@ -304,12 +359,19 @@ namespace strata
       run.fixed_time_step > 0 ? run.fixed_time_step : run.courant_number * last_crossing_time;
     if (run.max_time_step > 0)
       dt = std::min(dt, run.max_time_step);
+    // Land on the time of the next timed change.
+    const auto &changes = parameters.scene.timed.changes;
+    if (next_change < changes.size() && changes[next_change].time > time &&
+        time + dt * (1 + 1e-3) >= changes[next_change].time)
+      dt = changes[next_change].time - time;
     // The stored elastic stress advances by dt/dte of an elastic step
     // (eq. 30): the advection step never exceeds dte.
     if (parameters.scene.materials.any_elastic() && elastic_time_step() > 0)
       dt = std::min(dt, elastic_time_step());
-    if (run.end_time > 0)
-      dt = std::min(dt, run.end_time - time);
+    // Reach the end time exactly, without a sliver of a last step (a step
+    // of round-off length would make the temperature system singular).
+    if (run.end_time > 0 && time + dt * (1 + 1e-3) >= run.end_time)
+      dt = run.end_time - time;
     if (!std::isfinite(dt))
       dt = 0;
     return dt;
@@ -321,6 +383,8 @@ namespace strata
   {
     if (tracers)
       tracers->advance(dofs.dof_handler(), mapping, ghosted_solution, dt);
+    if (temperature)
+      temperature_report = temperature->step(dofs.dof_handler(), ghosted_solution, time, dt);
     if (!lagrangian)
       {
         if (box->moves())
@@ -338,7 +402,8 @@ namespace strata
                                     *scene.material_model,
                                     time,
                                     dt,
-                                    elastic_time_step());
+                                    elastic_time_step(),
+                                    temperature_at());
     const auto [lower, upper] = box->next(time, dt);
     std::function<void()> move_mesh;
     if (box->moves())
@@ -362,10 +427,14 @@ namespace strata
       return;
     auto &handler = lagrangian->swarm().handler();
     handler.prepare_for_coarsening_and_refinement();
+    if (temperature)
+      temperature->prepare_for_repartition();
     // The coarse-mesh vertices moved with the rest, so the cells p4est
     // rebuilds are already in the moved geometry.
     triangulation.repartition();
     handler.unpack_after_coarsening_and_refinement();
+    if (temperature)
+      temperature->finish_repartition();
 
     dofs.distribute();
     dofs.make_constraints(scene.boundary, mapping, time);
@@ -388,6 +457,7 @@ namespace strata
     unsigned int step = 0;
     while (true)
       {
+        apply_timed_changes(time);
         const StepReport report = solve(step, time);
 
         const bool steps_done = run.max_steps > 0 && step >= run.max_steps;

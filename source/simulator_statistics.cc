@@ -3,6 +3,7 @@
 #include <strata/output/particle_writer.h>
 #include <strata/postprocess/particle_statistics.h>
 #include <strata/postprocess/solution_norms.h>
+#include <strata/mesh/box.h>
 #include <strata/simulator.h>
 
 #include <deal.II/base/mpi.h>
@@ -81,6 +82,22 @@ namespace strata
             s.set("plastic_strain_max", h.max_plastic_strain);
           }
       }
+    if (temperature)
+      {
+        const auto h = temperature->heat_flow(dofs.dof_handler(), ghosted_solution);
+        s.set("temperature_mean", h.mean_temperature);
+        s.set("temperature_min", h.min_temperature);
+        s.set("temperature_max", h.max_temperature);
+        for (const auto &[id, flux] : h.face_flux)
+          s.set("heat_flux_" + Mesh::face_name(id, dim), flux);
+        const unsigned int top = 2 * dim - 1, bottom = 2 * dim - 2;
+        if (h.face_flux.count(top) && h.face_flux.count(bottom))
+          s.set("nusselt", h.nusselt);
+        for (unsigned int c = 0; c < h.corner_gradients.size(); ++c)
+          s.set("q" + std::to_string(c + 1), h.corner_gradients[c]);
+        s.set("temperature_iterations", temperature_report.iterations);
+        s.set("temperature_seconds", temperature_report.seconds);
+      }
     if (tracers)
       tracers->write(step, time, dofs.dof_handler(), mapping,
                      lagrangian ? &lagrangian->swarm() : nullptr);
@@ -112,7 +129,9 @@ namespace strata
     if (write_fields && parameters.output.write_fields)
       {
         const std::string &dir = parameters.run.output_directory;
-        pvd.add(time, 0, fields.write(step, time, dofs, mapping, ghosted_solution, cell_fields));
+        pvd.add(time, 0, fields.write(step, time, dofs, mapping, ghosted_solution, cell_fields,
+                                      temperature ? &temperature->dof_handler() : nullptr,
+                                      temperature ? &temperature->solution() : nullptr));
         if (lagrangian)
           pvd.add(time, 1, Output::write_particles(lagrangian->swarm(), dir, step, time, comm));
         if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)

@@ -2,6 +2,7 @@
 
 #include <strata/core/prm_reader.h>
 #include <strata/core/run_parameters.h>
+#include <strata/energy/temperature_parameters.h>
 #include <strata/fe/stokes_element.h>
 #include <strata/output/output_parameters.h>
 #include <strata/postprocess/postprocess_parameters.h>
@@ -24,6 +25,7 @@ namespace strata
     FE::ElementParameters     element;
     Scenes::SceneParameters   scene;
     Swarm::SwarmParameters    swarm;
+    Energy::TemperatureParameters temperature;
     Stokes::SolverParameters  solver;
     Stokes::NonlinearParameters nonlinear;
     Output::OutputParameters  output;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <strata/core/prm_reader.h>
+#include <strata/energy/temperature_solver.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/mesh/moving_box.h>
@@ -89,6 +90,14 @@ namespace strata
     void
     report_fallback_cells(unsigned int step) const;
 
+    /** Switch to the materials of the timed changes due at @p time. */
+    void
+    apply_timed_changes(double time);
+
+    /** The temperature at points of a cell (empty without temperature). */
+    Energy::TemperatureAt<dim>
+    temperature_at() const;
+
     /** The elastic time step dte. */
     double
     elastic_time_step() const;
@@ -116,6 +125,11 @@ namespace strata
     Swarm::Census                                      census;
     std::unique_ptr<Postprocess::ReferenceVelocity<dim>> reference_velocity;
     std::unique_ptr<Postprocess::Tracers<dim>>           tracers;
+    /** The temperature field, when the scene has one. */
+    std::unique_ptr<Energy::TemperatureSolver<dim>>      temperature;
+    Energy::TemperatureReport                            temperature_report;
+    /** The next of parameters.scene.timed.changes to apply. */
+    unsigned int                                         next_change = 0;
     Output::StatisticsTable                            statistics;
     Output::FieldWriter<dim>                           fields;
     Output::PvdSeries                                  pvd;

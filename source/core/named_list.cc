@@ -184,4 +184,19 @@ namespace strata::Core
                             "has no value for material '" + names[i] + "'");
     return values;
   }
+  std::vector<std::pair<std::string, double>>
+  parse_constants(const std::string &text, const PrmReader &reader, const std::string &path)
+  {
+    std::vector<std::pair<std::string, double>> constants;
+    for (const auto &item : split_list(text))
+      {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos)
+          throw_input_error(reader, path, "entry '" + item + "' needs the form 'name = value'");
+        std::string name = item.substr(0, eq);
+        name.erase(name.find_last_not_of(' ') + 1);
+        constants.emplace_back(name, parse_number(item.substr(eq + 1), reader, path));
+      }
+    return constants;
+  }
 } // namespace strata::Core

@@ -56,7 +56,9 @@ namespace strata::Output
                           const FE::StokesDofs<dim>                        &dofs,
                           const dealii::Mapping<dim>                       &mapping,
                           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                          const Stokes::CellMaterialFields &cell_fields)
+                          const Stokes::CellMaterialFields                 &cell_fields,
+                          const dealii::DoFHandler<dim>                    *temperature_dofs,
+                          const dealii::TrilinosWrappers::MPI::Vector      *temperature)
   {
     using namespace dealii::DataComponentInterpretation;
     std::vector<std::string> names(dim, "velocity");
@@ -80,6 +82,8 @@ namespace strata::Output
     dealii::Vector<float> rank(tria.n_active_cells());
     rank = static_cast<float>(tria.locally_owned_subdomain());
     data_out.add_data_vector(rank, "rank");
+    if (temperature_dofs && temperature)
+      data_out.add_data_vector(*temperature_dofs, *temperature, "temperature");
 
     data_out.build_patches(mapping, dofs.fe().degree);
 

@@ -312,20 +312,6 @@ namespace strata::Rheology
                             region.substr(colon + 1));
       }
 
-    constants.clear();
-    for (const auto &item : Core::split_list(constants_text))
-      {
-        const auto eq = item.find('=');
-        if (eq == std::string::npos)
-          Core::throw_input_error(reader,
-                                  "Materials/Constants",
-                                  "entry '" + item + "' needs the form 'name = value'");
-        std::string name = item.substr(0, eq);
-        name.erase(name.find_last_not_of(' ') + 1);
-        constants.emplace_back(name,
-                               Core::parse_number(item.substr(eq + 1),
-                                                  reader,
-                                                  "Materials/Constants"));
-      }
+    constants = Core::parse_constants(constants_text, reader, "Materials/Constants");
   }
 } // namespace strata::Rheology

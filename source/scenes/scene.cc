@@ -52,6 +52,21 @@ namespace strata::Scenes
   }
 
   template <int dim>
+  std::unique_ptr<Rheology::MaterialModel<dim>>
+  make_material_model(const Rheology::MaterialParameters &materials,
+                      const Swarm::PropertyLayout        *properties)
+  {
+    Rheology::HistorySlots slots;
+    if (properties)
+      {
+        slots.stress         = properties->find("stress").first;
+        slots.plastic_strain = properties->find("plastic_strain").first;
+        slots.yielding       = properties->find("yielding").first;
+      }
+    return std::make_unique<Rheology::CompositeMaterials<dim>>(materials, slots);
+  }
+
+  template <int dim>
   Scene<dim>
   make_scene(const SceneParameters       &p,
              const Core::PrmReader       &reader,
@@ -89,19 +104,12 @@ namespace strata::Scenes
 
     const auto &m        = p.materials;
     scene.material_names = m.names;
-    Rheology::HistorySlots slots;
-    if (properties)
-      {
-        slots.stress         = properties->find("stress").first;
-        slots.plastic_strain = properties->find("plastic_strain").first;
-        slots.yielding       = properties->find("yielding").first;
-      }
     if ((m.any_elastic() || m.any_plastic()) && properties == nullptr)
       Core::throw_input_error(reader,
                               "Materials/Rheology",
                               "names elastic or plastic materials, whose stress history "
                               "lives on particles; set 'Particles/Particles per cell'");
-    scene.material_model = std::make_unique<Rheology::CompositeMaterials<dim>>(m, slots);
+    scene.material_model = make_material_model<dim>(m, properties);
 
     if (!m.initial_stress.empty())
       {
@@ -125,7 +133,7 @@ namespace strata::Scenes
         std::vector<const dealii::FunctionParser<dim> *> functions;
         for (const auto &f : scene.initial_stress)
           functions.push_back(f.get());
-        const unsigned int first         = slots.stress;
+        const unsigned int first         = properties->find("stress").first;
         const auto         elastic       = m.elastic;
         const unsigned int material_slot = properties->material.first;
         scene.initial_history = [functions, first, elastic, material_slot](
@@ -177,4 +185,8 @@ namespace strata::Scenes
   make_scene<2>(const SceneParameters &, const Core::PrmReader &, const Swarm::PropertyLayout *);
   template Scene<3>
   make_scene<3>(const SceneParameters &, const Core::PrmReader &, const Swarm::PropertyLayout *);
+  template std::unique_ptr<Rheology::MaterialModel<2>>
+  make_material_model<2>(const Rheology::MaterialParameters &, const Swarm::PropertyLayout *);
+  template std::unique_ptr<Rheology::MaterialModel<3>>
+  make_material_model<3>(const Rheology::MaterialParameters &, const Swarm::PropertyLayout *);
 } // namespace strata::Scenes

@@ -12,7 +12,8 @@ namespace strata::Stokes
                           const Rheology::MaterialModel<dim>               &model,
                           const double                                      time,
                           const double                                      dt,
-                          const double                                      elastic_time_step)
+                          const double                                      elastic_time_step,
+                          const Energy::TemperatureAt<dim>                 &temperature)
   {
     if (!model.has_history())
       return;
@@ -61,6 +62,8 @@ namespace strata::Stokes
             in.spin[q]        = 0.5 * (G - dealii::transpose(G));
             in.pressure[q]    = pressure_shapes.pressure(q, values);
           }
+        if (temperature)
+          temperature(cell, reference, in.temperature);
         model.update_history(in, dt, history);
       }
   }
@@ -70,11 +73,11 @@ namespace strata::Stokes
                              const dealii::TrilinosWrappers::MPI::BlockVector &,
                              Swarm::Swarm<2> &,
                              const Rheology::MaterialModel<2> &,
-                             double, double, double);
+                             double, double, double, const Energy::TemperatureAt<2> &);
   template void
   update_particle_history<3>(const FE::StokesDofs<3> &,
                              const dealii::TrilinosWrappers::MPI::BlockVector &,
                              Swarm::Swarm<3> &,
                              const Rheology::MaterialModel<3> &,
-                             double, double, double);
+                             double, double, double, const Energy::TemperatureAt<3> &);
 } // namespace strata::Stokes

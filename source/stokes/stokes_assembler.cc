@@ -114,6 +114,8 @@ namespace strata::Stokes
                 material_in.pressure[q]    = pressure_shapes.pressure(q, cell_values);
               }
           }
+        if (in.temperature)
+          in.temperature(cell, points.reference, material_in.temperature);
         in.material->evaluate(material_in, material_out);
         Rheology::average_in_place(in.averaging,
                                    points.JxW,
@@ -132,6 +134,10 @@ namespace strata::Stokes
           {
             const double eta_w = material_out.viscosity[q] * points.JxW[q];
             dealii::Tensor<1, dim> force = material_out.density[q] * in.gravity;
+            if (in.temperature)
+              force -= in.buoyancy.reference_density * in.buoyancy.expansion *
+                       (material_in.temperature[q] - in.buoyancy.reference_temperature) *
+                       in.gravity;
             if (!material_out.additional_force.empty())
               force += material_out.additional_force[q];
             for (unsigned int a = 0; a < u_shape.size(); ++a)

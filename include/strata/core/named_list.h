@@ -3,6 +3,7 @@
 #include <strata/core/prm_reader.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace strata::Core
@@ -45,6 +46,13 @@ namespace strata::Core
                        const PrmReader                &reader,
                        const std::string              &path,
                        const std::string              &fallback);
+
+  /**
+   * Named constants 'a = 1, b = 2e3' for muparser expressions, from the
+   * parameter @p path; a malformed entry throws an InputError naming it.
+   */
+  std::vector<std::pair<std::string, double>>
+  parse_constants(const std::string &text, const PrmReader &reader, const std::string &path);
 
   /** A number as a user would write it (shortest form, e.g. 1e+21, -1). */
   std::string

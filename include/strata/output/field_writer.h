@@ -5,6 +5,7 @@
 
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_vector.h>
 
 #include <string>
 #include <utility>
@@ -17,7 +18,7 @@ namespace strata::Output
    * with a PVTU record into fields/ of the output folder and returns the
    * record's name relative to the output folder. Point data: velocity, pressure,
    * strain_rate_II = sqrt(eps:eps / 2); cell data: viscosity, density,
-   * material, rank.
+   * material, rank; with a temperature field, temperature.
    */
   template <int dim>
   class FieldWriter
@@ -32,7 +33,9 @@ namespace strata::Output
           const FE::StokesDofs<dim>                        &dofs,
           const dealii::Mapping<dim>                       &mapping,
           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-          const Stokes::CellMaterialFields                 &cell_fields);
+          const Stokes::CellMaterialFields                 &cell_fields,
+          const dealii::DoFHandler<dim>                    *temperature_dofs = nullptr,
+          const dealii::TrilinosWrappers::MPI::Vector      *temperature      = nullptr);
 
   private:
     std::string directory;

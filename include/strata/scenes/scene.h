@@ -8,6 +8,7 @@
 #include <strata/scenes/benchmark.h>
 #include <strata/scenes/boundary_parameters.h>
 #include <strata/scenes/material_layout.h>
+#include <strata/scenes/timed_changes.h>
 #include <strata/swarm/property_layout.h>
 #include <strata/swarm/swarm.h>
 
@@ -57,6 +58,7 @@ namespace strata::Scenes
     BoundaryParameters           boundary;
     GravityParameters            gravity;
     BenchmarkParameters          benchmark;
+    TimedChangesParameters       timed;
   };
 
   /**
@@ -66,6 +68,13 @@ namespace strata::Scenes
    */
   std::vector<std::pair<std::string, unsigned int>>
   history_fields(const SceneParameters &parameters, unsigned int dim);
+
+  /** The composite material law of @p materials, with its history in
+   * @p properties (nullptr without particles). */
+  template <int dim>
+  std::unique_ptr<Rheology::MaterialModel<dim>>
+  make_material_model(const Rheology::MaterialParameters &materials,
+                      const Swarm::PropertyLayout        *properties);
 
   /**
    * Build the scene; its material law finds its history in @p properties

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <strata/energy/temperature_field.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/rheology/material_model.h>
 #include <strata/swarm/swarm.h>
@@ -23,5 +24,6 @@ namespace strata::Stokes
                           const Rheology::MaterialModel<dim>               &model,
                           double                                            time,
                           double                                            dt,
-                          double                                            elastic_time_step);
+                          double                                            elastic_time_step,
+                          const Energy::TemperatureAt<dim>                 &temperature = {});
 } // namespace strata::Stokes

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <strata/energy/temperature_field.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/fe/pressure_shapes.h>
@@ -32,6 +33,10 @@ namespace strata::Stokes
     const dealii::TrilinosWrappers::MPI::BlockVector *current_solution = nullptr;
     /** The elastic time step dte for viscoelastic laws. */
     double elastic_time_step = 0;
+    /** The temperature at the points (empty: no temperature field) and its
+     * buoyancy. */
+    Energy::TemperatureAt<dim> temperature;
+    Energy::ThermalBuoyancy    buoyancy;
   };
 
   /** Per-cell material summaries for output (indexed by active cell). */

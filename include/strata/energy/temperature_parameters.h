@@ -1,0 +1,53 @@
+#pragma once
+
+#include <strata/core/prm_reader.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace strata::Energy
+{
+  /** Stabilisation of the advection term of the heat equation. */
+  enum class Stabilization
+  {
+    none,
+    supg
+  };
+
+  /**
+   * Subsection "Temperature": whether the scene has a temperature field and
+   * how it is defined and discretised (method.md section 7). Without
+   * 'Model temperature' nothing of this exists in a run.
+   */
+  struct TemperatureParameters
+  {
+    bool         enabled = false;
+    /** Polynomial degree of the continuous FE_Q temperature; 0: that of
+     * the velocity. */
+    unsigned int degree = 0;
+    std::string  initial_temperature = "0";
+    std::vector<std::pair<std::string, double>> constants;
+    /** Fixed temperature per face: (boundary id, expression of x, y, (z,) t);
+     * the other faces are insulating. */
+    std::vector<std::pair<unsigned int, std::string>> fixed;
+    double        diffusivity      = 1;
+    double        internal_heating = 0;
+    double        thermal_expansion   = 0;
+    double        reference_density   = 1;
+    double        reference_temperature = 0;
+    Stabilization stabilization = Stabilization::supg;
+    double        theta         = 0.5;
+    double        solver_tolerance = 1e-10;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const Core::PrmReader    &reader,
+                     unsigned int              dim);
+  };
+} // namespace strata::Energy

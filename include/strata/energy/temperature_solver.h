@@ -1,0 +1,140 @@
+#pragma once
+
+#include <strata/core/prm_reader.h>
+#include <strata/energy/temperature_parameters.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace strata::Energy
+{
+  /** What one temperature step did. */
+  struct TemperatureReport
+  {
+    unsigned int iterations = 0;
+    double       seconds    = 0;
+  };
+
+  /** Heat-flow diagnostics of the current temperature (all ranks). */
+  struct HeatFlow
+  {
+    /** Outward heat flux -kappa grad T . n through each fixed-temperature
+     * face (by boundary id), from the residual of the discrete heat
+     * equation (consistent with the solution, unlike a point gradient). */
+    std::map<unsigned int, double> face_flux;
+    /** Nusselt number: outward flux at the top over kappa dT L / H with dT
+     * the mean bottom minus mean top temperature; 0 unless both are fixed. */
+    double nusselt = 0;
+    double mean_temperature = 0, min_temperature = 0, max_temperature = 0;
+    /** 2D: -dT/dy at the corners top-left, top-right, bottom-right,
+     * bottom-left (Blankenbach's q1..q4 when y is up). */
+    std::vector<double> corner_gradients;
+  };
+
+  /**
+   * The temperature field of a scene (method.md section 7): continuous
+   * FE_Q(k) on the Stokes mesh, advected with the Stokes velocity and
+   * diffused, dT/dt + u . grad T = kappa laplace T + H, by the theta scheme
+   * with SUPG stabilisation, solved by GMRES with algebraic multigrid.
+   * Fixed temperatures on chosen faces, insulating elsewhere.
+   */
+  template <int dim>
+  class TemperatureSolver
+  {
+  public:
+    TemperatureSolver(const TemperatureParameters                      &parameters,
+                      const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+                      const dealii::Mapping<dim>                       &mapping,
+                      unsigned int                                      velocity_degree,
+                      const Core::PrmReader                            &reader);
+
+    /** Distribute DoFs and build the matrix (after any mesh change). */
+    void
+    setup();
+
+    /** Interpolate the initial temperature. */
+    void
+    initialize();
+
+    /**
+     * Advance from @p time by @p dt with the velocity of @p stokes_solution
+     * (ghosted, on @p stokes_dofs), at the start of the step.
+     */
+    TemperatureReport
+    step(const dealii::DoFHandler<dim>                    &stokes_dofs,
+         const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+         double                                            time,
+         double                                            dt);
+
+    /** Heat fluxes, Nusselt number, corner gradients, mean temperature, with
+     * the velocity of @p stokes_solution (for the flux of the last step). */
+    HeatFlow
+    heat_flow(const dealii::DoFHandler<dim>                    &stokes_dofs,
+              const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution) const;
+
+    /** The temperature at unit-cell points of a cell of the mesh. */
+    void
+    values(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+           const std::vector<dealii::Point<dim>>                          &reference,
+           std::vector<double>                                            &T) const;
+
+    const dealii::DoFHandler<dim> &
+    dof_handler() const
+    {
+      return dofs;
+    }
+
+    /** Ghosted current temperature. */
+    const dealii::TrilinosWrappers::MPI::Vector &
+    solution() const
+    {
+      return ghosted;
+    }
+
+    /** Around a repartition of the mesh: keep the temperature. */
+    void
+    prepare_for_repartition();
+    void
+    finish_repartition();
+
+  private:
+    /** Assemble the theta-scheme matrix and right-hand side. */
+    void
+    assemble(const dealii::DoFHandler<dim>                    &stokes_dofs,
+             const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+             double                                            dt);
+
+    /** Dirichlet constraints at @p time. */
+    void
+    make_constraints(double time);
+
+    const TemperatureParameters                            &parameters;
+    const dealii::parallel::distributed::Triangulation<dim> &triangulation;
+    const dealii::Mapping<dim>                             &mapping;
+    MPI_Comm                                                comm;
+    const dealii::FE_Q<dim>                                 fe;
+    dealii::DoFHandler<dim>                                 dofs;
+    dealii::AffineConstraints<double>                       constraints;
+    dealii::IndexSet                                        owned, relevant;
+    dealii::TrilinosWrappers::SparseMatrix                  matrix;
+    dealii::TrilinosWrappers::MPI::Vector                   rhs, current, ghosted, old_ghosted;
+    double                                                  last_dt = 0;
+    std::unique_ptr<dealii::FunctionParser<dim>>            initial;
+    std::map<unsigned int, std::unique_ptr<dealii::FunctionParser<dim>>> fixed;
+    std::unique_ptr<dealii::parallel::distributed::
+                      SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>
+      transfer;
+  };
+} // namespace strata::Energy

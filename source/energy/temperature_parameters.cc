@@ -1,0 +1,147 @@
+#include <strata/core/named_list.h>
+#include <strata/core/nearest_name.h>
+#include <strata/energy/temperature_parameters.h>
+#include <strata/mesh/box.h>
+
+namespace strata::Energy
+{
+  void
+  TemperatureParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii::Patterns;
+    prm.enter_subsection("Temperature");
+    prm.declare_entry("Model temperature",
+                      "false",
+                      Bool(),
+                      "Whether the scene has a temperature field, advected and "
+                      "diffused with the flow (dT/dt + u . grad T = kappa "
+                      "laplace T + H). Without it no temperature exists in the "
+                      "run.");
+    prm.declare_entry("Degree",
+                      "0",
+                      Integer(0, 2),
+                      "Polynomial degree of the continuous temperature element "
+                      "(FE_Q); 0: the degree of the velocity (1 for Q1-P0, 2 for "
+                      "Q2-P1disc).");
+    prm.declare_entry("Initial temperature",
+                      "0",
+                      Anything(),
+                      "Initial temperature (K, or nondimensional): a muparser "
+                      "expression of x, y (, z) and the 'Constants'.");
+    prm.declare_entry("Constants",
+                      "",
+                      Anything(),
+                      "Named constants for the temperature expressions, e.g. "
+                      "'A = 0.1'. pi is always defined.");
+    prm.declare_entry("Fixed temperature",
+                      "",
+                      Anything(),
+                      "Faces held at a prescribed temperature, 'face: expression' "
+                      "entries separated by ';', e.g. 'bottom: 1; top: 0' (faces "
+                      "left, right, bottom, top, front, back; expressions of x, y, "
+                      "(z,) t). Every other face is insulating (zero flux).");
+    prm.declare_entry("Diffusivity",
+                      "1",
+                      Double(0),
+                      "Thermal diffusivity kappa (m^2/s).");
+    prm.declare_entry("Internal heating",
+                      "0",
+                      Double(),
+                      "Internal heat source H = Q / (rho c) (K/s).");
+    prm.declare_entry("Thermal expansion",
+                      "0",
+                      Double(0),
+                      "Thermal expansion alpha (1/K) of the Boussinesq buoyancy: "
+                      "the body force gets -rho_ref alpha (T - T_ref) g, beside "
+                      "the materials' own rho g. Nondimensional convection: "
+                      "alpha = 1, rho_ref = 1 and 'Gravity/Magnitude' = Ra gives "
+                      "Ra T upward (doc/energy.md).");
+    prm.declare_entry("Reference density",
+                      "1",
+                      Double(0),
+                      "rho_ref of the thermal buoyancy (kg/m^3).");
+    prm.declare_entry("Reference temperature",
+                      "0",
+                      Double(),
+                      "T_ref of the thermal buoyancy (K).");
+    prm.declare_entry("Stabilization",
+                      "SUPG",
+                      Selection("SUPG|none"),
+                      "Streamline-upwind Petrov-Galerkin stabilisation of the "
+                      "advection term (needed at cell Peclet numbers above 1), or "
+                      "none (plain Galerkin).");
+    prm.declare_entry("Theta",
+                      "0.5",
+                      Double(0.5, 1),
+                      "Time discretisation: 0.5 Crank-Nicolson (second order), 1 "
+                      "backward Euler (first order, most damping). The velocity is "
+                      "that of the Stokes solve at the start of the step.");
+    prm.declare_entry("Solver tolerance",
+                      "1e-10",
+                      Double(0, 1),
+                      "Relative residual of the GMRES solve of each temperature "
+                      "step.");
+    prm.leave_subsection();
+  }
+
+  void
+  TemperatureParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                          const Core::PrmReader    &reader,
+                                          const unsigned int        dim)
+  {
+    prm.enter_subsection("Temperature");
+    enabled             = prm.get_bool("Model temperature");
+    degree              = prm.get_integer("Degree");
+    initial_temperature = prm.get("Initial temperature");
+    const std::string constants_text = prm.get("Constants");
+    const std::string fixed_text     = prm.get("Fixed temperature");
+    diffusivity           = prm.get_double("Diffusivity");
+    internal_heating      = prm.get_double("Internal heating");
+    thermal_expansion     = prm.get_double("Thermal expansion");
+    reference_density     = prm.get_double("Reference density");
+    reference_temperature = prm.get_double("Reference temperature");
+    stabilization =
+      prm.get("Stabilization") == "SUPG" ? Stabilization::supg : Stabilization::none;
+    theta            = prm.get_double("Theta");
+    solver_tolerance = prm.get_double("Solver tolerance");
+    prm.leave_subsection();
+
+    constants = Core::parse_constants(constants_text, reader, "Temperature/Constants");
+
+    fixed.clear();
+    std::vector<std::string> faces;
+    for (unsigned int id = 0; id < 2 * dim; ++id)
+      faces.push_back(Mesh::face_name(id, dim));
+    for (const auto &entry : Core::split_list(fixed_text, ';'))
+      {
+        const auto colon = entry.find(':');
+        if (colon == std::string::npos)
+          Core::throw_input_error(reader,
+                                  "Temperature/Fixed temperature",
+                                  "has '" + entry + "'; expected 'face: expression', e.g. "
+                                                    "'bottom: 1'");
+        const auto   words = Core::split_list(entry.substr(0, colon));
+        const auto   face  = words.empty() ? std::string() : words[0];
+        unsigned int id    = 0;
+        while (id < faces.size() && faces[id] != face)
+          ++id;
+        if (id == faces.size())
+          Core::throw_input_error(reader,
+                                  "Temperature/Fixed temperature",
+                                  "names the face '" + face + "'; faces are " +
+                                    (dim == 2 ? "left, right, bottom, top" :
+                                                "left, right, bottom, top, front, back") +
+                                    Core::did_you_mean(face, faces));
+        for (const auto &f : fixed)
+          if (f.first == id)
+            Core::throw_input_error(reader,
+                                    "Temperature/Fixed temperature",
+                                    "names the face '" + face + "' twice");
+        fixed.emplace_back(id, entry.substr(colon + 1));
+      }
+    if (!enabled && !fixed.empty())
+      Core::throw_input_error(reader,
+                              "Temperature/Fixed temperature",
+                              "is set, but 'Temperature/Model temperature' is false");
+  }
+} // namespace strata::Energy

@@ -1,0 +1,424 @@
+#include <strata/core/input_error.h>
+#include <strata/energy/temperature_solver.h>
+#include <strata/scenes/material_layout.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <limits>
+
+namespace strata::Energy
+{
+  namespace
+  {
+    /** Streamline-upwind parameter of a cell of size h with speed |u|. */
+    double
+    supg_tau(const double h, const double speed, const double kappa, const unsigned int degree)
+    {
+      if (speed <= 0)
+        return 0;
+      const double h_k = h / degree;
+      const double pe  = speed * h_k / (2 * std::max(kappa, 1e-300));
+      const double xi  = pe > 20 ? 1 - 1 / pe : (pe < 1e-6 ? pe / 3 : 1 / std::tanh(pe) - 1 / pe);
+      return h_k / (2 * speed) * xi;
+    }
+  } // namespace
+
+  template <int dim>
+  TemperatureSolver<dim>::TemperatureSolver(
+    const TemperatureParameters                             &parameters,
+    const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+    const dealii::Mapping<dim>                              &mapping,
+    const unsigned int                                       velocity_degree,
+    const Core::PrmReader                                   &reader)
+    : parameters(parameters)
+    , triangulation(triangulation)
+    , mapping(mapping)
+    , comm(triangulation.get_communicator())
+    , fe(parameters.degree > 0 ? parameters.degree : velocity_degree)
+    , dofs(triangulation)
+  {
+    const dealii::Point<dim> probe;
+    initial = Scenes::make_parsed_function<dim>(parameters.initial_temperature,
+                                                1,
+                                                parameters.constants,
+                                                reader,
+                                                "Temperature/Initial temperature",
+                                                probe);
+    for (const auto &[id, expression] : parameters.fixed)
+      fixed[id] = Scenes::make_parsed_function<dim>(
+        expression, 1, parameters.constants, reader, "Temperature/Fixed temperature", probe);
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::make_constraints(const double time)
+  {
+    constraints.clear();
+    constraints.reinit(relevant);
+    for (auto &[id, f] : fixed)
+      {
+        f->set_time(time);
+        dealii::VectorTools::interpolate_boundary_values(mapping, dofs, id, *f, constraints);
+      }
+    constraints.close();
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::setup()
+  {
+    dofs.distribute_dofs(fe);
+    owned    = dofs.locally_owned_dofs();
+    relevant = dealii::DoFTools::extract_locally_relevant_dofs(dofs);
+    make_constraints(0);
+    dealii::TrilinosWrappers::SparsityPattern pattern(owned, owned, relevant, comm);
+    dealii::DoFTools::make_sparsity_pattern(dofs,
+                                            pattern,
+                                            constraints,
+                                            false,
+                                            dealii::Utilities::MPI::this_mpi_process(comm));
+    pattern.compress();
+    matrix.reinit(pattern);
+    rhs.reinit(owned, comm);
+    current.reinit(owned, comm);
+    ghosted.reinit(owned, relevant, comm);
+    old_ghosted.reinit(owned, relevant, comm);
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::initialize()
+  {
+    initial->set_time(0);
+    dealii::VectorTools::interpolate(mapping, dofs, *initial, current);
+    make_constraints(0);
+    constraints.distribute(current);
+    ghosted     = current;
+    old_ghosted = current;
+    last_dt     = 0;
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::assemble(const dealii::DoFHandler<dim>                    &stokes_dofs,
+                                   const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+                                   const double                                      dt)
+  {
+    const unsigned int         k = fe.degree;
+    const dealii::QGauss<dim>  quadrature(k + 1);
+    dealii::FEValues<dim>      values(mapping, fe, quadrature,
+                                 dealii::update_values | dealii::update_gradients |
+                                   dealii::update_JxW_values);
+    dealii::FEValues<dim>      flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values);
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const unsigned int         n = fe.n_dofs_per_cell(), n_q = quadrature.size();
+    dealii::FullMatrix<double> local_matrix(n, n);
+    dealii::Vector<double>     local_rhs(n);
+    std::vector<dealii::types::global_dof_index> local_dofs(n);
+    std::vector<dealii::Tensor<1, dim>>          u(n_q), grad_old(n_q);
+    std::vector<double>                          T_old(n_q), phi(n), u_grad_phi(n);
+    const double theta = parameters.theta, kappa = parameters.diffusivity,
+                 H = parameters.internal_heating;
+
+    matrix = 0;
+    rhs    = 0;
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        values.reinit(cell);
+        const typename dealii::DoFHandler<dim>::active_cell_iterator stokes_cell(
+          &triangulation, cell->level(), cell->index(), &stokes_dofs);
+        flow.reinit(stokes_cell);
+        flow[velocities].get_function_values(stokes_solution, u);
+        values.get_function_values(old_ghosted, T_old);
+        values.get_function_gradients(old_ghosted, grad_old);
+
+        double speed = 0;
+        for (const auto &v : u)
+          speed = std::max(speed, v.norm());
+        const double tau = parameters.stabilization == Stabilization::supg ?
+                             supg_tau(cell->diameter(), speed, kappa, k) :
+                             0.;
+        local_matrix = 0;
+        local_rhs    = 0;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const double w = values.JxW(q);
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                phi[i]        = values.shape_value(i, q);
+                u_grad_phi[i] = u[q] * values.shape_grad(i, q);
+              }
+            const double old_residual = -(1 - theta) * (u[q] * grad_old[q]) + H;
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                const double test = phi[i] + tau * u_grad_phi[i];
+                for (unsigned int j = 0; j < n; ++j)
+                  local_matrix(i, j) +=
+                    w * (test * (phi[j] / dt + theta * u_grad_phi[j]) +
+                         theta * kappa * (values.shape_grad(i, q) * values.shape_grad(j, q)));
+                local_rhs(i) += w * (test * (T_old[q] / dt + old_residual) -
+                                     (1 - theta) * kappa * (values.shape_grad(i, q) * grad_old[q]));
+              }
+          }
+        cell->get_dof_indices(local_dofs);
+        constraints.distribute_local_to_global(local_matrix, local_rhs, local_dofs, matrix, rhs);
+      }
+    matrix.compress(dealii::VectorOperation::add);
+    rhs.compress(dealii::VectorOperation::add);
+  }
+
+  template <int dim>
+  TemperatureReport
+  TemperatureSolver<dim>::step(const dealii::DoFHandler<dim>                    &stokes_dofs,
+                               const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+                               const double                                      time,
+                               const double                                      dt)
+  {
+    dealii::Timer timer;
+    old_ghosted = ghosted;
+    make_constraints(time + dt);
+    assemble(stokes_dofs, stokes_solution, dt);
+
+    dealii::TrilinosWrappers::PreconditionAMG                 amg;
+    dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic              = false;
+    data.higher_order_elements = fe.degree > 1;
+    data.smoother_sweeps       = 2;
+    // Chebyshev smoothing assumes a symmetric positive definite matrix; the
+    // SUPG terms make this one nonsymmetric.
+    data.smoother_type = "symmetric Gauss-Seidel";
+    data.aggregation_threshold = 0.02;
+    amg.initialize(matrix, data);
+
+    dealii::SolverControl control(1000,
+                              parameters.solver_tolerance * std::max(rhs.l2_norm(), 1e-300));
+    dealii::TrilinosWrappers::SolverGMRES gmres(control);
+    current = ghosted;
+    constraints.set_zero(current);
+    try
+      {
+        gmres.solve(matrix, current, rhs, amg);
+      }
+    catch (const dealii::SolverControl::NoConvergence &e)
+      {
+        throw Core::RunError("the temperature solve at t = " + std::to_string(time + dt) +
+                             " did not converge: " + std::to_string(e.last_step) +
+                             " GMRES iterations, residual " + std::to_string(e.last_residual) +
+                             ". Shorten the time step (Courant number) or check the "
+                             "temperature boundary conditions");
+      }
+    constraints.distribute(current);
+    ghosted = current;
+    last_dt = dt;
+    return {control.last_step(), timer.wall_time()};
+  }
+
+  template <int dim>
+  HeatFlow
+  TemperatureSolver<dim>::heat_flow(const dealii::DoFHandler<dim>                    &stokes_dofs,
+                                    const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution) const
+  {
+    const unsigned int        k = fe.degree;
+    const dealii::QGauss<dim> quadrature(k + 1);
+    dealii::FEValues<dim>     values(mapping, fe, quadrature,
+                                 dealii::update_values | dealii::update_gradients |
+                                   dealii::update_JxW_values);
+    dealii::FEValues<dim>     flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values);
+    const dealii::QGauss<dim - 1> face_quadrature(k + 1);
+    dealii::FEFaceValues<dim>     face_values(mapping, fe, face_quadrature,
+                                          dealii::update_values | dealii::update_JxW_values);
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const unsigned int n = fe.n_dofs_per_cell(), n_q = quadrature.size();
+    std::vector<dealii::types::global_dof_index> local_dofs(n);
+    std::vector<dealii::Tensor<1, dim>>          u(n_q), grad(n_q);
+    std::vector<double>                          T(n_q), T_old(n_q), T_face(face_quadrature.size());
+    dealii::Vector<double>                       local(n);
+
+    // Residual of the heat equation with the current temperature: at the
+    // nodes of a fixed face it is the boundary flux int kappa dT/dn phi_i.
+    dealii::TrilinosWrappers::MPI::Vector residual(owned, comm);
+    const unsigned int n_faces = 2 * dim;
+    std::vector<double> sums(3 + 2 * n_faces, 0.); // int T, volume, -, face T, face area
+    double t_min = std::numeric_limits<double>::max(), t_max = -t_min;
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        values.reinit(cell);
+        const typename dealii::DoFHandler<dim>::active_cell_iterator stokes_cell(
+          &triangulation, cell->level(), cell->index(), &stokes_dofs);
+        flow.reinit(stokes_cell);
+        flow[velocities].get_function_values(stokes_solution, u);
+        values.get_function_values(ghosted, T);
+        values.get_function_values(old_ghosted, T_old);
+        values.get_function_gradients(ghosted, grad);
+        local = 0;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const double w = values.JxW(q);
+            const double dTdt = last_dt > 0 ? (T[q] - T_old[q]) / last_dt : 0.;
+            const double r    = dTdt + u[q] * grad[q] - parameters.internal_heating;
+            for (unsigned int i = 0; i < n; ++i)
+              local(i) += w * (r * values.shape_value(i, q) +
+                               parameters.diffusivity * (grad[q] * values.shape_grad(i, q)));
+            sums[0] += w * T[q];
+            sums[1] += w;
+            t_min = std::min(t_min, T[q]);
+            t_max = std::max(t_max, T[q]);
+          }
+        cell->get_dof_indices(local_dofs);
+        residual.add(local_dofs, local);
+        for (const unsigned int f : cell->face_indices())
+          if (cell->at_boundary(f))
+            {
+              const unsigned int id = cell->face(f)->boundary_id();
+              face_values.reinit(cell, f);
+              face_values.get_function_values(ghosted, T_face);
+              for (unsigned int q = 0; q < T_face.size(); ++q)
+                {
+                  sums[3 + 2 * id] += face_values.JxW(q) * T_face[q];
+                  sums[4 + 2 * id] += face_values.JxW(q);
+                }
+            }
+      }
+    residual.compress(dealii::VectorOperation::add);
+    dealii::Utilities::MPI::sum(sums, comm, sums);
+
+    HeatFlow h;
+    h.mean_temperature = sums[0] / sums[1];
+    h.min_temperature  = dealii::Utilities::MPI::min(t_min, comm);
+    h.max_temperature  = dealii::Utilities::MPI::max(t_max, comm);
+    for (const auto &[id, f] : fixed)
+      {
+        const dealii::IndexSet face_dofs =
+          dealii::DoFTools::extract_boundary_dofs(dofs, dealii::ComponentMask(), {
+            static_cast<dealii::types::boundary_id>(id)});
+        double local_sum = 0;
+        for (const auto i : face_dofs)
+          if (owned.is_element(i))
+            local_sum += residual(i);
+        // int kappa dT/dn over the face = sum of the residual; the outward
+        // heat flux is its negative.
+        h.face_flux[id] = -dealii::Utilities::MPI::sum(local_sum, comm);
+      }
+    const unsigned int top = 2 * dim - 1, bottom = 2 * dim - 2;
+    if (fixed.count(top) && fixed.count(bottom))
+      {
+        const double dT     = sums[3 + 2 * bottom] / sums[4 + 2 * bottom] -
+                          sums[3 + 2 * top] / sums[4 + 2 * top];
+        const double height = sums[1] / sums[4 + 2 * top];
+        if (dT != 0)
+          h.nusselt = h.face_flux[top] * height /
+                      (parameters.diffusivity * dT * sums[4 + 2 * top]);
+      }
+
+    if (dim == 2)
+      {
+        // The corners of the box and -dT/dy there, from the cell that owns
+        // each corner vertex.
+        dealii::Point<dim> lo, hi;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lo[d] = std::numeric_limits<double>::max();
+            hi[d] = -lo[d];
+          }
+        for (const auto &cell : dofs.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int v : cell->vertex_indices())
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+                  hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+                }
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lo[d] = dealii::Utilities::MPI::min(lo[d], comm);
+            hi[d] = dealii::Utilities::MPI::max(hi[d], comm);
+          }
+        std::vector<dealii::Point<dim>> corners(4);
+        corners[0][0] = lo[0], corners[0][1] = hi[1];
+        corners[1][0] = hi[0], corners[1][1] = hi[1];
+        corners[2][0] = hi[0], corners[2][1] = lo[1];
+        corners[3][0] = lo[0], corners[3][1] = lo[1];
+        std::vector<double> g(8, 0.);
+        const double        tol = 1e-10 * (hi - lo).norm();
+        for (const auto &cell : dofs.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int v : cell->vertex_indices())
+              for (unsigned int c = 0; c < 4; ++c)
+                if (cell->vertex(v).distance(corners[c]) < tol && g[4 + c] == 0)
+                  {
+                    const dealii::Quadrature<dim> at_vertex(
+                      dealii::GeometryInfo<dim>::unit_cell_vertex(v));
+                    dealii::FEValues<dim> fv(mapping, fe, at_vertex, dealii::update_gradients);
+                    fv.reinit(cell);
+                    std::vector<dealii::Tensor<1, dim>> gr(1);
+                    fv.get_function_gradients(ghosted, gr);
+                    g[c]     = -gr[0][dim - 1];
+                    g[4 + c] = 1;
+                  }
+        dealii::Utilities::MPI::sum(g, comm, g);
+        for (unsigned int c = 0; c < 4; ++c)
+          h.corner_gradients.push_back(g[4 + c] > 0 ? g[c] / g[4 + c] : 0.);
+      }
+    return h;
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::values(
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+    const std::vector<dealii::Point<dim>>                          &reference,
+    std::vector<double>                                            &T) const
+  {
+    const typename dealii::DoFHandler<dim>::active_cell_iterator c(&triangulation,
+                                                                   cell->level(),
+                                                                   cell->index(),
+                                                                   &dofs);
+    std::vector<double> local(fe.n_dofs_per_cell());
+    c->get_dof_values(ghosted, local.begin(), local.end());
+    T.assign(reference.size(), 0.);
+    for (unsigned int q = 0; q < reference.size(); ++q)
+      for (unsigned int i = 0; i < local.size(); ++i)
+        T[q] += local[i] * fe.shape_value(i, reference[q]);
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::prepare_for_repartition()
+  {
+    transfer = std::make_unique<
+      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>(
+      dofs);
+    transfer->prepare_for_coarsening_and_refinement(
+      std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted, &old_ghosted});
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::finish_repartition()
+  {
+    setup();
+    dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm);
+    std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before};
+    transfer->interpolate(out);
+    transfer.reset();
+    ghosted     = now;
+    old_ghosted = before;
+    current     = now;
+  }
+
+  template class TemperatureSolver<2>;
+  template class TemperatureSolver<3>;
+} // namespace strata::Energy
