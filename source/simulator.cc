@@ -463,7 +463,8 @@ namespace strata
         const bool steps_done = run.max_steps > 0 && step >= run.max_steps;
         const bool time_done =
           run.end_time > 0 ? time >= run.end_time * (1 - 1e-12) : run.max_steps == 0;
-        const bool last   = steps_done || time_done;
+        const bool steady = parameters.run.steady_tolerance > 0 && steady_steps >= 10;
+        const bool last   = steps_done || time_done || steady;
         const bool failed = !report.linear.converged || !report.nonlinear_converged;
 
         // Always write a step whose solve failed, so that it can be seen.
@@ -498,7 +499,13 @@ namespace strata
             pcout << "Warning: " << message.str() << std::endl;
           }
         if (last)
-          break;
+          {
+            if (steady && !time_done && !steps_done)
+              pcout << "Steady state at t = " << time << " (step " << step
+                    << "): the relative rates of change stayed below "
+                    << parameters.run.steady_tolerance << " for 10 steps" << std::endl;
+            break;
+          }
 
         // The step size needs this step's velocity (set by postprocess).
         dt = time_step(time);
@@ -510,6 +517,8 @@ namespace strata
         time += dt;
         ++step;
       }
+    if (temperature && parameters.temperature.write_final)
+      temperature->write_nodal(run.output_directory + "/temperature.csv");
     pcout << "Output in " << run.output_directory
           << "/ (statistics.csv, solution.pvd, parameters.prm)" << std::endl;
   }

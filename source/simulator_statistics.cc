@@ -68,6 +68,18 @@ namespace strata
         s.set("cells_inexact_weights",
               static_cast<double>(
                 dealii::Utilities::MPI::sum(lagrangian->points().n_inexact_cells(), comm)));
+        if (scene.material_names.size() > 1)
+          {
+            // Volume and mean height of every material but the first (the
+            // matrix), e.g. settling crystals.
+            const auto c = Postprocess::material_centroids(lagrangian->swarm(),
+                                                           scene.material_names.size());
+            for (unsigned int m = 1; m < c.size(); ++m)
+              {
+                s.set(scene.material_names[m] + "_volume", c[m].first);
+                s.set(scene.material_names[m] + "_mean_height", c[m].second[dim - 1]);
+              }
+          }
         if (scene.material_model->has_history())
           {
             const auto h = Postprocess::particle_history_statistics(lagrangian->swarm());
@@ -93,6 +105,7 @@ namespace strata
         const unsigned int top = 2 * dim - 1, bottom = 2 * dim - 2;
         if (h.face_flux.count(top) && h.face_flux.count(bottom))
           s.set("nusselt", h.nusselt);
+        current_nusselt = h.nusselt;
         for (unsigned int c = 0; c < h.corner_gradients.size(); ++c)
           s.set("q" + std::to_string(c + 1), h.corner_gradients[c]);
         s.set("temperature_iterations", temperature_report.iterations);
@@ -124,6 +137,19 @@ namespace strata
     dealii::Utilities::System::MemoryStats memory;
     dealii::Utilities::System::get_memory_stats(memory);
     s.set("peak_memory_MB", dealii::Utilities::MPI::max(memory.VmHWM / 1024., comm));
+    if (parameters.run.steady_tolerance > 0 && step > 0 && dt > 0)
+      {
+        const auto rate = [dt](double now, double before) {
+          return now != 0 ? std::abs(now - before) / (std::abs(now) * dt) : 0.;
+        };
+        double r = rate(velocity.vrms, last_vrms);
+        if (temperature)
+          r = std::max(r, rate(current_nusselt, last_nusselt));
+        steady_steps = r < parameters.run.steady_tolerance ? steady_steps + 1 : 0;
+        s.set("rate_of_change", r);
+      }
+    last_vrms    = velocity.vrms;
+    last_nusselt = current_nusselt;
     s.write_row();
 
     if (write_fields && parameters.output.write_fields)

@@ -130,6 +130,10 @@ namespace strata
     Energy::TemperatureReport                            temperature_report;
     /** The next of parameters.scene.timed.changes to apply. */
     unsigned int                                         next_change = 0;
+    /** For the steady-state test: the last vrms and Nusselt number, and for
+     * how many steps their rates of change have been small. */
+    double       last_vrms = 0, last_nusselt = 0, current_nusselt = 0;
+    unsigned int steady_steps = 0;
     Output::StatisticsTable                            statistics;
     Output::FieldWriter<dim>                           fields;
     Output::PvdSeries                                  pvd;

@@ -53,6 +53,14 @@ namespace strata::Core
                         Double(0),
                         "Upper bound on the Courant time step, in scene time "
                         "units. 0: no bound.");
+      prm.declare_entry("Steady state tolerance",
+                        "0",
+                        Double(0),
+                        "Stop before 'End time' once the flow is steady: when the "
+                        "relative rate of change of vrms (and of the Nusselt "
+                        "number, with a temperature field), |d ln(q)/dt|, has "
+                        "stayed below this value for 10 steps (1/time unit). 0: "
+                        "run to the end.");
     }
     prm.leave_subsection();
   }
@@ -72,6 +80,7 @@ namespace strata::Core
     courant_number  = prm.get_double("Courant number");
     fixed_time_step = prm.get_double("Fixed time step");
     max_time_step   = prm.get_double("Maximum time step");
+    steady_tolerance = prm.get_double("Steady state tolerance");
     prm.leave_subsection();
 
     if (end_time > 0 && fixed_time_step == 0 && courant_number == 0)

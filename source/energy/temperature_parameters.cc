@@ -28,6 +28,20 @@ namespace strata::Energy
                       Anything(),
                       "Initial temperature (K, or nondimensional): a muparser "
                       "expression of x, y (, z) and the 'Constants'.");
+    prm.declare_entry("Initial temperature file",
+                      "",
+                      Anything(),
+                      "Start from the temperature.csv that an earlier run wrote "
+                      "('Write final temperature'), e.g. a steady convection "
+                      "state, instead of 'Initial temperature'. Its mesh must "
+                      "contain every temperature node of this one (the same mesh, "
+                      "or a finer one). Relative to the working directory.");
+    prm.declare_entry("Write final temperature",
+                      "false",
+                      Bool(),
+                      "Write temperature.csv into the output folder at the end of "
+                      "the run: x, y, (z,) T at every temperature node, to start "
+                      "another run from ('Initial temperature file').");
     prm.declare_entry("Constants",
                       "",
                       Anything(),
@@ -93,6 +107,8 @@ namespace strata::Energy
     enabled             = prm.get_bool("Model temperature");
     degree              = prm.get_integer("Degree");
     initial_temperature = prm.get("Initial temperature");
+    initial_file        = prm.get("Initial temperature file");
+    write_final         = prm.get_bool("Write final temperature");
     const std::string constants_text = prm.get("Constants");
     const std::string fixed_text     = prm.get("Fixed temperature");
     diffusivity           = prm.get_double("Diffusivity");
@@ -139,6 +155,11 @@ namespace strata::Energy
                                     "names the face '" + face + "' twice");
         fixed.emplace_back(id, entry.substr(colon + 1));
       }
+    if (!initial_file.empty() && reader.is_changed("Temperature/Initial temperature"))
+      Core::throw_input_error(reader,
+                              "Temperature/Initial temperature file",
+                              "is set together with 'Temperature/Initial temperature'; "
+                              "give one of them");
     if (!enabled && !fixed.empty())
       Core::throw_input_error(reader,
                               "Temperature/Fixed temperature",

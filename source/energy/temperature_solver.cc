@@ -12,13 +12,29 @@
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <array>
+#include <cstdio>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <sstream>
 
 namespace strata::Energy
 {
   namespace
   {
+    /** Coordinates rounded to 1e-9: the key that matches nodes of nested meshes. */
+    template <int dim>
+    std::array<long long, dim>
+    node_key(const dealii::Point<dim> &x)
+    {
+      std::array<long long, dim> k;
+      for (unsigned int d = 0; d < dim; ++d)
+        k[d] = std::llround(x[d] * 1e9);
+      return k;
+    }
+
     /** Streamline-upwind parameter of a cell of size h with speed |u|. */
     double
     supg_tau(const double h, const double speed, const double kappa, const unsigned int degree)
@@ -45,6 +61,7 @@ namespace strata::Energy
     , comm(triangulation.get_communicator())
     , fe(parameters.degree > 0 ? parameters.degree : velocity_degree)
     , dofs(triangulation)
+    , reader(reader)
   {
     const dealii::Point<dim> probe;
     initial = Scenes::make_parsed_function<dim>(parameters.initial_temperature,
@@ -99,12 +116,93 @@ namespace strata::Energy
   TemperatureSolver<dim>::initialize()
   {
     initial->set_time(0);
-    dealii::VectorTools::interpolate(mapping, dofs, *initial, current);
+    if (parameters.initial_file.empty())
+      dealii::VectorTools::interpolate(mapping, dofs, *initial, current);
+    else
+      {
+        const std::string  path = "Temperature/Initial temperature file";
+        const std::string &file = parameters.initial_file;
+        std::ifstream      in(file);
+        if (!in)
+          Core::throw_input_error(reader, path, "cannot open '" + file + "'");
+        std::map<std::array<long long, dim>, double> nodes;
+        std::string                                  line;
+        std::getline(in, line);
+        while (std::getline(in, line))
+          {
+            std::istringstream  s(line);
+            std::vector<double> v;
+            for (std::string item; std::getline(s, item, ',');)
+              v.push_back(std::atof(item.c_str()));
+            if (v.size() != dim + 1)
+              Core::throw_input_error(reader,
+                                      path,
+                                      "'" + file + "' does not have " + std::to_string(dim + 1) +
+                                        " columns per line (a temperature.csv of a " +
+                                        std::to_string(dim) + "D run)");
+            dealii::Point<dim> x;
+            for (unsigned int d = 0; d < dim; ++d)
+              x[d] = v[d];
+            nodes[node_key(x)] = v[dim];
+          }
+        std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+        dealii::DoFTools::map_dofs_to_support_points(mapping, dofs, support);
+        unsigned int missing = 0;
+        for (const auto &[i, x] : support)
+          if (owned.is_element(i))
+            {
+              const auto it = nodes.find(node_key(x));
+              if (it == nodes.end())
+                ++missing;
+              else
+                current(i) = it->second;
+            }
+        current.compress(dealii::VectorOperation::insert);
+        missing = dealii::Utilities::MPI::sum(missing, comm);
+        if (missing > 0)
+          Core::throw_input_error(reader,
+                                  path,
+                                  "'" + file + "' lacks " + std::to_string(missing) +
+                                    " of the temperature nodes of this mesh; it must come "
+                                    "from a run on the same mesh or a finer one, with the "
+                                    "same box and temperature degree");
+      }
     make_constraints(0);
     constraints.distribute(current);
     ghosted     = current;
     old_ghosted = current;
     last_dt     = 0;
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::write_nodal(const std::string &filename) const
+  {
+    std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+    dealii::DoFTools::map_dofs_to_support_points(mapping, dofs, support);
+    std::vector<std::pair<dealii::Point<dim>, double>> local;
+    for (const auto &[i, x] : support)
+      if (owned.is_element(i))
+        local.emplace_back(x, ghosted(i));
+    const auto all = dealii::Utilities::MPI::gather(comm, local, 0);
+    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    const std::string part = filename + ".tmp";
+    {
+      std::ofstream out(part);
+      out << (dim == 2 ? "x,y,T\n" : "x,y,z,T\n");
+      out.precision(17);
+      for (const auto &piece : all)
+        for (const auto &[x, T] : piece)
+          {
+            for (unsigned int d = 0; d < dim; ++d)
+              out << x[d] << ",";
+            out << T << "\n";
+          }
+      if (!out)
+        throw Core::RunError("cannot write " + filename);
+    }
+    std::rename(part.c_str(), filename.c_str());
   }
 
   template <int dim>

@@ -48,6 +48,40 @@ namespace strata::Postprocess
     return s;
   }
 
+  template <int dim>
+  std::vector<std::pair<double, dealii::Point<dim>>>
+  material_centroids(const Swarm::Swarm<dim> &swarm, const unsigned int n_materials)
+  {
+    const auto         &layout = swarm.layout();
+    std::vector<double> sums(n_materials * (dim + 1), 0.);
+    for (const auto &p : swarm.handler())
+      {
+        const auto         props = p.get_properties();
+        const unsigned int m     = static_cast<unsigned int>(props[layout.material.first]);
+        const double       w     = props[layout.weight.first];
+        if (m >= n_materials)
+          continue;
+        sums[m * (dim + 1)] += w;
+        for (unsigned int d = 0; d < dim; ++d)
+          sums[m * (dim + 1) + 1 + d] += w * p.get_location()[d];
+      }
+    dealii::Utilities::MPI::sum(sums, swarm.triangulation().get_communicator(), sums);
+    std::vector<std::pair<double, dealii::Point<dim>>> result(n_materials);
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const double v = sums[m * (dim + 1)];
+        result[m].first = v;
+        for (unsigned int d = 0; d < dim; ++d)
+          result[m].second[d] = v > 0 ? sums[m * (dim + 1) + 1 + d] / v : 0.;
+      }
+    return result;
+  }
+
+  template std::vector<std::pair<double, dealii::Point<2>>>
+  material_centroids<2>(const Swarm::Swarm<2> &, unsigned int);
+  template std::vector<std::pair<double, dealii::Point<3>>>
+  material_centroids<3>(const Swarm::Swarm<3> &, unsigned int);
+
   template ParticleHistoryStatistics<2>
   particle_history_statistics<2>(const Swarm::Swarm<2> &);
   template ParticleHistoryStatistics<3>

@@ -28,6 +28,9 @@ namespace strata::Core
     double fixed_time_step = 0;
     /** Upper bound on the time step (0: none). */
     double max_time_step = 0;
+    /** Stop when |d ln vrms/dt| (and of Nu) stays below this for 10 steps;
+     * 0: off. */
+    double steady_tolerance = 0;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -29,6 +29,10 @@ namespace strata::Energy
      * the velocity. */
     unsigned int degree = 0;
     std::string  initial_temperature = "0";
+    /** A temperature.csv of an earlier run to start from instead. */
+    std::string  initial_file;
+    /** Write temperature.csv (nodal values) at the end of the run. */
+    bool         write_final = false;
     std::vector<std::pair<std::string, double>> constants;
     /** Fixed temperature per face: (boundary id, expression of x, y, (z,) t);
      * the other faces are insulating. */

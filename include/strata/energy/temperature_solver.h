@@ -64,9 +64,14 @@ namespace strata::Energy
     void
     setup();
 
-    /** Interpolate the initial temperature. */
+    /** Interpolate the initial temperature, or read it from the
+     * 'Initial temperature file'. */
     void
     initialize();
+
+    /** Write x, y, (z,) T at every node (rank 0 writes). */
+    void
+    write_nodal(const std::string &filename) const;
 
     /**
      * Advance from @p time by @p dt with the velocity of @p stokes_solution
@@ -132,6 +137,7 @@ namespace strata::Energy
     dealii::TrilinosWrappers::MPI::Vector                   rhs, current, ghosted, old_ghosted;
     double                                                  last_dt = 0;
     std::unique_ptr<dealii::FunctionParser<dim>>            initial;
+    const Core::PrmReader                                  &reader;
     std::map<unsigned int, std::unique_ptr<dealii::FunctionParser<dim>>> fixed;
     std::unique_ptr<dealii::parallel::distributed::
                       SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>

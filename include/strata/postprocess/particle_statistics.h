@@ -4,6 +4,9 @@
 
 #include <deal.II/base/symmetric_tensor.h>
 
+#include <utility>
+#include <vector>
+
 namespace strata::Postprocess
 {
   /** Statistics of the history the particles carry (global). */
@@ -25,4 +28,9 @@ namespace strata::Postprocess
   template <int dim>
   ParticleHistoryStatistics<dim>
   particle_history_statistics(const Swarm::Swarm<dim> &swarm);
+  /** Volume and centroid of each material, from the particles' weights
+   * (global); @p n_materials entries. */
+  template <int dim>
+  std::vector<std::pair<double, dealii::Point<dim>>>
+  material_centroids(const Swarm::Swarm<dim> &swarm, unsigned int n_materials);
 } // namespace strata::Postprocess
