@@ -47,6 +47,9 @@ def main():
     ap.add_argument("--set", action="append", default=[],
                     help="extra --set for every run, e.g. 'Stokes solver/Augmented Lagrangian=10'")
     ap.add_argument("--name", default="stokes-solver")
+    ap.add_argument("--elements", nargs="+", default=list(MESHES), choices=list(MESHES))
+    ap.add_argument("--max-refinement", type=int, default=99,
+                    help="leave out meshes finer than 2^R cells per direction")
     ap.add_argument("--jumps", type=float, nargs="+", default=JUMPS,
                     help="viscosity jumps (default %s)" % JUMPS)
     a = ap.parse_args()
@@ -54,7 +57,8 @@ def main():
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for element, refinements in MESHES.items():
+        for element in a.elements:
+            refinements = [r for r in MESHES[element] if r <= a.max_refinement]
             for position, x_jump in POSITIONS.items():
                 if a.quick:
                     refinements = refinements[:3]

@@ -35,12 +35,14 @@ def main():
     ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     ap.add_argument("--quick", action="store_true", help="only the two coarsest of each")
+    ap.add_argument("--max-refinement", type=int, default=6,
+                    help="leave out meshes finer than 2^R cells per direction")
     a = ap.parse_args()
     prm = os.path.join(ROOT, "prm", "blankenbach-1a.prm")
     rows = []
-    runs = RUNS
+    runs = [r for r in RUNS if r[2] <= a.max_refinement]
     if a.quick:
-        runs = [r for r in RUNS if r[2] <= (4 if r[1] == "Q2-P1disc" else 5)]
+        runs = [r for r in runs if r[2] <= (4 if r[1] == "Q2-P1disc" else 5)]
     with tempfile.TemporaryDirectory() as tmp:
         for case, element, r in runs:
             out = os.path.join(tmp, "%s-%s-%d" % (case, element, r))

@@ -3,7 +3,7 @@
 the form of Moresi, Dufour & Muehlhaus (2003), Fig. 12.
 
   /usr/bin/python3 contrib/crystals_figures.py OUTPUT_DIR [--out doc/figures/crystals]
-        [--frames 0 0.01 0.03 0.04 0.06 0.12]
+        [--frames 0 0.008 0.015 0.05 0.12 0.3] [--reversal 0.015]
 
 frames.png: the temperature (grey scale) with the crystals' particles (black)
 at the output steps closest to --frames; mean-height.png and
@@ -38,8 +38,8 @@ def main():
     ap.add_argument("output")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "..", "doc",
                                                   "figures", "crystals"))
-    ap.add_argument("--frames", type=float, nargs="+", default=[0, 0.01, 0.03, 0.04, 0.06, 0.12])
-    ap.add_argument("--reversal", type=float, default=0.03)
+    ap.add_argument("--frames", type=float, nargs="+", default=[0, 0.008, 0.015, 0.05, 0.12, 0.3])
+    ap.add_argument("--reversal", type=float, default=0.015)
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.output, "statistics.csv")) as f:
