@@ -202,3 +202,12 @@ strata_script_test(energy/blankenbach_1a_short NP 2 LABELS "energy;fast"
   --set "Geometry/Global refinement=4" --set "Time/End time=1"
   --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
   --tolerance nusselt=0.007 vrms=0.007 --steady 1e-4 --compare-np 1)
+# The same in 3D (six stored stress components): build-up under pure shear
+# in x-y with the z faces fixed, and the rigid rotation about z.
+strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --max-error 1e-8
+  --set "Dimension=3" --set "Geometry/Box origin=-0.5" --set "Geometry/Box extent=1"
+  --set "Geometry/Global refinement=1" --set "Particles/Particles per cell=8")
+strata_script_test(rheology/jaumann_rotation_3d LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/jaumann-rotation-3d.prm --mode rotation --alpha 1e6
+  --scheme exponential --dt 0.06283185307179587 --max-error 1e-5)
