@@ -1,6 +1,7 @@
 #include <strata/core/input_error.h>
 #include <strata/core/parameter_printer.h>
 #include <strata/fe/gauss_points.h>
+#include <strata/postprocess/solution_check.h>
 #include <strata/simulator.h>
 #include <strata/stokes/history_update.h>
 
@@ -318,10 +319,19 @@ namespace strata
         report.inner_total += report.linear.inner_iterations;
         ghosted_solution = solution;
 
-        if (!std::isfinite(report.linear.relative_residual))
-          throw Core::RunError("the Stokes solution of step " + std::to_string(step) +
-                               " contains NaN or Inf values; check the material "
-                               "properties and boundary conditions");
+        if (const auto bad = Postprocess::find_non_finite(dofs.dof_handler(), ghosted_solution);
+            bad.found || !std::isfinite(report.linear.relative_residual))
+          {
+            std::ostringstream message;
+            message << "the Stokes solution of step " << step << " (t = " << time << ") has a "
+                    << "NaN or Inf value";
+            if (bad.found)
+              message << " in the " << (bad.component < dim ? "velocity" : "pressure")
+                      << ", in the cell centred at (" << bad.location << ")";
+            message << "; check the material properties, the boundary conditions and the "
+                       "expressions there. The output of the previous step is kept";
+            throw Core::RunError(message.str());
+          }
         if (!nonlinear)
           break;
 
@@ -384,7 +394,20 @@ namespace strata
     if (tracers)
       tracers->advance(dofs.dof_handler(), mapping, ghosted_solution, dt);
     if (temperature)
-      temperature_report = temperature->step(dofs.dof_handler(), ghosted_solution, time, dt);
+      {
+        temperature_report = temperature->step(dofs.dof_handler(), ghosted_solution, time, dt);
+        if (const auto bad =
+              Postprocess::find_non_finite(temperature->dof_handler(), temperature->solution());
+            bad.found)
+          {
+            std::ostringstream message;
+            message << "the temperature of step " << step + 1 << " (t = " << time + dt
+                    << ") has a NaN or Inf value in the cell centred at (" << bad.location
+                    << "); check the temperature boundary conditions, the internal heating "
+                       "and the time step. The output of the previous step is kept";
+            throw Core::RunError(message.str());
+          }
+      }
     if (!lagrangian)
       {
         if (box->moves())

@@ -211,3 +211,12 @@ strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"
 strata_script_test(rheology/jaumann_rotation_3d LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/jaumann-rotation-3d.prm --mode rotation --alpha 1e6
   --scheme exponential --dt 0.06283185307179587 --max-error 1e-5)
+# A NaN in the solution (here from a boundary expression 0/0) stops the run
+# naming the step, the field and the cell; on 1 and 2 ranks.
+foreach(_np 1 2)
+  strata_script_test(output/nan_stops_np${_np} NP ${_np} LABELS "output;fast"
+    SCRIPT run_failure.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+    --set "Geometry/Global refinement=3" --set "Boundary conditions/Top=normal velocity"
+    --set "Boundary conditions/Top velocity=0/0"
+    --expect "step 0" "NaN or Inf value in the velocity" "cell centred at")
+endforeach()
