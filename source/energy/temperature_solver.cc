@@ -1,5 +1,6 @@
 #include <strata/core/input_error.h>
 #include <strata/energy/temperature_solver.h>
+#include <strata/fe/node_key.h>
 #include <strata/scenes/material_layout.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -24,16 +25,38 @@ namespace strata::Energy
 {
   namespace
   {
-    /** Coordinates rounded to 1e-9: the key that matches nodes of nested meshes. */
+    /**
+     * The Stokes velocity at the quadrature points of a temperature cell:
+     * the same triangulation cell seen through the Stokes DoFHandler.
+     */
     template <int dim>
-    std::array<long long, dim>
-    node_key(const dealii::Point<dim> &x)
+    class CellVelocity
     {
-      std::array<long long, dim> k;
-      for (unsigned int d = 0; d < dim; ++d)
-        k[d] = std::llround(x[d] * 1e9);
-      return k;
-    }
+    public:
+      CellVelocity(const dealii::Mapping<dim>       &mapping,
+                   const dealii::DoFHandler<dim>    &stokes_dofs,
+                   const dealii::Quadrature<dim>    &quadrature)
+        : stokes_dofs(stokes_dofs)
+        , flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values)
+        , u(quadrature.size())
+      {}
+
+      const std::vector<dealii::Tensor<1, dim>> &
+      at(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+         const dealii::TrilinosWrappers::MPI::BlockVector             &solution)
+      {
+        const typename dealii::DoFHandler<dim>::active_cell_iterator stokes_cell(
+          &cell->get_triangulation(), cell->level(), cell->index(), &stokes_dofs);
+        flow.reinit(stokes_cell);
+        flow[dealii::FEValuesExtractors::Vector(0)].get_function_values(solution, u);
+        return u;
+      }
+
+    private:
+      const dealii::DoFHandler<dim>      &stokes_dofs;
+      dealii::FEValues<dim>               flow;
+      std::vector<dealii::Tensor<1, dim>> u;
+    };
 
     /** Streamline-upwind parameter of a cell of size h with speed |u|. */
     double
@@ -143,7 +166,7 @@ namespace strata::Energy
             dealii::Point<dim> x;
             for (unsigned int d = 0; d < dim; ++d)
               x[d] = v[d];
-            nodes[node_key(x)] = v[dim];
+            nodes[FE::node_key(x)] = v[dim];
           }
         std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
         dealii::DoFTools::map_dofs_to_support_points(mapping, dofs, support);
@@ -151,7 +174,7 @@ namespace strata::Energy
         for (const auto &[i, x] : support)
           if (owned.is_element(i))
             {
-              const auto it = nodes.find(node_key(x));
+              const auto it = nodes.find(FE::node_key(x));
               if (it == nodes.end())
                 ++missing;
               else
@@ -216,13 +239,12 @@ namespace strata::Energy
     dealii::FEValues<dim>      values(mapping, fe, quadrature,
                                  dealii::update_values | dealii::update_gradients |
                                    dealii::update_JxW_values);
-    dealii::FEValues<dim>      flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values);
-    const dealii::FEValuesExtractors::Vector velocities(0);
+    CellVelocity<dim>          flow(mapping, stokes_dofs, quadrature);
     const unsigned int         n = fe.n_dofs_per_cell(), n_q = quadrature.size();
     dealii::FullMatrix<double> local_matrix(n, n);
     dealii::Vector<double>     local_rhs(n);
     std::vector<dealii::types::global_dof_index> local_dofs(n);
-    std::vector<dealii::Tensor<1, dim>>          u(n_q), grad_old(n_q);
+    std::vector<dealii::Tensor<1, dim>>          grad_old(n_q);
     std::vector<double>                          T_old(n_q), phi(n), u_grad_phi(n);
     const double theta = parameters.theta, kappa = parameters.diffusivity,
                  H = parameters.internal_heating;
@@ -234,10 +256,7 @@ namespace strata::Energy
         if (!cell->is_locally_owned())
           continue;
         values.reinit(cell);
-        const typename dealii::DoFHandler<dim>::active_cell_iterator stokes_cell(
-          &triangulation, cell->level(), cell->index(), &stokes_dofs);
-        flow.reinit(stokes_cell);
-        flow[velocities].get_function_values(stokes_solution, u);
+        const auto &u = flow.at(cell, stokes_solution);
         values.get_function_values(old_ghosted, T_old);
         values.get_function_gradients(old_ghosted, grad_old);
 
@@ -332,14 +351,13 @@ namespace strata::Energy
     dealii::FEValues<dim>     values(mapping, fe, quadrature,
                                  dealii::update_values | dealii::update_gradients |
                                    dealii::update_JxW_values);
-    dealii::FEValues<dim>     flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values);
+    CellVelocity<dim>         flow(mapping, stokes_dofs, quadrature);
     const dealii::QGauss<dim - 1> face_quadrature(k + 1);
     dealii::FEFaceValues<dim>     face_values(mapping, fe, face_quadrature,
                                           dealii::update_values | dealii::update_JxW_values);
-    const dealii::FEValuesExtractors::Vector velocities(0);
     const unsigned int n = fe.n_dofs_per_cell(), n_q = quadrature.size();
     std::vector<dealii::types::global_dof_index> local_dofs(n);
-    std::vector<dealii::Tensor<1, dim>>          u(n_q), grad(n_q);
+    std::vector<dealii::Tensor<1, dim>>          grad(n_q);
     std::vector<double>                          T(n_q), T_old(n_q), T_face(face_quadrature.size());
     dealii::Vector<double>                       local(n);
 
@@ -354,10 +372,7 @@ namespace strata::Energy
         if (!cell->is_locally_owned())
           continue;
         values.reinit(cell);
-        const typename dealii::DoFHandler<dim>::active_cell_iterator stokes_cell(
-          &triangulation, cell->level(), cell->index(), &stokes_dofs);
-        flow.reinit(stokes_cell);
-        flow[velocities].get_function_values(stokes_solution, u);
+        const auto &u = flow.at(cell, stokes_solution);
         values.get_function_values(ghosted, T);
         values.get_function_values(old_ghosted, T_old);
         values.get_function_gradients(ghosted, grad);

@@ -22,6 +22,42 @@ namespace strata::FE
             return false;
       return true;
     }
+
+    /**
+     * The multilinear map of a cell with vertices @p X at the unit-cell
+     * point @p xi: its value @p x and Jacobian @p J (J[a][d] = dx_a/dxi_d).
+     */
+    template <int dim>
+    void
+    multilinear_map(const std::array<dealii::Point<dim>, (1u << dim)> &X,
+                    const dealii::Point<dim>                          &xi,
+                    dealii::Point<dim>                                &x,
+                    dealii::Tensor<2, dim>                            &J)
+    {
+      x = dealii::Point<dim>();
+      J = dealii::Tensor<2, dim>();
+      for (unsigned int v = 0; v < (1u << dim); ++v)
+        {
+          double                 phi = 1;
+          dealii::Tensor<1, dim> grad_phi;
+          for (unsigned int d = 0; d < dim; ++d)
+            grad_phi[d] = 1;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const bool   upper = (v >> d) & 1;
+              const double f     = upper ? xi[d] : 1 - xi[d];
+              phi *= f;
+              for (unsigned int e = 0; e < dim; ++e)
+                grad_phi[e] *= (e == d) ? (upper ? 1. : -1.) : f;
+            }
+          for (unsigned int a = 0; a < dim; ++a)
+            {
+              x[a] += phi * X[v][a];
+              for (unsigned int d = 0; d < dim; ++d)
+                J[a][d] += X[v][a] * grad_phi[d];
+            }
+        }
+    }
   } // namespace
 
   template <int dim>
@@ -140,27 +176,7 @@ namespace strata::FE
         // The multilinear geometry: x(xi) and its Jacobian.
         dealii::Tensor<2, dim> J;
         dealii::Point<dim>     x;
-        for (unsigned int v = 0; v < n_vertices; ++v)
-          {
-            double                 phi = 1;
-            dealii::Tensor<1, dim> grad_phi;
-            for (unsigned int d = 0; d < dim; ++d)
-              grad_phi[d] = 1;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                const bool   upper = (v >> d) & 1;
-                const double f     = upper ? xi[d] : 1 - xi[d];
-                phi *= f;
-                for (unsigned int e = 0; e < dim; ++e)
-                  grad_phi[e] *= (e == d) ? (upper ? 1. : -1.) : f;
-              }
-            for (unsigned int a = 0; a < dim; ++a)
-              {
-                x[a] += phi * X[v][a];
-                for (unsigned int d = 0; d < dim; ++d)
-                  J[a][d] += X[v][a] * grad_phi[d];
-              }
-          }
+        multilinear_map<dim>(X, xi, x, J);
         positions[q]                        = x;
         det_J[q]                            = dealii::determinant(J);
         const dealii::Tensor<2, dim> J_invT = dealii::transpose(dealii::invert(J));
@@ -210,32 +226,14 @@ namespace strata::FE
                  1e-12 * cell->diameter() &&
                (cell->vertex(0) + cell->vertex(6)).distance(cell->vertex(2) + cell->vertex(4)) <
                  1e-12 * cell->diameter();
+    std::array<dealii::Point<dim>, n_vertices> X;
+    for (unsigned int v = 0; v < n_vertices; ++v)
+      X[v] = cell->vertex(v);
     for (unsigned int iteration = 0; iteration < 20; ++iteration)
       {
         dealii::Tensor<2, dim> J;
         dealii::Point<dim>     y;
-        for (unsigned int v = 0; v < n_vertices; ++v)
-          {
-            double                 phi = 1;
-            dealii::Tensor<1, dim> grad_phi;
-            for (unsigned int d = 0; d < dim; ++d)
-              grad_phi[d] = 1;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                const bool   upper = (v >> d) & 1;
-                const double f     = upper ? xi[d] : 1 - xi[d];
-                phi *= f;
-                for (unsigned int e = 0; e < dim; ++e)
-                  grad_phi[e] *= (e == d) ? (upper ? 1. : -1.) : f;
-              }
-            const auto &X = cell->vertex(v);
-            for (unsigned int a = 0; a < dim; ++a)
-              {
-                y[a] += phi * X[a];
-                for (unsigned int d = 0; d < dim; ++d)
-                  J[a][d] += X[a] * grad_phi[d];
-              }
-          }
+        multilinear_map<dim>(X, xi, y, J);
         const dealii::Tensor<1, dim> step = dealii::invert(J) * (x - y);
         xi += step;
         if (affine || step.norm() < 1e-13)

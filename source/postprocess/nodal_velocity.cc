@@ -1,4 +1,5 @@
 #include <strata/core/input_error.h>
+#include <strata/fe/node_key.h>
 #include <strata/fe/velocity_boundary.h>
 #include <strata/postprocess/nodal_velocity.h>
 
@@ -13,17 +14,6 @@ namespace strata::Postprocess
 {
   namespace
   {
-    /** Coordinates rounded to 1e-9: the key that matches nodes of nested meshes. */
-    template <int dim>
-    std::array<long long, dim>
-    key(const dealii::Point<dim> &x)
-    {
-      std::array<long long, dim> k;
-      for (unsigned int d = 0; d < dim; ++d)
-        k[d] = std::llround(x[d] * 1e9);
-      return k;
-    }
-
     /**
      * For each velocity node owned by this rank (the owner of its first
      * component's DoF), its position and velocity.
@@ -49,7 +39,7 @@ namespace strata::Postprocess
                 const unsigned int c = fe.system_to_component_index(i).first;
                 if (c >= dim)
                   continue;
-                const auto k = key(support.at(local[i]));
+                const auto k = FE::node_key(support.at(local[i]));
                 auto      &n = nodes[k];
                 n.first      = support.at(local[i]);
                 n.second[c]  = solution(local[i]);
@@ -122,7 +112,7 @@ namespace strata::Postprocess
             x[d] = v[d];
             u[d] = v[dim + d];
           }
-        velocity[key(x)] = u;
+        velocity[FE::node_key(x)] = u;
       }
   }
 
@@ -136,7 +126,7 @@ namespace strata::Postprocess
     unsigned int missing    = 0;
     for (const auto &[x, u] : owned_nodes(dofs, mapping, solution))
       {
-        const auto it = velocity.find(key(x));
+        const auto it = velocity.find(FE::node_key(x));
         if (it == velocity.end())
           {
             ++missing;

@@ -37,12 +37,6 @@ namespace strata::Postprocess
             const std::string              &filename,
             MPI_Comm                        comm);
 
-    bool
-    empty() const
-    {
-      return names.empty();
-    }
-
     /** Move the tracers by @p dt with the velocity of @p solution (ghosted),
      * on the mesh as it is before it moves. */
     void
