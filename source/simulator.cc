@@ -211,7 +211,7 @@ namespace strata
   void
   Simulator<dim>::setup()
   {
-    Mesh::create_box<dim>(parameters.scene.box, triangulation);
+    Mesh::create_box<dim>(parameters.scene.box, triangulation, scene.refinement_levels);
     dofs.distribute();
     dofs.make_constraints(scene.boundary, mapping, 0.);
     system.reinit(dofs, comm);
@@ -220,6 +220,7 @@ namespace strata
     for (unsigned int d = 0; d < dim; ++d)
       h_min = std::min(h_min,
                        parameters.scene.box.extent[d] / parameters.scene.box.n_cells(d));
+    h_min /= double(1u << parameters.scene.box.max_extra_levels());
     system.pressure_scaling = scene.reference_viscosity / h_min;
     system.augmentation     = parameters.solver.augmentation;
 

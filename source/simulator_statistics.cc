@@ -112,7 +112,7 @@ namespace strata
         s.set("temperature_seconds", temperature_report.seconds);
       }
     if (tracers)
-      tracers->write(step, time, dofs.dof_handler(), mapping,
+      tracers->write(step, time, dofs.dof_handler(), mapping, ghosted_solution,
                      lagrangian ? &lagrangian->swarm() : nullptr);
     if (reference_velocity)
       s.set("velocity_error", reference_velocity->error(dofs, mapping, ghosted_solution));

@@ -220,3 +220,16 @@ foreach(_np 1 2)
     --set "Boundary conditions/Top velocity=0/0"
     --expect "step 0" "NaN or Inf value in the velocity" "cell centred at")
 endforeach()
+# Folding (doc/folding.md): the thick-plate theory checks itself (R = 1
+# gives 0, the closed form, the thin-plate limit, walls far away); the
+# instantaneous growth rate of a layer whose interface the particles carry
+# is within 5% of it at five wavelengths around the dominant one, and the
+# wavelength of maximal growth within 5% (measured: errors below 1.2% at
+# R = 100 and 2.2% at R = 1000; maximum within 0.1%).
+add_test(NAME folding/thick_plate_theory
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/folding_theory.py --check)
+set_tests_properties(folding/thick_plate_theory PROPERTIES LABELS "folding;fast")
+strata_script_test(folding/growth_rate_r100_np2 NP 2 LABELS "folding;fast"
+  SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 100)
+strata_script_test(folding/growth_rate_r1000 LABELS "folding"
+  SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 1000)

@@ -104,6 +104,7 @@ namespace strata::Energy
   {
     constraints.clear();
     constraints.reinit(relevant);
+    dealii::DoFTools::make_hanging_node_constraints(dofs, constraints);
     for (auto &[id, f] : fixed)
       {
         f->set_time(time);

@@ -2,7 +2,10 @@
 #include <strata/core/named_list.h>
 #include <strata/mesh/box.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
+
+#include <algorithm>
 
 namespace strata::Mesh
 {
@@ -33,6 +36,18 @@ namespace strata::Mesh
                       "Number of times every coarse cell is split in 2^dim. "
                       "The mesh has (Cells per direction) * 2^refinement "
                       "cells per direction.");
+    prm.declare_entry("Refinement regions",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "Extra refinement of the initial mesh where a condition holds: "
+                      "'levels: condition' entries separated by ';', e.g. "
+                      "'2: abs(y - 0.5) < 0.1; 1: abs(y - 0.5) < 0.3'. A cell is refined "
+                      "until it has the most levels that a region claiming any of its "
+                      "vertices or its centre asks for; neighbouring cells differ by at "
+                      "most one level. The conditions are muparser expressions of x, y "
+                      "(, z) and may use 'Materials/Constants'. The refinement is made "
+                      "once, at the start: a moving box stretches the refined cells with "
+                      "the rest, and particles move through them.");
     prm.leave_subsection();
   }
 
@@ -46,7 +61,36 @@ namespace strata::Mesh
     auto e = Core::split_list(prm.get("Box extent"));
     auto c = Core::split_list(prm.get("Cells per direction"));
     global_refinement = prm.get_integer("Global refinement");
+    const std::string regions = prm.get("Refinement regions");
     prm.leave_subsection();
+
+    refinement_regions.clear();
+    for (const auto &region : Core::split_list(regions, ';'))
+      {
+        if (region.empty())
+          continue;
+        const auto colon = region.find(':');
+        const auto bad   = [&](const std::string &why) {
+          Core::throw_input_error(reader,
+                                  "Geometry/Refinement regions",
+                                  "region '" + region + "' " + why);
+        };
+        if (colon == std::string::npos)
+          bad("needs the form 'levels: condition', e.g. '2: abs(y - 0.5) < 0.1'");
+        std::string levels = region.substr(0, colon);
+        levels.erase(0, levels.find_first_not_of(' '));
+        levels.erase(levels.find_last_not_of(' ') + 1);
+        if (levels.empty() ||
+            levels.find_first_not_of("0123456789") != std::string::npos)
+          bad("needs a whole number of extra levels before ':' (got '" + levels + "')");
+        const unsigned long n = std::stoul(levels);
+        if (n > 8)
+          bad("asks for " + levels + " extra levels; at most 8 are allowed");
+        std::string condition = region.substr(colon + 1);
+        if (condition.find_first_not_of(' ') == std::string::npos)
+          bad("has no condition after ':'");
+        refinement_regions.emplace_back(static_cast<unsigned int>(n), condition);
+      }
 
     const auto check = [&](std::vector<std::string> &v,
                            const std::string        &name) {
@@ -85,6 +129,15 @@ namespace strata::Mesh
     return cells[direction] << global_refinement;
   }
 
+  unsigned int
+  BoxParameters::max_extra_levels() const
+  {
+    unsigned int levels = 0;
+    for (const auto &region : refinement_regions)
+      levels = std::max(levels, region.first);
+    return levels;
+  }
+
   std::string
   face_name(const unsigned int boundary_id, const unsigned int dim)
   {
@@ -118,7 +171,8 @@ namespace strata::Mesh
   template <int dim>
   void
   create_box(const BoxParameters                               &parameters,
-             dealii::parallel::distributed::Triangulation<dim> &triangulation)
+             dealii::parallel::distributed::Triangulation<dim> &triangulation,
+             const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels)
   {
     const auto [lower, upper] = box_corners<dim>(parameters);
     dealii::GridGenerator::subdivided_hyper_rectangle(triangulation,
@@ -127,6 +181,29 @@ namespace strata::Mesh
                                                       upper,
                                                       /*colorize=*/true);
     triangulation.refine_global(parameters.global_refinement);
+    if (!extra_levels)
+      return;
+    const unsigned int base = parameters.global_refinement;
+    for (unsigned int pass = 0; pass < parameters.max_extra_levels(); ++pass)
+      {
+        bool any = false;
+        for (const auto &cell : triangulation.active_cell_iterators())
+          {
+            if (!cell->is_locally_owned())
+              continue;
+            unsigned int wanted = extra_levels(cell->center());
+            for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+              wanted = std::max(wanted, extra_levels(cell->vertex(v)));
+            if (static_cast<unsigned int>(cell->level()) < base + wanted)
+              {
+                cell->set_refine_flag();
+                any = true;
+              }
+          }
+        if (!dealii::Utilities::MPI::logical_or(any, triangulation.get_communicator()))
+          break;
+        triangulation.execute_coarsening_and_refinement();
+      }
   }
 
   template std::pair<dealii::Point<2>, dealii::Point<2>>
@@ -135,8 +212,10 @@ namespace strata::Mesh
   box_corners<3>(const BoxParameters &);
   template void
   create_box<2>(const BoxParameters &,
-                dealii::parallel::distributed::Triangulation<2> &);
+                dealii::parallel::distributed::Triangulation<2> &,
+                const std::function<unsigned int(const dealii::Point<2> &)> &);
   template void
   create_box<3>(const BoxParameters &,
-                dealii::parallel::distributed::Triangulation<3> &);
+                dealii::parallel::distributed::Triangulation<3> &,
+                const std::function<unsigned int(const dealii::Point<3> &)> &);
 } // namespace strata::Mesh

@@ -150,14 +150,16 @@ namespace strata::Postprocess
 
   template <int dim>
   void
-  Tracers<dim>::write(const unsigned int             step,
-                      const double                   time,
-                      const dealii::DoFHandler<dim> &dof_handler,
-                      const dealii::Mapping<dim>    &mapping,
-                      const Swarm::Swarm<dim>       *swarm)
+  Tracers<dim>::write(const unsigned int                                step,
+                      const double                                      time,
+                      const dealii::DoFHandler<dim>                    &dof_handler,
+                      const dealii::Mapping<dim>                       &mapping,
+                      const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                      const Swarm::Swarm<dim>                          *swarm)
   {
     if (names.empty())
       return;
+    const auto u = velocity(dof_handler, mapping, solution, position);
     constexpr unsigned int n_stress = dealii::SymmetricTensor<2, dim>::n_independent_components;
     Swarm::Slot            stress, plastic, yielding;
     if (swarm)
@@ -206,6 +208,8 @@ namespace strata::Postprocess
           table.set(n + "_" + axes[d], position[i][d]);
         for (unsigned int d = 0; d < dim; ++d)
           table.set(n + "_displacement_" + axes[d], position[i][d] - initial[i][d]);
+        for (unsigned int d = 0; d < dim; ++d)
+          table.set(n + "_velocity_" + axes[d], u[i][d]);
         const double *row = &data[width * i];
         if (!stress.present() || row[0] == 0)
           continue;

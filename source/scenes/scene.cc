@@ -76,6 +76,26 @@ namespace strata::Scenes
     const auto [lower, upper] = Mesh::box_corners<dim>(p.box);
     const dealii::Point<dim> centre = 0.5 * (lower + upper);
 
+    if (!p.box.refinement_regions.empty())
+      {
+        std::vector<std::pair<unsigned int, const dealii::FunctionParser<dim> *>> regions;
+        for (const auto &[levels, condition] : p.box.refinement_regions)
+          {
+            scene.refinement_conditions.push_back(make_parsed_function<dim>(
+              condition, 1, p.materials.constants, reader, "Geometry/Refinement regions",
+              centre));
+            regions.emplace_back(levels, scene.refinement_conditions.back().get());
+          }
+        // The parsers live on the heap, owned by the scene.
+        scene.refinement_levels = [regions](const dealii::Point<dim> &x) {
+          unsigned int levels = 0;
+          for (const auto &[n, condition] : regions)
+            if (n > levels && condition->value(x) != 0.)
+              levels = n;
+          return levels;
+        };
+      }
+
     scene.benchmark = make_benchmark<dim>(p.benchmark, reader);
     if (scene.benchmark)
       {

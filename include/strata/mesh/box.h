@@ -6,6 +6,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/distributed/tria.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ namespace strata::Mesh
     std::vector<double>       extent;
     std::vector<unsigned int> cells;
     unsigned int              global_refinement = 4;
+    /** Extra refinement of the initial mesh: (levels, muparser condition)
+     * pairs, from "Refinement regions". */
+    std::vector<std::pair<unsigned int, std::string>> refinement_regions;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
@@ -35,9 +39,13 @@ namespace strata::Mesh
                      const Core::PrmReader    &reader,
                      unsigned int              dim);
 
-    /** Number of cells per direction after refinement. */
+    /** Number of cells per direction after global refinement. */
     unsigned int
     n_cells(unsigned int direction) const;
+
+    /** The most extra levels any refinement region asks for. */
+    unsigned int
+    max_extra_levels() const;
   };
 
   /** Name of a box face ("left", "right", "bottom", "top", "front", "back"). */
@@ -55,11 +63,17 @@ namespace strata::Mesh
     return boundary_id / 2;
   }
 
-  /** Create the refined box on a distributed triangulation. */
+  /**
+   * Create the refined box on a distributed triangulation. With
+   * @p extra_levels, a cell is then refined again while it has fewer extra
+   * levels than the function gives at any of its vertices or its centre
+   * (p4est keeps neighbours within one level of each other).
+   */
   template <int dim>
   void
-  create_box(const BoxParameters                             &parameters,
-             dealii::parallel::distributed::Triangulation<dim> &triangulation);
+  create_box(const BoxParameters                               &parameters,
+             dealii::parallel::distributed::Triangulation<dim> &triangulation,
+             const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels = {});
 
   /** The lower and upper corners of the box. */
   template <int dim>

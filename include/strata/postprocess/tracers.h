@@ -18,8 +18,8 @@ namespace strata::Postprocess
    * A few named material points followed through the run (the sample
    * points a, b, c of the paper's extension experiment): moved with the
    * finite element velocity by the midpoint rule, like the particles, and
-   * written to tracers.csv every step with their position, displacement
-   * and the history of the nearest particle of their cell (stress and its
+   * written to tracers.csv every step with their position, displacement,
+   * velocity and the history of the nearest particle of their cell (stress and its
    * second invariant, plastic strain, yield flag).
    *
    * Every rank looks for each tracer among its own cells; the lowest rank
@@ -45,13 +45,15 @@ namespace strata::Postprocess
             const dealii::TrilinosWrappers::MPI::BlockVector &solution,
             double                                            dt);
 
-    /** Write one row of tracers.csv; @p swarm may be null. */
+    /** Write one row of tracers.csv, with the velocity of @p solution
+     * (ghosted) at the tracers; @p swarm may be null. */
     void
-    write(unsigned int                 step,
-          double                       time,
-          const dealii::DoFHandler<dim> &dof_handler,
-          const dealii::Mapping<dim>    &mapping,
-          const Swarm::Swarm<dim>      *swarm);
+    write(unsigned int                                      step,
+          double                                            time,
+          const dealii::DoFHandler<dim>                    &dof_handler,
+          const dealii::Mapping<dim>                       &mapping,
+          const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+          const Swarm::Swarm<dim>                          *swarm);
 
   private:
     using cell_iterator = typename dealii::DoFHandler<dim>::active_cell_iterator;

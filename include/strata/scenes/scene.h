@@ -41,6 +41,9 @@ namespace strata::Scenes
     const dealii::Function<dim> *exact_solution = nullptr;
     /** A representative viscosity (Pa s), for scaling. */
     double reference_viscosity = 1;
+    /** Extra refinement levels of the initial mesh at a point (from
+     * "Geometry/Refinement regions"; empty without regions). */
+    std::function<unsigned int(const dealii::Point<dim> &)> refinement_levels;
     /** Sets the history (initial stress) of a new particle. */
     typename Swarm::Swarm<dim>::Initializer initial_history;
 
@@ -48,6 +51,7 @@ namespace strata::Scenes
     std::unique_ptr<Benchmark<dim>>      benchmark;
     std::unique_ptr<MaterialLayout<dim>> layout;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> initial_stress;
+    std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> refinement_conditions;
   };
 
   /** The parameters a scene is built from. */
