@@ -233,3 +233,9 @@ strata_script_test(folding/growth_rate_r100_np2 NP 2 LABELS "folding;fast"
   SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 100)
 strata_script_test(folding/growth_rate_r1000 LABELS "folding"
   SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 1000)
+# The folding scene on 2 ranks for its first 5 steps (refinement regions,
+# random particles, a moving right side and top, plasticity): every cell
+# keeps its 16 particles. The whole run and its figures: doc/folding.md.
+strata_script_test(folding/folding_scene_start NP 2 LABELS "folding;fast"
+  SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/folding.prm
+  --set "Time/End time=0.1" --set "Output/Write fields=false" --min-per-cell 16)
