@@ -1,5 +1,6 @@
 #include <strata/core/input_error.h>
 #include <strata/energy/temperature_solver.h>
+#include <strata/fe/nodal_csv.h>
 #include <strata/fe/node_key.h>
 #include <strata/scenes/material_layout.h>
 
@@ -204,29 +205,11 @@ namespace strata::Energy
   {
     std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
     dealii::DoFTools::map_dofs_to_support_points(mapping, dofs, support);
-    std::vector<std::pair<dealii::Point<dim>, double>> local;
+    std::vector<std::pair<dealii::Point<dim>, std::vector<double>>> rows;
     for (const auto &[i, x] : support)
       if (owned.is_element(i))
-        local.emplace_back(x, ghosted(i));
-    const auto all = dealii::Utilities::MPI::gather(comm, local, 0);
-    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
-      return;
-    const std::string part = filename + ".tmp";
-    {
-      std::ofstream out(part);
-      out << (dim == 2 ? "x,y,T\n" : "x,y,z,T\n");
-      out.precision(17);
-      for (const auto &piece : all)
-        for (const auto &[x, T] : piece)
-          {
-            for (unsigned int d = 0; d < dim; ++d)
-              out << x[d] << ",";
-            out << T << "\n";
-          }
-      if (!out)
-        throw Core::RunError("cannot write " + filename);
-    }
-    std::rename(part.c_str(), filename.c_str());
+        rows.emplace_back(x, std::vector<double>{ghosted(i)});
+    FE::write_nodal_csv<dim>(filename, {"T"}, rows, comm);
   }
 
   template <int dim>

@@ -83,7 +83,7 @@ namespace strata::Mesh
         if (levels.empty() ||
             levels.find_first_not_of("0123456789") != std::string::npos)
           bad("needs a whole number of extra levels before ':' (got '" + levels + "')");
-        const unsigned long n = std::stoul(levels);
+        const unsigned long n = levels.size() > 2 ? 99 : std::stoul(levels);
         if (n > 8)
           bad("asks for " + levels + " extra levels; at most 8 are allowed");
         std::string condition = region.substr(colon + 1);

@@ -1,4 +1,5 @@
 #include <strata/core/input_error.h>
+#include <strata/fe/nodal_csv.h>
 #include <strata/fe/node_key.h>
 #include <strata/fe/velocity_boundary.h>
 #include <strata/postprocess/nodal_velocity.h>
@@ -62,23 +63,12 @@ namespace strata::Postprocess
                        const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                        const std::string                                &filename)
   {
-    const MPI_Comm comm  = dofs.dof_handler().get_communicator();
-    const auto     all   = dealii::Utilities::MPI::gather(comm, owned_nodes(dofs, mapping, solution), 0);
-    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
-      return;
-    std::ofstream out(filename);
-    out << (dim == 2 ? "x,y,u,v\n" : "x,y,z,u,v,w\n");
-    out.precision(17);
-    for (const auto &part : all)
-      for (const auto &[x, u] : part)
-        {
-          for (unsigned int d = 0; d < dim; ++d)
-            out << x[d] << ",";
-          for (unsigned int d = 0; d < dim; ++d)
-            out << u[d] << (d + 1 < dim ? "," : "\n");
-        }
-    if (!out)
-      throw Core::RunError("cannot write " + filename);
+    std::vector<std::pair<dealii::Point<dim>, std::vector<double>>> rows;
+    for (const auto &[x, u] : owned_nodes(dofs, mapping, solution))
+      rows.emplace_back(x, std::vector<double>(u.begin(), u.end()));
+    static const std::vector<std::string> names = dim == 2 ? std::vector<std::string>{"u", "v"} :
+                                                             std::vector<std::string>{"u", "v", "w"};
+    FE::write_nodal_csv<dim>(filename, names, rows, dofs.dof_handler().get_communicator());
   }
 
   template <int dim>

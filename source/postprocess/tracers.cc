@@ -93,12 +93,11 @@ namespace strata::Postprocess
   template <int dim>
   std::vector<dealii::Tensor<1, dim>>
   Tracers<dim>::velocity(const dealii::DoFHandler<dim>                    &dof_handler,
-                         const dealii::Mapping<dim>                       &mapping,
+                         const std::vector<cell_iterator>                 &cells,
                          const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                          const std::vector<dealii::Point<dim>>            &x)
   {
-    const auto          cells = locate(dof_handler, mapping, x);
-    std::vector<double> u(dim * x.size() + x.size(), 0.);
+    std::vector<double>     u(dim * x.size() + x.size(), 0.);
     FE::VelocityShapes<dim> shapes(dof_handler.get_fe());
     std::vector<double>     values(dof_handler.get_fe().n_dofs_per_cell());
     for (unsigned int i = 0; i < x.size(); ++i)
@@ -138,11 +137,11 @@ namespace strata::Postprocess
     if (names.empty())
       return;
     // The midpoint rule, as for the particles.
-    const auto u0  = velocity(dof_handler, mapping, solution, position);
+    const auto u0  = velocity(dof_handler, locate(dof_handler, mapping, position), solution, position);
     auto       mid = position;
     for (unsigned int i = 0; i < mid.size(); ++i)
       mid[i] += 0.5 * dt * u0[i];
-    const auto u1 = velocity(dof_handler, mapping, solution, mid);
+    const auto u1 = velocity(dof_handler, locate(dof_handler, mapping, mid), solution, mid);
     for (unsigned int i = 0; i < position.size(); ++i)
       if (!lost[i])
         position[i] += dt * u1[i];
@@ -159,7 +158,8 @@ namespace strata::Postprocess
   {
     if (names.empty())
       return;
-    const auto u = velocity(dof_handler, mapping, solution, position);
+    const auto cells = locate(dof_handler, mapping, position);
+    const auto u     = velocity(dof_handler, cells, solution, position);
     constexpr unsigned int n_stress = dealii::SymmetricTensor<2, dim>::n_independent_components;
     Swarm::Slot            stress, plastic, yielding;
     if (swarm)
@@ -171,7 +171,6 @@ namespace strata::Postprocess
     // Per tracer: found flag, stress components, plastic strain, yield flag.
     const unsigned int  width = 3 + n_stress;
     std::vector<double> data(width * names.size(), 0.);
-    const auto          cells = locate(dof_handler, mapping, position);
     for (unsigned int i = 0; i < names.size(); ++i)
       if (cells[i].state() == dealii::IteratorState::valid && swarm)
         {

@@ -78,7 +78,7 @@ def parabola_vertex(x, y):
     sums = [sum(xi ** p for xi in x) for p in range(5)]
     rhs = [sum(yi * xi ** p for xi, yi in zip(x, y)) for p in range(3)]
     m = [[sums[i + j] for j in range(3)] for i in range(3)]
-    a, b, c = folding_theory._solve(m, rhs)
+    a, b, c = folding_theory.solve_linear(m, rhs)
     if n < 3 or c >= 0:
         raise ValueError("the growth rates have no maximum in the sampled range")
     return -b / (2 * c)

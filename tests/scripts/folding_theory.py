@@ -85,6 +85,12 @@ def _solve(a, b, use_numpy=True):
 # Each basis function is given as the tuple (f, f', f'', f''') at the upper
 # interface y = h/2 = 1/2. Every one solves f'''' - 2 k^2 f'' + k^4 f = 0.
 
+def solve_linear(a, b):
+    """Solve a small dense system a x = b (lists; rows scaled to unit
+    largest entry, numpy when available)."""
+    return _solve(a, b)
+
+
 def _layer_basis(k):
     """Even layer solutions cosh(ky)/cosh(k/2) and y sinh(ky)/cosh(k/2)."""
     hh = 0.5

@@ -65,10 +65,11 @@ namespace strata::Postprocess
            const dealii::Mapping<dim>            &mapping,
            const std::vector<dealii::Point<dim>> &x) const;
 
-    /** The velocity at @p x (zero for lost tracers), the same on all ranks. */
+    /** The velocity at @p x in the @p cells that locate() found for them
+     * (zero for lost tracers), the same on all ranks. */
     std::vector<dealii::Tensor<1, dim>>
     velocity(const dealii::DoFHandler<dim>                    &dof_handler,
-             const dealii::Mapping<dim>                       &mapping,
+             const std::vector<cell_iterator>                 &cells,
              const dealii::TrilinosWrappers::MPI::BlockVector &solution,
              const std::vector<dealii::Point<dim>>            &x);
 
