@@ -1,3 +1,4 @@
+#include <strata/core/named_list.h>
 #include <strata/parameters.h>
 
 namespace strata
@@ -55,6 +56,16 @@ namespace strata
                               "Particles/Particles per cell",
                               "is 0, but elastic and plastic materials keep their stress "
                               "and plastic strain on particles; set it (e.g. 16)");
+    // Particles are the integration points: a step that carries them past
+    // more than one cell skips cells, and the stress history and the
+    // population control see a motion the velocity of one cell cannot
+    // describe.
+    if (swarm.enabled() && run.courant_number > 1)
+      Core::throw_input_error(reader,
+                              "Time/Courant number",
+                              "is " + Core::format_number(run.courant_number) +
+                                ", but with particles at most 1 is allowed (a step would "
+                                "carry them across more than one cell; 0.5 is the default)");
     temperature.parse_parameters(prm, reader, dim);
     for (const double b : m.temperature_factor)
       if (b != 0 && !temperature.enabled)

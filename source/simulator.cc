@@ -1,4 +1,5 @@
 #include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
 #include <strata/core/parameter_printer.h>
 #include <strata/fe/gauss_points.h>
 #include <strata/postprocess/solution_check.h>
@@ -258,6 +259,19 @@ namespace strata
       {
         temperature->setup();
         temperature->initialize();
+        // A bad expression would otherwise show first as a NaN velocity,
+        // naming the wrong field.
+        if (const auto bad =
+              Postprocess::find_non_finite(temperature->dof_handler(), temperature->solution());
+            bad.found)
+          {
+            std::ostringstream message;
+            message << "the initial temperature has a NaN or Inf value in the cell centred at ("
+                    << bad.location << "); check 'Temperature/Initial temperature' and "
+                    << "'Temperature/Fixed temperature' (a division by zero, or the root or "
+                       "logarithm of a negative number?)";
+            throw Core::RunError(message.str());
+          }
       }
     assembler = std::make_unique<Stokes::StokesAssembler<dim>>(dofs, mapping);
     solver = std::make_unique<Stokes::StokesSolver<dim>>(dofs, mapping, parameters.solver);
@@ -270,8 +284,15 @@ namespace strata
     if (scene.benchmark_name != "none")
       pcout << ", benchmark " << scene.benchmark_name;
     if (lagrangian)
-      pcout << ", " << census.n_particles << " particles ("
-            << Swarm::to_string(parameters.swarm.weights) << " weights)";
+      {
+        // What each particle stores: only what the scene's physics needs.
+        pcout << ", " << census.n_particles << " particles ("
+              << Swarm::to_string(parameters.swarm.weights) << " weights; "
+              << properties.n_properties() << " properties:";
+        for (const auto &name : properties.names())
+          pcout << " " << name;
+        pcout << ")";
+      }
     if (temperature)
       pcout << ", temperature Q" << temperature->dof_handler().get_fe().degree << " ("
             << temperature->dof_handler().n_dofs() << " DoFs)";
@@ -363,13 +384,49 @@ namespace strata
 
   template <int dim>
   double
-  Simulator<dim>::time_step(const double time) const
+  Simulator<dim>::time_step(const double time)
   {
     const auto &run = parameters.run;
     double      dt =
       run.fixed_time_step > 0 ? run.fixed_time_step : run.courant_number * last_crossing_time;
     if (run.max_time_step > 0)
       dt = std::min(dt, run.max_time_step);
+    // Two caps, each announced the first time it acts and counted in
+    // statistics.csv ('capped_time_steps'):
+    // - with particles, a fixed step that would carry them across more than
+    //   one cell is cut to Courant number 1 (the limit 'Time/Courant
+    //   number' has with particles);
+    // - in every scene a step carries the fastest point at most a quarter
+    //   of the box's shortest side: flow and temperature are coupled
+    //   explicitly (one Stokes solve per step), and longer steps make the
+    //   coupled solution oscillate or diverge without any solver failing
+    //   (Blankenbach 1a on 16 x 16 at Courant number 100: Nu off by 47%).
+    auto cap = [&](const double limit, const std::string &why) {
+      if (!(dt > limit))
+        return;
+      if (capped_steps == 0)
+        pcout << "Note: at t = " << time << " the time step " << dt << " would carry the "
+              << why << "; steps are capped at " << limit
+              << " while the flow is this fast (the count of capped steps is in "
+                 "statistics.csv, 'capped_time_steps')"
+              << std::endl;
+      ++capped_steps;
+      dt = limit;
+    };
+    if (lagrangian && run.fixed_time_step > 0 && last_crossing_time > 0)
+      cap(last_crossing_time,
+          "fastest particles " + Core::format_number(dt / last_crossing_time) +
+            " cells (Courant number 1 is the most particles allow)");
+    if (last_max_speed > 0)
+      {
+        double side = std::numeric_limits<double>::max();
+        for (unsigned int d = 0; d < dim; ++d)
+          side = std::min(side, box->upper()[d] - box->lower()[d]);
+        cap(0.25 * side / last_max_speed,
+            "fastest point " + Core::format_number(dt * last_max_speed / side) +
+              " of the box's shortest side (a quarter is the most the explicit coupling "
+              "of the flow and the step allows)");
+      }
     // Land on the time of the next timed change.
     const auto &changes = parameters.scene.timed.changes;
     if (next_change < changes.size() && changes[next_change].time > time &&
@@ -503,8 +560,11 @@ namespace strata
                     << " iterations, relative residual " << report.linear.relative_residual
                     << " (tolerance " << parameters.solver.tolerance
                     << "). Raise 'Stokes solver/Maximum iterations', check the viscosity "
-                       "contrast (try 'Materials/Viscosity averaging = harmonic'), or set "
-                       "'Stokes solver/On nonconvergence = warn'";
+                       "contrast (try 'Materials/Viscosity averaging = harmonic'";
+            if (parameters.scene.materials.any_plastic())
+              message << "; yielding materials can weaken without bound: give "
+                         "'Materials/Minimum viscosity'";
+            message << "), or set 'Stokes solver/On nonconvergence = warn'";
             if (parameters.solver.stop_on_failure)
               throw Core::RunError(message.str() + ". The output of this step was written.");
             pcout << "Warning: " << message.str() << std::endl;

@@ -24,6 +24,7 @@ namespace strata
   {
     const auto velocity = Postprocess::velocity_statistics(dofs, mapping, ghosted_solution);
     last_crossing_time  = velocity.min_crossing_time;
+    last_max_speed      = velocity.max_speed;
 
     auto &s = statistics;
     s.set("step", step);
@@ -40,6 +41,7 @@ namespace strata
         s.set("nonlinear_change", report.nonlinear_change);
         s.set("nonlinear_history", report.nonlinear_history);
       }
+    s.set("capped_time_steps", capped_steps);
     s.set("vrms", velocity.vrms);
     s.set("max_velocity", velocity.max_speed);
     if (box->moves())
@@ -60,6 +62,7 @@ namespace strata
         s.set("particles_removed", static_cast<double>(census.removed));
         s.set("particles_lost", static_cast<double>(census.lost));
         s.set("particles_from_layout", static_cast<double>(census.from_layout));
+        s.set("particle_properties", properties.n_properties());
         s.set("particle_advect_seconds", census.advect_seconds);
         s.set("particle_sort_seconds", census.sort_seconds);
         s.set("particle_control_seconds", census.control_seconds);

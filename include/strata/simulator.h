@@ -74,9 +74,10 @@ namespace strata
     postprocess(unsigned int step, double time, double dt, const StepReport &report,
                 bool write_fields);
 
-    /** The next time step from the Courant condition or the fixed step. */
+    /** The next time step from the Courant condition or the fixed step,
+     * capped (and the caps counted) where it would be too long. */
     double
-    time_step(double time) const;
+    time_step(double time);
 
     /** Advance the particles' history, move them (and the mesh) by dt. */
     void
@@ -134,6 +135,10 @@ namespace strata
      * how many steps their rates of change have been small. */
     double       last_vrms = 0, last_nusselt = 0, current_nusselt = 0;
     unsigned int steady_steps = 0;
+    /** Steps whose length was capped (Simulator::time_step). */
+    unsigned int capped_steps = 0;
+    /** The largest speed of the last solution. */
+    double last_max_speed = 0;
     Output::StatisticsTable                            statistics;
     Output::FieldWriter<dim>                           fields;
     Output::PvdSeries                                  pvd;

@@ -41,13 +41,20 @@ namespace strata::Core
                         Double(0),
                         "Time step as a fraction of the time the fastest "
                         "point needs to cross its cell: dt = C min_K h_K / "
-                        "max|u|_K (dimensionless).");
+                        "max|u|_K (dimensionless). At most 1 with particles. "
+                        "Without particles larger values are allowed (the "
+                        "temperature step is implicit), but no step carries the "
+                        "fastest point more than a quarter of the box's shortest "
+                        "side: longer steps are capped and counted in "
+                        "statistics.csv ('capped_time_steps').");
       prm.declare_entry("Fixed time step",
                         "0",
                         Double(0),
                         "A constant time step in scene time units, used "
                         "instead of the Courant condition. 0: use the Courant "
-                        "condition.");
+                        "condition. Capped, with a note, where it would carry "
+                        "particles across more than one cell or the fastest point "
+                        "more than a quarter of the box (see 'Courant number').");
       prm.declare_entry("Maximum time step",
                         "0",
                         Double(0),
