@@ -239,3 +239,179 @@ strata_script_test(folding/growth_rate_r1000 LABELS "folding"
 strata_script_test(folding/folding_scene_start NP 2 LABELS "folding;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/folding.prm
   --set "Time/End time=0.1" --set "Output/Write fields=false" --min-per-cell 16)
+
+# Stability at extreme parameters (doc/extremes.md): each case converges to
+# the expected answer or stops with a message naming the cause; no NaN in
+# the output, no hang, no crash (tests/scripts/extreme.py). Label
+# 'extremes'; the cases that take seconds are also in the default suite.
+function(strata_extreme name)
+  cmake_parse_arguments(E "FAST" "NP" "ARGS" ${ARGN})
+  set(_labels extremes)
+  if(E_FAST)
+    list(APPEND _labels fast)
+  endif()
+  if(NOT E_NP)
+    set(E_NP 1)
+  endif()
+  strata_script_test(extremes/${name} NP ${E_NP} LABELS "${_labels}" SCRIPT extreme.py
+    ARGS ${E_ARGS})
+endfunction()
+# Viscosity contrast 1 to 1e10 (SolCx, Q2-P1disc on 32 x 32, jump on a cell
+# face): the iterative solver converges and the relative velocity error
+# stays at its discretisation value (measured 7.7e-6 at 1, 1.42e-4 at 1e2,
+# 1.65e-4 from 1e4 on).
+foreach(_c 1 1e2 1e4 1e6 1e8 1e10)
+  if(_c STREQUAL "1" OR _c STREQUAL "1e10")
+    set(_fast FAST)
+  else()
+    set(_fast)
+  endif()
+  strata_extreme(solcx_contrast_${_c} ${_fast} ARGS --prm ${_cx}
+    --set "Benchmark/SolCx/Viscosity right=${_c}"
+    --check "last['converged'] == 1" "last['u_L2'] / last['vrms'] < 2e-4"
+            "last['p_L2'] < 1.2e-4")
+endforeach()
+# The same with the viscosity from particles (Q1-P0, 16 random per cell,
+# bilinear weights) at 1e10: error as at 1e6 (measured 1.15e-2).
+strata_extreme(solcx_contrast_1e10_particles FAST ARGS --prm ${_cx}
+  --set "Benchmark/SolCx/Viscosity right=1e10" --set "Discretization/Stokes element=Q1-P0"
+  --set "Particles/Particles per cell=16" --set ${_random}
+  --check "last['u_L2'] / last['vrms'] < 0.015")
+# Deborah number De = alpha / T from 1e-3 to 1e3 (Maxwell build-up to
+# T = 5, relaxation time alpha = eta / mu), with dte = 0.005 and 1: dte/alpha
+# from 1e-6 to 200. The exponential update is exact (measured below 5e-10);
+# the paper's update is first order, error dte / (2 alpha) for small
+# dte/alpha and at most 0.23 (at dte ~ alpha), exact at steady state.
+set(_maxwell_error "max(abs(r['stress_xx_mean'] / (2e-3 * (1 - math.exp(-r['time'] / A))) - 1) for r in rows if r['time'] > 0)")
+foreach(_de 1e-3 1e3)
+  if(_de STREQUAL "1e-3")
+    set(_alpha 5e-3)
+    set(_mu 200)
+  else()
+    set(_alpha 5e3)
+    set(_mu 2e-4)
+  endif()
+  foreach(_dte 0.005 1)
+    string(REPLACE "A" "${_alpha}" _err "${_maxwell_error}")
+    if(_dte STREQUAL "1")
+      set(_fast FAST)
+    else()
+      set(_fast)
+    endif()
+    strata_extreme(maxwell_deborah_${_de}_dte_${_dte}_exponential ${_fast} ARGS --prm ${_mx}
+      --set "Materials/Shear modulus=${_mu}" --set "Materials/Elastic time step=${_dte}"
+      --set "Time/Fixed time step=${_dte}" --set "Materials/Stress update=exponential"
+      --check "${_err} < 1e-8")
+    strata_extreme(maxwell_deborah_${_de}_dte_${_dte}_paper ${_fast} ARGS --prm ${_mx}
+      --set "Materials/Shear modulus=${_mu}" --set "Materials/Elastic time step=${_dte}"
+      --set "Time/Fixed time step=${_dte}" --set "Materials/Stress update=paper"
+      --check "${_err} < min(0.25, 0.6 * ${_dte} / ${_alpha})")
+  endforeach()
+endforeach()
+# 1 and 100 particles per cell (SolCx, Q1-P0, jump on a face). One per cell
+# cannot carry the automatic (bilinear) weights: refused, naming the
+# parameter. With constant weights one point per cell converges to a
+# coarse answer (measured 11.0%, 16 per cell 1.15%); 100 per cell as 16.
+strata_extreme(particles_1_per_cell_automatic FAST ARGS --prm ${_cx}
+  --set "Discretization/Stokes element=Q1-P0" --set "Particles/Particles per cell=1"
+  --set ${_random} --stop "Particles/Particles per cell" "need at least 4")
+strata_extreme(particles_1_per_cell_constant FAST ARGS --prm ${_cx}
+  --set "Discretization/Stokes element=Q1-P0" --set "Particles/Particles per cell=1"
+  --set "Particles/Weights=constant" --set ${_random}
+  --check "last['converged'] == 1" "last['u_L2'] / last['vrms'] < 0.12")
+strata_extreme(particles_100_per_cell FAST ARGS --prm ${_cx}
+  --set "Discretization/Stokes element=Q1-P0" --set "Particles/Particles per cell=100"
+  --set ${_random} --check "last['u_L2'] / last['vrms'] < 0.012")
+# Strain above 100: the driven cavity (20 x 20, 4 per cell, Courant number
+# 1) to t = 100 (nominal shear strain U t / L = 100, 1817 steps): no cell
+# below 3 particles, none lost, vrms of the steady flow within 5% (measured
+# 2.5%). The fast form stops at t = 10.
+foreach(_end 10 100)
+  if(_end STREQUAL "10")
+    set(_fast FAST)
+  else()
+    set(_fast)
+  endif()
+  strata_extreme(driven_cavity_strain_${_end} ${_fast} ARGS --prm ${STRATA_PRM}/driven-cavity.prm
+    --set "Geometry/Cells per direction=20" --set "Particles/Particles per cell=4"
+    --set "Time/Maximum number of steps=0" --set "Time/End time=${_end}"
+    --set "Time/Courant number=1" --set "Output/Write fields=false" --timeout 900
+    --check "last['time'] >= ${_end}" "min(col('particles_min_per_cell')) >= 3"
+            "sum(col('particles_lost')) == 0" "max(col('vrms')) / min(col('vrms')) < 1.05")
+endforeach()
+# Yield stress near zero and very large. Maxwell build-up capped at 1e-12
+# and at 1e12 (never reached): exact to 1e-8. The extension (shortened as
+# in rheology/extension_short): with yield 1e12 the layer loads
+# elastically throughout (every check of extension.py); with yield 1e-3
+# (3e-9 of the scene's) the layer becomes 1e5 times weaker than its
+# surroundings and the solver stops, naming the contrast and
+# 'Materials/Minimum viscosity'; with that bound (1e-2) it converges.
+foreach(_y 1e-12 1e12)
+  strata_script_test(extremes/maxwell_yield_${_y} LABELS "extremes;fast"
+    SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --yield-stress ${_y}
+    --max-error 1e-8)
+endforeach()
+strata_script_test(extremes/extension_yield_1e12 LABELS "extremes"
+  SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short}
+  --set "Materials/Yield stress=layer: 1e12" --yield-stress 1e12)
+strata_extreme(extension_yield_1e-3 FAST ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short}
+  --set "Materials/Yield stress=layer: 1e-3"
+  --stop "did not converge" "Materials/Minimum viscosity")
+strata_extreme(extension_yield_1e-3_bounded ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short}
+  --set "Materials/Yield stress=layer: 1e-3" --set "Materials/Minimum viscosity=1e-2"
+  --check "last['time'] >= 0.11" "last['stress_II_max'] < 0.05" "sum(col('particles_lost')) == 0")
+# Cells of aspect ratio 1:10 and 10:1 (SolCx on 8 x 80 and 80 x 8 cells):
+# the solver converges and the error is no worse than on 8 x 8 square cells
+# (measured, Q2-P1disc: 1.042e-2 and 3.5e-4 against 1.044e-2; Q1-P0: 0.204
+# and 8.9e-3 against 0.205).
+foreach(_e Q2-P1disc Q1-P0)
+  if(_e STREQUAL "Q2-P1disc")
+    set(_tall 0.0105)
+    set(_wide 4e-4)
+  else()
+    set(_tall 0.206)
+    set(_wide 0.0095)
+  endif()
+  strata_extreme(aspect_ratio_1_10_${_e} FAST ARGS --prm ${_cx}
+    --set "Discretization/Stokes element=${_e}" --set "Geometry/Global refinement=3"
+    --set "Geometry/Cells per direction=1, 10"
+    --check "last['converged'] == 1" "last['u_L2'] / last['vrms'] < ${_tall}")
+  strata_extreme(aspect_ratio_10_1_${_e} FAST ARGS --prm ${_cx}
+    --set "Discretization/Stokes element=${_e}" --set "Geometry/Global refinement=3"
+    --set "Geometry/Cells per direction=10, 1"
+    --check "last['converged'] == 1" "last['u_L2'] / last['vrms'] < ${_wide}")
+endforeach()
+# A Courant number far too large. With particles: refused at the start.
+# A fixed step 1e6 (the flow crosses a cell in about 145): capped at one
+# cell, said so; no particle lost, no cell emptied. Without particles
+# (Blankenbach 1a, 16 x 16, Courant number 100): capped at a quarter of the
+# box, said so, and the same steady state as at Courant number 4 (Nu and
+# Vrms within 0.7%; uncapped, Nu was 47% off without any solver failing).
+set(_sb ${STRATA_PRM}/sinking-block.prm)
+strata_extreme(courant_5_particles FAST ARGS --prm ${_sb} --set "Time/Courant number=5"
+  --stop "Time/Courant number" "at most 1")
+strata_extreme(fixed_step_1e6_particles FAST ARGS --prm ${_sb}
+  --set "Time/Fixed time step=1e6" --set "Time/End time=0" --set "Time/Maximum number of steps=10"
+  --set "Output/Write fields=false" --expect-output "steps are capped"
+  --check "last['capped_time_steps'] == 10" "min(col('particles_min_per_cell')) >= 16"
+          "sum(col('particles_lost')) == 0")
+strata_extreme(courant_100_temperature FAST ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
+  --set "Geometry/Global refinement=4" --set "Time/Courant number=100" --set "Time/End time=2"
+  --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
+  --expect-output "steps are capped" "Steady state"
+  --check "abs(last['nusselt'] / 4.884409 - 1) < 0.007" "abs(last['vrms'] / 42.864947 - 1) < 0.007")
+# A NaN or Inf: detected, the run stops naming the step, the field and the
+# place (output/nan_stops_np*: a boundary velocity 0/0). A bad initial or
+# fixed temperature is caught before the first solve, naming the
+# temperature parameters (not the velocity it would poison).
+set_tests_properties(output/nan_stops_np1 output/nan_stops_np2 PROPERTIES
+  LABELS "output;fast;extremes")
+foreach(_case "Initial temperature=sqrt(y - 2)" "Fixed temperature=bottom: 1/0")
+  string(REGEX REPLACE "=.*" "" _name "${_case}")
+  string(REPLACE " " "_" _name "${_name}")
+  strata_script_test(extremes/nan_${_name} LABELS "extremes;fast" SCRIPT run_failure.py
+    ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --set "Geometry/Global refinement=3"
+    --set "Temperature/${_case}"
+    --expect "initial temperature has a NaN or Inf value" "Temperature/Initial temperature"
+             "cell centred at")
+endforeach()

@@ -63,6 +63,10 @@ CASES = [
     ("expression that does not parse",
      "subsection Materials\n  set Names = a, b\n  set Layout = b: x <* 0.5\nend\n", [],
      ["bad.prm:3:", "'Materials/Layout'", "cannot evaluate"]),
+    ("Courant number above 1 with particles",
+     "subsection Particles\n  set Particles per cell = 16\nend\n"
+     "subsection Time\n  set Courant number = 3\nend\n", [],
+     ["bad.prm:5:", "'Time/Courant number'", "at most 1 is allowed"]),
     ("refinement region without levels",
      "subsection Geometry\n  set Refinement regions = abs(y - 0.5) < 0.1\nend\n", [],
      ["bad.prm:2:", "'Geometry/Refinement regions'", "'levels: condition'"]),

@@ -50,3 +50,26 @@ def read_statistics(directory, filename="statistics.csv"):
     with open(os.path.join(directory, filename)) as f:
         rows = list(csv.DictReader(f))
     return [{k: _value(v) for k, v in r.items()} for r in rows]
+
+
+def evaluate(expr, rows, settings=None, modules=None):
+    """Evaluate the Python expression @p expr over the rows of a run's
+    statistics: rows, first, last, col(name) (one column, rows without it
+    left out), s (settings; numbers where they parse), math and @p modules.
+    Used for the error of a study run and of an extreme case."""
+    import math
+
+    def number(v):
+        try:
+            return float(v) if any(c in v for c in ".eE") else int(v)
+        except ValueError:
+            return v
+
+    def col(name):
+        return [r[name] for r in rows if r.get(name) is not None]
+    names = dict(modules or {})
+    names.update(rows=rows, first=rows[0], last=rows[-1], col=col, math=math,
+                 s={k: number(v) for k, v in (settings or {}).items()}, abs=abs, max=max,
+                 min=min, sum=sum, len=len, all=all, any=any, __builtins__={})
+    # One namespace (globals), so that generator expressions see the names.
+    return float(eval(expr, names))
