@@ -243,12 +243,15 @@ strata_script_test(folding/folding_scene_start NP 2 LABELS "folding;fast"
 # Stability at extreme parameters (doc/extremes.md): each case converges to
 # the expected answer or stops with a message naming the cause; no NaN in
 # the output, no hang, no crash (tests/scripts/extreme.py). Label
-# 'extremes'; the cases that take seconds are also in the default suite.
+# 'extremes' (ctest -L extremes runs all); the cases that take seconds are
+# also 'fast' and in the default suite, the others also 'validation'.
 function(strata_extreme name)
   cmake_parse_arguments(E "FAST" "NP" "ARGS" ${ARGN})
   set(_labels extremes)
   if(E_FAST)
     list(APPEND _labels fast)
+  else()
+    list(APPEND _labels validation)
   endif()
   if(NOT E_NP)
     set(E_NP 1)
@@ -351,7 +354,7 @@ foreach(_y 1e-12 1e12)
     SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --yield-stress ${_y}
     --max-error 1e-8)
 endforeach()
-strata_script_test(extremes/extension_yield_1e12 LABELS "extremes"
+strata_script_test(extremes/extension_yield_1e12 LABELS "extremes;validation"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short}
   --set "Materials/Yield stress=layer: 1e12" --yield-stress 1e12)
 strata_extreme(extension_yield_1e-3 FAST ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short}
