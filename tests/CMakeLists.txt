@@ -418,3 +418,6 @@ foreach(_case "Initial temperature=sqrt(y - 2)" "Fixed temperature=bottom: 1/0")
     --expect "initial temperature has a NaN or Inf value" "Temperature/Initial temperature"
              "cell centred at")
 endforeach()
+# The study runner (contrib/study.py, doc/studies/): sweep, errors, a failed
+# run kept with its message, the Pareto front, resume.
+strata_script_test(tools/study_runner LABELS "tools;fast" SCRIPT study_runner.py)
