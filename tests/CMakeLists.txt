@@ -421,3 +421,17 @@ endforeach()
 # The study runner (contrib/study.py, doc/studies/): sweep, errors, a failed
 # run kept with its message, the Pareto front, resume.
 strata_script_test(tools/study_runner LABELS "tools;fast" SCRIPT study_runner.py)
+# Only what the scene requires (doc/memory.md): a viscous scene's particles
+# carry material and weights only and no temperature field exists; a
+# Maxwell layer with yield adds the stress and plastic strain; a thermal
+# scene adds a temperature field but nothing on the particles.
+strata_script_test(footprint/viscous LABELS "footprint;fast" SCRIPT footprint.py
+  ARGS --prm ${_sb} --set "Geometry/Global refinement=3"
+  --properties material reference_weight weight)
+strata_script_test(footprint/viscoelastic_plastic LABELS "footprint;fast" SCRIPT footprint.py
+  ARGS --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
+  --properties material reference_weight weight stress_0 stress_1 stress_2 plastic_strain yielding)
+strata_script_test(footprint/thermal LABELS "footprint;fast" SCRIPT footprint.py
+  ARGS --prm ${STRATA_PRM}/crystals.prm --set "Geometry/Global refinement=3"
+  --set "Temperature/Initial temperature file=" --set "Temperature/Initial temperature=1 - y"
+  --properties material reference_weight weight --temperature)
