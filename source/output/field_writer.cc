@@ -1,4 +1,5 @@
 #include <strata/output/field_writer.h>
+#include <strata/output/vtu_files.h>
 
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/numerics/data_component_interpretation.h>
@@ -93,10 +94,7 @@ namespace strata::Output
     flags.time  = time;
     flags.cycle = step;
     data_out.set_flags(flags);
-    const std::string pvtu = data_out.write_vtu_with_pvtu_record(
-      fields + "/", "solution", step, comm, 5);
-
-    return "fields/" + pvtu;
+    return "fields/" + write_vtu_files(data_out, fields, "solution", step, comm);
   }
 
   template class FieldWriter<2>;

@@ -1,4 +1,5 @@
 #include <strata/output/particle_writer.h>
+#include <strata/output/vtu_files.h>
 
 #include <deal.II/particles/data_out.h>
 
@@ -27,11 +28,7 @@ namespace strata::Output
     data_out.set_flags(flags);
     const std::string fields = output_directory + "/fields";
     std::filesystem::create_directories(fields);
-    return "fields/" + data_out.write_vtu_with_pvtu_record(fields + "/",
-                                                           "particles",
-                                                           step,
-                                                           comm,
-                                                           5);
+    return "fields/" + write_vtu_files(data_out, fields, "particles", step, comm);
   }
 
   template std::string

@@ -2,7 +2,9 @@
 #include <strata/output/pvd_series.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 namespace strata::Output
 {
@@ -30,10 +32,35 @@ namespace strata::Output
         out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\""
             << e.part << "\" file=\"" << e.file << "\"/>\n";
       out << "  </Collection>\n</VTKFile>\n";
+      out.close();
       if (!out)
         throw Core::RunError("cannot write " + tmp);
     }
     if (std::rename(tmp.c_str(), filename.c_str()) != 0)
       throw Core::RunError("cannot replace " + filename);
+  }
+
+  std::string
+  PvdSeries::save() const
+  {
+    std::ostringstream out;
+    for (const auto &e : entries)
+      {
+        char time[64];
+        std::snprintf(time, sizeof(time), "%a", e.time);
+        out << time << ' ' << e.part << ' ' << e.file << '\n';
+      }
+    return out.str();
+  }
+
+  void
+  PvdSeries::load(const std::string &text)
+  {
+    entries.clear();
+    std::istringstream in(text);
+    std::string        time, file;
+    unsigned int       part = 0;
+    while (in >> time >> part >> file)
+      entries.push_back({std::strtod(time.c_str(), nullptr), part, file});
   }
 } // namespace strata::Output

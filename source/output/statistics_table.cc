@@ -12,6 +12,7 @@ namespace strata::Output
 {
   StatisticsTable::StatisticsTable(const std::string &filename, MPI_Comm comm)
     : filename(filename)
+    , comm(comm)
     , is_root(dealii::Utilities::MPI::this_mpi_process(comm) == 0)
   {}
 
@@ -37,27 +38,82 @@ namespace strata::Output
   {
     rows.push_back(current);
     current.clear();
-    if (!is_root)
-      return;
-    const std::string tmp = filename + ".tmp";
-    {
-      std::ofstream out(tmp);
-      for (std::size_t c = 0; c < columns.size(); ++c)
-        out << (c ? "," : "") << columns[c];
-      out << '\n';
-      for (const auto &row : rows)
+    write_file();
+  }
+
+  std::string
+  StatisticsTable::save() const
+  {
+    std::ostringstream out;
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      out << (c ? "," : "") << columns[c];
+    out << '\n';
+    for (const auto &row : rows)
+      {
+        for (std::size_t c = 0; c < columns.size(); ++c)
+          {
+            const auto it = row.find(columns[c]);
+            out << (c ? "," : "") << (it == row.end() ? "" : it->second);
+          }
+        out << '\n';
+      }
+    return out.str();
+  }
+
+  void
+  StatisticsTable::load(const std::string &csv)
+  {
+    const auto split = [](const std::string &line) {
+      std::vector<std::string> cells;
+      std::size_t              start = 0;
+      while (true)
         {
-          for (std::size_t c = 0; c < columns.size(); ++c)
-            {
-              const auto it = row.find(columns[c]);
-              out << (c ? "," : "") << (it == row.end() ? "" : it->second);
-            }
-          out << '\n';
+          const auto comma = line.find(',', start);
+          cells.push_back(line.substr(start, comma - start));
+          if (comma == std::string::npos)
+            break;
+          start = comma + 1;
         }
-      if (!out)
-        throw Core::RunError("cannot write " + tmp + " (disk full?)");
-    }
-    if (std::rename(tmp.c_str(), filename.c_str()) != 0)
-      throw Core::RunError("cannot replace " + filename);
+      return cells;
+    };
+    columns.clear();
+    rows.clear();
+    current.clear();
+    std::istringstream in(csv);
+    std::string        line;
+    if (std::getline(in, line) && !line.empty())
+      columns = split(line);
+    while (std::getline(in, line))
+      {
+        const auto                         cells = split(line);
+        std::map<std::string, std::string> row;
+        for (std::size_t c = 0; c < cells.size() && c < columns.size(); ++c)
+          if (!cells[c].empty())
+            row[columns[c]] = cells[c];
+        rows.push_back(row);
+      }
+    write_file();
+  }
+
+  void
+  StatisticsTable::write_file() const
+  {
+    std::string problem;
+    if (is_root)
+      {
+        const std::string tmp = filename + ".tmp";
+        {
+          std::ofstream out(tmp);
+          out << save();
+          out.close();
+          if (!out)
+            problem = "cannot write " + tmp + " (disk full or output folder not writable?)";
+        }
+        if (problem.empty() && std::rename(tmp.c_str(), filename.c_str()) != 0)
+          problem = "cannot replace " + filename;
+      }
+    problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+    if (!problem.empty())
+      throw Core::RunError(problem);
   }
 } // namespace strata::Output

@@ -25,6 +25,15 @@ namespace strata::Output
     void
     write() const;
 
+    /** The entries so far as text (for a checkpoint; times exact). */
+    std::string
+    save() const;
+
+    /** Replace the entries by those of save(): a resumed run drops the
+     * entries written after its checkpoint. */
+    void
+    load(const std::string &text);
+
   private:
     struct Entry
     {
