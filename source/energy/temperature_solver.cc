@@ -516,6 +516,33 @@ namespace strata::Energy
     current     = now;
   }
 
+  template <int dim>
+  void
+  TemperatureSolver<dim>::prepare_for_serialization()
+  {
+    transfer = std::make_unique<
+      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>(
+      dofs);
+    transfer->prepare_for_serialization(
+      std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted, &old_ghosted});
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::deserialize(const double dt)
+  {
+    dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm);
+    std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before};
+    dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>
+      reader(dofs);
+    reader.deserialize(out);
+    transfer.reset();
+    ghosted     = now;
+    old_ghosted = before;
+    current     = now;
+    last_dt     = dt;
+  }
+
   template class TemperatureSolver<2>;
   template class TemperatureSolver<3>;
 } // namespace strata::Energy

@@ -174,12 +174,7 @@ namespace strata::Mesh
              dealii::parallel::distributed::Triangulation<dim> &triangulation,
              const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels)
   {
-    const auto [lower, upper] = box_corners<dim>(parameters);
-    dealii::GridGenerator::subdivided_hyper_rectangle(triangulation,
-                                                      parameters.cells,
-                                                      lower,
-                                                      upper,
-                                                      /*colorize=*/true);
+    create_coarse_box<dim>(parameters, triangulation);
     triangulation.refine_global(parameters.global_refinement);
     if (!extra_levels)
       return;
@@ -206,6 +201,23 @@ namespace strata::Mesh
       }
   }
 
+  template <int dim>
+  void
+  create_coarse_box(const BoxParameters                               &parameters,
+                    dealii::parallel::distributed::Triangulation<dim> &triangulation)
+  {
+    const auto [lower, upper] = box_corners<dim>(parameters);
+    dealii::GridGenerator::subdivided_hyper_rectangle(triangulation,
+                                                      parameters.cells,
+                                                      lower,
+                                                      upper,
+                                                      /*colorize=*/true);
+  }
+
+  template void
+  create_coarse_box<2>(const BoxParameters &, dealii::parallel::distributed::Triangulation<2> &);
+  template void
+  create_coarse_box<3>(const BoxParameters &, dealii::parallel::distributed::Triangulation<3> &);
   template std::pair<dealii::Point<2>, dealii::Point<2>>
   box_corners<2>(const BoxParameters &);
   template std::pair<dealii::Point<3>, dealii::Point<3>>

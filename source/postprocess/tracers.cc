@@ -5,6 +5,9 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <iostream>
 #include <limits>
 
@@ -225,6 +228,53 @@ namespace strata::Postprocess
           table.set(n + "_yielding", row[2 + n_stress]);
       }
     table.write_row();
+  }
+
+  template <int dim>
+  std::string
+  Tracers<dim>::save() const
+  {
+    std::ostringstream out;
+    out << names.size() << '\n';
+    for (unsigned int i = 0; i < names.size(); ++i)
+      {
+        out << (lost[i] ? 1 : 0);
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            char x[64];
+            std::snprintf(x, sizeof(x), "%a", position[i][d]);
+            out << ' ' << x;
+          }
+        out << '\n';
+      }
+    return out.str() + table.save();
+  }
+
+  template <int dim>
+  void
+  Tracers<dim>::load(const std::string &text)
+  {
+    std::istringstream in(text);
+    std::size_t        n = 0;
+    in >> n;
+    AssertThrow(n == names.size(), dealii::ExcMessage("tracer count differs"));
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        int flag = 0;
+        in >> flag;
+        lost[i] = flag != 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            std::string x;
+            in >> x;
+            position[i][d] = std::strtod(x.c_str(), nullptr);
+          }
+      }
+    std::string rest;
+    std::getline(in, rest);
+    std::ostringstream csv;
+    csv << in.rdbuf();
+    table.load(csv.str());
   }
 
   template class Tracers<2>;

@@ -114,6 +114,23 @@ namespace strata::Energy
     void
     finish_repartition();
 
+    /** Attach the current and previous temperature to the mesh before the
+     * mesh is saved for a checkpoint (after the Stokes vectors). */
+    void
+    prepare_for_serialization();
+
+    /** After the mesh was loaded and setup(): read them back, with the last
+     * time step @p dt (of the SUPG residual). */
+    void
+    deserialize(double dt);
+
+    /** The last time step (for a checkpoint). */
+    double
+    last_time_step() const
+    {
+      return last_dt;
+    }
+
   private:
     /** Assemble the theta-scheme matrix and right-hand side. */
     void

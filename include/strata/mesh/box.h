@@ -75,6 +75,15 @@ namespace strata::Mesh
              dealii::parallel::distributed::Triangulation<dim> &triangulation,
              const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels = {});
 
+  /**
+   * Only the coarse cells of the box, in the initial geometry: what
+   * Triangulation::load() needs before it reads back a saved refinement.
+   */
+  template <int dim>
+  void
+  create_coarse_box(const BoxParameters                               &parameters,
+                    dealii::parallel::distributed::Triangulation<dim> &triangulation);
+
   /** The lower and upper corners of the box. */
   template <int dim>
   std::pair<dealii::Point<dim>, dealii::Point<dim>>

@@ -55,6 +55,14 @@ namespace strata::Postprocess
           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
           const Swarm::Swarm<dim>                          *swarm);
 
+    /** Positions, lost flags and the rows so far (for a checkpoint). */
+    std::string
+    save() const;
+
+    /** Restore save() and rewrite tracers.csv (collective). */
+    void
+    load(const std::string &text);
+
   private:
     using cell_iterator = typename dealii::DoFHandler<dim>::active_cell_iterator;
 

@@ -95,6 +95,21 @@ namespace strata::Swarm
     dealii::types::particle_index
     new_particle_id();
 
+    /** This rank's counter of new_particle_id() (for a checkpoint). */
+    dealii::types::particle_index
+    id_counter() const
+    {
+      return next_id;
+    }
+
+    /** Restore id_counter(); ids stay unique if @p counter times the number
+     * of ranks exceeds every id in use. */
+    void
+    set_id_counter(const dealii::types::particle_index counter)
+    {
+      next_id = counter;
+    }
+
   private:
     const SwarmParameters                   &prm;
     const dealii::parallel::distributed::Triangulation<dim> &tria;
