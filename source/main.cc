@@ -1,5 +1,6 @@
 // strata: run a scene from a parameter file.
 
+#include <strata/checkpoint/stop_signal.h>
 #include <strata/core/input_error.h>
 #include <strata/core/nearest_name.h>
 #include <strata/core/parameter_printer.h>
@@ -25,16 +26,24 @@ namespace
     "Options:\n"
     "  --set \"Subsection/Name=value\"  override one parameter (repeatable;\n"
     "                                 applied after the file, in order)\n"
+    "  --resume                       continue from the newest complete\n"
+    "                                 checkpoint in the output directory\n"
+    "                                 (see the Checkpoints subsection)\n"
     "  --print-parameters             print every parameter with its\n"
     "                                 default, pattern and documentation\n"
     "  --help                         this text\n"
     "\n"
-    "Run in parallel with: mpirun -np N strata FILE.prm\n";
+    "Run in parallel with: mpirun -np N strata FILE.prm\n"
+    "\n"
+    "Exit status: 0 finished, 2 input error, 3 the run stopped (solver\n"
+    "failure, NaN, failed write), 4 internal error, 5 stopped by SIGTERM,\n"
+    "SIGINT or SIGUSR1 after writing a checkpoint (continue with --resume).\n";
 
   struct Options
   {
     bool                     help             = false;
     bool                     print_parameters = false;
+    bool                     resume           = false;
     std::string              file;
     std::vector<std::string> overrides;
   };
@@ -45,6 +54,7 @@ namespace
     using strata::Core::InputError;
     Options                        o;
     const std::vector<std::string> known = {"--set",
+                                            "--resume",
                                             "--print-parameters",
                                             "--help"};
     for (int i = 1; i < argc; ++i)
@@ -54,6 +64,8 @@ namespace
           o.help = true;
         else if (a == "--print-parameters")
           o.print_parameters = true;
+        else if (a == "--resume")
+          o.resume = true;
         else if (a == "--set")
           {
             if (i + 1 >= argc)
@@ -114,9 +126,15 @@ main(int argc, char **argv)
       parameters.parse_parameters(prm, reader);
 
       if (parameters.run.dimension == 2)
-        strata::Simulator<2>(parameters, reader, prm, comm).run();
+        strata::Simulator<2>(parameters, reader, prm, comm, options.resume).run();
       else
-        strata::Simulator<3>(parameters, reader, prm, comm).run();
+        strata::Simulator<3>(parameters, reader, prm, comm, options.resume).run();
+    }
+  catch (const strata::Checkpoint::Stopped &e)
+    {
+      if (root)
+        std::cerr << "strata: " << e.what() << std::endl;
+      return 5;
     }
   catch (const strata::Core::InputError &e)
     {

@@ -19,6 +19,7 @@ namespace strata
     Stokes::NonlinearParameters::declare_parameters(prm);
     Output::OutputParameters::declare_parameters(prm);
     Postprocess::PostprocessParameters::declare_parameters(prm);
+    Checkpoint::CheckpointParameters::declare_parameters(prm);
   }
 
   void
@@ -68,5 +69,6 @@ namespace strata
                               "is set, but 'Temperature/Model temperature' is false");
     output.parse_parameters(prm);
     postprocess.parse_parameters(prm, reader, dim);
+    checkpoint.parse_parameters(prm, reader);
   }
 } // namespace strata

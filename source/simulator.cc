@@ -1,3 +1,4 @@
+#include <strata/checkpoint/stop_signal.h>
 #include <strata/core/input_error.h>
 #include <strata/core/parameter_printer.h>
 #include <strata/fe/gauss_points.h>
@@ -99,9 +100,12 @@ namespace strata
   Simulator<dim>::Simulator(const Parameters               &parameters,
                             const Core::PrmReader          &reader,
                             const dealii::ParameterHandler &resolved,
-                            MPI_Comm                        comm)
+                            MPI_Comm                        comm,
+                            const bool                      resume)
     : parameters(parameters)
+    , resolved(resolved)
     , comm(comm)
+    , resume_requested(resume)
     , pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     , triangulation(comm)
     , properties(Swarm::make_property_layout(parameters.swarm,
@@ -116,6 +120,9 @@ namespace strata
     , statistics(parameters.run.output_directory + "/statistics.csv", comm)
     , fields(parameters.run.output_directory, comm)
     , pvd(parameters.run.output_directory + "/solution.pvd")
+    , checkpoints(parameters.run.output_directory + "/checkpoints",
+                  parameters.checkpoint.n_slots,
+                  comm)
   {
     prepare_output_directory(parameters.run.output_directory, reader, comm);
     if (!parameters.postprocess.reference_nodal_velocity.empty())
@@ -161,11 +168,15 @@ namespace strata
       }
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       {
-        std::ofstream out(parameters.run.output_directory + "/parameters.prm");
+        const std::string name = parameters.run.output_directory + "/parameters.prm";
+        std::ofstream     out(name);
         out << "# The fully resolved parameters of this run: every parameter,\n"
                "# with its default where the run changed it. Running strata on\n"
                "# this file repeats the run.\n\n";
         Core::print_documented_parameters(resolved, out);
+        out.close();
+        if (!out)
+          throw Core::RunError("cannot write " + name + " (disk full?)");
       }
   }
 
@@ -212,6 +223,13 @@ namespace strata
   Simulator<dim>::setup()
   {
     Mesh::create_box<dim>(parameters.scene.box, triangulation, scene.refinement_levels);
+    setup_modules(true);
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::setup_modules(const bool fresh_start)
+  {
     dofs.distribute();
     dofs.make_constraints(scene.boundary, mapping, 0.);
     system.reinit(dofs, comm);
@@ -242,7 +260,8 @@ namespace strata
                                                                     open,
                                                                     properties,
                                                                     scene.initial_history);
-        census = lagrangian->generate(box->lower(), box->upper());
+        if (fresh_start)
+          census = lagrangian->generate(box->lower(), box->upper());
         points = &lagrangian->points();
         triangulation.signals.weight.connect([this](const auto &cell, const auto status) {
           return lagrangian->cell_weight(cell, status);
@@ -257,7 +276,8 @@ namespace strata
     if (temperature)
       {
         temperature->setup();
-        temperature->initialize();
+        if (fresh_start)
+          temperature->initialize();
       }
     assembler = std::make_unique<Stokes::StokesAssembler<dim>>(dofs, mapping);
     solver = std::make_unique<Stokes::StokesSolver<dim>>(dofs, mapping, parameters.solver);
@@ -474,11 +494,18 @@ namespace strata
   Simulator<dim>::run()
   {
     wall_clock.restart();
-    setup();
-    setup_seconds = wall_clock.wall_time();
     const auto  &run  = parameters.run;
     double       time = 0, dt = 0;
     unsigned int step = 0;
+    if (resume_requested)
+      resume(step, time, dt);
+    else
+      setup();
+    setup_seconds = wall_clock.wall_time();
+    const auto &checkpoint = parameters.checkpoint;
+    if (checkpoint.on_signal)
+      Checkpoint::StopSignal::install();
+    double last_checkpoint = 0;
     while (true)
       {
         apply_timed_changes(time);
@@ -540,6 +567,28 @@ namespace strata
         advance(step, time, dt);
         time += dt;
         ++step;
+
+        // Checkpoints after a complete step; the triggers agree on all ranks.
+        const bool stop = checkpoint.on_signal && Checkpoint::StopSignal::requested(comm);
+        const bool by_steps =
+          checkpoint.step_interval > 0 && step % checkpoint.step_interval == 0;
+        const bool by_wall =
+          checkpoint.wall_interval > 0 &&
+          dealii::Utilities::MPI::broadcast(comm,
+                                            wall_clock.wall_time() - last_checkpoint >=
+                                              checkpoint.wall_interval,
+                                            0);
+        if (stop || by_steps || by_wall)
+          {
+            write_checkpoint(step, time, dt);
+            last_checkpoint = wall_clock.wall_time();
+          }
+        if (stop)
+          throw Checkpoint::Stopped(
+            std::string("stopped by ") +
+            Checkpoint::StopSignal::name(Checkpoint::StopSignal::received()) +
+            " after step " + std::to_string(step - 1) + " (t = " + std::to_string(time) +
+            ") with a checkpoint; continue with --resume");
       }
     if (temperature && parameters.temperature.write_final)
       temperature->write_nodal(run.output_directory + "/temperature.csv");

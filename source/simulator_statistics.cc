@@ -133,7 +133,7 @@ namespace strata
     s.set("assembly_seconds", assembly_seconds);
     s.set("preconditioner_seconds", report.linear.setup_seconds);
     s.set("solve_seconds", report.linear.solve_seconds);
-    s.set("wall_seconds", wall_clock.wall_time());
+    s.set("wall_seconds", wall_offset + wall_clock.wall_time());
     dealii::Utilities::System::MemoryStats memory;
     dealii::Utilities::System::get_memory_stats(memory);
     s.set("peak_memory_MB", dealii::Utilities::MPI::max(memory.VmHWM / 1024., comm));
@@ -173,7 +173,7 @@ namespace strata
     if (scene.material_model->is_nonlinear())
       line << "  nonlinear " << report.nonlinear_iterations;
     line << "  vrms " << std::setprecision(5) << velocity.vrms << "  wall " << std::fixed
-         << std::setprecision(1) << wall_clock.wall_time() << " s" << std::defaultfloat;
+         << std::setprecision(1) << wall_offset + wall_clock.wall_time() << " s" << std::defaultfloat;
     pcout << line.str() << std::endl;
   }
 

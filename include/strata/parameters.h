@@ -1,5 +1,6 @@
 #pragma once
 
+#include <strata/checkpoint/checkpoint_parameters.h>
 #include <strata/core/prm_reader.h>
 #include <strata/core/run_parameters.h>
 #include <strata/energy/temperature_parameters.h>
@@ -30,6 +31,7 @@ namespace strata
     Stokes::NonlinearParameters nonlinear;
     Output::OutputParameters  output;
     Postprocess::PostprocessParameters postprocess;
+    Checkpoint::CheckpointParameters checkpoint;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

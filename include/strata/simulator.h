@@ -1,5 +1,6 @@
 #pragma once
 
+#include <strata/checkpoint/checkpoint_store.h>
 #include <strata/core/prm_reader.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/fe/integration_points.h>
@@ -56,8 +57,13 @@ namespace strata
     Simulator(const Parameters               &parameters,
               const Core::PrmReader          &reader,
               const dealii::ParameterHandler &resolved,
-              MPI_Comm                        comm);
+              MPI_Comm                        comm,
+              bool                            resume = false);
 
+    /**
+     * Run to the end; with resume, from the newest valid checkpoint.
+     * Throws Checkpoint::Stopped after the checkpoint of a stop on signal.
+     */
     void
     run();
 
@@ -102,8 +108,27 @@ namespace strata
     double
     elastic_time_step() const;
 
-    const Parameters          &parameters;
-    MPI_Comm                   comm;
+    /**
+     * Write a checkpoint of the state at the start of step @p step (time
+     * @p time, reached by a step @p dt): mesh, Stokes solution, particles,
+     * temperature, time state, statistics and parameters
+     * (simulator_checkpoint.cc, doc/restart.md).
+     */
+    void
+    write_checkpoint(unsigned int step, double time, double dt);
+
+    /** Instead of setup(): the state of the newest valid checkpoint. */
+    void
+    resume(unsigned int &step, double &time, double &dt);
+
+    /** setup() after the mesh exists: DoFs, vectors, particles, solvers. */
+    void
+    setup_modules(bool generate_particles);
+
+    const Parameters               &parameters;
+    const dealii::ParameterHandler &resolved;
+    MPI_Comm                        comm;
+    const bool                      resume_requested;
     dealii::ConditionalOStream pcout;
     dealii::Timer              wall_clock;
 
@@ -138,5 +163,8 @@ namespace strata
     Output::FieldWriter<dim>                           fields;
     Output::PvdSeries                                  pvd;
     double last_crossing_time = 0, setup_seconds = 0, assembly_seconds = 0;
+    /** Wall seconds of the run before its checkpoint (a resumed run). */
+    double wall_offset = 0;
+    Checkpoint::CheckpointStore                        checkpoints;
   };
 } // namespace strata
