@@ -239,3 +239,30 @@ strata_script_test(folding/growth_rate_r1000 LABELS "folding"
 strata_script_test(folding/folding_scene_start NP 2 LABELS "folding;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/folding.prm
   --set "Time/End time=0.1" --set "Output/Write fields=false" --min-per-cell 16)
+# Checkpoint and restart (tests/scripts/restart.py, doc/restart.md): the
+# extension scene shortened to 24 x 8 cells and 30 steps (viscoelastic-
+# plastic stress on particles, the right face moving with the mesh, tracers,
+# field and particle output every 5 steps), checkpoints every 10 steps. A
+# run stopped at step 15, killed with SIGKILL after its first checkpoint,
+# stopped by a signal, or with its newest checkpoint truncated, resumes and
+# ends with the statistics, tracers and output of the uninterrupted run: bit
+# for bit on the same ranks, to 1e-6 when a 1-rank checkpoint is resumed on 2.
+set(_restart --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
+  --set "Time/End time=0.03" --set "Particles/Particles per cell=9"
+  --set "Output/Interval=5" --every 10 --stop-at 15)
+foreach(_np 1 2)
+  strata_script_test(restart/stop_np${_np} NP ${_np} LABELS "restart;fast"
+    SCRIPT restart.py ARGS ${_restart} --mode stop)
+  strata_script_test(restart/kill_np${_np} NP ${_np} LABELS "restart;fast"
+    SCRIPT restart.py ARGS ${_restart} --mode kill)
+  strata_script_test(restart/signal_np${_np} NP ${_np} LABELS "restart;fast"
+    SCRIPT restart.py ARGS ${_restart} --mode signal)
+endforeach()
+strata_script_test(restart/np1_to_np2 NP 2 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --np 1 --resume-np 2 --mode stop
+  --close vrms max_velocity stress_xx_mean stress_yy_mean stress_II_max yielding_fraction
+  plastic_strain_max box_upper_x _x _stress_xx _stress_yy _stress_II)
+strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)
+strata_script_test(restart/errors_np2 NP 2 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --mode errors)

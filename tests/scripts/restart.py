@@ -1,0 +1,334 @@
+#!/usr/bin/env python3
+"""Checkpoint and restart: a resumed run continues an interrupted one as if
+nothing had happened.
+
+Every mode first runs the prm uninterrupted (the reference, with the same
+checkpoint settings), then interrupts a second run in the mode's way and
+resumes it with --resume, and compares the resumed run's statistics.csv
+(every row and every column but timings) and its last field and particle
+output with the reference: exactly when the resume runs on the ranks the
+checkpoint was written on, to --tolerance on another number of ranks.
+
+  --mode stop     stop the run at 'Maximum number of steps' after a checkpoint
+  --mode kill     SIGKILL the run once a checkpoint exists and more steps ran
+  --mode corrupt  as stop, then truncate a file of the newest checkpoint: the
+                  resume must name it and use the previous slot
+  --mode signal   SIGTERM the run: it must write a checkpoint and exit with 5
+  --mode errors   --resume without checkpoint, with a changed parameter
+
+  restart.py --strata build/strata --prm P --np 1 [--resume-np 2] --mode M
+             --every N --stop-at S --set ...
+"""
+
+import argparse
+import glob
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(__file__))
+import strata_run  # noqa: E402
+
+TIMING = ("_seconds", "peak_memory_MB")
+# Solver-dependent on another number of ranks (the preconditioner depends on
+# the partition): compared only when the resume runs on the same ranks.
+SOLVER = ("outer_iterations", "inner_iterations", "nonlinear_iterations", "nonlinear_history",
+          "nonlinear_change", "residual", "temperature_iterations", "cells_inexact_weights")
+# Particle census columns: integers, exact on any number of ranks.
+CENSUS = ("step", "particles", "particles_min_per_cell", "particles_max_per_cell",
+          "particles_added", "particles_split", "particles_removed", "particles_lost",
+          "converged")
+
+
+def read_rows(directory, name="statistics.csv"):
+    with open(os.path.join(directory, name)) as f:
+        lines = f.read().splitlines()
+    header = lines[0].split(",")
+    return [dict(zip(header, line.split(","))) for line in lines[1:]]
+
+
+def compare_tables(reference, resumed, exact, tolerance, name, close=()):
+    """Failures of the resumed table against the reference: every column
+    exactly, or (not exact) the census exactly and the columns matching
+    @p close to the tolerance, relative to the column's largest value."""
+    failures = []
+    if len(reference) != len(resumed):
+        return ["%s: %d rows, the reference has %d" % (name, len(resumed), len(reference))]
+    steps = [r.get("step") for r in resumed]
+    if len(set(steps)) != len(steps):
+        failures.append("%s: duplicate steps" % name)
+    worst = {}
+    scale = {}
+    for a in reference:
+        for column, x in a.items():
+            try:
+                scale[column] = max(scale.get(column, 0.0), abs(float(x)))
+            except (TypeError, ValueError):
+                pass
+    for i, (a, b) in enumerate(zip(reference, resumed)):
+        for column in a:
+            if column.endswith(TIMING) or column == "peak_memory_MB":
+                continue
+            if not exact and (column in SOLVER or not (
+                    column in CENSUS or any(column.endswith(c) for c in close))):
+                continue
+            x, y = a[column], b.get(column)
+            if exact or column in CENSUS:
+                if x != y:
+                    failures.append("%s row %d %s: %s, reference %s" % (name, i, column, y, x))
+                continue
+            try:
+                fx, fy = float(x), float(y)
+            except (TypeError, ValueError):
+                if x != y:
+                    failures.append("%s row %d %s: %s, reference %s" % (name, i, column, y, x))
+                continue
+            # Relative to the column's largest value (some pass through 0).
+            d = abs(fx - fy) / max(scale.get(column, 0.0), 1e-300)
+            worst[column] = max(worst.get(column, 0.0), d)
+    for column, d in sorted(worst.items()):
+        if d > tolerance:
+            failures.append("%s %s: relative difference %.3e > %.0e" % (name, column, d, tolerance))
+    if not failures:
+        print("ok   %s: %d rows agree %s" % (name, len(reference),
+              "exactly" if exact else "(largest difference %.2e)" % max(worst.values() or [0])))
+    return failures[:20]
+
+
+def last_output(directory, kind):
+    """Points and data of the last PVTU of a kind, rows sorted."""
+    import numpy
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    files = sorted(glob.glob(os.path.join(directory, "fields", kind + "_*.pvtu")))
+    if not files:
+        return None, None
+    reader = vtk.vtkXMLPUnstructuredGridReader()
+    reader.SetFileName(files[-1])
+    reader.Update()
+    grid = reader.GetOutput()
+    columns = [vtk_to_numpy(grid.GetPoints().GetData()).reshape(grid.GetNumberOfPoints(), -1)]
+    data = grid.GetPointData()
+    for k in range(data.GetNumberOfArrays()):
+        if data.GetArrayName(k) in ("id",):
+            continue
+        a = vtk_to_numpy(data.GetArray(k))
+        columns.append(a.reshape(grid.GetNumberOfPoints(), -1))
+    table = numpy.hstack(columns).astype(float)
+    order = numpy.lexsort(table.T[::-1])
+    return os.path.basename(files[-1]), table[order]
+
+
+def compare_output(reference, resumed, exact, tolerance):
+    import numpy
+    failures = []
+    with open(os.path.join(reference, "solution.pvd")) as f:
+        a = f.read()
+    with open(os.path.join(resumed, "solution.pvd")) as f:
+        b = f.read()
+    if a != b:
+        failures.append("solution.pvd differs from the reference")
+    for kind in ("solution", "particles"):
+        name_a, ta = last_output(reference, kind)
+        name_b, tb = last_output(resumed, kind)
+        if name_a is None:
+            continue
+        if name_a != name_b or ta.shape != tb.shape:
+            failures.append("%s: last output %s %s, reference %s %s"
+                            % (kind, name_b, None if tb is None else tb.shape, name_a, ta.shape))
+            continue
+        d = numpy.abs(ta - tb).max() / max(numpy.abs(ta).max(), 1e-300)
+        ok = d == 0 if exact else d <= tolerance
+        print("%s %s %s: largest difference %.3e" % ("ok  " if ok else "FAIL", kind, name_a, d))
+        if not ok:
+            failures.append("%s output differs by %.3e" % (kind, d))
+    return failures
+
+
+def start(a, np, sets, resume=False):
+    cmd = strata_run.command(a.strata, a.prm, np, a.mpiexec, sets)
+    if resume:
+        cmd.append("--resume")
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            env=strata_run.environment(), start_new_session=True)
+
+
+def run(a, np, sets, resume=False, expect=0):
+    t0 = time.time()
+    p = start(a, np, sets, resume)
+    out, _ = p.communicate()
+    print("  %s%s on %d rank(s): exit %d, %.1f s" % ("resume" if resume else "run",
+          "", np, p.returncode, time.time() - t0))
+    if p.returncode != expect:
+        print(out[-3000:])
+        raise RuntimeError("exit status %d, expected %d" % (p.returncode, expect))
+    return out
+
+
+def n_rows(directory):
+    try:
+        with open(os.path.join(directory, "statistics.csv")) as f:
+            return max(0, len(f.read().splitlines()) - 1)
+    except OSError:
+        return 0
+
+
+def slots(directory):
+    return sorted(glob.glob(os.path.join(directory, "checkpoints", "step-*")))
+
+
+def wait_for(p, condition, what, limit=300):
+    t0 = time.time()
+    while not condition():
+        if p.poll() is not None:
+            raise RuntimeError("the run ended (exit %d) before %s:\n%s"
+                               % (p.returncode, what, p.stdout.read()[-3000:]))
+        if time.time() - t0 > limit:
+            raise RuntimeError("timeout waiting for " + what)
+        time.sleep(0.05)
+
+
+def kill_group(p, sig):
+    try:
+        os.killpg(p.pid, sig)
+    except ProcessLookupError:
+        pass
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--strata", required=True)
+    ap.add_argument("--prm", required=True)
+    ap.add_argument("--np", type=int, default=1, help="ranks of the interrupted run")
+    ap.add_argument("--resume-np", type=int, default=0, help="ranks of the resume (default --np)")
+    ap.add_argument("--mpiexec", default="mpiexec")
+    ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--mode", required=True,
+                    choices=("stop", "kill", "corrupt", "signal", "errors"))
+    ap.add_argument("--every", type=int, default=5, help="steps between checkpoints")
+    ap.add_argument("--stop-at", type=int, default=12, help="where the interrupted run stops")
+    ap.add_argument("--tolerance", type=float, default=1e-6)
+    ap.add_argument("--close", nargs="*", default=[],
+                    help="on another number of ranks: the columns (or their endings) compared "
+                         "to --tolerance; quantities that are round-off, such as a shear "
+                         "stress that is 0, are left out")
+    ap.add_argument("--keep", help="keep the run folders here")
+    a = ap.parse_args()
+    resume_np = a.resume_np or a.np
+    exact = resume_np == a.np
+    tmp = a.keep or tempfile.mkdtemp()
+    if a.keep and os.path.exists(tmp):
+        shutil.rmtree(tmp)
+    os.makedirs(tmp, exist_ok=True)
+    reference = os.path.join(tmp, "reference")
+    resumed = os.path.join(tmp, "resumed")
+    common = a.set + ["Checkpoints/Steps between checkpoints=%d" % a.every]
+    failures = []
+    try:
+        if a.mode == "errors":
+            return errors(a, common, resumed)
+        run(a, a.np if exact else resume_np, common + ["Output directory=" + reference])
+
+        sets = common + ["Output directory=" + resumed]
+        if a.mode in ("stop", "corrupt"):
+            run(a, a.np, sets + ["Time/Maximum number of steps=%d" % a.stop_at])
+        elif a.mode == "kill":
+            p = start(a, a.np, sets)
+            wait_for(p, lambda: slots(resumed) and n_rows(resumed) >= a.every + 3,
+                     "a checkpoint and 3 more steps")
+            kill_group(p, signal.SIGKILL)
+            p.wait()
+            print("  killed with SIGKILL at %d statistics rows, checkpoints %s"
+                  % (n_rows(resumed), [os.path.basename(s) for s in slots(resumed)]))
+        elif a.mode == "signal":
+            p = start(a, a.np, sets + ["Checkpoints/Steps between checkpoints=0"])
+            wait_for(p, lambda: n_rows(resumed) >= a.stop_at, "%d steps" % a.stop_at)
+            # Signal the ranks themselves (a batch system signals every task;
+            # mpirun forwards SIGUSR1 only).
+            if a.np == 1:
+                kill_group(p, signal.SIGTERM)
+            else:
+                kill_group(p, signal.SIGUSR1)
+            out, _ = p.communicate()
+            print("  signalled at %d rows: exit %d" % (a.stop_at, p.returncode))
+            if p.returncode != 5:
+                failures.append("exit status %d after the signal, expected 5" % p.returncode)
+            if "with a checkpoint; continue with --resume" not in out:
+                failures.append("no stop message:\n" + out[-2000:])
+            if not slots(resumed):
+                failures.append("no checkpoint after the signal")
+        before = [os.path.basename(x) for x in slots(resumed)]
+        if a.mode == "corrupt":
+            s = slots(resumed)
+            if len(s) < 2:
+                raise RuntimeError("need two checkpoints, have %s" % s)
+            victim = os.path.join(s[-1], "mesh_fixed.data")
+            size = os.path.getsize(victim)
+            with open(victim, "r+b") as f:
+                f.truncate(size // 2)
+            print("  truncated %s to %d bytes" % (victim, size // 2))
+
+        out = run(a, resume_np, sets, resume=True)
+        if a.mode == "corrupt":
+            name = before[-1]
+            if "skipping the checkpoint" not in out or name not in out or \
+                    "mesh_fixed.data" not in out:
+                failures.append("no message naming the damaged checkpoint:\n" + out[-2000:])
+            older = before[-2]
+            if "Resumed from" not in out or older not in out.split("Resumed from")[1].split("\n")[0]:
+                failures.append("did not resume from the previous slot " + older)
+            else:
+                print("ok   resumed from the previous slot " + older)
+        for line in out.splitlines():
+            if "Resumed from" in line or "skipping" in line:
+                print("  " + line)
+
+        failures += compare_tables(read_rows(reference), read_rows(resumed), exact,
+                                   a.tolerance, "statistics.csv", a.close)
+        if os.path.exists(os.path.join(reference, "tracers.csv")):
+            failures += compare_tables(read_rows(reference, "tracers.csv"),
+                                       read_rows(resumed, "tracers.csv"), exact, a.tolerance,
+                                       "tracers.csv", a.close)
+        if os.path.exists(os.path.join(reference, "solution.pvd")):
+            failures += compare_output(reference, resumed, exact, a.tolerance)
+    finally:
+        if not a.keep:
+            shutil.rmtree(tmp, ignore_errors=True)
+    for f in failures:
+        print("FAIL: " + f)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+def errors(a, common, folder):
+    """Clear InputErrors (exit 2, one message from rank 0) for bad resumes."""
+    failures = []
+
+    def check(sets, expect, what):
+        p = start(a, a.np, sets, resume=True)
+        out, _ = p.communicate()
+        ok = p.returncode == 2 and all(e in out for e in expect) and \
+            out.count("strata: error") == 1
+        print("%s %s: exit %d: %s" % ("ok  " if ok else "FAIL", what, p.returncode,
+                                      out.strip().splitlines()[-1] if out.strip() else ""))
+        if not ok:
+            failures.append(what + ":\n" + out[-2000:])
+
+    sets = common + ["Output directory=" + folder]
+    check(sets, ["there is no checkpoint in"], "no checkpoint")
+    run(a, a.np, sets + ["Time/Maximum number of steps=%d" % a.every])
+    check(sets + ["Particles/Particles per cell=25"],
+          ["Particles/Particles per cell", "cannot continue this run"], "changed parameter")
+    check(sets + ["Time/Fixed time step=0.002"], ["Time/Fixed time step"], "changed time step")
+    for f in failures:
+        print("FAIL: " + f)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
