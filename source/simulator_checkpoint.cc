@@ -91,15 +91,15 @@ namespace strata
       std::map<std::string, std::string> values;
     };
 
-    /** What only this rank knows: its local mesh (the exact vertices of
-     * every cell, artificial ones included), its particle-id counter, and
-     * the cells whose fitted weights the next assembly reuses. Read back only
-     * on the same number of ranks. */
+    /** What only this rank knows: its local mesh, the exact vertices of
+     * every active cell (artificial ones included) by CellId. Read back only
+     * on the same number of ranks. (The weights that population control
+     * fitted and the next assembly reuses need not be kept: refitting the
+     * same particles gives the same weights, measured bit for bit.) */
     struct RankState
     {
       std::vector<std::string> cells;
       std::vector<double>      vertices;
-      std::vector<std::string> kept_weights;
 
       template <class Archive>
       void
@@ -107,7 +107,6 @@ namespace strata
       {
         archive & cells;
         archive & vertices;
-        archive & kept_weights;
       }
     };
 
@@ -212,9 +211,6 @@ namespace strata
           for (unsigned int d = 0; d < dim; ++d)
             local.vertices.push_back(cell->vertex(v)[d]);
       }
-    if (lagrangian)
-      for (const auto &id : lagrangian->points().cells_with_kept_weights())
-        local.kept_weights.push_back(id.to_string());
     {
       std::ostringstream                 bytes;
       boost::archive::binary_oarchive archive(bytes);
@@ -374,14 +370,8 @@ namespace strata
         handler.deserialize();
         handler.update_cached_numbers();
         if (same_ranks)
-          {
-            lagrangian->swarm().set_id_counter(
-              r.number("particle_id_counter_" + std::to_string(rank)));
-            std::vector<dealii::CellId> kept;
-            for (const auto &id : local.kept_weights)
-              kept.emplace_back(id);
-            lagrangian->points().keep_weights(kept);
-          }
+          lagrangian->swarm().set_id_counter(
+            r.number("particle_id_counter_" + std::to_string(rank)));
         else
           {
             // New ids above every id in use.

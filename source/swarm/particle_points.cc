@@ -80,32 +80,6 @@ namespace strata::Swarm
   }
 
   template <int dim>
-  std::vector<dealii::CellId>
-  ParticlePoints<dim>::cells_with_kept_weights() const
-  {
-    std::vector<dealii::CellId> cells;
-    for (const auto &cell : swarm.triangulation().active_cell_iterators())
-      if (cell->is_locally_owned() && cell->active_cell_index() < fresh.size() &&
-          fresh[cell->active_cell_index()])
-        cells.push_back(cell->id());
-    return cells;
-  }
-
-  template <int dim>
-  void
-  ParticlePoints<dim>::keep_weights(const std::vector<dealii::CellId> &cells)
-  {
-    const auto &tria = swarm.triangulation();
-    fresh.assign(tria.n_active_cells(), 0);
-    for (const auto &id : cells)
-      {
-        const auto cell = tria.create_cell_iterator(id);
-        if (cell->is_active())
-          fresh[cell->active_cell_index()] = 1;
-      }
-  }
-
-  template <int dim>
   void
   ParticlePoints<dim>::reset_counters()
   {

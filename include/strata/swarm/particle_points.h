@@ -55,16 +55,6 @@ namespace strata::Swarm
     void
     geometry_changed();
 
-    /** The cells whose particles hold weights fitted by weights_feasible()
-     * that fill() will use (for a checkpoint). */
-    std::vector<dealii::CellId>
-    cells_with_kept_weights() const;
-
-    /** Mark the weights on the particles of @p cells as kept (after a
-     * checkpoint is read back on the same partition). */
-    void
-    keep_weights(const std::vector<dealii::CellId> &cells);
-
     /** Cells whose moments could not be met with w >= 0 since reset(). */
     unsigned long
     n_inexact_cells() const
