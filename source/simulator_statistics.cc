@@ -1,5 +1,6 @@
 // The Simulator's per-step statistics, progress line and output.
 
+#include <strata/core/input_error.h>
 #include <strata/output/particle_writer.h>
 #include <strata/postprocess/particle_statistics.h>
 #include <strata/postprocess/solution_norms.h>
@@ -160,8 +161,21 @@ namespace strata
                                       temperature ? &temperature->solution() : nullptr));
         if (lagrangian)
           pvd.add(time, 1, Output::write_particles(lagrangian->swarm(), dir, step, time, comm));
+        // The index only after its files are complete; a failed write stops
+        // every rank.
+        std::string problem;
         if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-          pvd.write();
+          try
+            {
+              pvd.write();
+            }
+          catch (const Core::RunError &e)
+            {
+              problem = e.what();
+            }
+        problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+        if (!problem.empty())
+          throw Core::RunError(problem);
       }
 
     std::ostringstream line;

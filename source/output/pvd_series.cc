@@ -34,7 +34,10 @@ namespace strata::Output
       out << "  </Collection>\n</VTKFile>\n";
       out.close();
       if (!out)
-        throw Core::RunError("cannot write " + tmp);
+        {
+          std::remove(tmp.c_str());
+          throw Core::RunError("cannot write " + filename + " (disk full?)");
+        }
     }
     if (std::rename(tmp.c_str(), filename.c_str()) != 0)
       throw Core::RunError("cannot replace " + filename);

@@ -107,7 +107,10 @@ namespace strata::Output
           out << save();
           out.close();
           if (!out)
-            problem = "cannot write " + tmp + " (disk full or output folder not writable?)";
+            {
+              std::remove(tmp.c_str());
+              problem = "cannot write " + filename + " (disk full or output folder not writable?)";
+            }
         }
         if (problem.empty() && std::rename(tmp.c_str(), filename.c_str()) != 0)
           problem = "cannot replace " + filename;

@@ -5,6 +5,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <vector>
 
@@ -22,10 +23,22 @@ namespace strata::Output
         std::ofstream out(tmp);
         if (!out)
           return "cannot create " + tmp + " (is the output folder writable?)";
-        write(out);
+        bool ok = true;
+        try
+          {
+            write(out);
+          }
+        catch (const std::exception &)
+          {
+            // deal.II's writers throw ExcIO when the stream fails.
+            ok = false;
+          }
         out.close();
-        if (!out)
-          return "cannot write " + tmp + " (disk full?)";
+        if (!ok || !out)
+          {
+            std::remove(tmp.c_str());
+            return "cannot write " + file + " (disk full?)";
+          }
       }
       if (std::rename(tmp.c_str(), file.c_str()) != 0)
         return "cannot rename " + tmp + " to " + file;
