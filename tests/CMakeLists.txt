@@ -241,7 +241,8 @@ strata_script_test(folding/folding_scene_start NP 2 LABELS "folding;fast"
   --set "Time/End time=0.1" --set "Output/Write fields=false" --min-per-cell 16)
 # Checkpoint and restart (tests/scripts/restart.py, doc/restart.md): the
 # extension scene shortened to 24 x 8 cells and 30 steps (viscoelastic-
-# plastic stress on particles, the right face moving with the mesh, tracers,
+# plastic stress on particles, yielding from step 16 after a timed change of
+# the yield stress at step 5, the right face moving with the mesh, tracers,
 # field and particle output every 5 steps), checkpoints every 10 steps. A
 # run stopped at step 15, killed with SIGKILL after its first checkpoint,
 # stopped by a signal, or with its newest checkpoint truncated, resumes and
@@ -249,6 +250,7 @@ strata_script_test(folding/folding_scene_start NP 2 LABELS "folding;fast"
 # for bit on the same ranks, to 1e-6 when a 1-rank checkpoint is resumed on 2.
 set(_restart --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
   --set "Time/End time=0.03" --set "Particles/Particles per cell=9"
+  --set "Timed changes/Changes=0.005: Materials/Yield stress = layer: 5e4"
   --set "Output/Interval=5" --every 10 --stop-at 15)
 foreach(_np 1 2)
   strata_script_test(restart/stop_np${_np} NP ${_np} LABELS "restart;fast"
