@@ -166,6 +166,7 @@ namespace strata
         tracers = std::make_unique<Postprocess::Tracers<dim>>(
           pp.tracer_names, points, parameters.run.output_directory + "/tracers.csv", comm);
       }
+    std::string problem;
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       {
         const std::string name = parameters.run.output_directory + "/parameters.prm";
@@ -176,8 +177,11 @@ namespace strata
         Core::print_documented_parameters(resolved, out);
         out.close();
         if (!out)
-          throw Core::RunError("cannot write " + name + " (disk full?)");
+          problem = "cannot write " + name + " (disk full?)";
       }
+    problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+    if (!problem.empty())
+      throw Core::RunError(problem);
   }
 
   template <int dim>

@@ -268,11 +268,9 @@ namespace strata
           if (problem.empty())
             problem = write_file(folder + "/" + name, contents);
       }
-    // Every rank takes part in the tracers' save (it is collective-free,
-    // but only rank 0's copy is written).
-    const std::string tracer_state = tracers ? tracers->save() : "";
+    // Tracers are followed on every rank alike; rank 0 writes them.
     if (rank == 0 && tracers && problem.empty())
-      problem = write_file(folder + "/tracers.txt", tracer_state);
+      problem = write_file(folder + "/tracers.txt", tracers->save());
     throw_if_any(problem, comm);
 
     const std::uint64_t bytes = checkpoints.commit(step);
