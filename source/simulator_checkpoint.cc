@@ -1,27 +1,24 @@
 // The Simulator's checkpoints: what is written, and how a run resumes from
 // it (doc/restart.md).
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
 #include <strata/checkpoint/resume_parameters.h>
 #include <strata/core/input_error.h>
 #include <strata/core/parameter_printer.h>
 #include <strata/mesh/box.h>
 #include <strata/simulator.h>
-
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/timer.h>
-#include <deal.II/distributed/solution_transfer.h>
-
-#include <boost/archive/binary_iarchive.hpp>
-#include <boost/archive/binary_oarchive.hpp>
-#include <boost/serialization/string.hpp>
-#include <boost/serialization/vector.hpp>
-
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <iomanip>
-#include <map>
-#include <sstream>
 
 namespace strata
 {
@@ -59,7 +56,8 @@ namespace strata
       {
         const auto it = values.find(key);
         if (it == values.end())
-          throw Core::RunError("the checkpoint's state.txt lacks '" + key + "'");
+          throw Core::RunError("the checkpoint's state.txt lacks '" + key +
+                               "'");
         return it->second;
       }
 
@@ -79,11 +77,11 @@ namespace strata
         std::istringstream in(text);
         std::string        line;
         while (std::getline(in, line))
-          {
-            const auto eq = line.find(" = ");
-            if (eq != std::string::npos)
-              r.values[line.substr(0, eq)] = line.substr(eq + 3);
-          }
+        {
+          const auto eq = line.find(" = ");
+          if (eq != std::string::npos)
+            r.values[line.substr(0, eq)] = line.substr(eq + 3);
+        }
         return r;
       }
 
@@ -105,8 +103,8 @@ namespace strata
       void
       serialize(Archive &archive, const unsigned int)
       {
-        archive & cells;
-        archive & vertices;
+        archive &cells;
+        archive &vertices;
       }
     };
 
@@ -143,7 +141,8 @@ namespace strata
     rank_file(const std::string &folder, const unsigned int rank)
     {
       std::ostringstream s;
-      s << folder << "/rank-" << std::setw(4) << std::setfill('0') << rank << ".bin";
+      s << folder << "/rank-" << std::setw(4) << std::setfill('0') << rank
+        << ".bin";
       return s.str();
     }
 
@@ -186,7 +185,9 @@ namespace strata
 
   template <int dim>
   void
-  Simulator<dim>::write_checkpoint(const unsigned int step, const double time, const double dt)
+  Simulator<dim>::write_checkpoint(const unsigned int step,
+                                   const double       time,
+                                   const double       dt)
   {
     dealii::Timer      timer;
     const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
@@ -196,8 +197,9 @@ namespace strata
     // Data attached to the cells, read back in the same order by resume().
     if (lagrangian)
       lagrangian->swarm().handler().prepare_for_serialization();
-    dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
-      stokes(dofs.dof_handler());
+    dealii::parallel::distributed::
+      SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
+        stokes(dofs.dof_handler());
     stokes.prepare_for_serialization(ghosted_solution);
     if (temperature)
       temperature->prepare_for_serialization();
@@ -205,14 +207,14 @@ namespace strata
 
     RankState local;
     for (const auto &cell : triangulation.active_cell_iterators())
-      {
-        local.cells.push_back(cell->id().to_string());
-        for (unsigned int v = 0; v < cell->n_vertices(); ++v)
-          for (unsigned int d = 0; d < dim; ++d)
-            local.vertices.push_back(cell->vertex(v)[d]);
-      }
     {
-      std::ostringstream                 bytes;
+      local.cells.push_back(cell->id().to_string());
+      for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+        for (unsigned int d = 0; d < dim; ++d)
+          local.vertices.push_back(cell->vertex(v)[d]);
+    }
+    {
+      std::ostringstream              bytes;
       boost::archive::binary_oarchive archive(bytes);
       archive << local;
       throw_if_any(write_file(rank_file(folder, rank), bytes.str()), comm);
@@ -222,61 +224,63 @@ namespace strata
     std::vector<unsigned long long> id_counters =
       dealii::Utilities::MPI::gather(comm,
                                      static_cast<unsigned long long>(
-                                       lagrangian ? lagrangian->swarm().id_counter() : 0),
+                                       lagrangian ?
+                                         lagrangian->swarm().id_counter() :
+                                         0),
                                      0);
     std::string problem;
     if (rank == 0)
+    {
+      Record r;
+      r.set("dimension", dim);
+      r.set_text("element", FE::to_string(dofs.element()));
+      r.set("ranks", n_ranks);
+      r.set("step", step);
+      r.set("time", time);
+      r.set("dt", dt);
+      r.set("last_crossing_time", last_crossing_time);
+      r.set("next_change", next_change);
+      r.set("last_vrms", last_vrms);
+      r.set("last_nusselt", last_nusselt);
+      r.set("current_nusselt", current_nusselt);
+      r.set("steady_steps", steady_steps);
+      r.set("wall_seconds", wall_clock.wall_time() + wall_offset);
+      for (unsigned int d = 0; d < dim; ++d)
       {
-        Record r;
-        r.set("dimension", dim);
-        r.set_text("element", FE::to_string(dofs.element()));
-        r.set("ranks", n_ranks);
-        r.set("step", step);
-        r.set("time", time);
-        r.set("dt", dt);
-        r.set("last_crossing_time", last_crossing_time);
-        r.set("next_change", next_change);
-        r.set("last_vrms", last_vrms);
-        r.set("last_nusselt", last_nusselt);
-        r.set("current_nusselt", current_nusselt);
-        r.set("steady_steps", steady_steps);
-        r.set("wall_seconds", wall_clock.wall_time() + wall_offset);
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            r.set("box_lower_" + std::to_string(d), box->lower()[d]);
-            r.set("box_upper_" + std::to_string(d), box->upper()[d]);
-          }
-        set_census(r, census);
-        for (unsigned int p = 0; p < n_ranks; ++p)
-          r.set("particle_id_counter_" + std::to_string(p), id_counters[p]);
-        if (temperature)
-          {
-            r.set("temperature_last_dt", temperature->last_time_step());
-            r.set("temperature_iterations", temperature_report.iterations);
-            r.set("temperature_seconds", temperature_report.seconds);
-          }
-        std::ostringstream prm;
-        Core::print_documented_parameters(resolved, prm);
-        for (const auto &[name, contents] :
-             std::vector<std::pair<std::string, std::string>>{
-               {"state.txt", r.str()},
-               {"statistics.csv", statistics.save()},
-               {"pvd.txt", pvd.save()},
-               {"parameters.txt",
-                Checkpoint::to_text(Checkpoint::flatten_parameters(resolved))},
-               {"parameters.prm", prm.str()}})
-          if (problem.empty())
-            problem = write_file(folder + "/" + name, contents);
+        r.set("box_lower_" + std::to_string(d), box->lower()[d]);
+        r.set("box_upper_" + std::to_string(d), box->upper()[d]);
       }
+      set_census(r, census);
+      for (unsigned int p = 0; p < n_ranks; ++p)
+        r.set("particle_id_counter_" + std::to_string(p), id_counters[p]);
+      if (temperature)
+      {
+        r.set("temperature_last_dt", temperature->last_time_step());
+        r.set("temperature_iterations", temperature_report.iterations);
+        r.set("temperature_seconds", temperature_report.seconds);
+      }
+      std::ostringstream prm;
+      Core::print_documented_parameters(resolved, prm);
+      for (const auto &[name, contents] :
+           std::vector<std::pair<std::string, std::string>>{
+             {"state.txt", r.str()},
+             {"statistics.csv", statistics.save()},
+             {"pvd.txt", pvd.save()},
+             {"parameters.txt",
+              Checkpoint::to_text(Checkpoint::flatten_parameters(resolved))},
+             {"parameters.prm", prm.str()}})
+        if (problem.empty())
+          problem = write_file(folder + "/" + name, contents);
+    }
     // Tracers are followed on every rank alike; rank 0 writes them.
     if (rank == 0 && tracers && problem.empty())
       problem = write_file(folder + "/tracers.txt", tracers->save());
     throw_if_any(problem, comm);
 
     const std::uint64_t bytes = checkpoints.commit(step);
-    pcout << "Checkpoint of step " << step << " (t = " << time << ") written: "
-          << std::setprecision(3) << bytes / 1e6 << " MB in " << timer.wall_time() << " s"
-          << std::setprecision(6) << std::endl;
+    pcout << "Checkpoint of step " << step << " (t = " << time
+          << ") written: " << std::setprecision(3) << bytes / 1e6 << " MB in "
+          << timer.wall_time() << " s" << std::setprecision(6) << std::endl;
   }
 
   template <int dim>
@@ -293,19 +297,23 @@ namespace strata
 
     // Every rank reads the small files (the checkpoint folder is shared, as
     // the mesh file must be).
-    const auto saved = Checkpoint::from_text(read_file(slot + "/parameters.txt"));
+    const auto saved =
+      Checkpoint::from_text(read_file(slot + "/parameters.txt"));
     const std::string mismatch =
-      Checkpoint::check_resume_parameters(saved, Checkpoint::flatten_parameters(resolved));
+      Checkpoint::check_resume_parameters(saved,
+                                          Checkpoint::flatten_parameters(
+                                            resolved));
     if (!mismatch.empty())
-      throw Core::InputError("--resume: the checkpoint " + slot + " cannot continue this run: " +
-                             mismatch);
+      throw Core::InputError("--resume: the checkpoint " + slot +
+                             " cannot continue this run: " + mismatch);
     const Record r = Record::parse(read_file(slot + "/state.txt"));
     if (static_cast<int>(r.number("dimension")) != dim ||
         r.text("element") != FE::to_string(dofs.element()))
-      throw Core::InputError("--resume: the checkpoint " + slot + " is of a " +
-                             std::to_string(static_cast<int>(r.number("dimension"))) + "D " +
-                             r.text("element") + " run, this run is " + std::to_string(dim) +
-                             "D " + FE::to_string(dofs.element()));
+      throw Core::InputError(
+        "--resume: the checkpoint " + slot + " is of a " +
+        std::to_string(static_cast<int>(r.number("dimension"))) + "D " +
+        r.text("element") + " run, this run is " + std::to_string(dim) + "D " +
+        FE::to_string(dofs.element()));
     const unsigned int saved_ranks = r.number("ranks");
     const bool         same_ranks  = saved_ranks == n_ranks;
 
@@ -332,64 +340,68 @@ namespace strata
     triangulation.load(slot + "/mesh");
     dealii::Point<dim> lower, upper;
     for (unsigned int d = 0; d < dim; ++d)
-      {
-        lower[d] = r.number("box_lower_" + std::to_string(d));
-        upper[d] = r.number("box_upper_" + std::to_string(d));
-      }
+    {
+      lower[d] = r.number("box_lower_" + std::to_string(d));
+      upper[d] = r.number("box_upper_" + std::to_string(d));
+    }
     if (box->moves())
       box->move_to(triangulation, lower, upper);
     RankState local;
     if (same_ranks)
+    {
+      std::istringstream              bytes(read_file(rank_file(slot, rank)));
+      boost::archive::binary_iarchive archive(bytes);
+      archive >> local;
+      std::map<std::string, unsigned int> index;
+      for (unsigned int i = 0; i < local.cells.size(); ++i)
+        index[local.cells[i]] = i;
+      const unsigned int n_v = dealii::GeometryInfo<dim>::vertices_per_cell;
+      for (const auto &cell : triangulation.active_cell_iterators())
       {
-        std::istringstream              bytes(read_file(rank_file(slot, rank)));
-        boost::archive::binary_iarchive archive(bytes);
-        archive >> local;
-        std::map<std::string, unsigned int> index;
-        for (unsigned int i = 0; i < local.cells.size(); ++i)
-          index[local.cells[i]] = i;
-        const unsigned int n_v = dealii::GeometryInfo<dim>::vertices_per_cell;
-        for (const auto &cell : triangulation.active_cell_iterators())
-          {
-            const auto it = index.find(cell->id().to_string());
-            if (it == index.end())
-              continue;
-            for (unsigned int v = 0; v < n_v; ++v)
-              for (unsigned int d = 0; d < dim; ++d)
-                cell->vertex(v)[d] = local.vertices[(it->second * n_v + v) * dim + d];
-          }
+        const auto it = index.find(cell->id().to_string());
+        if (it == index.end())
+          continue;
+        for (unsigned int v = 0; v < n_v; ++v)
+          for (unsigned int d = 0; d < dim; ++d)
+            cell->vertex(v)[d] =
+              local.vertices[(it->second * n_v + v) * dim + d];
       }
+    }
 
     setup_modules(false);
 
     // The cell data, in the order of write_checkpoint().
     if (lagrangian)
+    {
+      auto &handler = lagrangian->swarm().handler();
+      handler.deserialize();
+      handler.update_cached_numbers();
+      if (same_ranks)
+        lagrangian->swarm().set_id_counter(
+          r.number("particle_id_counter_" + std::to_string(rank)));
+      else
       {
-        auto &handler = lagrangian->swarm().handler();
-        handler.deserialize();
-        handler.update_cached_numbers();
-        if (same_ranks)
-          lagrangian->swarm().set_id_counter(
-            r.number("particle_id_counter_" + std::to_string(rank)));
-        else
-          {
-            // New ids above every id in use.
-            unsigned long long top = 0;
-            for (unsigned int p = 0; p < saved_ranks; ++p)
-              top = std::max<unsigned long long>(
-                top, r.number("particle_id_counter_" + std::to_string(p)) * saved_ranks + p);
-            lagrangian->swarm().set_id_counter((top + n_ranks) / n_ranks);
-          }
+        // New ids above every id in use.
+        unsigned long long top = 0;
+        for (unsigned int p = 0; p < saved_ranks; ++p)
+          top = std::max<unsigned long long>(
+            top,
+            r.number("particle_id_counter_" + std::to_string(p)) * saved_ranks +
+              p);
+        lagrangian->swarm().set_id_counter((top + n_ranks) / n_ranks);
       }
-    dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
-      stokes(dofs.dof_handler());
+    }
+    dealii::parallel::distributed::
+      SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
+        stokes(dofs.dof_handler());
     stokes.deserialize(solution);
     ghosted_solution = solution;
     if (temperature)
-      {
-        temperature->deserialize(r.number("temperature_last_dt"));
-        temperature_report.iterations = r.number("temperature_iterations");
-        temperature_report.seconds    = r.number("temperature_seconds");
-      }
+    {
+      temperature->deserialize(r.number("temperature_last_dt"));
+      temperature_report.iterations = r.number("temperature_iterations");
+      temperature_report.seconds    = r.number("temperature_seconds");
+    }
 
     // The series continue; rows and entries after the checkpoint are dropped.
     statistics.load(read_file(slot + "/statistics.csv"));
@@ -399,8 +411,9 @@ namespace strata
     if (tracers)
       tracers->load(read_file(slot + "/tracers.txt"));
 
-    pcout << "Resumed from " << slot << " (step " << step << ", t = " << time << ", written on "
-          << saved_ranks << " rank(s)) in " << timer.wall_time() << " s" << std::endl;
+    pcout << "Resumed from " << slot << " (step " << step << ", t = " << time
+          << ", written on " << saved_ranks << " rank(s)) in "
+          << timer.wall_time() << " s" << std::endl;
   }
 
   template class Simulator<2>;

@@ -1,9 +1,7 @@
-#include <strata/checkpoint/resume_parameters.h>
-
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
-
 #include <sstream>
+#include <strata/checkpoint/resume_parameters.h>
 
 namespace strata::Checkpoint
 {
@@ -12,15 +10,17 @@ namespace strata::Checkpoint
     using Tree = boost::property_tree::ptree;
 
     void
-    flatten(const Tree &tree, const std::string &prefix, std::map<std::string, std::string> &out)
+    flatten(const Tree                         &tree,
+            const std::string                  &prefix,
+            std::map<std::string, std::string> &out)
     {
       for (const auto &[name, node] : tree)
-        {
-          if (node.count("value") > 0)
-            out[prefix + name] = node.get<std::string>("value");
-          else
-            flatten(node, prefix + name + "/", out);
-        }
+      {
+        if (node.count("value") > 0)
+          out[prefix + name] = node.get<std::string>("value");
+        else
+          flatten(node, prefix + name + "/", out);
+      }
     }
   } // namespace
 
@@ -52,11 +52,11 @@ namespace strata::Checkpoint
     std::istringstream                 in(text);
     std::string                        line;
     while (std::getline(in, line))
-      {
-        const auto eq = line.find(" = ");
-        if (eq != std::string::npos)
-          out[line.substr(0, eq)] = line.substr(eq + 3);
-      }
+    {
+      const auto eq = line.find(" = ");
+      if (eq != std::string::npos)
+        out[line.substr(0, eq)] = line.substr(eq + 3);
+    }
     return out;
   }
 
@@ -81,18 +81,22 @@ namespace strata::Checkpoint
                           const std::map<std::string, std::string> &now)
   {
     for (const auto &[path, value] : now)
-      {
-        if (may_change_on_resume(path))
-          continue;
-        const auto it = saved.find(path);
-        const std::string before = it == saved.end() ? "(not a parameter then)" : "'" + it->second + "'";
-        if (it == saved.end() || it->second != value)
-          return "'" + path + "' is '" + value + "', but the checkpoint was written with " +
-                 before +
-                 "; a resumed run must keep every parameter that defines the state and its "
-                 "evolution (only the output directory, the end time, the maximum number of steps, the Output and "
-                 "Checkpoints subsections and the reactions to nonconvergence may change)";
-      }
+    {
+      if (may_change_on_resume(path))
+        continue;
+      const auto        it = saved.find(path);
+      const std::string before =
+        it == saved.end() ? "(not a parameter then)" : "'" + it->second + "'";
+      if (it == saved.end() || it->second != value)
+        return "'" + path + "' is '" + value +
+               "', but the checkpoint was written with " + before +
+               "; a resumed run must keep every parameter that defines the "
+               "state and its "
+               "evolution (only the output directory, the end time, the "
+               "maximum number of steps, the Output and "
+               "Checkpoints subsections and the reactions to nonconvergence "
+               "may change)";
+    }
     return "";
   }
 } // namespace strata::Checkpoint

@@ -1,8 +1,6 @@
-#include <strata/checkpoint/stop_signal.h>
-
-#include <deal.II/base/mpi.h>
-
 #include <csignal>
+#include <deal.II/base/mpi.h>
+#include <strata/checkpoint/stop_signal.h>
 
 namespace strata::Checkpoint
 {
@@ -23,7 +21,7 @@ namespace strata::Checkpoint
   {
     if (installed)
       return;
-    installed = true;
+    installed               = true;
     struct sigaction action = {};
     action.sa_handler       = remember;
     sigemptyset(&action.sa_mask);
@@ -49,15 +47,15 @@ namespace strata::Checkpoint
   StopSignal::name(const int signal)
   {
     switch (signal)
-      {
-        case SIGTERM:
-          return "SIGTERM";
-        case SIGINT:
-          return "SIGINT";
-        case SIGUSR1:
-          return "SIGUSR1";
-        default:
-          return "a signal";
-      }
+    {
+      case SIGTERM:
+        return "SIGTERM";
+      case SIGINT:
+        return "SIGINT";
+      case SIGUSR1:
+        return "SIGUSR1";
+      default:
+        return "a signal";
+    }
   }
 } // namespace strata::Checkpoint

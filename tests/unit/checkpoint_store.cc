@@ -2,17 +2,15 @@
 // changed file or an unfinished slot is detected and named, the newest valid
 // slot is chosen, old slots are deleted; which parameters a resume may change.
 
-#include <strata/checkpoint/checkpoint_store.h>
-#include <strata/checkpoint/resume_parameters.h>
-#include <strata/core/input_error.h>
+#include "check.h"
 
 #include <deal.II/base/mpi.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include "check.h"
+#include <strata/checkpoint/checkpoint_store.h>
+#include <strata/checkpoint/resume_parameters.h>
+#include <strata/core/input_error.h>
 
 using namespace strata;
 using namespace strata::test;
@@ -57,14 +55,14 @@ main(int argc, char **argv)
   Checkpoint::CheckpointStore store(dir, 2, MPI_COMM_WORLD);
   bool                        none = false;
   try
-    {
-      std::ostringstream log;
-      store.newest_valid(log);
-    }
+  {
+    std::ostringstream log;
+    store.newest_valid(log);
+  }
   catch (const Core::InputError &e)
-    {
-      none = mentions(e.what(), "there is no checkpoint");
-    }
+  {
+    none = mentions(e.what(), "there is no checkpoint");
+  }
   check_true("no slot: InputError 'there is no checkpoint'", none);
 
   for (const unsigned int step : {10u, 20u, 30u})
@@ -73,7 +71,8 @@ main(int argc, char **argv)
   check_true("two slots kept, newest first",
              slots.size() == 2 && mentions(slots[0], "step-000030") &&
                mentions(slots[1], "step-000020"));
-  check_true("committed slot is valid", Checkpoint::CheckpointStore::check(slots[0]).empty());
+  check_true("committed slot is valid",
+             Checkpoint::CheckpointStore::check(slots[0]).empty());
 
   // An unfinished checkpoint is never a slot.
   store.begin(40);
@@ -86,44 +85,52 @@ main(int argc, char **argv)
                       "the file data has 500 bytes, the manifest lists 1030"));
   std::ostringstream log;
   check_true("falls back to the previous slot",
-             store.newest_valid(log) == slots[1] && mentions(log.str(), "step-000030"));
+             store.newest_valid(log) == slots[1] &&
+               mentions(log.str(), "step-000030"));
 
   // A changed file of the same size, a missing file, no manifest.
   write(slots[1] + "/data", std::string(1020, 'y'));
   check_true("changed file: wrong checksum",
-             mentions(Checkpoint::CheckpointStore::check(slots[1]), "wrong checksum"));
+             mentions(Checkpoint::CheckpointStore::check(slots[1]),
+                      "wrong checksum"));
   write(slots[1] + "/data", std::string(1020, 'x'));
   fs::remove(slots[1] + "/state.txt");
   check_true("missing file named",
-             mentions(Checkpoint::CheckpointStore::check(slots[1]), "state.txt is missing"));
+             mentions(Checkpoint::CheckpointStore::check(slots[1]),
+                      "state.txt is missing"));
   fs::remove(slots[1] + "/MANIFEST");
-  check_true("no manifest", mentions(Checkpoint::CheckpointStore::check(slots[1]), "MANIFEST"));
+  check_true("no manifest",
+             mentions(Checkpoint::CheckpointStore::check(slots[1]),
+                      "MANIFEST"));
   bool all_bad = false;
   try
-    {
-      std::ostringstream l;
-      store.newest_valid(l);
-    }
+  {
+    std::ostringstream l;
+    store.newest_valid(l);
+  }
   catch (const Core::InputError &e)
-    {
-      all_bad = mentions(e.what(), "is complete and intact");
-    }
+  {
+    all_bad = mentions(e.what(), "is complete and intact");
+  }
   check_true("no valid slot: InputError", all_bad);
 
   // Parameters.
-  const std::map<std::string, std::string> saved = {{"Time/End time", "1"},
-                                                    {"Output/Interval", "5"},
-                                                    {"Geometry/Global refinement", "4"}};
-  auto now             = saved;
-  now["Time/End time"] = "2";
+  const std::map<std::string, std::string> saved = {
+    {"Time/End time", "1"},
+    {"Output/Interval", "5"},
+    {"Geometry/Global refinement", "4"}};
+  auto now               = saved;
+  now["Time/End time"]   = "2";
   now["Output/Interval"] = "1";
   check_true("end time and output may change",
              Checkpoint::check_resume_parameters(saved, now).empty());
   now["Geometry/Global refinement"] = "5";
-  check_true("refinement may not change, named",
-             mentions(Checkpoint::check_resume_parameters(saved, now),
-                      "'Geometry/Global refinement' is '5', but the checkpoint was written "
-                      "with '4'"));
+  check_true(
+    "refinement may not change, named",
+    mentions(
+      Checkpoint::check_resume_parameters(saved, now),
+      "'Geometry/Global refinement' is '5', but the checkpoint was written "
+      "with '4'"));
   check_true("round trip of the flat parameters",
              Checkpoint::from_text(Checkpoint::to_text(saved)) == saved);
 

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <mpi.h>
-
 #include <cstdint>
+#include <mpi.h>
 #include <ostream>
 #include <string>
 #include <vector>

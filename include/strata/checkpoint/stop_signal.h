@@ -1,7 +1,6 @@
 #pragma once
 
 #include <mpi.h>
-
 #include <stdexcept>
 #include <string>
 
@@ -15,8 +14,9 @@ namespace strata::Checkpoint
   {
   public:
     explicit Stopped(const std::string &message)
-      : std::runtime_error(message)
-    {}
+        : std::runtime_error(message)
+    {
+    }
   };
 
   /**

@@ -1,9 +1,7 @@
 #pragma once
 
 #include <deal.II/base/data_out_base.h>
-
 #include <mpi.h>
-
 #include <string>
 
 namespace strata::Output
@@ -20,8 +18,8 @@ namespace strata::Output
   template <int patch_dim, int spacedim>
   std::string
   write_vtu_files(const dealii::DataOutInterface<patch_dim, spacedim> &data_out,
-                  const std::string                                   &directory,
-                  const std::string                                   &base,
-                  unsigned int                                         step,
-                  MPI_Comm                                             comm);
+                  const std::string &directory,
+                  const std::string &base,
+                  unsigned int       step,
+                  MPI_Comm           comm);
 } // namespace strata::Output
