@@ -1,5 +1,6 @@
 // The Simulator's per-step statistics, progress line and output.
 
+#include <strata/core/input_error.h>
 #include <strata/output/particle_writer.h>
 #include <strata/postprocess/particle_statistics.h>
 #include <strata/postprocess/solution_norms.h>
@@ -136,7 +137,7 @@ namespace strata
     s.set("assembly_seconds", assembly_seconds);
     s.set("preconditioner_seconds", report.linear.setup_seconds);
     s.set("solve_seconds", report.linear.solve_seconds);
-    s.set("wall_seconds", wall_clock.wall_time());
+    s.set("wall_seconds", wall_offset + wall_clock.wall_time());
     dealii::Utilities::System::MemoryStats memory;
     dealii::Utilities::System::get_memory_stats(memory);
     s.set("peak_memory_MB", dealii::Utilities::MPI::max(memory.VmHWM / 1024., comm));
@@ -163,8 +164,21 @@ namespace strata
                                       temperature ? &temperature->solution() : nullptr));
         if (lagrangian)
           pvd.add(time, 1, Output::write_particles(lagrangian->swarm(), dir, step, time, comm));
+        // The index only after its files are complete; a failed write stops
+        // every rank.
+        std::string problem;
         if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-          pvd.write();
+          try
+            {
+              pvd.write();
+            }
+          catch (const Core::RunError &e)
+            {
+              problem = e.what();
+            }
+        problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+        if (!problem.empty())
+          throw Core::RunError(problem);
       }
 
     std::ostringstream line;
@@ -176,7 +190,7 @@ namespace strata
     if (scene.material_model->is_nonlinear())
       line << "  nonlinear " << report.nonlinear_iterations;
     line << "  vrms " << std::setprecision(5) << velocity.vrms << "  wall " << std::fixed
-         << std::setprecision(1) << wall_clock.wall_time() << " s" << std::defaultfloat;
+         << std::setprecision(1) << wall_offset + wall_clock.wall_time() << " s" << std::defaultfloat;
     pcout << line.str() << std::endl;
   }
 

@@ -435,3 +435,33 @@ strata_script_test(footprint/thermal LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/crystals.prm --set "Geometry/Global refinement=3"
   --set "Temperature/Initial temperature file=" --set "Temperature/Initial temperature=1 - y"
   --properties material reference_weight weight --temperature)
+
+# Checkpoint and restart (tests/scripts/restart.py, doc/restart.md): the
+# extension scene shortened to 24 x 8 cells and 30 steps (viscoelastic-
+# plastic stress on particles, yielding from step 16 after a timed change of
+# the yield stress at step 5, the right face moving with the mesh, tracers,
+# field and particle output every 5 steps), checkpoints every 10 steps. A
+# run stopped at step 15, killed with SIGKILL after its first checkpoint,
+# stopped by a signal, or with its newest checkpoint truncated, resumes and
+# ends with the statistics, tracers and output of the uninterrupted run: bit
+# for bit on the same ranks, to 1e-6 when a 1-rank checkpoint is resumed on 2.
+set(_restart --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
+  --set "Time/End time=0.03" --set "Particles/Particles per cell=9"
+  --set "Timed changes/Changes=0.005: Materials/Yield stress = layer: 5e4"
+  --set "Output/Interval=5" --every 10 --stop-at 15)
+foreach(_np 1 2)
+  strata_script_test(restart/stop_np${_np} NP ${_np} LABELS "restart;fast"
+    SCRIPT restart.py ARGS ${_restart} --mode stop)
+  strata_script_test(restart/kill_np${_np} NP ${_np} LABELS "restart;fast"
+    SCRIPT restart.py ARGS ${_restart} --mode kill)
+  strata_script_test(restart/signal_np${_np} NP ${_np} LABELS "restart;fast"
+    SCRIPT restart.py ARGS ${_restart} --mode signal)
+endforeach()
+strata_script_test(restart/np1_to_np2 NP 2 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --np 1 --resume-np 2 --mode stop
+  --close vrms max_velocity stress_xx_mean stress_yy_mean stress_II_max yielding_fraction
+  plastic_strain_max box_upper_x _x _stress_xx _stress_yy _stress_II)
+strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)
+strata_script_test(restart/errors_np2 NP 2 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --mode errors)
