@@ -195,7 +195,8 @@ def write_outputs(a, results, swept):
 
     lines = ["# Study: %s" % (a.title or os.path.basename(a.prm)), "",
              "Base: `%s`; fixed settings: %s; error: `%s`." %
-             (os.path.relpath(a.prm, ROOT), ", ".join("`%s`" % s for s in a.set) or "none",
+             (os.path.relpath(a.prm, ROOT),
+              ", ".join("`%s`" % s.replace(ROOT + os.sep, "") for s in a.set) or "none",
               a.error), "",
              "Pareto front (error against cost; cost = %s):" % (
                  "CPU seconds of the run" if a.cost == "cpu" else "Strata's wall seconds"), "",
