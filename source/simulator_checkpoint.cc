@@ -14,6 +14,7 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <type_traits>
 #include <strata/checkpoint/resume_parameters.h>
 #include <strata/core/input_error.h>
 #include <strata/core/parameter_printer.h>
@@ -146,42 +147,41 @@ namespace strata
       return s.str();
     }
 
+    /** Call @p visit(name, member) for every field of @p c a checkpoint
+     * keeps (one list for writing and reading). */
+    template <typename Census, typename Visit>
     void
-    set_census(Record &r, const Swarm::Census &c)
+    visit_census(Census &c, Visit &&visit)
     {
-      r.set("census_particles", c.n_particles);
-      r.set("census_min_per_cell", c.min_per_cell);
-      r.set("census_max_per_cell", c.max_per_cell);
-      r.set("census_mean_per_cell", c.mean_per_cell);
-      r.set("census_added", c.added);
-      r.set("census_split", c.split);
-      r.set("census_removed", c.removed);
-      r.set("census_lost", c.lost);
-      r.set("census_from_layout", c.from_layout);
-      r.set("census_advect_seconds", c.advect_seconds);
-      r.set("census_sort_seconds", c.sort_seconds);
-      r.set("census_control_seconds", c.control_seconds);
-    }
-
-    Swarm::Census
-    get_census(const Record &r)
-    {
-      Swarm::Census c;
-      c.n_particles     = r.number("census_particles");
-      c.min_per_cell    = r.number("census_min_per_cell");
-      c.max_per_cell    = r.number("census_max_per_cell");
-      c.mean_per_cell   = r.number("census_mean_per_cell");
-      c.added           = r.number("census_added");
-      c.split           = r.number("census_split");
-      c.removed         = r.number("census_removed");
-      c.lost            = r.number("census_lost");
-      c.from_layout     = r.number("census_from_layout");
-      c.advect_seconds  = r.number("census_advect_seconds");
-      c.sort_seconds    = r.number("census_sort_seconds");
-      c.control_seconds = r.number("census_control_seconds");
-      return c;
+      visit("census_particles", c.n_particles);
+      visit("census_min_per_cell", c.min_per_cell);
+      visit("census_max_per_cell", c.max_per_cell);
+      visit("census_mean_per_cell", c.mean_per_cell);
+      visit("census_added", c.added);
+      visit("census_split", c.split);
+      visit("census_removed", c.removed);
+      visit("census_lost", c.lost);
+      visit("census_from_layout", c.from_layout);
+      visit("census_advect_seconds", c.advect_seconds);
+      visit("census_sort_seconds", c.sort_seconds);
+      visit("census_control_seconds", c.control_seconds);
     }
   } // namespace
+
+  template <int dim>
+  template <typename Visit>
+  void
+  Simulator<dim>::visit_time_state(Visit &&visit)
+  {
+    visit("last_crossing_time", last_crossing_time);
+    visit("last_max_speed", last_max_speed);
+    visit("capped_steps", capped_steps);
+    visit("next_change", next_change);
+    visit("last_vrms", last_vrms);
+    visit("last_nusselt", last_nusselt);
+    visit("current_nusselt", current_nusselt);
+    visit("steady_steps", steady_steps);
+  }
 
   template <int dim>
   void
@@ -238,21 +238,17 @@ namespace strata
       r.set("step", step);
       r.set("time", time);
       r.set("dt", dt);
-      r.set("last_crossing_time", last_crossing_time);
-      r.set("last_max_speed", last_max_speed);
-      r.set("capped_steps", capped_steps);
-      r.set("next_change", next_change);
-      r.set("last_vrms", last_vrms);
-      r.set("last_nusselt", last_nusselt);
-      r.set("current_nusselt", current_nusselt);
-      r.set("steady_steps", steady_steps);
+      const auto save = [&r](const std::string &name, const auto &value) {
+        r.set(name, static_cast<double>(value));
+      };
+      visit_time_state(save);
       r.set("wall_seconds", wall_clock.wall_time() + wall_offset);
       for (unsigned int d = 0; d < dim; ++d)
       {
         r.set("box_lower_" + std::to_string(d), box->lower()[d]);
         r.set("box_upper_" + std::to_string(d), box->upper()[d]);
       }
-      set_census(r, census);
+      visit_census(census, save);
       for (unsigned int p = 0; p < n_ranks; ++p)
         r.set("particle_id_counter_" + std::to_string(p), id_counters[p]);
       if (temperature)
@@ -322,16 +318,12 @@ namespace strata
     step               = r.number("step");
     time               = r.number("time");
     dt                 = r.number("dt");
-    last_crossing_time = r.number("last_crossing_time");
-    last_max_speed     = r.number("last_max_speed");
-    capped_steps       = r.number("capped_steps");
-    next_change        = r.number("next_change");
-    last_vrms          = r.number("last_vrms");
-    last_nusselt       = r.number("last_nusselt");
-    current_nusselt    = r.number("current_nusselt");
-    steady_steps       = r.number("steady_steps");
-    wall_offset        = r.number("wall_seconds");
-    census             = get_census(r);
+    const auto load = [&r](const std::string &name, auto &value) {
+      value = static_cast<std::remove_reference_t<decltype(value)>>(r.number(name));
+    };
+    visit_time_state(load);
+    visit_census(census, load);
+    wall_offset = r.number("wall_seconds");
     if (next_change > 0)
       scene.material_model = Scenes::make_material_model<dim>(
         parameters.scene.timed.changes[next_change - 1].materials,

@@ -122,6 +122,12 @@ namespace strata
     void
     resume(unsigned int &step, double &time, double &dt);
 
+    /** Call @p visit(name, member) for every scalar of the time state a
+     * checkpoint keeps, so that writing and reading share one list. */
+    template <typename Visit>
+    void
+    visit_time_state(Visit &&visit);
+
     /** setup() after the mesh exists: DoFs, vectors, particles, solvers. */
     void
     setup_modules(bool generate_particles);
