@@ -216,6 +216,19 @@ namespace strata
   }
 
   template <int dim>
+  Stokes::HistoryInputs<dim>
+  Simulator<dim>::history_inputs(const double time) const
+  {
+    Stokes::HistoryInputs<dim> in;
+    in.points            = points;
+    in.averaging         = parameters.scene.materials.averaging;
+    in.time              = time;
+    in.elastic_time_step = elastic_time_step();
+    in.temperature       = temperature_at();
+    return in;
+  }
+
+  template <int dim>
   double
   Simulator<dim>::elastic_time_step() const
   {
@@ -398,6 +411,12 @@ namespace strata
           break;
       }
 
+    // The yield flags of the particles describe the solution now written
+    // (their history advances later, with the same solution).
+    if (lagrangian)
+      Stokes::record_particle_yield_state(
+        dofs, ghosted_solution, lagrangian->swarm(), *scene.material_model, history_inputs(time));
+
     if (report.linear.removed_inconsistency > 1e-6)
       pcout << "Warning: the prescribed boundary velocities have a net flux through "
                "the closed box ("
@@ -508,10 +527,8 @@ namespace strata
                                     ghosted_solution,
                                     lagrangian->swarm(),
                                     *scene.material_model,
-                                    time,
-                                    dt,
-                                    elastic_time_step(),
-                                    temperature_at());
+                                    history_inputs(time),
+                                    dt);
     const auto [lower, upper] = box->next(time, dt);
     std::function<void()> move_mesh;
     if (box->moves())

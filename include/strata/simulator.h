@@ -13,6 +13,7 @@
 #include <strata/postprocess/nodal_velocity.h>
 #include <strata/postprocess/tracers.h>
 #include <strata/scenes/scene.h>
+#include <strata/stokes/history_update.h>
 #include <strata/stokes/stokes_assembler.h>
 #include <strata/stokes/stokes_solver.h>
 #include <strata/stokes/stokes_system.h>
@@ -104,6 +105,10 @@ namespace strata
     /** The temperature at points of a cell (empty without temperature). */
     Energy::TemperatureAt<dim>
     temperature_at() const;
+
+    /** What the particle history is updated with at @p time. */
+    Stokes::HistoryInputs<dim>
+    history_inputs(double time) const;
 
     /** The elastic time step dte. */
     double

@@ -80,4 +80,44 @@ namespace strata::Rheology
     const double mean = weighted_mean(averaging, weights, values);
     std::fill(values.begin(), values.end(), mean);
   }
+
+  template <int dim>
+  void
+  average_law_in_place(const Averaging                               averaging,
+                       const std::vector<double>                    &weights,
+                       std::vector<double>                          &viscosity,
+                       std::vector<dealii::SymmetricTensor<2, dim>> &memory)
+  {
+    if (averaging == Averaging::none || viscosity.empty())
+      return;
+    AssertDimension(weights.size(), viscosity.size());
+    const double eta = weighted_mean(averaging, weights, viscosity);
+    if (!memory.empty())
+      {
+        AssertDimension(memory.size(), viscosity.size());
+        dealii::SymmetricTensor<2, dim> sum;
+        double                          sum_w = 0;
+        for (std::size_t q = 0; q < memory.size(); ++q)
+          {
+            sum_w += weights[q];
+            sum += averaging == Averaging::arithmetic ? weights[q] * memory[q] :
+                                                        (weights[q] / viscosity[q]) * memory[q];
+          }
+        const dealii::SymmetricTensor<2, dim> S =
+          averaging == Averaging::arithmetic ? sum / sum_w : (eta / sum_w) * sum;
+        std::fill(memory.begin(), memory.end(), S);
+      }
+    std::fill(viscosity.begin(), viscosity.end(), eta);
+  }
+
+  template void
+  average_law_in_place<2>(Averaging,
+                          const std::vector<double> &,
+                          std::vector<double> &,
+                          std::vector<dealii::SymmetricTensor<2, 2>> &);
+  template void
+  average_law_in_place<3>(Averaging,
+                          const std::vector<double> &,
+                          std::vector<double> &,
+                          std::vector<dealii::SymmetricTensor<2, 3>> &);
 } // namespace strata::Rheology

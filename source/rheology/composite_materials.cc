@@ -140,7 +140,8 @@ namespace strata::Rheology
   void
   CompositeMaterials<dim>::update_history(const MaterialInputs<dim>   &in,
                                           const double                 dt,
-                                          const std::vector<double *> &history) const
+                                          const std::vector<double *> &history,
+                                          const AveragedLaw<dim>      *averaged) const
   {
     const double dte = in.elastic_time_step;
     for (unsigned int q = 0; q < in.size(); ++q)
@@ -153,7 +154,11 @@ namespace strata::Rheology
           {
             const dealii::SymmetricTensor<2, dim> D   = dealii::deviator(in.strain_rate[q]);
             const dealii::SymmetricTensor<2, dim> old = stored_stress(history[q]);
-            dealii::SymmetricTensor<2, dim> tau = 2. * law.viscosity * D + law.memory;
+            // The stress the solve used: the point's own law, or the law
+            // averaged over the cell (doc/rheology.md).
+            dealii::SymmetricTensor<2, dim> tau =
+              averaged ? 2. * averaged->viscosity * D + averaged->memory :
+                         2. * law.viscosity * D + law.memory;
             if (dt < dte)
               tau = old + (dt / dte) * (tau - old); // eq. (30)
             for (unsigned int k = 0; k < tau.n_independent_components; ++k)
@@ -164,6 +169,19 @@ namespace strata::Rheology
         if (slots.yielding != dealii::numbers::invalid_unsigned_int)
           history[q][slots.yielding] = law.yielding ? 1. : 0.;
       }
+  }
+
+  template <int dim>
+  void
+  CompositeMaterials<dim>::record_yield_state(const MaterialInputs<dim>   &in,
+                                              const std::vector<double *> &history) const
+  {
+    if (!has_yield_state())
+      return;
+    for (unsigned int q = 0; q < in.size(); ++q)
+      if (history[q] != nullptr)
+        history[q][slots.yielding] =
+          parameters.plastic[in.material[q]] && at_point(in, q).yielding ? 1. : 0.;
   }
 
   template class CompositeMaterials<2>;

@@ -4,37 +4,41 @@
 
 namespace strata::Stokes
 {
-  template <int dim>
-  void
-  update_particle_history(const FE::StokesDofs<dim>                        &dofs,
-                          const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                          Swarm::Swarm<dim>                                &swarm,
-                          const Rheology::MaterialModel<dim>               &model,
-                          const double                                      time,
-                          const double                                      dt,
-                          const double                                      elastic_time_step,
-                          const Energy::TemperatureAt<dim>                 &temperature)
+  namespace
   {
-    if (!model.has_history())
-      return;
-    FE::VelocityShapes<dim>         shapes(dofs.fe());
-    FE::PressureShapes<dim>         pressure_shapes(dofs.fe());
-    std::vector<double>             values(dofs.fe().n_dofs_per_cell());
-    std::vector<dealii::Point<dim>> reference;
-    std::vector<double *>           history;
-    Rheology::MaterialInputs<dim>   in;
-    in.time              = time;
-    in.elastic_time_step = elastic_time_step;
-    const auto &layout   = swarm.layout();
-    auto       &handler  = swarm.handler();
+    /**
+     * The material inputs at points of one cell: the particles of the cell,
+     * or the cell's integration points, with the strain rate, spin, pressure
+     * and temperature of a solution there.
+     */
+    template <int dim>
+    class CellInputs
+    {
+    public:
+      CellInputs(const FE::StokesDofs<dim>                        &dofs,
+                 const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                 const HistoryInputs<dim>                         &inputs)
+        : solution(solution)
+        , inputs(inputs)
+        , shapes(dofs.fe())
+        , pressure_shapes(dofs.fe())
+        , values(dofs.fe().n_dofs_per_cell())
+      {}
 
-    for (const auto &cell : dofs.dof_handler().active_cell_iterators())
+      /**
+       * The particles of @p cell into @p in and @p history (writable
+       * property arrays, same order); false if the cell has none.
+       */
+      bool
+      particles(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                Swarm::Swarm<dim>                                            &swarm,
+                Rheology::MaterialInputs<dim>                                &in,
+                std::vector<double *>                                        &history)
       {
-        if (!cell->is_locally_owned())
-          continue;
-        const auto range = handler.particles_in_cell(cell);
+        const auto range = swarm.handler().particles_in_cell(cell);
         if (range.begin() == range.end())
-          continue;
+          return false;
+        const auto &layout = swarm.layout();
         reference.clear();
         history.clear();
         in.position.clear();
@@ -47,14 +51,52 @@ namespace strata::Stokes
             in.material.push_back(static_cast<unsigned int>(props[layout.material.first]));
             history.push_back(props.data());
           }
-        const unsigned int n = reference.size();
-        shapes.reinit(cell, reference);
-        pressure_shapes.reinit(reference);
+        in.history.assign(history.begin(), history.end());
+        solution_at(cell, reference, in);
+        return true;
+      }
+
+      /**
+       * The law of the solve averaged over the integration points of
+       * @p cell with the assembly's weights.
+       */
+      Rheology::AveragedLaw<dim>
+      averaged_law(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                   const Rheology::MaterialModel<dim>                           &model)
+      {
+        inputs.points->fill(cell, points);
+        Rheology::MaterialInputs<dim> in;
+        in.position = points.position;
+        in.material = points.material;
+        in.history  = points.properties;
+        solution_at(cell, points.reference, in);
+        model.evaluate(in, out);
+        Rheology::average_law_in_place(inputs.averaging,
+                                       points.JxW,
+                                       out.viscosity,
+                                       out.stress_memory);
+        Rheology::AveragedLaw<dim> law;
+        law.viscosity = out.viscosity.front();
+        if (!out.stress_memory.empty())
+          law.memory = out.stress_memory.front();
+        return law;
+      }
+
+    private:
+      void
+      solution_at(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                  const std::vector<dealii::Point<dim>>                        &at,
+                  Rheology::MaterialInputs<dim>                                &in)
+      {
+        const unsigned int n = at.size();
+        in.time              = inputs.time;
+        in.elastic_time_step = inputs.elastic_time_step;
+        shapes.reinit(cell, at);
+        pressure_shapes.reinit(at);
         cell->get_dof_values(solution, values.begin(), values.end());
         in.strain_rate.resize(n);
         in.spin.resize(n);
         in.pressure.resize(n);
-        in.history.assign(history.begin(), history.end());
         for (unsigned int q = 0; q < n; ++q)
           {
             const auto G      = shapes.velocity_gradient(q, values);
@@ -62,10 +104,66 @@ namespace strata::Stokes
             in.spin[q]        = 0.5 * (G - dealii::transpose(G));
             in.pressure[q]    = pressure_shapes.pressure(q, values);
           }
-        if (temperature)
-          temperature(cell, reference, in.temperature);
-        model.update_history(in, dt, history);
+        if (inputs.temperature)
+          inputs.temperature(cell, at, in.temperature);
       }
+
+      const dealii::TrilinosWrappers::MPI::BlockVector &solution;
+      const HistoryInputs<dim>                         &inputs;
+      FE::VelocityShapes<dim>                           shapes;
+      FE::PressureShapes<dim>                           pressure_shapes;
+      std::vector<double>                               values;
+      std::vector<dealii::Point<dim>>                   reference;
+      FE::CellIntegrationPoints<dim>                    points;
+      Rheology::MaterialOutputs<dim>                    out;
+    };
+  } // namespace
+
+  template <int dim>
+  void
+  update_particle_history(const FE::StokesDofs<dim>                        &dofs,
+                          const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                          Swarm::Swarm<dim>                                &swarm,
+                          const Rheology::MaterialModel<dim>               &model,
+                          const HistoryInputs<dim>                         &inputs,
+                          const double                                      dt)
+  {
+    if (!model.has_history())
+      return;
+    const bool averaged = inputs.averaging != Rheology::Averaging::none && inputs.points;
+    CellInputs<dim>               cell_inputs(dofs, solution, inputs);
+    Rheology::MaterialInputs<dim> in;
+    std::vector<double *>         history;
+    for (const auto &cell : dofs.dof_handler().active_cell_iterators())
+      {
+        if (!cell->is_locally_owned() || !cell_inputs.particles(cell, swarm, in, history))
+          continue;
+        if (averaged)
+          {
+            const auto law = cell_inputs.averaged_law(cell, model);
+            model.update_history(in, dt, history, &law);
+          }
+        else
+          model.update_history(in, dt, history);
+      }
+  }
+
+  template <int dim>
+  void
+  record_particle_yield_state(const FE::StokesDofs<dim>                        &dofs,
+                              const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                              Swarm::Swarm<dim>                                &swarm,
+                              const Rheology::MaterialModel<dim>               &model,
+                              const HistoryInputs<dim>                         &inputs)
+  {
+    if (!model.has_yield_state())
+      return;
+    CellInputs<dim>               cell_inputs(dofs, solution, inputs);
+    Rheology::MaterialInputs<dim> in;
+    std::vector<double *>         history;
+    for (const auto &cell : dofs.dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned() && cell_inputs.particles(cell, swarm, in, history))
+        model.record_yield_state(in, history);
   }
 
   template void
@@ -73,11 +171,25 @@ namespace strata::Stokes
                              const dealii::TrilinosWrappers::MPI::BlockVector &,
                              Swarm::Swarm<2> &,
                              const Rheology::MaterialModel<2> &,
-                             double, double, double, const Energy::TemperatureAt<2> &);
+                             const HistoryInputs<2> &,
+                             double);
   template void
   update_particle_history<3>(const FE::StokesDofs<3> &,
                              const dealii::TrilinosWrappers::MPI::BlockVector &,
                              Swarm::Swarm<3> &,
                              const Rheology::MaterialModel<3> &,
-                             double, double, double, const Energy::TemperatureAt<3> &);
+                             const HistoryInputs<3> &,
+                             double);
+  template void
+  record_particle_yield_state<2>(const FE::StokesDofs<2> &,
+                                 const dealii::TrilinosWrappers::MPI::BlockVector &,
+                                 Swarm::Swarm<2> &,
+                                 const Rheology::MaterialModel<2> &,
+                                 const HistoryInputs<2> &);
+  template void
+  record_particle_yield_state<3>(const FE::StokesDofs<3> &,
+                                 const dealii::TrilinosWrappers::MPI::BlockVector &,
+                                 Swarm::Swarm<3> &,
+                                 const Rheology::MaterialModel<3> &,
+                                 const HistoryInputs<3> &);
 } // namespace strata::Stokes

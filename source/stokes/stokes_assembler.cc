@@ -117,9 +117,12 @@ namespace strata::Stokes
         if (in.temperature)
           in.temperature(cell, points.reference, material_in.temperature);
         in.material->evaluate(material_in, material_out);
-        Rheology::average_in_place(in.averaging,
-                                   points.JxW,
-                                   material_out.viscosity);
+        // Viscosity and stress memory averaged together, as the history
+        // update does (Rheology::average_law_in_place).
+        Rheology::average_law_in_place(in.averaging,
+                                       points.JxW,
+                                       material_out.viscosity,
+                                       material_out.stress_memory);
         const double eta_cell =
           Rheology::weighted_mean(Rheology::Averaging::harmonic,
                                   points.JxW,

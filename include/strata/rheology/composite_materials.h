@@ -57,7 +57,19 @@ namespace strata::Rheology
     void
     update_history(const MaterialInputs<dim>   &in,
                    double                       dt,
-                   const std::vector<double *> &history) const override;
+                   const std::vector<double *> &history,
+                   const AveragedLaw<dim>      *averaged = nullptr) const override;
+
+    /** The yield flag of every point for the strain rate in @p in. */
+    void
+    record_yield_state(const MaterialInputs<dim>   &in,
+                       const std::vector<double *> &history) const override;
+
+    bool
+    has_yield_state() const override
+    {
+      return slots.yielding != dealii::numbers::invalid_unsigned_int && parameters.any_plastic();
+    }
 
   private:
     /** eta', S' and the yield state at point q of @p in. */

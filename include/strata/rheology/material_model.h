@@ -65,6 +65,18 @@ namespace strata::Rheology
   };
 
   /**
+   * The law tau = 2 eta D + S that the solve used at the points of a cell
+   * whose viscosity was averaged (Rheology::average_law_in_place): one
+   * viscosity and one memory for all points of the cell.
+   */
+  template <int dim>
+  struct AveragedLaw
+  {
+    double                          viscosity = 0;
+    dealii::SymmetricTensor<2, dim> memory;
+  };
+
+  /**
    * The material law evaluated at a batch of points. Implementations are
    * pointwise physics: no mesh, no finite element objects, so that they can
    * be tested on their own.
@@ -110,12 +122,32 @@ namespace strata::Rheology
     /**
      * Advance the history of the points after a converged step of length
      * @p dt: the inputs as for evaluate(), @p history the writable property
-     * arrays of the points (same order).
+     * arrays of the points (same order). With @p averaged, the cell's
+     * viscosity was averaged for the solve, and the new stress of every
+     * point is the stress of that averaged law at the point's strain rate,
+     * so that the stored history is the stress the solve used.
      */
     virtual void
     update_history(const MaterialInputs<dim> &,
                    double,
-                   const std::vector<double *> &) const
+                   const std::vector<double *> &,
+                   const AveragedLaw<dim> * = nullptr) const
     {}
+
+    /**
+     * Record the yield state of the points (whether each yields) for the
+     * solution in @p in, without advancing the history: the flags then
+     * describe the solve that is written, also in a run of one solve.
+     */
+    virtual void
+    record_yield_state(const MaterialInputs<dim> &, const std::vector<double *> &) const
+    {}
+
+    /** Whether record_yield_state() records anything. */
+    virtual bool
+    has_yield_state() const
+    {
+      return false;
+    }
   };
 } // namespace strata::Rheology
