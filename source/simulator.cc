@@ -376,7 +376,15 @@ namespace strata
         report_fallback_cells(step);
 
         const dealii::TrilinosWrappers::MPI::Vector previous = solution.block(0);
-        report.linear = solver->solve(system, null_space, solution);
+        try
+          {
+            report.linear = solver->solve(system, null_space, solution);
+          }
+        catch (const Core::RunError &e)
+          {
+            throw Core::RunError("step " + std::to_string(step) + " (t = " +
+                                 Core::format_number(time) + "): " + e.what());
+          }
         report.outer_total += report.linear.outer_iterations;
         report.inner_total += report.linear.inner_iterations;
         ghosted_solution = solution;
@@ -609,9 +617,19 @@ namespace strata
             message << "the Stokes solve of step " << step << " (t = " << time
                     << ") did not converge: " << report.linear.outer_iterations
                     << " iterations, relative residual " << report.linear.relative_residual
-                    << " (tolerance " << parameters.solver.tolerance
-                    << "). Raise 'Stokes solver/Maximum iterations', check the viscosity "
-                       "contrast (try 'Materials/Viscosity averaging = harmonic'";
+                    << " (tolerance " << parameters.solver.tolerance << ")";
+            if (!report.linear.stop_reason.empty())
+              message << "; it stopped because " << report.linear.stop_reason;
+            message << ". ";
+            if (report.linear.iteration_limit)
+              message << "Raise 'Stokes solver/Maximum iterations', ";
+            else
+              message << "More iterations will not help: ";
+            message << "check the viscosity contrast (";
+            if (parameters.scene.materials.averaging != Rheology::Averaging::harmonic)
+              message << "try 'Materials/Viscosity averaging = harmonic', or ";
+            message << "bound it with 'Materials/Minimum viscosity' and "
+                       "'Materials/Maximum viscosity'";
             if (parameters.scene.materials.any_plastic())
               message << "; yielding materials can weaken without bound: give "
                          "'Materials/Minimum viscosity'";

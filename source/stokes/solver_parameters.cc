@@ -1,6 +1,8 @@
 #include <strata/core/named_list.h>
 #include <strata/stokes/solver_parameters.h>
 
+#include <cmath>
+
 namespace strata::Stokes
 {
   void
@@ -42,6 +44,22 @@ namespace strata::Stokes
                       "Relative tolerance of inner CG velocity solves in the "
                       "FGMRES preconditioner. Uzawa uses a hundredth of the "
                       "outer tolerance, as CG needs a fixed operator.");
+    prm.declare_entry("Maximum inner iterations",
+                      "automatic",
+                      Anything(),
+                      "Inner iterations (AMG V-cycles and inner CG steps) "
+                      "allowed in one solve, summed over all applications of "
+                      "the velocity block inverse: a number >= 1, or "
+                      "'automatic' (20 times 'Maximum iterations'). A solve "
+                      "that uses them up stops as not converged, so that a "
+                      "hopeless solve ends in seconds rather than hours. One "
+                      "inner CG solve takes at most 5000 of them.");
+    prm.declare_entry("Stagnation iterations",
+                      "100",
+                      Integer(0),
+                      "A solve whose residual has fallen by less than 1% over "
+                      "this many outer iterations stops as not converged "
+                      "(stagnated); 0 never stops for stagnation.");
     prm.declare_entry("On nonconvergence",
                       "stop",
                       Selection("stop|warn"),
@@ -77,6 +95,19 @@ namespace strata::Stokes
   SolverParameters::resolve(const FE::StokesElement element,
                             const Core::PrmReader  &reader)
   {
+    if (inner_budget_text == "automatic")
+      max_inner_iterations = 20 * max_iterations;
+    else
+      {
+        const double n = Core::parse_number(inner_budget_text,
+                                            reader,
+                                            "Stokes solver/Maximum inner iterations");
+        if (!(n >= 1) || n != std::floor(n) || n > 4e9)
+          Core::throw_input_error(reader,
+                                  "Stokes solver/Maximum inner iterations",
+                                  "must be 'automatic' or a whole number >= 1");
+        max_inner_iterations = static_cast<unsigned int>(n);
+      }
     if (augmentation_text == "automatic")
       augmentation = element == FE::StokesElement::q1_p0 ? 10. : 0.;
     else
@@ -105,6 +136,8 @@ namespace strata::Stokes
     amg_smoother_sweeps = prm.get_integer("AMG smoother sweeps");
     amg_threshold       = prm.get_double("AMG aggregation threshold");
     augmentation_text   = prm.get("Augmented Lagrangian");
+    inner_budget_text   = prm.get("Maximum inner iterations");
+    stagnation_window   = prm.get_integer("Stagnation iterations");
     prm.leave_subsection();
   }
 } // namespace strata::Stokes

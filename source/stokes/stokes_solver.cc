@@ -1,3 +1,4 @@
+#include <strata/core/input_error.h>
 #include <strata/stokes/pressure_null_space.h>
 #include <strata/stokes/stokes_solver.h>
 
@@ -8,6 +9,11 @@
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
 
+#include <cctype>
+#include <sstream>
+#include <string>
+#include <vector>
+
 namespace strata::Stokes
 {
   namespace
@@ -15,6 +21,114 @@ namespace strata::Stokes
     using Vector      = dealii::TrilinosWrappers::MPI::Vector;
     using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
     using Matrix      = dealii::TrilinosWrappers::SparseMatrix;
+
+    /**
+     * A failure inside Trilinos or ML (not a non-convergence, which is
+     * reported): a RunError naming the solver's stage and what to try.
+     */
+    [[noreturn]] void
+    throw_solver_failure(const std::string &stage, const dealii::ExceptionBase &e)
+    {
+      std::ostringstream info;
+      e.print_info(info);
+      std::string message = info.str();
+      while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+        message.pop_back();
+      while (!message.empty() && std::isspace(static_cast<unsigned char>(message.front())))
+        message.erase(message.begin());
+      throw Core::RunError("the Stokes solver failed in " + stage + " (" + message +
+                           "); check the viscosity contrast and the boundary conditions, "
+                           "or try 'Materials/Viscosity averaging = harmonic' or "
+                           "'Materials/Minimum viscosity'");
+    }
+
+    /** One inner CG solve takes at most this many iterations. */
+    constexpr unsigned int max_inner_per_solve = 5000;
+
+    /**
+     * The control of an outer Krylov solve that also stops early, as a
+     * failure, when the residual stagnates (it fell by less than a factor
+     * over the last `window` iterations) or when the inner iterations have
+     * used up their budget; reason() says which.
+     */
+    class GuardedControl : public dealii::SolverControl
+    {
+    public:
+      GuardedControl(const unsigned int            max_steps,
+                     const double                  tolerance,
+                     const unsigned int            window,
+                     const double                  decrease,
+                     const unsigned int            inner_budget,
+                     const unsigned int           &inner_used)
+        : dealii::SolverControl(max_steps, tolerance)
+        , window(window)
+        , decrease(decrease)
+        , inner_budget(inner_budget)
+        , inner_used(inner_used)
+      {}
+
+      State
+      check(const unsigned int step, const double value) override
+      {
+        const State state = dealii::SolverControl::check(step, value);
+        if (state != iterate)
+          {
+            if (state == failure)
+              {
+                limit = std::isfinite(value);
+                why   = limit ? "it reached 'Stokes solver/Maximum iterations'" :
+                                "its residual is not a number";
+              }
+            return state;
+          }
+        history.push_back(value);
+        if (window > 0 && history.size() > window &&
+            value > (1. - decrease) * history[history.size() - 1 - window])
+          {
+            why = "it stagnated: the residual fell by less than " +
+                  std::to_string(static_cast<int>(100 * decrease + 0.5)) + "% over the last " +
+                  std::to_string(window) + " iterations";
+            return fail();
+          }
+        if (inner_used > inner_budget)
+          {
+            why = "its inner velocity solves used " + std::to_string(inner_used) +
+                  " iterations, more than 'Stokes solver/Maximum inner iterations' (" +
+                  std::to_string(inner_budget) + ")";
+            return fail();
+          }
+        return iterate;
+      }
+
+      const std::string &
+      reason() const
+      {
+        return why;
+      }
+
+      /** Whether it stopped at the iteration limit (not early). */
+      bool
+      at_iteration_limit() const
+      {
+        return limit;
+      }
+
+    private:
+      State
+      fail()
+      {
+        lcheck = failure;
+        return failure;
+      }
+
+      const unsigned int   window;
+      const double         decrease;
+      const unsigned int   inner_budget;
+      const unsigned int  &inner_used;
+      std::vector<double>  history;
+      std::string          why;
+      bool                 limit = false;
+    };
 
     /** Applies A^{-1}: one AMG V-cycle, or CG + AMG to a relative tolerance. */
     class VelocityInverse
@@ -39,7 +153,7 @@ namespace strata::Stokes
             ++iterations;
             return;
           }
-        dealii::SolverControl control(5000, tolerance * src.l2_norm());
+        dealii::SolverControl control(max_inner_per_solve, tolerance * src.l2_norm());
         dealii::SolverCG<Vector> cg(control);
         dst = 0;
         try
@@ -181,7 +295,14 @@ namespace strata::Stokes
     amg_data.higher_order_elements = dofs.fe().degree > 1;
     amg_data.smoother_sweeps       = parameters.amg_smoother_sweeps;
     amg_data.aggregation_threshold = parameters.amg_threshold;
-    amg.initialize(system.matrix.block(0, 0), amg_data);
+    try
+      {
+        amg.initialize(system.matrix.block(0, 0), amg_data);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        throw_solver_failure("building the AMG preconditioner of the velocity block", e);
+      }
 
     std::unique_ptr<PressureNullSpace<dim>> null_space;
     BlockVector                             rhs(system.rhs);
@@ -197,6 +318,13 @@ namespace strata::Stokes
     BlockVector x(solution);
     x.block(1) /= s;
     const double rhs_norm = rhs.l2_norm();
+    double       initial_residual;
+    {
+      BlockVector r(rhs);
+      system.matrix.vmult(r, x);
+      r.sadd(-1., rhs);
+      initial_residual = r.l2_norm();
+    }
 
     if (rhs_norm == 0)
       {
@@ -212,8 +340,12 @@ namespace strata::Stokes
         const BlockTriangular preconditioner(system.matrix,
                                              A_inverse,
                                              system.schur_inverse);
-        dealii::SolverControl control(parameters.max_iterations,
-                                      parameters.tolerance * rhs_norm);
+        GuardedControl control(parameters.max_iterations,
+                               parameters.tolerance * rhs_norm,
+                               parameters.stagnation_window,
+                               parameters.stagnation_decrease,
+                               parameters.max_inner_iterations,
+                               A_inverse.iterations);
         // 50 Krylov vectors (twice that stored by FGMRES): outer iterations
         // stay below that with inner CG solves; memory is 100 vectors.
         dealii::SolverFGMRES<BlockVector> fgmres(
@@ -224,7 +356,14 @@ namespace strata::Stokes
             report.converged = true;
           }
         catch (const dealii::SolverControl::NoConvergence &)
-          {}
+          {
+            report.stop_reason     = control.reason();
+            report.iteration_limit = control.at_iteration_limit();
+          }
+        catch (const dealii::ExceptionBase &e)
+          {
+            throw_solver_failure("FGMRES", e);
+          }
         report.outer_iterations = control.last_step();
         report.inner_iterations = A_inverse.iterations;
       }
@@ -244,9 +383,12 @@ namespace strata::Stokes
         if (null_space)
           null_space->filter(schur_rhs);
 
-        dealii::SolverControl control(parameters.max_iterations,
-                                      parameters.tolerance *
-                                        std::max(schur_rhs.l2_norm(), 1e-300));
+        GuardedControl control(parameters.max_iterations,
+                               parameters.tolerance * std::max(schur_rhs.l2_norm(), 1e-300),
+                               parameters.stagnation_window,
+                               parameters.stagnation_decrease,
+                               parameters.max_inner_iterations,
+                               A_inverse.iterations);
         dealii::SolverCG<Vector> cg(control);
         try
           {
@@ -254,7 +396,14 @@ namespace strata::Stokes
             report.converged = true;
           }
         catch (const dealii::SolverControl::NoConvergence &)
-          {}
+          {
+            report.stop_reason     = control.reason();
+            report.iteration_limit = control.at_iteration_limit();
+          }
+        catch (const dealii::ExceptionBase &e)
+          {
+            throw_solver_failure("Uzawa's CG", e);
+          }
         report.outer_iterations = control.last_step();
 
         Vector f(rhs.block(0));
@@ -272,6 +421,23 @@ namespace strata::Stokes
       rhs_norm > 0 ? residual.l2_norm() / rhs_norm : 0.;
     if (!std::isfinite(report.relative_residual))
       report.converged = false;
+    // The Krylov method tests its own estimate of the residual. At extreme
+    // viscosity contrasts (1e20 on 770 DoFs, measured: estimate 1e-8, true
+    // residual 2e-4) the two part in round-off: the true residual decides,
+    // relative to the larger of the right-hand side and the initial
+    // residual (a right-hand side of round-off size, as when every velocity
+    // is prescribed, cannot be met relative to itself).
+    constexpr double estimate_slack = 100;
+    if (report.converged && residual.l2_norm() > estimate_slack * parameters.tolerance *
+                                                   std::max(rhs_norm, initial_residual))
+      {
+        report.converged   = false;
+        report.stop_reason = "its true residual is more than " +
+                             std::to_string(static_cast<int>(estimate_slack)) +
+                             " times the tolerance, although the solver's estimate met it "
+                             "(round-off: the viscosity contrast is too large for double "
+                             "precision at this tolerance)";
+      }
 
     x.block(1) *= s;
     dofs.constraints().distribute(x);

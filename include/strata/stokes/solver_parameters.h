@@ -35,6 +35,15 @@ namespace strata::Stokes
     double       amg_threshold      = 0.001;
     double       augmentation       = 0;
     std::string  augmentation_text  = "automatic";
+    /** Inner iterations (V-cycles or CG steps) allowed in one solve, summed
+     * over all applications of the velocity block inverse. */
+    unsigned int max_inner_iterations = 20000;
+    /** A solve stops as stagnated when its residual has fallen by less than
+     * stagnation_decrease over the last stagnation_window iterations
+     * (0: never). */
+    std::string  inner_budget_text   = "automatic";
+    unsigned int stagnation_window   = 100;
+    double       stagnation_decrease = 0.01;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -23,6 +23,11 @@ namespace strata::Stokes
     /** Part of the continuity right-hand side along the constant pressure
      * mode (removed; large values mean inconsistent boundary fluxes). */
     double       removed_inconsistency = 0;
+    /** Why a solve that did not converge stopped (empty if it did). */
+    std::string  stop_reason;
+    /** Whether it stopped at 'Maximum iterations' while still converging
+     * (so that more iterations may help). */
+    bool         iteration_limit = false;
     double       setup_seconds = 0;
     double       solve_seconds = 0;
   };
