@@ -507,7 +507,16 @@ namespace strata
       tracers->advance(dofs.dof_handler(), mapping, ghosted_solution, dt);
     if (temperature)
       {
-        temperature_report = temperature->step(dofs.dof_handler(), ghosted_solution, time, dt);
+        try
+          {
+            temperature_report =
+              temperature->step(dofs.dof_handler(), ghosted_solution, time, dt);
+          }
+        catch (const Core::RunError &e)
+          {
+            throw Core::RunError("step " + std::to_string(step + 1) + ": " + e.what() +
+                                 ". The output of the previous step is kept");
+          }
         if (const auto bad =
               Postprocess::find_non_finite(temperature->dof_handler(), temperature->solution());
             bad.found)

@@ -1,4 +1,5 @@
 #include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/fe/nodal_csv.h>
 #include <strata/fe/node_key.h>
@@ -9,12 +10,14 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <cmath>
 #include <fstream>
@@ -300,24 +303,53 @@ namespace strata::Energy
     // SUPG terms make this one nonsymmetric.
     data.smoother_type = "symmetric Gauss-Seidel";
     data.aggregation_threshold = 0.02;
-    amg.initialize(matrix, data);
 
-    dealii::SolverControl control(1000,
-                              parameters.solver_tolerance * std::max(rhs.l2_norm(), 1e-300));
-    dealii::TrilinosWrappers::SolverGMRES gmres(control);
     current = ghosted;
     constraints.set_zero(current);
+    // The tolerance is relative to the right-hand side, but never below
+    // what round-off allows in b - A x for this matrix and initial guess
+    // (a tolerance under that floor cannot be met, and AztecOO's GMRES used
+    // to abort with "loss of precision" there). deal.II's GMRES with right
+    // preconditioning tests the true residual and reports non-convergence
+    // only as SolverControl::NoConvergence.
+    const double rhs_norm = rhs.l2_norm();
+    const double floor    = 100. * std::numeric_limits<double>::epsilon() *
+                         (rhs_norm + matrix.linfty_norm() * current.l2_norm());
+    dealii::SolverControl control(1000,
+                                  std::max({parameters.solver_tolerance * rhs_norm, floor, 1e-300}));
+    dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector> gmres(
+      control,
+      dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>::AdditionalData(
+        50, /*right_preconditioning=*/true));
+    const std::string what = "the temperature solve (GMRES with AMG) of the step to t = " +
+                             Core::format_number(time + dt);
     try
       {
+        amg.initialize(matrix, data);
         gmres.solve(matrix, current, rhs, amg);
       }
     catch (const dealii::SolverControl::NoConvergence &e)
       {
-        throw Core::RunError("the temperature solve at t = " + std::to_string(time + dt) +
-                             " did not converge: " + std::to_string(e.last_step) +
-                             " GMRES iterations, residual " + std::to_string(e.last_residual) +
-                             ". Shorten the time step (Courant number) or check the "
-                             "temperature boundary conditions");
+        throw Core::RunError(what + " did not converge: " + std::to_string(e.last_step) +
+                             " iterations, residual " + Core::format_number(e.last_residual) +
+                             " (tolerance " + Core::format_number(control.tolerance()) +
+                             "). Shorten the time step ('Time/Courant number'), check the "
+                             "temperature boundary conditions, or loosen "
+                             "'Temperature/Solver tolerance'");
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        // A Trilinos or ML failure inside the preconditioner: its own words.
+        std::ostringstream info;
+        e.print_info(info);
+        std::string message = info.str();
+        while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+          message.pop_back();
+        while (!message.empty() && std::isspace(static_cast<unsigned char>(message.front())))
+          message.erase(message.begin());
+        throw Core::RunError(what + " failed (" + message +
+                             "). Shorten the time step ('Time/Courant number') or loosen "
+                             "'Temperature/Solver tolerance'");
       }
     constraints.distribute(current);
     ghosted = current;
