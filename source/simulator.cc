@@ -441,6 +441,22 @@ namespace strata
   Simulator<dim>::time_step(const double time)
   {
     const auto &run = parameters.run;
+    if (speeds_from_failed_solve)
+      {
+        if (last_speed_step == dealii::numbers::invalid_unsigned_int && run.fixed_time_step <= 0)
+          throw Core::RunError(
+            "the solve at t = " + Core::format_number(time) +
+            " did not converge, and no earlier solve did, so there is no velocity to take "
+            "the time step from ('On nonconvergence = warn' lets the run go on, but not "
+            "with a step chosen from an unconverged velocity). Make the first solve "
+            "converge, or set 'Time/Fixed time step'");
+        pcout << "Note: the solve at t = " << time
+              << " did not converge; the next time step is taken from the velocity of "
+              << (last_speed_step == dealii::numbers::invalid_unsigned_int ?
+                    std::string("no solve (the fixed step)") :
+                    "step " + std::to_string(last_speed_step))
+              << ", the last that converged" << std::endl;
+      }
     double      dt =
       run.fixed_time_step > 0 ? run.fixed_time_step : run.courant_number * last_crossing_time;
     if (run.max_time_step > 0)

@@ -175,6 +175,7 @@ namespace strata
   {
     visit("last_crossing_time", last_crossing_time);
     visit("last_max_speed", last_max_speed);
+    visit("last_speed_step", last_speed_step);
     visit("capped_steps", capped_steps);
     visit("next_change", next_change);
     visit("last_vrms", last_vrms);

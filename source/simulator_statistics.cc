@@ -24,8 +24,17 @@ namespace strata
                               const bool         write_fields)
   {
     const auto velocity = Postprocess::velocity_statistics(dofs, mapping, ghosted_solution);
-    last_crossing_time  = velocity.min_crossing_time;
-    last_max_speed      = velocity.max_speed;
+    // The next time step comes from the speeds of a converged solve only: a
+    // solve that did not converge ('On nonconvergence = warn') may have a
+    // velocity of about zero, which would allow any step. The last
+    // converged speeds stay (time_step() says so).
+    speeds_from_failed_solve = !(report.linear.converged && report.nonlinear_converged);
+    if (!speeds_from_failed_solve)
+      {
+        last_crossing_time = velocity.min_crossing_time;
+        last_max_speed     = velocity.max_speed;
+        last_speed_step    = step;
+      }
 
     auto &s = statistics;
     s.set("step", step);

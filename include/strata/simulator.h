@@ -173,8 +173,12 @@ namespace strata
     unsigned int steady_steps = 0;
     /** Steps whose length was capped (Simulator::time_step). */
     unsigned int capped_steps = 0;
-    /** The largest speed of the last solution. */
+    /** The largest speed of the last converged solution. */
     double last_max_speed = 0;
+    /** Whether the last solve did not converge (its speeds were not
+     * taken), and the step of the last converged speeds (or none). */
+    bool         speeds_from_failed_solve = false;
+    unsigned int last_speed_step          = dealii::numbers::invalid_unsigned_int;
     Output::StatisticsTable                            statistics;
     Output::FieldWriter<dim>                           fields;
     Output::PvdSeries                                  pvd;
