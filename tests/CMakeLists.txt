@@ -177,6 +177,70 @@ strata_script_test(rheology/maxwell_relaxation_paper_order LABELS "rheology;fast
 strata_script_test(rheology/maxwell_buildup_np2 NP 2 LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --max-error 1e-8
   --set "Geometry/Global refinement=3")
+# Viscosity averaging with elastic stress (issue 14): two layers in series
+# sheared, the interface inside a row of cells, harmonic averaging: the
+# stress of every particle is the analytic one (exact for the exponential
+# update at dt = dte).
+strata_script_test(rheology/maxwell_layered_harmonic LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/maxwell-layered-shear.prm --mode layered
+  --dt 0.05 --max-error 1e-8)
+strata_script_test(rheology/maxwell_layered_harmonic_np2 NP 2 LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/maxwell-layered-shear.prm --mode layered
+  --dt 0.05 --max-error 1e-8)
+# The elastic block of the default scene with harmonic averaging changes
+# the sinking speed as little as it does without averaging.
+strata_script_test(rheology/elastic_block_averaging LABELS "rheology;fast"
+  SCRIPT elastic_averaging.py ARGS --prm ${STRATA_PRM}/sinking-block.prm --ratio 1.3)
+# The yield flags describe the solve that is written (issue 14), also in a
+# run of one solve: the layer of the extension scene with a yield stress
+# far below its first elastic stress yields everywhere at the first solve
+# (half of the box by volume); it read 0 before.
+foreach(_np 1 2)
+  strata_script_test(rheology/yield_flags_first_solve_np${_np} NP ${_np} LABELS "rheology;fast"
+    SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/extension.prm
+    --set "Geometry/Global refinement=3" --set "Time/End time=0"
+    --set "Materials/Yield stress=layer: 1e3" --set "Output/Write fields=false"
+    --check "abs(last['yielding_fraction'] - 0.5) < 1e-12")
+endforeach()
+# Solves that cannot converge stop early and say why (issue 14): a
+# viscosity contrast of 1e20 inside cells used to run 5 million inner
+# iterations (13 minutes on 770 DoFs) before stopping; with harmonic
+# averaging the same scene "converged" to a true residual of 2e-4.
+set(_c20 --prm ${STRATA_PRM}/sinking-block.prm --set "Geometry/Global refinement=3"
+  --set "Materials/Viscosity=fluid: 1, block: 1e20" --set "Time/Maximum number of steps=1"
+  --set "Output/Write fields=false")
+strata_script_test(rheology/contrast_1e20_stops_early LABELS "rheology;extremes;fast"
+  SCRIPT extreme.py ARGS ${_c20} --set "Materials/Viscosity averaging=none" --timeout 60
+  --stop "did not converge" "inner velocity solves used" "More iterations will not help")
+strata_script_test(rheology/contrast_1e20_harmonic_no_false_convergence
+  LABELS "rheology;extremes;fast" SCRIPT extreme.py ARGS ${_c20} --timeout 60
+  --stop "did not converge" "stagnated")
+# With 'On nonconvergence = warn', a step whose solve did not converge does
+# not choose the next time step from its velocity (the contrast rises to
+# 1e20 at t = 1000): the step after it is no longer than the converged
+# steps before (it used to jump to the end time); without any converged
+# solve the run stops, saying why.
+strata_script_test(rheology/warn_keeps_time_step LABELS "rheology;extremes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/sinking-block.prm --timeout 120
+  --set "Geometry/Global refinement=3" --set "Materials/Viscosity averaging=none"
+  --set "Time/End time=3000" --set "Stokes solver/On nonconvergence=warn"
+  --set "Timed changes/Changes=1000: Materials/Viscosity = fluid: 1, block: 1e20"
+  --set "Output/Write fields=false"
+  --check "min(col('converged')) == 0"
+  "(lambda i: rows[i + 1]['dt'] <= max(r['dt'] for r in rows[1:i + 1]))([r['converged'] for r in rows].index(0))")
+strata_script_test(rheology/warn_without_converged_solve LABELS "rheology;extremes;fast"
+  SCRIPT extreme.py ARGS ${_c20} --set "Materials/Viscosity averaging=none" --timeout 60
+  --set "Stokes solver/On nonconvergence=warn" --set "Time/Maximum number of steps=3"
+  --stop "no velocity to take the time step from" "Fixed time step")
+# A linear-solver failure is a run error, or better does not happen: the
+# temperature-dependent convection case (viscosity contrast 1e3, Ra 1e4,
+# 32 x 32 Q2) aborted at step 18 with AztecOO's "loss of precision" and a
+# backtrace; it runs its 40 steps.
+strata_script_test(rheology/temperature_solver_no_precision_abort
+  LABELS "rheology;energy;extremes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --timeout 120
+  --set "Materials/Temperature factor=6.907755" --set "Time/Maximum number of steps=40"
+  --set "Output/Write fields=false" --check "last['step'] == 40")
 # The Jaumann rate: a pre-stressed body in rigid rotation.
 strata_script_test(rheology/jaumann_rotation_exponential LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/jaumann-rotation.prm --mode rotation --alpha 1e6

@@ -10,8 +10,9 @@ which this script integrates. Asserted, from tracers.csv and statistics.csv:
   * loading: every tracer's tau_II within --slope-tolerance (relative) of
     the prediction while the prediction is below 90% of the yield stress;
   * saturation: no tracer exceeds the yield stress (1e-6 relative), the
-    ones marked yielding are on it to 1e-6, and every tracer yields within
-    --yield-time-tolerance of the predicted yield time;
+    stress a yielding solve leaves (the next row's) is on it to 1e-6, and
+    every tracer reaches it within --yield-time-tolerance of the predicted
+    yield time;
   * no particle lost at the moving face.
 Prints the predicted and measured yield times.
 
@@ -94,10 +95,14 @@ def main():
         over = max(r[n + "_stress_II"] for r in rows) / tau_y - 1
         if over > 1e-6:
             failures.append("tracer %s exceeds the yield stress by %.2e (relative)" % (n, over))
-        on = [abs(r[n + "_stress_II"] / tau_y - 1) for r in rows if r.get(n + "_yielding") == 1]
+        # A row's yield flag belongs to the solve of that row; the stress
+        # that solve produces is stored by the step, so it is the stress of
+        # the next row (a row's stress is the state at its time).
+        after = [(r, nxt) for r, nxt in zip(rows, rows[1:]) if r.get(n + "_yielding") == 1]
+        on = [abs(nxt[n + "_stress_II"] / tau_y - 1) for r, nxt in after]
         if on and max(on) > 1e-6:
             failures.append("tracer %s yields %.2e off the yield surface" % (n, max(on)))
-        first = next((r["time"] for r in rows if r.get(n + "_yielding") == 1), None)
+        first = after[0][1]["time"] if after else None
         print("tracer %s: first at yield at t = %s, largest tau_II %.6g"
               % (n, first, max(r[n + "_stress_II"] for r in rows)))
         if t_yield is not None:

@@ -8,7 +8,12 @@ Modes:
   rotation: tau0 = diag(s, -s), s = 1e-3, rotating rigidly at omega = 1 with
            relaxation time --alpha: tau_xx = s cos(2t) e^(-t/alpha),
            tau_xy = s sin(2t) e^(-t/alpha); the error is relative to s
-           (prm/jaumann-rotation.prm).
+           (prm/jaumann-rotation.prm);
+  layered: simple shear of two layers in series (prm/maxwell-layered-shear.prm,
+           --layers y0 eta1 eta2 --velocity V, box height 1, alpha = 1):
+           tau_xy(t) = eta_H V (1 - exp(-t)), eta_H = 1 / (y0/eta1 + (1-y0)/eta2),
+           checked for the mean (stress_xy_mean) and for every particle
+           (stress_II_max, which is |tau_xy| when tau_xy is the only component).
 For each time step in --dt the largest relative error over the curve
 (t > 0) is printed; --max-error asserts a bound for every dt, --order
 asserts the observed order between the first two dt values."""
@@ -29,7 +34,11 @@ def main():
     ap.add_argument("--prm", required=True)
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--mpiexec", default="mpiexec")
-    ap.add_argument("--mode", choices=["buildup", "relax", "rotation"], default="buildup")
+    ap.add_argument("--mode", choices=["buildup", "relax", "rotation", "layered"],
+                    default="buildup")
+    ap.add_argument("--layers", type=float, nargs=3, metavar=("Y0", "ETA1", "ETA2"),
+                    default=[0.4375, 1, 10], help="layered mode: interface and viscosities")
+    ap.add_argument("--velocity", type=float, default=1e-5, help="layered mode: top velocity")
     ap.add_argument("--alpha", type=float, default=1.0, help="relaxation time (rotation mode)")
     ap.add_argument("--scheme", default="exponential")
     ap.add_argument("--dt", type=float, nargs="+", required=True, help="in units of alpha")
@@ -69,6 +78,14 @@ def main():
                     s0 = 1e-3
                     err = math.hypot(r["stress_xx_mean"] - s0 * math.cos(2 * t) * decay,
                                      r["stress_xy_mean"] - s0 * math.sin(2 * t) * decay) / s0
+                    if err > worst:
+                        worst, at = err, t
+                    continue
+                if a.mode == "layered":
+                    y0, eta1, eta2 = a.layers
+                    exact = a.velocity / (y0 / eta1 + (1 - y0) / eta2) * (1 - math.exp(-t))
+                    err = max(abs(r["stress_xy_mean"] - exact),
+                              abs(r["stress_II_max"] - abs(exact))) / abs(exact)
                     if err > worst:
                         worst, at = err, t
                     continue

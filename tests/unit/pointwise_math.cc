@@ -79,6 +79,51 @@ main()
   Rheology::average_in_place(Averaging::none, w, values);
   check_near("no averaging keeps values", values[1], 100., 0);
 
+  // A law with memory averaged over two points (doc/rheology.md): the
+  // averaged law must reproduce the series model under harmonic averaging
+  // (one stress tau, strain rates adding up: <D> = <(tau - S) / 2 eta>) and
+  // the parallel model under arithmetic averaging (one strain rate D,
+  // stresses adding up: <tau> = <2 eta D + S>).
+  {
+    using T = dealii::SymmetricTensor<2, 2>;
+    T S1, S2, D;
+    S1[0][1] = 0.3, S1[0][0] = 0.1, S2[0][1] = -2., S2[1][1] = 0.5;
+    D[0][1] = 0.7, D[0][0] = -0.2, D[1][1] = 0.2;
+    const std::vector<double> eta{1., 50.};
+    {
+      std::vector<double> e = eta;
+      std::vector<T>      S{S1, S2};
+      Rheology::average_law_in_place<2>(Averaging::harmonic, w, e, S);
+      // The series stress for the mean strain rate D:
+      // D = sum w (tau - S_q) / (2 eta_q) / sum w.
+      const double a = (w[0] / eta[0] + w[1] / eta[1]) / (2 * (w[0] + w[1]));
+      const T      b = (w[0] / (2 * eta[0]) * S1 + w[1] / (2 * eta[1]) * S2) / (w[0] + w[1]);
+      const T      tau = (D + b) / a;
+      check_near("harmonic law: series stress", (2 * e[1] * D + S[1] - tau).norm(), 0, 1e-12);
+      check_near("harmonic law: one law for the cell", (S[0] - S[1]).norm() + e[0] - e[1], 0, 0);
+    }
+    {
+      std::vector<double> e = eta;
+      std::vector<T>      S{S1, S2};
+      Rheology::average_law_in_place<2>(Averaging::arithmetic, w, e, S);
+      const T tau =
+        (w[0] * (2 * eta[0] * D + S1) + w[1] * (2 * eta[1] * D + S2)) / (w[0] + w[1]);
+      check_near("arithmetic law: parallel stress", (2 * e[0] * D + S[0] - tau).norm(), 0, 1e-12);
+    }
+    {
+      // One material state (S / eta the same everywhere): every kind of
+      // averaging keeps tau = 2 eta_K (D + S / eta).
+      std::vector<double> e = eta;
+      std::vector<T>      S{eta[0] * S1, eta[1] * S1};
+      Rheology::average_law_in_place<2>(Averaging::geometric, w, e, S);
+      check_near("geometric law: uniform S / eta kept", (S[0] / e[0] - S1).norm(), 0, 1e-12);
+      std::vector<double> none = eta;
+      std::vector<T>      kept{S1, S2};
+      Rheology::average_law_in_place<2>(Averaging::none, w, none, kept);
+      check_near("no averaging keeps the law", (kept[1] - S2).norm() + none[1] - eta[1], 0, 0);
+    }
+  }
+
   const auto x = Core::solve_dense<double>({{0, 2, 1}, {1, 1, 0}, {3, 0, 1}}, {5, 3, 4});
   check_near("dense solve x0", x[0], 1, 1e-14);
   check_near("dense solve x1", x[1], 2, 1e-14);
