@@ -3,6 +3,7 @@
 #include <strata/core/nearest_name.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -35,6 +36,20 @@ namespace strata::Core
     return out;
   }
 
+  std::size_t
+  find_top_level(const std::string &text, const char c)
+  {
+    int depth = 0;
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '(')
+        ++depth;
+      else if (text[i] == ')')
+        --depth;
+      else if (text[i] == c && depth <= 0)
+        return i;
+    return std::string::npos;
+  }
+
   std::string
   format_number(const double value)
   {
@@ -62,9 +77,45 @@ namespace strata::Core
     if (used == 0 || trim(text.substr(used)).size() > 0 || !std::isfinite(value))
       throw_input_error(reader,
                         path,
-                        "'" + text + "' is not a finite number");
+                        "'" + abbreviate(text, 60) + "' is not a finite number");
     return value;
   }
+
+  namespace
+  {
+    /** Whether @p text, which is not a number, looks like an expression. */
+    bool
+    looks_like_expression(const std::string &text)
+    {
+      return std::any_of(text.begin(), text.end(), [](const char c) {
+        return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
+               std::string("()*/^").find(c) != std::string::npos;
+      });
+    }
+
+    /** parse_number() for an entry of a per-material list of numbers. */
+    double
+    parse_material_number(const std::string &text,
+                          const PrmReader   &reader,
+                          const std::string &path,
+                          const std::string &expression_hint)
+    {
+      try
+        {
+          return parse_number(text, reader, path);
+        }
+      catch (const InputError &e)
+        {
+          if (!looks_like_expression(text))
+            throw;
+          throw InputError(std::string(e.what()) + "; '" + path +
+                           "' takes numbers, not expressions: one for every material, "
+                           "one per material or 'name: value' entries" +
+                           (expression_hint.empty() ? std::string() :
+                                                      "; " + expression_hint));
+        }
+    }
+  } // namespace
 
   std::vector<std::string>
   parse_material_words(const std::string              &text,
@@ -116,7 +167,8 @@ namespace strata::Core
                         const PrmReader                &reader,
                         const std::string              &path,
                         const bool                      fallback_allowed,
-                        const double                    fallback)
+                        const double                    fallback,
+                        const std::string              &expression_hint)
   {
     const std::vector<std::string> items = split_list(text);
     const bool named = std::any_of(items.begin(), items.end(), [](auto &s) {
@@ -136,8 +188,8 @@ namespace strata::Core
     if (!named)
       {
         if (items.size() == 1)
-          return std::vector<double>(names.size(),
-                                     parse_number(items[0], reader, path));
+          return std::vector<double>(
+            names.size(), parse_material_number(items[0], reader, path, expression_hint));
         if (items.size() != names.size())
           throw_input_error(reader,
                             path,
@@ -147,7 +199,7 @@ namespace strata::Core
                               "or 'name: value' entries");
         std::vector<double> values;
         for (const auto &item : items)
-          values.push_back(parse_number(item, reader, path));
+          values.push_back(parse_material_number(item, reader, path, expression_hint));
         return values;
       }
 
@@ -173,7 +225,8 @@ namespace strata::Core
           throw_input_error(reader,
                             path,
                             "gives material '" + name + "' twice");
-        values[i] = parse_number(trim(item.substr(colon + 1)), reader, path);
+        values[i] =
+          parse_material_number(trim(item.substr(colon + 1)), reader, path, expression_hint);
         given[i]  = true;
       }
     if (!fallback_allowed)
@@ -184,18 +237,84 @@ namespace strata::Core
                             "has no value for material '" + names[i] + "'");
     return values;
   }
+  const std::vector<std::string> &
+  reserved_expression_names()
+  {
+    // The coordinates and time, the temperature (reserved for expressions
+    // of T), the constant Strata defines (pi) and muparser's own (_pi, _e),
+    // and every function muparser and deal.II's FunctionParser know
+    // (dealii::internal::FunctionParser::get_function_names(), deal.II 9.4).
+    // Not 'e': neither defines it (Euler's number is '_e'), and scenes use
+    // it as a strain rate (prm/maxwell-buildup.prm).
+    static const std::vector<std::string> names = {
+      "x",     "y",     "z",     "t",     "T",     "pi",    "_pi",   "_e",
+      "sin",   "cos",   "tan",   "asin",  "acos",  "atan",  "sinh",  "cosh", "tanh",
+      "asinh", "acosh", "atanh", "atan2", "log2",  "log10", "log",   "ln",   "exp",
+      "sqrt",  "sign",  "rint",  "abs",   "min",   "max",   "sum",   "avg",  "if",
+      "int",   "ceil",  "cot",   "csc",   "floor", "sec",   "pow",   "erf",  "erfc",
+      "rand",  "rand_seed"};
+    return names;
+  }
+
+  std::string
+  abbreviate(const std::string &text, const std::size_t max_length)
+  {
+    if (text.size() <= max_length)
+      return text;
+    return text.substr(0, max_length) + "... (" + std::to_string(text.size()) +
+           " characters)";
+  }
+
   std::vector<std::pair<std::string, double>>
   parse_constants(const std::string &text, const PrmReader &reader, const std::string &path)
   {
+    constexpr std::size_t max_name_length = 64;
     std::vector<std::pair<std::string, double>> constants;
     for (const auto &item : split_list(text))
       {
         const auto eq = item.find('=');
         if (eq == std::string::npos)
-          throw_input_error(reader, path, "entry '" + item + "' needs the form 'name = value'");
-        std::string name = item.substr(0, eq);
-        name.erase(name.find_last_not_of(' ') + 1);
-        constants.emplace_back(name, parse_number(item.substr(eq + 1), reader, path));
+          throw_input_error(reader,
+                            path,
+                            "entry '" + abbreviate(item, 40) +
+                              "' needs the form 'name = value'");
+        const std::string name = trim(item.substr(0, eq));
+        const bool        identifier =
+          !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
+          std::all_of(name.begin(), name.end(), [](const char c) {
+            // ASCII only: std::isalnum would accept letters of the locale.
+            return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                   (c >= '0' && c <= '9') || c == '_';
+          });
+        if (!identifier)
+          throw_input_error(reader,
+                            path,
+                            "'" + abbreviate(name, 40) +
+                              "' is not a valid constant name: a name is a letter or '_' "
+                              "followed by letters, digits and '_' (ASCII)");
+        if (name.size() > max_name_length)
+          throw_input_error(reader,
+                            path,
+                            "the constant name '" + abbreviate(name, 40) +
+                              "' is longer than " + std::to_string(max_name_length) +
+                              " characters");
+        const auto &reserved = reserved_expression_names();
+        if (std::find(reserved.begin(), reserved.end(), name) != reserved.end())
+          {
+            std::string list;
+            for (const auto &r : reserved)
+              list += (list.empty() ? "" : ", ") + r;
+            throw_input_error(reader,
+                              path,
+                              "'" + name +
+                                "' is a reserved name (a variable, constant or function "
+                                "of the expressions); reserved are " +
+                                list);
+          }
+        for (const auto &c : constants)
+          if (c.first == name)
+            throw_input_error(reader, path, "defines '" + name + "' twice");
+        constants.emplace_back(name, parse_number(trim(item.substr(eq + 1)), reader, path));
       }
     return constants;
   }

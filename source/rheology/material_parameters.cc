@@ -13,6 +13,14 @@
 
 namespace strata::Rheology
 {
+  namespace
+  {
+    /** Where a material property that varies in space goes today. */
+    const std::string layout_hint =
+      "for a value that varies in space, give the regions their own materials with "
+      "'Materials/Layout'";
+  } // namespace
+
   bool
   MaterialParameters::any_elastic() const
   {
@@ -64,7 +72,7 @@ namespace strata::Rheology
 
     const auto values = [&](const std::string &key, const double fallback) {
       return Core::parse_material_values(text.at(key), names, reader, "Materials/" + key,
-                                         true, fallback);
+                                         true, fallback, layout_hint);
     };
     const auto required = [&](const std::string &key, const std::vector<bool> &needed,
                               const std::string &what) {
@@ -272,12 +280,27 @@ namespace strata::Rheology
                                   "names material '" + n + "' twice");
       }
 
-    density =
-      Core::parse_material_values(density_text, names, reader, "Materials/Density");
-    viscosity = Core::parse_material_values(viscosity_text,
-                                            names,
-                                            reader,
-                                            "Materials/Viscosity");
+    // Until the material parameters take expressions, say where values that
+    // vary can be had today.
+    density   = Core::parse_material_values(density_text,
+                                          names,
+                                          reader,
+                                          "Materials/Density",
+                                          false,
+                                          0.,
+                                          layout_hint +
+                                            "; 'Temperature/Thermal expansion' adds a "
+                                            "thermal buoyancy");
+    viscosity = Core::parse_material_values(
+      viscosity_text,
+      names,
+      reader,
+      "Materials/Viscosity",
+      false,
+      0.,
+      layout_hint +
+        "; 'Materials/Temperature factor' makes it depend on temperature (eta0 exp(-b T)) and "
+        "'Materials/Stress exponent' on the strain rate");
     for (unsigned int m = 0; m < names.size(); ++m)
       if (!(viscosity[m] > 0))
         Core::throw_input_error(reader,
@@ -308,8 +331,33 @@ namespace strata::Rheology
                                   "Materials/Layout",
                                   "names an unknown material '" + name + "'" +
                                     Core::did_you_mean(name, names));
-        layout.emplace_back(static_cast<unsigned int>(it - names.begin()),
-                            region.substr(colon + 1));
+        const std::string condition = region.substr(colon + 1);
+        if (const auto comma = Core::find_top_level(condition, ',');
+            comma != std::string::npos)
+          {
+            // "sphere: (cond), y > 0.85" would claim y > 0.85 only.
+            const auto trim = [](const std::string &t) {
+              const auto first = t.find_first_not_of(' ');
+              return first == std::string::npos ?
+                       std::string() :
+                       t.substr(first, t.find_last_not_of(' ') - first + 1);
+            };
+            const std::string before = trim(condition.substr(0, comma));
+            const std::string after  = trim(condition.substr(comma + 1));
+            const bool        named  = after.find(':') != std::string::npos;
+            Core::throw_input_error(
+              reader,
+              "Materials/Layout",
+              "region '" + Core::abbreviate(name + ": " + trim(condition), 80) +
+                "' has a ',' outside parentheses, and muparser would keep only the "
+                "condition after it ('" +
+                Core::abbreviate(after, 40) + "'); use ';' to separate regions" +
+                (named ? std::string() :
+                         " ('" + Core::abbreviate(name + ": " + before, 40) + "; " +
+                           Core::abbreviate(name + ": " + after, 40) + "')") +
+                ", or join conditions with && or ||");
+          }
+        layout.emplace_back(static_cast<unsigned int>(it - names.begin()), condition);
       }
 
     constants = Core::parse_constants(constants_text, reader, "Materials/Constants");

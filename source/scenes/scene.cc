@@ -84,14 +84,21 @@ namespace strata::Scenes
             scene.refinement_conditions.push_back(make_parsed_function<dim>(
               condition, 1, p.materials.constants, reader, "Geometry/Refinement regions",
               centre));
+            check_finite_over_box(*scene.refinement_conditions.back(),
+                                  std::to_string(levels) + ":" + condition,
+                                  lower,
+                                  upper,
+                                  reader,
+                                  "Geometry/Refinement regions");
             regions.emplace_back(levels, scene.refinement_conditions.back().get());
           }
         // The parsers live on the heap, owned by the scene.
         scene.refinement_levels = [regions](const dealii::Point<dim> &x) {
           unsigned int levels = 0;
           for (const auto &[n, condition] : regions)
-            if (n > levels && condition->value(x) != 0.)
-              levels = n;
+            if (n > levels)
+              if (const double v = condition->value(x); v != 0. && !std::isnan(v))
+                levels = n;
           return levels;
         };
       }
@@ -164,7 +171,7 @@ namespace strata::Scenes
             props[first + k] = functions[k]->value(x);
         };
       }
-    scene.layout = std::make_unique<MaterialLayout<dim>>(m, reader, centre);
+    scene.layout = std::make_unique<MaterialLayout<dim>>(m, reader, lower, upper);
     const MaterialLayout<dim> *layout = scene.layout.get();
     scene.material_at = [layout](const dealii::Point<dim> &x) {
       return layout->material_at(x);
@@ -190,13 +197,14 @@ namespace strata::Scenes
             "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity",
             centre);
         if (!p.boundary.region[id].empty())
-          scene.boundary.region[id] = make_parsed_function<dim>(
-            p.boundary.region[id],
-            1,
-            m.constants,
-            reader,
-            "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity region",
-            centre);
+          {
+            const std::string path =
+              "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity region";
+            scene.boundary.region[id] = make_parsed_function<dim>(
+              p.boundary.region[id], 1, m.constants, reader, path, centre);
+            check_finite_over_box(
+              *scene.boundary.region[id], p.boundary.region[id], lower, upper, reader, path);
+          }
       }
     return scene;
   }

@@ -12,6 +12,10 @@ import tempfile
 sys.path.insert(0, os.path.dirname(__file__))
 import strata_run  # noqa: E402
 
+LONG_NAME = "a" * (10 * 1024 * 1024)
+# Materials with a layout, so that the constants reach muparser.
+LAYOUT = "subsection Materials\n  set Names = a, b\n  set Layout = b: y > 0.5\n"
+
 # (name, prm text or None for no file, extra arguments, expected substrings)
 CASES = [
     ("misspelt parameter",
@@ -103,6 +107,44 @@ CASES = [
     ("unwritable output directory",
      "set Output directory = /proc/strata-cannot-write-here\n", [],
      ["'Output directory'", "cannot create or write"]),
+    # Issue 14: right answers or a clear stop.
+    ("layout condition that is NaN",
+     "subsection Materials\n  set Names = a, block\n  set Layout = block: 0/0\nend\n", [],
+     ["bad.prm:3:", "'Materials/Layout'", "is NaN at (", "must be a number everywhere"]),
+    ("layout regions separated by a comma",
+     "subsection Materials\n  set Names = fluid, sphere\n"
+     "  set Layout = sphere: (x-0.5)^2 + (y-0.5)^2 < 0.01, y > 0.85\nend\n", [],
+     ["bad.prm:3:", "'Materials/Layout'", "keep only the condition after it",
+      "use ';' to separate regions", "sphere: y > 0.85"]),
+    ("layout regions of two materials separated by a comma",
+     "subsection Materials\n  set Names = fluid, a, b\n  set Layout = a: x < 0.5, b: y > 0.5\nend\n",
+     [], ["bad.prm:3:", "'Materials/Layout'", "use ';' to separate regions"]),
+    ("refinement region that is NaN",
+     "subsection Geometry\n  set Refinement regions = 2: sqrt(y - 2)\nend\n", [],
+     ["bad.prm:2:", "'Geometry/Refinement regions'", "'2: sqrt(y - 2)' is NaN at ("]),
+    ("constant named like a coordinate",
+     LAYOUT + "  set Constants = x = 1\nend\n", [],
+     ["bad.prm:4:", "'Materials/Constants'", "'x' is a reserved name", "T, pi, _pi", "sin"]),
+    ("constant name starting with a digit",
+     LAYOUT + "  set Constants = 1x = 0.5\nend\n", [],
+     ["bad.prm:4:", "'Materials/Constants'", "'1x' is not a valid constant name"]),
+    ("constant name with a minus",
+     LAYOUT + "  set Constants = r = 1, a-b = 1\nend\n", [],
+     ["bad.prm:4:", "'Materials/Constants'", "'a-b' is not a valid constant name"]),
+    ("non-ASCII constant name",
+     LAYOUT + "  set Constants = \u00e9paisseur = 0.1\nend\n", [],
+     ["bad.prm:4:", "'Materials/Constants'", "is not a valid constant name", "(ASCII)"]),
+    ("10 MB constant name",
+     LAYOUT + "  set Constants = " + LONG_NAME + " = 1\nend\n", [],
+     ["bad.prm:4:", "'Materials/Constants'", "is longer than 64 characters",
+      "(10485760 characters)"]),
+    ("reserved constant name pi",
+     "subsection Temperature\n  set Constants = pi = 3\nend\n", [],
+     ["bad.prm:2:", "'Temperature/Constants'", "'pi' is a reserved name"]),
+    ("expression for a per-material number",
+     "subsection Materials\n  set Viscosity = exp(-6.9*y)\nend\n", [],
+     ["bad.prm:2:", "'Materials/Viscosity'", "is not a finite number",
+      "takes numbers, not expressions", "'Materials/Layout'", "'Materials/Temperature factor'"]),
 ]
 
 FORBIDDEN = ["Stacktrace", "stacktrace", "terminate called", "MPI_ABORT", "Aborted",
@@ -121,7 +163,7 @@ def main():
         for name, text, extra, expected in CASES:
             prm = os.path.join(tmp, "bad.prm" if text is not None else "missing.prm")
             if text is not None:
-                with open(prm, "w") as f:
+                with open(prm, "w", encoding="utf-8") as f:
                     f.write(text)
             with open(os.path.join(tmp, "base.prm"), "w") as f:
                 f.write("subsection Geometry\n  set Global refinemnt = 2\nend\n")
@@ -129,8 +171,8 @@ def main():
             if a.np > 1:
                 cmd = [a.mpiexec, "-n", str(a.np)] + cmd
             # Run inside the temporary folder, so that any output lands there.
-            p = subprocess.run(cmd, capture_output=True, text=True,
-                               env=strata_run.environment(), cwd=tmp)
+            p = subprocess.run(cmd, capture_output=True, text=True, encoding="utf-8",
+                               errors="replace", env=strata_run.environment(), cwd=tmp)
             err = p.stderr
             problems = []
             if p.returncode != 2:
@@ -143,6 +185,8 @@ def main():
                     problems.append("output contains %r" % bad)
             if err.count("strata: error:") != 1:
                 problems.append("the message appears %d times" % err.count("strata: error:"))
+            if len(err) > 4000:
+                problems.append("the message has %d characters" % len(err))
             status = "ok  " if not problems else "FAIL"
             print("%s %-48s %s" % (status, name, err.strip().splitlines()[0] if err.strip() else "(no message)"))
             for pr in problems:
