@@ -122,8 +122,20 @@ main(int argc, char **argv)
       for (const auto &o : options.overrides)
         reader.apply_override(o);
 
+      // An empty file (or one of comments only) may run the defaults, but
+      // not without saying so.
+      if (reader.n_set_in_files() == 0)
+        reader.warn("'" + options.file + "' sets no parameter; running the built-in defaults" +
+                    (options.overrides.empty() ? std::string() :
+                                                 " with the --set overrides") +
+                    " (strata --print-parameters lists them)");
+
       strata::Parameters parameters;
       parameters.parse_parameters(prm, reader);
+      // Every rank parsed the same input and recorded the same warnings.
+      if (root)
+        for (const auto &w : reader.warnings())
+          std::cerr << "strata: warning: " << w << std::endl;
 
       if (parameters.run.dimension == 2)
         strata::Simulator<2>(parameters, reader, prm, comm, options.resume).run();

@@ -4,6 +4,8 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -82,6 +84,79 @@ namespace strata::Core
       const auto end = message.rfind('>');
       return message.substr(at + key.size(), end - at - key.size());
     }
+    /**
+     * Top-level subsections of other geodynamics codes (mostly ASPECT's
+     * names) and where their content lives in Strata; asked only when the
+     * edit distance finds no near name.
+     */
+    std::string
+    foreign_subsection_hint(const std::string &name)
+    {
+      struct Foreign
+      {
+        const char *name, *strata, *detail;
+      };
+      static const Foreign table[] = {
+        {"Material model", "Materials", ""},
+        {"Compositional fields", "Materials", "'Names' and 'Layout'"},
+        {"Initial composition model", "Materials", "'Layout'"},
+        {"Boundary velocity model", "Boundary conditions", ""},
+        {"Boundary traction model", "Boundary conditions", "'open' is zero traction"},
+        {"Boundary temperature model", "Temperature", "'Fixed temperature'"},
+        {"Initial temperature model", "Temperature", "'Initial temperature'"},
+        {"Heating model", "Temperature", "'Internal heating'"},
+        {"Geometry model", "Geometry", ""},
+        {"Mesh refinement", "Geometry", "'Global refinement' and 'Refinement regions'"},
+        {"Gravity model", "Gravity", ""},
+        {"Solver parameters", "Stokes solver", ""},
+        {"Time stepping", "Time", ""},
+        {"Checkpointing", "Checkpoints", ""},
+      };
+      std::string lower;
+      for (const char c : name)
+        lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+      for (const auto &f : table)
+        {
+          std::string candidate;
+          for (const char *c = f.name; *c; ++c)
+            candidate.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(*c))));
+          if (candidate == lower)
+            return std::string(" (Strata's subsection for this is '") + f.strata + "'" +
+                   (*f.detail ? std::string(": ") + f.detail : std::string()) + ")";
+        }
+      return "";
+    }
+
+    /** The keyword @p word stands for when written in another case. */
+    std::string
+    keyword_in_other_case(const std::string &word)
+    {
+      std::string lower;
+      for (const char c : word)
+        lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+      for (const char *keyword : {"set", "subsection", "end", "include"})
+        if (lower == keyword && word != keyword)
+          return keyword;
+      return "";
+    }
+
+    /** "is a directory, not a parameter file (it holds a.prm, ...)" */
+    std::string
+    directory_message(const std::filesystem::path &path)
+    {
+      std::vector<std::string> prm_files;
+      std::error_code          error;
+      for (const auto &entry : std::filesystem::directory_iterator(path, error))
+        if (entry.path().extension() == ".prm")
+          prm_files.push_back(entry.path().filename().string());
+      std::sort(prm_files.begin(), prm_files.end());
+      std::string hint;
+      for (std::size_t i = 0; i < prm_files.size() && i < 3; ++i)
+        hint += (i ? ", " : " (it holds ") + prm_files[i];
+      if (!hint.empty())
+        hint += prm_files.size() > 3 ? ", ...)" : ")";
+      return "is a directory, not a parameter file" + hint;
+    }
   } // namespace
 
   PrmReader::PrmReader(dealii::ParameterHandler &prm)
@@ -118,6 +193,10 @@ namespace strata::Core
   void
   PrmReader::parse_file(const std::string &filename)
   {
+    // An ifstream opens a directory on Linux and reads nothing from it,
+    // which would run the defaults.
+    if (std::filesystem::is_directory(filename))
+      throw InputError("'" + filename + "' " + directory_message(filename));
     std::ifstream in(filename);
     if (!in)
       throw InputError("cannot open the parameter file '" + filename +
@@ -191,6 +270,8 @@ namespace strata::Core
                 if (hint.empty() && node->entries.count(sub))
                   hint = " ('" + sub + "' is a parameter: write 'set " + sub +
                          " = ...')";
+                if (hint.empty() && path.empty())
+                  hint = foreign_subsection_hint(sub);
                 throw InputError(location + "unknown subsection '" + sub +
                                  "'" +
                                  (path.empty() ? std::string(" at top level") :
@@ -225,12 +306,16 @@ namespace strata::Core
                                " of this file");
             set_here[full] = first_line;
             set_value(path, entry, value, location, {name, first_line});
+            ++n_file_sets;
           }
         else if (t.rfind("include ", 0) == 0)
           {
             std::filesystem::path file = trim(t.substr(8));
             if (file.is_relative())
               file = std::filesystem::path(name).parent_path() / file;
+            if (std::filesystem::is_directory(file))
+              throw InputError(location + "cannot include '" + file.string() + "': it " +
+                               directory_message(file));
             std::ifstream included(file);
             if (!included)
               throw InputError(location + "cannot open the included file '" +
@@ -241,11 +326,22 @@ namespace strata::Core
             parse_stream(included, file.string(), depth + 1);
           }
         else
-          throw InputError(location + "cannot parse '" + t +
-                           "': expected 'set NAME = VALUE', "
-                           "'subsection NAME', 'end' or 'include FILE'");
+          {
+            const std::string keyword =
+              keyword_in_other_case(t.substr(0, t.find_first_of(" \t")));
+            if (!keyword.empty())
+              throw InputError(location + "cannot parse '" + t +
+                               "': keywords are lower case (did you mean '" + keyword +
+                               "'?)");
+            throw InputError(location + "cannot parse '" + t +
+                             "': expected 'set NAME = VALUE', "
+                             "'subsection NAME', 'end' or 'include FILE'");
+          }
       }
 
+    if (in.bad())
+      throw InputError(name + ": cannot read the file after line " +
+                       std::to_string(line_number));
     if (!path.empty())
       throw InputError(name + ":" + std::to_string(opened_at.back()) +
                        ": subsection '" + path.back() +
@@ -367,9 +463,11 @@ namespace strata::Core
             std::vector<std::string> names;
             for (const auto &s : node->subsections)
               names.push_back(s.first);
-            throw InputError("--set '" + assignment +
-                             "': unknown subsection '" + p + "'" +
-                             did_you_mean(p, names));
+            std::string hint = did_you_mean(p, names);
+            if (hint.empty() && prefix.empty())
+              hint = foreign_subsection_hint(p);
+            throw InputError("--set '" + assignment + "': unknown subsection '" + p + "'" +
+                             hint);
           }
         prefix.push_back(p);
       }
@@ -389,6 +487,37 @@ namespace strata::Core
       return false;
     const auto d = defaults.find(path);
     return d == defaults.end() || trim(values.at(path)) != d->second;
+  }
+
+  bool
+  PrmReader::is_override(const std::string &path) const
+  {
+    const auto it = origins.find(path);
+    return it != origins.end() && it->second.line == 0;
+  }
+
+  unsigned int
+  PrmReader::n_set_in_files() const
+  {
+    return n_file_sets;
+  }
+
+  void
+  PrmReader::warn(const std::string &path, const std::string &what) const
+  {
+    recorded_warnings.push_back(where(path) + ": " + what);
+  }
+
+  void
+  PrmReader::warn(const std::string &message) const
+  {
+    recorded_warnings.push_back(message);
+  }
+
+  const std::vector<std::string> &
+  PrmReader::warnings() const
+  {
+    return recorded_warnings;
   }
 
   std::vector<std::string>

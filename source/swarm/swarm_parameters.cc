@@ -114,7 +114,37 @@ namespace strata::Swarm
               element == FE::StokesElement::q1_p0 ? WeightScheme::bilinear :
                                                     WeightScheme::bicubic;
     if (!enabled())
-      return;
+      {
+        // Every other parameter of the subsection acts on particles only.
+        std::vector<std::string> unused;
+        for (const auto &path : reader.set_paths_under("Particles/"))
+          if (path != "Particles/Particles per cell")
+            unused.push_back(path);
+        if (unused.empty())
+          return;
+        std::string list;
+        for (const auto &path : unused)
+          list += (list.empty() ? "'" : ", '") + path + "'";
+        // 'Particles per cell = 0' on the command line switches the
+        // particles of a scene off on purpose (a Gauss-point run for
+        // comparison): say what it leaves unused. In the files it is a
+        // mistake: the options would silently do nothing.
+        if (reader.is_override("Particles/Particles per cell"))
+          reader.warn("Particles/Particles per cell",
+                      "is 0: no particles, so " + list + " (set in the file) " +
+                        (unused.size() == 1 ? "has" : "have") + " no effect");
+        else
+          Core::throw_input_error(reader,
+                                  unused.front(),
+                                  "acts on particles, but 'Particles/Particles per cell' is " +
+                                    std::string(reader.is_set("Particles/Particles per cell") ?
+                                                  "0" :
+                                                  "0 (the default)") +
+                                    ": there are none, and " + list +
+                                    " would have no effect; set 'Particles per cell' (e.g. 16) or remove " +
+                                    (unused.size() == 1 ? "it" : "them"));
+        return;
+      }
 
     if (layout == InitialLayout::regular)
       {

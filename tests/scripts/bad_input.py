@@ -12,6 +12,9 @@ import tempfile
 sys.path.insert(0, os.path.dirname(__file__))
 import strata_run  # noqa: E402
 
+# Stands for the prm text of a case whose parameter file is a directory
+# (scenes/, holding one.prm).
+DIRECTORY = object()
 LONG_NAME = "a" * (10 * 1024 * 1024)
 # Materials with a layout, so that the constants reach muparser.
 LAYOUT = "subsection Materials\n  set Names = a, b\n  set Layout = b: y > 0.5\n"
@@ -122,6 +125,19 @@ CASES = [
     ("refinement region that is NaN",
      "subsection Geometry\n  set Refinement regions = 2: sqrt(y - 2)\nend\n", [],
      ["bad.prm:2:", "'Geometry/Refinement regions'", "'2: sqrt(y - 2)' is NaN at ("]),
+    ("directory as the parameter file", DIRECTORY, [],
+     ["scenes' is a directory, not a parameter file", "one.prm"]),
+    ("include of a directory",
+     "include scenes\n", [], ["bad.prm:1:", "cannot include '", "scenes': it is a directory, not a parameter file"]),
+    ("particle option without particles",
+     "subsection Particles\n  set Weights = linear\nend\n", [],
+     ["bad.prm:2:", "'Particles/Weights'", "'Particles/Particles per cell' is 0 (the default)",
+      "set 'Particles per cell'"]),
+    ("particle options with particles per cell 0",
+     "subsection Particles\n  set Particles per cell = 0\n  set Split stretch = 2\n"
+     "  set Minimum particles per cell = 4\n  set Initial layout = random\nend\n", [],
+     ["'Particles/Initial layout'", "'Particles/Minimum particles per cell'",
+      "'Particles/Split stretch'", "'Particles/Particles per cell' is 0:"]),
     ("constant named like a coordinate",
      LAYOUT + "  set Constants = x = 1\nend\n", [],
      ["bad.prm:4:", "'Materials/Constants'", "'x' is a reserved name", "T, pi, _pi", "sin"]),
@@ -145,6 +161,26 @@ CASES = [
      "subsection Materials\n  set Viscosity = exp(-6.9*y)\nend\n", [],
      ["bad.prm:2:", "'Materials/Viscosity'", "is not a finite number",
       "takes numbers, not expressions", "'Materials/Layout'", "'Materials/Temperature factor'"]),
+    ("subsection name of another code",
+     "subsection Material model\nend\n", [],
+     ["bad.prm:1:", "unknown subsection 'Material model'", "Strata's subsection for this is 'Materials'"]),
+    ("keyword in upper case",
+     "SET Dimension = 2\n", [], ["bad.prm:1:", "keywords are lower case", "did you mean 'set'?"]),
+    ("keyword capitalised",
+     "Subsection Geometry\nend\n", [], ["bad.prm:1:", "did you mean 'subsection'?"]),
+]
+
+# Input that runs, but not as the user may think: exit status 0 and one
+# warning (rank 0 only) with these substrings. The runs are the built-in
+# defaults (16 x 16 cells, one solve).
+WARNING_CASES = [
+    ("empty parameter file", "", [],
+     ["'", "bad.prm' sets no parameter; running the built-in defaults"]),
+    ("particle options of a file switched off by --set",
+     "subsection Particles\n  set Particles per cell = 16\n  set Weights = linear\nend\n",
+     ["--set", "Particles/Particles per cell=0"],
+     ["--set 'Particles/Particles per cell'", "is 0: no particles", "'Particles/Weights'",
+      "has no effect"]),
 ]
 
 FORBIDDEN = ["Stacktrace", "stacktrace", "terminate called", "MPI_ABORT", "Aborted",
@@ -160,9 +196,14 @@ def main():
 
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
+        os.makedirs(os.path.join(tmp, "scenes"))
+        with open(os.path.join(tmp, "scenes", "one.prm"), "w") as f:
+            f.write("set Dimension = 2\n")
         for name, text, extra, expected in CASES:
             prm = os.path.join(tmp, "bad.prm" if text is not None else "missing.prm")
-            if text is not None:
+            if text is DIRECTORY:
+                prm = os.path.join(tmp, "scenes")
+            elif text is not None:
                 with open(prm, "w", encoding="utf-8") as f:
                     f.write(text)
             with open(os.path.join(tmp, "base.prm"), "w") as f:
@@ -189,6 +230,31 @@ def main():
                 problems.append("the message has %d characters" % len(err))
             status = "ok  " if not problems else "FAIL"
             print("%s %-48s %s" % (status, name, err.strip().splitlines()[0] if err.strip() else "(no message)"))
+            for pr in problems:
+                print("       " + pr)
+            failures += bool(problems)
+
+        for name, text, extra, expected in WARNING_CASES:
+            prm = os.path.join(tmp, "bad.prm")
+            with open(prm, "w") as f:
+                f.write(text)
+            cmd = [a.strata] + extra + [prm]
+            if a.np > 1:
+                cmd = [a.mpiexec, "-n", str(a.np)] + cmd
+            p = subprocess.run(cmd, capture_output=True, text=True, encoding="utf-8",
+                               errors="replace", env=strata_run.environment(), cwd=tmp)
+            err = p.stderr
+            problems = []
+            if p.returncode != 0:
+                problems.append("exit status %d instead of 0" % p.returncode)
+            for part in expected:
+                if part not in err:
+                    problems.append("warning lacks %r" % part)
+            if err.count("strata: warning:") != 1:
+                problems.append("the warning appears %d times" % err.count("strata: warning:"))
+            warning = [line for line in err.splitlines() if "strata: warning:" in line]
+            status = "ok  " if not problems else "FAIL"
+            print("%s %-48s %s" % (status, name, warning[0] if warning else "(no warning)"))
             for pr in problems:
                 print("       " + pr)
             failures += bool(problems)

@@ -19,7 +19,10 @@ namespace strata::Core
    * - refuses a parameter set twice in the same file (an included file may be
    *   overridden by the including file, and the command line overrides all);
    * - remembers where each parameter was set, so that later consistency checks
-   *   can point at the line that caused them (see where()).
+   *   can point at the line that caused them (see where());
+   * - refuses a directory as the file or an included file, suggests the
+   *   lower-case keyword for 'SET', 'Subsection', ... and Strata's name for
+   *   a subsection of another code (ASPECT's 'Material model': 'Materials').
    *
    * Parameter paths are written "Subsection/Subsection/Name"; top-level
    * parameters are just "Name". All errors are thrown as Core::InputError.
@@ -44,6 +47,31 @@ namespace strata::Core
     /** Whether @p path was set in a file or on the command line. */
     bool
     is_set(const std::string &path) const;
+
+    /** Whether the value of @p path in force comes from --set. */
+    bool
+    is_override(const std::string &path) const;
+
+    /** How many parameters the files (not --set) set. */
+    unsigned int
+    n_set_in_files() const;
+
+    /**
+     * Record a warning "<where(path)>: <what>" about input that is accepted
+     * but may not do what the user meant. Every rank parses the same input
+     * and records the same warnings; main() prints them once (rank 0) after
+     * parsing. Const because the parameter structs get a const reader.
+     */
+    void
+    warn(const std::string &path, const std::string &what) const;
+
+    /** Warnings without a parameter (e.g. about a file). */
+    void
+    warn(const std::string &message) const;
+
+    /** The warnings recorded so far, in order. */
+    const std::vector<std::string> &
+    warnings() const;
 
     /**
      * Whether @p path was set explicitly to something other than its
@@ -105,6 +133,8 @@ namespace strata::Core
     std::string                   main_filename;
     std::map<std::string, Origin> origins;
     std::map<std::string, std::string> values; // as set, by path
+    unsigned int                  n_file_sets = 0;
+    mutable std::vector<std::string> recorded_warnings;
   };
 
   /** Throw an InputError "<where(path)>: <what>". */
