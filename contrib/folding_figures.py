@@ -119,7 +119,7 @@ def main():
         amplitude = float(c[n])
         spectra[s] = (t, L, c)
         e = 1.0 / L
-        eta_eff = float(np.mean(f["stress_1"][layer] - f["stress_0"][layer])) / (4 * e)
+        eta_eff = float(np.mean(f["stress_yy"][layer] - f["stress_xx"][layer])) / (4 * e)
         ratio = eta_eff / a.matrix_viscosity
         yielding = float(np.mean(f["yielding"][layer] > 0.5)) if "yielding" in f else 0.0
         row = {"step": s, "time": t, "length": L, "height": H,

@@ -1,5 +1,6 @@
 // The Simulator's per-step statistics, progress line and output.
 
+#include <strata/core/component_names.h>
 #include <strata/core/input_error.h>
 #include <strata/output/particle_writer.h>
 #include <strata/postprocess/particle_statistics.h>
@@ -88,10 +89,9 @@ namespace strata
           {
             const auto h = Postprocess::particle_history_statistics(lagrangian->swarm());
             constexpr unsigned int n = dealii::SymmetricTensor<2, dim>::n_independent_components;
-            static const char *names2[] = {"xx", "yy", "xy"};
-            static const char *names3[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+            const auto components = Core::symmetric_tensor_components(dim);
             for (unsigned int k = 0; k < n; ++k)
-              s.set(std::string("stress_") + (dim == 2 ? names2[k] : names3[k]) + "_mean",
+              s.set("stress_" + components[k] + "_mean",
                     h.mean_stress[h.mean_stress.unrolled_to_component_indices(k)]);
             s.set("stress_II_max", h.max_stress_II);
             s.set("yielding_fraction", h.yielding_fraction);
@@ -160,10 +160,12 @@ namespace strata
       {
         const std::string &dir = parameters.run.output_directory;
         pvd.add(time, 0, fields.write(step, time, dofs, mapping, ghosted_solution, cell_fields,
+                                      scene.material_names,
                                       temperature ? &temperature->dof_handler() : nullptr,
                                       temperature ? &temperature->solution() : nullptr));
         if (lagrangian)
-          pvd.add(time, 1, Output::write_particles(lagrangian->swarm(), dir, step, time, comm));
+          pvd.add(time, 1, Output::write_particles(lagrangian->swarm(), scene.material_names,
+                                                   dir, step, time, comm));
         // The index only after its files are complete; a failed write stops
         // every rank.
         std::string problem;

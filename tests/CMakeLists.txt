@@ -77,7 +77,8 @@ strata_script_test(stokes/solkz_q2_p1disc_np1 LABELS "stokes;fast"
   --refinements 5 6 --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
   --reference ${STRATA_REFERENCE}/solkz-q2-p1disc.csv --reference-tolerance 1e-5)
 strata_script_test(output/vtk_readback_np2 NP 2 LABELS "output;fast"
-  SCRIPT check_output.py ARGS --prm ${STRATA_PRM}/sinking-block.prm)
+  SCRIPT check_output.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --viscoelastic-prm ${STRATA_PRM}/maxwell-buildup.prm)
 
 # Particles as integration points (issue: Lagrangian integration points).
 set(_kz ${STRATA_PRM}/benchmarks/solkz.prm)
@@ -430,7 +431,7 @@ strata_script_test(footprint/viscous LABELS "footprint;fast" SCRIPT footprint.py
   --properties material reference_weight weight)
 strata_script_test(footprint/viscoelastic_plastic LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
-  --properties material reference_weight weight stress_0 stress_1 stress_2 plastic_strain yielding)
+  --properties material reference_weight weight stress_xx stress_yy stress_xy plastic_strain yielding)
 strata_script_test(footprint/thermal LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/crystals.prm --set "Geometry/Global refinement=3"
   --set "Temperature/Initial temperature file=" --set "Temperature/Initial temperature=1 - y"

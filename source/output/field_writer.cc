@@ -58,6 +58,7 @@ namespace strata::Output
                           const dealii::Mapping<dim>                       &mapping,
                           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                           const Stokes::CellMaterialFields                 &cell_fields,
+                          const std::vector<std::string>                   &material_names,
                           const dealii::DoFHandler<dim>                    *temperature_dofs,
                           const dealii::TrilinosWrappers::MPI::Vector      *temperature)
   {
@@ -94,7 +95,12 @@ namespace strata::Output
     flags.time  = time;
     flags.cycle = step;
     data_out.set_flags(flags);
-    return "fields/" + write_vtu_files(data_out, fields, "solution", step, comm);
+    return "fields/" + write_vtu_files(data_out,
+                                       fields,
+                                       "solution",
+                                       step,
+                                       comm,
+                                       string_field_data("material_names", material_names));
   }
 
   template class FieldWriter<2>;

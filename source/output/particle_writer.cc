@@ -9,11 +9,12 @@ namespace strata::Output
 {
   template <int dim>
   std::string
-  write_particles(const Swarm::Swarm<dim> &swarm,
-                  const std::string       &output_directory,
-                  const unsigned int       step,
-                  const double             time,
-                  MPI_Comm                 comm)
+  write_particles(const Swarm::Swarm<dim>        &swarm,
+                  const std::vector<std::string> &material_names,
+                  const std::string              &output_directory,
+                  const unsigned int              step,
+                  const double                    time,
+                  MPI_Comm                        comm)
   {
     dealii::Particles::DataOut<dim> data_out;
     const auto                     &names = swarm.layout().names();
@@ -28,11 +29,26 @@ namespace strata::Output
     data_out.set_flags(flags);
     const std::string fields = output_directory + "/fields";
     std::filesystem::create_directories(fields);
-    return "fields/" + write_vtu_files(data_out, fields, "particles", step, comm);
+    return "fields/" + write_vtu_files(data_out,
+                                       fields,
+                                       "particles",
+                                       step,
+                                       comm,
+                                       string_field_data("material_names", material_names));
   }
 
   template std::string
-  write_particles<2>(const Swarm::Swarm<2> &, const std::string &, unsigned int, double, MPI_Comm);
+  write_particles<2>(const Swarm::Swarm<2> &,
+                     const std::vector<std::string> &,
+                     const std::string &,
+                     unsigned int,
+                     double,
+                     MPI_Comm);
   template std::string
-  write_particles<3>(const Swarm::Swarm<3> &, const std::string &, unsigned int, double, MPI_Comm);
+  write_particles<3>(const Swarm::Swarm<3> &,
+                     const std::vector<std::string> &,
+                     const std::string &,
+                     unsigned int,
+                     double,
+                     MPI_Comm);
 } // namespace strata::Output

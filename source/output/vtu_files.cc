@@ -3,6 +3,8 @@
 #include <deal.II/base/utilities.h>
 #include <exception>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <strata/core/input_error.h>
 #include <strata/output/vtu_files.h>
 #include <vector>
@@ -53,7 +55,39 @@ namespace strata::Output
         if (!p.empty())
           throw Core::RunError(p);
     }
+
+    /** Insert @p field_data into the FieldData of the VTU text @p vtu. */
+    std::string
+    with_field_data(const std::string &vtu, const std::string &field_data)
+    {
+      if (field_data.empty())
+        return vtu;
+      const auto end = vtu.find("</FieldData>");
+      if (end != std::string::npos)
+        return vtu.substr(0, end) + field_data + vtu.substr(end);
+      const std::string grid = "<UnstructuredGrid>";
+      const auto        at   = vtu.find(grid);
+      if (at == std::string::npos)
+        return vtu;
+      const auto after = at + grid.size();
+      return vtu.substr(0, after) + "\n<FieldData>\n" + field_data + "</FieldData>" +
+             vtu.substr(after);
+    }
   } // namespace
+
+  std::string
+  string_field_data(const std::string &name, const std::vector<std::string> &values)
+  {
+    std::string xml = "<Array type=\"String\" Name=\"" + name + "\" NumberOfTuples=\"" +
+                      std::to_string(values.size()) + "\" format=\"ascii\">\n";
+    for (const auto &v : values)
+      {
+        for (const char c : v)
+          xml += std::to_string(static_cast<unsigned int>(static_cast<unsigned char>(c))) + " ";
+        xml += "0\n";
+      }
+    return xml + "</Array>\n";
+  }
 
   template <int patch_dim, int spacedim>
   std::string
@@ -61,7 +95,8 @@ namespace strata::Output
                   const std::string &directory,
                   const std::string &base,
                   const unsigned int step,
-                  MPI_Comm           comm)
+                  MPI_Comm           comm,
+                  const std::string &field_data)
   {
     const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
     const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
@@ -73,8 +108,18 @@ namespace strata::Output
     };
 
     throw_if_any(write_atomically(directory + "/" + piece(rank),
-                                  [&](std::ostream &out)
-                                  { data_out.write_vtu(out); }),
+                                  [&](std::ostream &out) {
+                                    if (field_data.empty())
+                                      {
+                                        data_out.write_vtu(out);
+                                        return;
+                                      }
+                                    std::ostringstream vtu;
+                                    data_out.write_vtu(vtu);
+                                    out << with_field_data(vtu.str(), field_data);
+                                    if (!out)
+                                      throw std::runtime_error("write failed");
+                                  }),
                  comm);
     const std::string record = stem + ".pvtu";
     std::string       problem;
@@ -96,23 +141,27 @@ namespace strata::Output
                   const std::string &,
                   const std::string &,
                   unsigned int,
-                  MPI_Comm);
+                  MPI_Comm,
+                  const std::string &);
   template std::string
   write_vtu_files(const dealii::DataOutInterface<3, 3> &,
                   const std::string &,
                   const std::string &,
                   unsigned int,
-                  MPI_Comm);
+                  MPI_Comm,
+                  const std::string &);
   template std::string
   write_vtu_files(const dealii::DataOutInterface<0, 2> &,
                   const std::string &,
                   const std::string &,
                   unsigned int,
-                  MPI_Comm);
+                  MPI_Comm,
+                  const std::string &);
   template std::string
   write_vtu_files(const dealii::DataOutInterface<0, 3> &,
                   const std::string &,
                   const std::string &,
                   unsigned int,
-                  MPI_Comm);
+                  MPI_Comm,
+                  const std::string &);
 } // namespace strata::Output

@@ -1,3 +1,4 @@
+#include <strata/core/component_names.h>
 #include <strata/postprocess/tracers.h>
 
 #include <deal.II/base/mpi.h>
@@ -197,8 +198,7 @@ namespace strata::Postprocess
     dealii::Utilities::MPI::sum(data, comm, data);
 
     static const char *axes = "xyz";
-    static const char *names2[] = {"xx", "yy", "xy"};
-    static const char *names3[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+    const auto components = Core::symmetric_tensor_components(dim);
     table.set("step", step);
     table.set("time", time);
     for (unsigned int i = 0; i < names.size(); ++i)
@@ -219,7 +219,7 @@ namespace strata::Postprocess
         for (unsigned int k = 0; k < n_stress; ++k)
           {
             tau[tau.unrolled_to_component_indices(k)] = row[1 + k];
-            table.set(n + "_stress_" + (dim == 2 ? names2[k] : names3[k]), row[1 + k]);
+            table.set(n + "_stress_" + components[k], row[1 + k]);
           }
         table.set(n + "_stress_II", std::sqrt(0.5 * (tau * tau)));
         if (plastic.present())

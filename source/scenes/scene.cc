@@ -2,6 +2,7 @@
 #include <strata/rheology/composite_materials.h>
 #include <strata/scenes/scene.h>
 
+#include <strata/core/component_names.h>
 #include <strata/core/named_list.h>
 
 #include <algorithm>
@@ -11,6 +12,16 @@ namespace strata::Scenes
 {
   namespace
   {
+    /** "xx; yy; xy" in 2D, as the 'Initial stress' expressions are given. */
+    std::string
+    join_components(const unsigned int dim)
+    {
+      std::string out;
+      for (const auto &c : Core::symmetric_tensor_components(dim))
+        out += (out.empty() ? "" : "; ") + c;
+      return out;
+    }
+
     /** A benchmark's own definitions must not be overridden silently. */
     void
     refuse_overrides(const std::string     &benchmark,
@@ -35,18 +46,18 @@ namespace strata::Scenes
     }
   } // namespace
 
-  std::vector<std::pair<std::string, unsigned int>>
+  std::vector<Swarm::PropertyField>
   history_fields(const SceneParameters &p, const unsigned int dim)
   {
-    std::vector<std::pair<std::string, unsigned int>> fields;
+    std::vector<Swarm::PropertyField> fields;
     if (p.benchmark.name != "none")
       return fields;
     if (p.materials.any_elastic())
-      fields.emplace_back("stress", dim * (dim + 1) / 2);
+      fields.push_back({"stress", dim * (dim + 1) / 2, Core::symmetric_tensor_components(dim)});
     if (p.materials.any_plastic())
       {
-        fields.emplace_back("plastic_strain", 1);
-        fields.emplace_back("yielding", 1);
+        fields.push_back({"plastic_strain", 1});
+        fields.push_back({"yielding", 1});
       }
     return fields;
   }
@@ -151,7 +162,7 @@ namespace strata::Scenes
                                   "Materials/Initial stress",
                                   "needs " + std::to_string(n) +
                                     " expressions separated by ';' (" +
-                                    (dim == 2 ? "xx; yy; xy" : "xx; yy; zz; xy; xz; yz") + ")");
+                                    join_components(dim) + ")");
         for (const auto &part : parts)
           scene.initial_stress.push_back(make_parsed_function<dim>(
             part, 1, m.constants, reader, "Materials/Initial stress", centre));

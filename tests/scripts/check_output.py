@@ -22,12 +22,59 @@ def check(ok, message):
     failures += not ok
 
 
+def material_names(dataset):
+    """The field data 'material_names' of a VTK dataset, as a list."""
+    array = dataset.GetFieldData().GetAbstractArray("material_names")
+    if array is None:
+        return None
+    return [array.GetValue(i) for i in range(array.GetNumberOfValues())]
+
+
+def check_stress_names(a, tmp):
+    """Particle stress components carry the names of statistics.csv
+    (stress_xx, not stress_0), and their values agree with its means."""
+    import vtk
+    out = os.path.join(tmp, "viscoelastic")
+    strata_run.run(a.strata, a.viscoelastic_prm, a.np, a.mpiexec,
+                   ["Output directory=" + out, "Time/Maximum number of steps=2",
+                    "Time/End time=0", "Output/Write fields=true", "Output/Interval=1"])
+    rows = strata_run.read_statistics(out)
+    datasets = ET.parse(os.path.join(out, "solution.pvd")).getroot().findall(".//DataSet")
+    last = [d.get("file") for d in datasets if d.get("part") == "1"][-1]
+    reader = vtk.vtkXMLPUnstructuredGridReader()
+    reader.SetFileName(os.path.join(out, last))
+    reader.Update()
+    particles = reader.GetOutput()
+    pdata = particles.GetPointData()
+    names = [pdata.GetArrayName(i) for i in range(pdata.GetNumberOfArrays())]
+    check(not any(n.startswith("stress_") and n[7:].isdigit() for n in names),
+          "no numbered stress components in the particle output: %s" % names)
+    scale = max(abs(rows[-1].get("stress_%s_mean" % c) or 0) for c in ["xx", "yy", "xy"])
+    for c in ["xx", "yy", "xy"]:
+        array = pdata.GetArray("stress_" + c)
+        check(array is not None, "particle property stress_%s present" % c)
+        if array is None or "stress_%s_mean" % c not in rows[-1]:
+            check(False, "statistics.csv has stress_%s_mean" % c)
+            continue
+        n = array.GetNumberOfTuples()
+        mean = sum(array.GetValue(i) for i in range(n)) / n
+        expected = rows[-1]["stress_%s_mean" % c]
+        # Uniform pure shear: every particle has the mean stress (VTU: float32).
+        check(abs(mean - expected) <= 1e-5 * scale and scale > 0,
+              "particle stress_%s (mean %.6e) is statistics.csv's stress_%s_mean (%.6e)"
+              % (c, mean, c, expected))
+    check(material_names(particles) == ["rock"],
+          "the particles' field data names the material: %s" % material_names(particles))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--strata", required=True)
     ap.add_argument("--prm", required=True)
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--mpiexec", default="mpiexec")
+    ap.add_argument("--viscoelastic-prm",
+                    help="a scene with stress on the particles: check its component names")
     a = ap.parse_args()
     import vtk  # python3-vtk9; run with /usr/bin/python3
 
@@ -89,6 +136,8 @@ def main():
               "the block hold means)" % (min(density), max(density)))
         speed = data.GetArray("velocity").GetMaxNorm()
         check(speed > 0, "the block moves (max |u| = %.3e)" % speed)
+        check(material_names(grid) == ["fluid", "block"],
+              "the fields' field data names the materials 0, 1: %s" % material_names(grid))
 
         # The particles of the last step.
         particle_file = [d.get("file") for d in datasets if d.get("part") == "1"][-1]
@@ -105,6 +154,8 @@ def main():
             array = pdata.GetArray(name)
             check(array is not None and array.GetNumberOfTuples() == particles.GetNumberOfPoints(),
                   "particle property %s on every particle" % name)
+        check(material_names(particles) == ["fluid", "block"],
+              "the particles' field data names the materials: %s" % material_names(particles))
         weights = pdata.GetArray("weight")
         total = sum(weights.GetValue(i) for i in range(weights.GetNumberOfTuples()))
         check(abs(total - 1.0) < 1e-6,  # VTU stores 32-bit floats
@@ -123,6 +174,9 @@ def main():
         vrms = strata_run.read_statistics(again)[-1]["vrms"]
         check(abs(vrms - rows[-1]["vrms"]) <= 1e-6 * rows[-1]["vrms"],
               "parameters.prm runs again to the same vrms (%.8e vs %.8e)" % (vrms, rows[-1]["vrms"]))
+
+        if a.viscoelastic_prm:
+            check_stress_names(a, tmp)
     print("%d failure(s)" % failures)
     return 1 if failures else 0
 

@@ -18,7 +18,8 @@ namespace strata::Output
    * with a PVTU record into fields/ of the output folder and returns the
    * record's name relative to the output folder. Point data: velocity, pressure,
    * strain_rate_II = sqrt(eps:eps / 2); cell data: viscosity, density,
-   * material, rank; with a temperature field, temperature.
+   * material, rank; with a temperature field, temperature. Field data:
+   * TIME, CYCLE and material_names, the name of each number of 'material'.
    */
   template <int dim>
   class FieldWriter
@@ -34,6 +35,7 @@ namespace strata::Output
           const dealii::Mapping<dim>                       &mapping,
           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
           const Stokes::CellMaterialFields                 &cell_fields,
+          const std::vector<std::string>                   &material_names,
           const dealii::DoFHandler<dim>                    *temperature_dofs = nullptr,
           const dealii::TrilinosWrappers::MPI::Vector      *temperature      = nullptr);
 

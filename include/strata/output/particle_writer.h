@@ -5,20 +5,24 @@
 #include <mpi.h>
 
 #include <string>
+#include <vector>
 
 namespace strata::Output
 {
   /**
    * Writes the particles of an output step (positions and every property:
    * material, reference and current integration weight, and the history the
-   * scene carries) as VTU pieces with a PVTU record into fields/, and
-   * returns the record's name relative to the output folder.
+   * scene carries, tensors by component: stress_xx, stress_yy, stress_xy,
+   * ...) as VTU pieces with a PVTU record into fields/, and returns the
+   * record's name relative to the output folder. The field data
+   * material_names names each number of 'material'.
    */
   template <int dim>
   std::string
-  write_particles(const Swarm::Swarm<dim> &swarm,
-                  const std::string       &output_directory,
-                  unsigned int             step,
-                  double                   time,
-                  MPI_Comm                 comm);
+  write_particles(const Swarm::Swarm<dim>        &swarm,
+                  const std::vector<std::string> &material_names,
+                  const std::string              &output_directory,
+                  unsigned int                    step,
+                  double                          time,
+                  MPI_Comm                        comm);
 } // namespace strata::Output

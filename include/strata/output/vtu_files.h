@@ -3,6 +3,7 @@
 #include <deal.II/base/data_out_base.h>
 #include <mpi.h>
 #include <string>
+#include <vector>
 
 namespace strata::Output
 {
@@ -14,6 +15,8 @@ namespace strata::Output
    * checked and renamed, and the record only after all pieces are in place.
    * A failed write (full disk) throws Core::RunError naming the file, on
    * every rank. Returns the record's file name (without the directory).
+   * @p field_data (XML arrays, see string_field_data()) is added to the
+   * FieldData of every piece, next to deal.II's TIME and CYCLE.
    */
   template <int patch_dim, int spacedim>
   std::string
@@ -21,5 +24,15 @@ namespace strata::Output
                   const std::string &directory,
                   const std::string &base,
                   unsigned int       step,
-                  MPI_Comm           comm);
+                  MPI_Comm           comm,
+                  const std::string &field_data = "");
+
+  /**
+   * A VTK XML field-data array of strings called @p name (ASCII, each string
+   * written as its character codes and a terminating 0, as VTK writes a
+   * vtkStringArray), e.g. the material names, so that ParaView shows which
+   * number of the 'material' field is which material.
+   */
+  std::string
+  string_field_data(const std::string &name, const std::vector<std::string> &values);
 } // namespace strata::Output

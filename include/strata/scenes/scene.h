@@ -67,10 +67,11 @@ namespace strata::Scenes
 
   /**
    * The history fields the scene's physics needs on each particle (name,
-   * number of values): the stress of elastic materials, the plastic strain
-   * and yield flag of plastic ones.
+   * number of values, component names): the stress of elastic materials
+   * (components xx, yy, xy, ...), the plastic strain and yield flag of
+   * plastic ones.
    */
-  std::vector<std::pair<std::string, unsigned int>>
+  std::vector<Swarm::PropertyField>
   history_fields(const SceneParameters &parameters, unsigned int dim);
 
   /** The composite material law of @p materials, with its history in

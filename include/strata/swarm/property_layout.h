@@ -38,9 +38,15 @@ namespace strata::Swarm
     /** Deformation gradient F since the particle was created (splitting). */
     Slot deformation;
 
-    /** Append a slot of @p size numbers called @p name. */
+    /**
+     * Append a slot of @p size numbers called @p name; its properties are
+     * named "name" (size 1), "name_c" for the given @p components (e.g.
+     * stress_xx, stress_yy, stress_xy), or "name_i" otherwise.
+     */
     Slot
-    add(const std::string &name, unsigned int size);
+    add(const std::string              &name,
+        unsigned int                    size,
+        const std::vector<std::string> &components = {});
 
     unsigned int
     n_properties() const
@@ -52,7 +58,7 @@ namespace strata::Swarm
     Slot
     find(const std::string &name) const;
 
-    /** Name of every property ("name" or "name_i"), for output. */
+    /** Name of every property ("name", "name_xy" or "name_i"), for output. */
     const std::vector<std::string> &
     names() const
     {
@@ -65,13 +71,22 @@ namespace strata::Swarm
     std::vector<std::pair<std::string, Slot>>   slots;
   };
 
+  /** A field the physics carries on each particle. */
+  struct PropertyField
+  {
+    std::string              name;
+    unsigned int             size = 1;
+    /** Names of the components (empty: numbered). */
+    std::vector<std::string> components = {};
+  };
+
   /**
    * The layout a scene needs in dimension @p dim: the swarm's own slots,
-   * then @p history (name and size of each field the physics carries, e.g.
-   * the stress of viscoelastic materials).
+   * then @p history (each field the physics carries, e.g. the stress of
+   * viscoelastic materials).
    */
   PropertyLayout
-  make_property_layout(const SwarmParameters                              &parameters,
-                       unsigned int                                        dim,
-                       const std::vector<std::pair<std::string, unsigned int>> &history = {});
+  make_property_layout(const SwarmParameters            &parameters,
+                       unsigned int                      dim,
+                       const std::vector<PropertyField> &history = {});
 } // namespace strata::Swarm
