@@ -91,7 +91,7 @@ namespace strata::Scenes
         const unsigned int id  = boundary_id(face, dim);
         if (id == dealii::numbers::invalid_unsigned_int)
           {
-            for (const std::string key : {path, path + " velocity", path + " velocity region"})
+            for (const std::string &key : {path, path + " velocity", path + " velocity region"})
               if (reader.is_changed(key))
                 Core::throw_input_error(reader,
                                       key,

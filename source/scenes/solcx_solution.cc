@@ -19,7 +19,7 @@ namespace strata::Scenes
       const double pn = std::pow(pi, n), mn = std::pow(-pi, n);
       const double pn1 = n > 0 ? std::pow(pi, n - 1.) : 0.;
       const double mn1 = n > 0 ? std::pow(-pi, n - 1.) : 0.;
-      return {pn * ep, (n * pn1 + pn * s) * ep, mn * em, (n * mn1 + mn * s) * em};
+      return {{pn * ep, (n * pn1 + pn * s) * ep, mn * em, (n * mn1 + mn * s) * em}};
     }
 
     /** n-th derivative of the particular part sin(pi x) / (4 pi^3 eta). */
@@ -108,7 +108,7 @@ namespace strata::Scenes
   std::array<double, 2>
   SolCxSolution::velocity(const double x, const double z) const
   {
-    return {pi * Psi(x, 0) * std::cos(pi * z), -Psi(x, 1) * std::sin(pi * z)};
+    return {{pi * Psi(x, 0) * std::cos(pi * z), -Psi(x, 1) * std::sin(pi * z)}};
   }
 
   double

@@ -39,7 +39,7 @@ namespace strata::Scenes
     // Phi(0) = Phi''(0) = Phi(1) = Phi''(1) = 0.
     std::vector<std::vector<double>> M;
     std::vector<double>              rhs;
-    c = {0, 0, 0, 0};
+    c.fill(0.);
     for (const double z : {0., 1.})
       for (const unsigned int d : {0u, 2u})
         {
@@ -66,7 +66,7 @@ namespace strata::Scenes
   std::array<double, 2>
   SolKzSolution::velocity(const double x, const double z) const
   {
-    return {Phi(z, 1) * std::sin(k * x), -k * Phi(z, 0) * std::cos(k * x)};
+    return {{Phi(z, 1) * std::sin(k * x), -k * Phi(z, 0) * std::cos(k * x)}};
   }
 
   double

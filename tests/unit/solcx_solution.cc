@@ -14,7 +14,7 @@ using namespace strata::test;
 int
 main()
 {
-  for (const auto [jump, xj] : {std::pair{1e2, 0.5}, std::pair{1e6, 0.5}, std::pair{1e6, 1. / 3}})
+  for (const auto &[jump, xj] : {std::pair{1e2, 0.5}, std::pair{1e6, 0.5}, std::pair{1e6, 1. / 3}})
     {
       const SolCxSolution s(1., jump, xj);
       const std::string   tag = " (jump " + std::to_string(jump) + " at " + std::to_string(xj) + ")";
