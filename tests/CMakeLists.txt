@@ -232,7 +232,7 @@ add_test(NAME folding/thick_plate_theory
 set_tests_properties(folding/thick_plate_theory PROPERTIES LABELS "folding;fast")
 strata_script_test(folding/growth_rate_r100_np2 NP 2 LABELS "folding;fast"
   SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 100)
-strata_script_test(folding/growth_rate_r1000 LABELS "folding"
+strata_script_test(folding/growth_rate_r1000 LABELS "folding;validation"
   SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 1000)
 # The folding scene on 2 ranks for its first 5 steps (refinement regions,
 # random particles, a moving right side and top, plasticity): every cell
@@ -466,3 +466,13 @@ strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)
 strata_script_test(restart/errors_np2 NP 2 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode errors)
+
+# The test suite itself (issue 14): every test is labelled 'fast' (the
+# default suite) or 'validation' (long runs), so that no long run slips
+# into the default suite unlabelled; and contrib/setup.sh refuses a build
+# folder configured for another checkout.
+add_test(NAME tools/labels_fast_or_validation
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_labels.py --build ${CMAKE_BINARY_DIR}
+          --ctest ${CMAKE_CTEST_COMMAND})
+set_tests_properties(tools/labels_fast_or_validation PROPERTIES LABELS "tools;fast")
+strata_script_test(input/setup_foreign_build_dir LABELS "input;fast" SCRIPT setup_build_dir.py)
