@@ -489,13 +489,6 @@ namespace strata::Core
     return d == defaults.end() || trim(values.at(path)) != d->second;
   }
 
-  bool
-  PrmReader::is_override(const std::string &path) const
-  {
-    const auto it = origins.find(path);
-    return it != origins.end() && it->second.line == 0;
-  }
-
   unsigned int
   PrmReader::n_set_in_files() const
   {

@@ -125,23 +125,22 @@ namespace strata::Swarm
         std::string list;
         for (const auto &path : unused)
           list += (list.empty() ? "'" : ", '") + path + "'";
-        // 'Particles per cell = 0' on the command line switches the
-        // particles of a scene off on purpose (a Gauss-point run for
-        // comparison): say what it leaves unused. In the files it is a
-        // mistake: the options would silently do nothing.
-        if (reader.is_override("Particles/Particles per cell"))
+        // 'Particles per cell = 0' written out (in a file, a resolved
+        // parameters.prm or with --set) switches the particles off on
+        // purpose, e.g. for a Gauss-point run to compare with: say what it
+        // leaves unused. Left out, the options would silently do nothing.
+        if (reader.is_set("Particles/Particles per cell"))
           reader.warn("Particles/Particles per cell",
-                      "is 0: no particles, so " + list + " (set in the file) " +
+                      "is 0: no particles, so " + list + " " +
                         (unused.size() == 1 ? "has" : "have") + " no effect");
         else
           Core::throw_input_error(reader,
                                   unused.front(),
-                                  "acts on particles, but 'Particles/Particles per cell' is " +
-                                    std::string(reader.is_set("Particles/Particles per cell") ?
-                                                  "0" :
-                                                  "0 (the default)") +
-                                    ": there are none, and " + list +
-                                    " would have no effect; set 'Particles per cell' (e.g. 16) or remove " +
+                                  "acts on particles, but 'Particles/Particles per cell' is not "
+                                  "set (0: no particles), so " +
+                                    list +
+                                    " would have no effect; set 'Particles per cell' (e.g. 16) "
+                                    "or remove " +
                                     (unused.size() == 1 ? "it" : "them"));
         return;
       }

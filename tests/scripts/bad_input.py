@@ -131,13 +131,13 @@ CASES = [
      "include scenes\n", [], ["bad.prm:1:", "cannot include '", "scenes': it is a directory, not a parameter file"]),
     ("particle option without particles",
      "subsection Particles\n  set Weights = linear\nend\n", [],
-     ["bad.prm:2:", "'Particles/Weights'", "'Particles/Particles per cell' is 0 (the default)",
+     ["bad.prm:2:", "'Particles/Weights'", "'Particles/Particles per cell' is not set",
       "set 'Particles per cell'"]),
-    ("particle options with particles per cell 0",
-     "subsection Particles\n  set Particles per cell = 0\n  set Split stretch = 2\n"
+    ("particle options without particles",
+     "subsection Particles\n  set Split stretch = 2\n"
      "  set Minimum particles per cell = 4\n  set Initial layout = random\nend\n", [],
-     ["'Particles/Initial layout'", "'Particles/Minimum particles per cell'",
-      "'Particles/Split stretch'", "'Particles/Particles per cell' is 0:"]),
+     ["bad.prm:4:", "'Particles/Initial layout'", "'Particles/Minimum particles per cell'",
+      "'Particles/Split stretch'", "remove them"]),
     ("constant named like a coordinate",
      LAYOUT + "  set Constants = x = 1\nend\n", [],
      ["bad.prm:4:", "'Materials/Constants'", "'x' is a reserved name", "T, pi, _pi", "sin"]),
@@ -181,6 +181,11 @@ WARNING_CASES = [
      ["--set", "Particles/Particles per cell=0"],
      ["--set 'Particles/Particles per cell'", "is 0: no particles", "'Particles/Weights'",
       "has no effect"]),
+    ("particle options with particles per cell 0 written out",
+     "subsection Particles\n  set Particles per cell = 0\n  set Split stretch = 2\n"
+     "  set Initial layout = random\nend\n", [],
+     ["bad.prm:2: 'Particles/Particles per cell'", "is 0: no particles",
+      "'Particles/Initial layout', 'Particles/Split stretch' have no effect"]),
 ]
 
 FORBIDDEN = ["Stacktrace", "stacktrace", "terminate called", "MPI_ABORT", "Aborted",

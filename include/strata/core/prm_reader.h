@@ -48,10 +48,6 @@ namespace strata::Core
     bool
     is_set(const std::string &path) const;
 
-    /** Whether the value of @p path in force comes from --set. */
-    bool
-    is_override(const std::string &path) const;
-
     /** How many parameters the files (not --set) set. */
     unsigned int
     n_set_in_files() const;
