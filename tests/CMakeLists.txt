@@ -77,7 +77,8 @@ strata_script_test(stokes/solkz_q2_p1disc_np1 LABELS "stokes;fast"
   --refinements 5 6 --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
   --reference ${STRATA_REFERENCE}/solkz-q2-p1disc.csv --reference-tolerance 1e-5)
 strata_script_test(output/vtk_readback_np2 NP 2 LABELS "output;fast"
-  SCRIPT check_output.py ARGS --prm ${STRATA_PRM}/sinking-block.prm)
+  SCRIPT check_output.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --viscoelastic-prm ${STRATA_PRM}/maxwell-buildup.prm)
 
 # Particles as integration points (issue: Lagrangian integration points).
 set(_kz ${STRATA_PRM}/benchmarks/solkz.prm)
@@ -295,7 +296,7 @@ add_test(NAME folding/thick_plate_theory
 set_tests_properties(folding/thick_plate_theory PROPERTIES LABELS "folding;fast")
 strata_script_test(folding/growth_rate_r100_np2 NP 2 LABELS "folding;fast"
   SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 100)
-strata_script_test(folding/growth_rate_r1000 LABELS "folding"
+strata_script_test(folding/growth_rate_r1000 LABELS "folding;validation"
   SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 1000)
 # The folding scene on 2 ranks for its first 5 steps (refinement regions,
 # random particles, a moving right side and top, plasticity): every cell
@@ -494,7 +495,7 @@ strata_script_test(footprint/viscous LABELS "footprint;fast" SCRIPT footprint.py
   --properties material reference_weight weight)
 strata_script_test(footprint/viscoelastic_plastic LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
-  --properties material reference_weight weight stress_0 stress_1 stress_2 plastic_strain yielding)
+  --properties material reference_weight weight stress_xx stress_yy stress_xy plastic_strain yielding)
 strata_script_test(footprint/thermal LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/crystals.prm --set "Geometry/Global refinement=3"
   --set "Temperature/Initial temperature file=" --set "Temperature/Initial temperature=1 - y"
@@ -529,3 +530,13 @@ strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)
 strata_script_test(restart/errors_np2 NP 2 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode errors)
+
+# The test suite itself (issue 14): every test is labelled 'fast' (the
+# default suite) or 'validation' (long runs), so that no long run slips
+# into the default suite unlabelled; and contrib/setup.sh refuses a build
+# folder configured for another checkout.
+add_test(NAME tools/labels_fast_or_validation
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_labels.py --build ${CMAKE_BINARY_DIR}
+          --ctest ${CMAKE_CTEST_COMMAND})
+set_tests_properties(tools/labels_fast_or_validation PROPERTIES LABELS "tools;fast")
+strata_script_test(input/setup_foreign_build_dir LABELS "input;fast" SCRIPT setup_build_dir.py)

@@ -2,6 +2,7 @@
 #include <strata/rheology/composite_materials.h>
 #include <strata/scenes/scene.h>
 
+#include <strata/core/component_names.h>
 #include <strata/core/named_list.h>
 
 #include <algorithm>
@@ -11,6 +12,16 @@ namespace strata::Scenes
 {
   namespace
   {
+    /** "xx; yy; xy" in 2D, as the 'Initial stress' expressions are given. */
+    std::string
+    join_components(const unsigned int dim)
+    {
+      std::string out;
+      for (const auto &c : Core::symmetric_tensor_components(dim))
+        out += (out.empty() ? "" : "; ") + c;
+      return out;
+    }
+
     /** A benchmark's own definitions must not be overridden silently. */
     void
     refuse_overrides(const std::string     &benchmark,
@@ -35,18 +46,18 @@ namespace strata::Scenes
     }
   } // namespace
 
-  std::vector<std::pair<std::string, unsigned int>>
+  std::vector<Swarm::PropertyField>
   history_fields(const SceneParameters &p, const unsigned int dim)
   {
-    std::vector<std::pair<std::string, unsigned int>> fields;
+    std::vector<Swarm::PropertyField> fields;
     if (p.benchmark.name != "none")
       return fields;
     if (p.materials.any_elastic())
-      fields.emplace_back("stress", dim * (dim + 1) / 2);
+      fields.push_back({"stress", dim * (dim + 1) / 2, Core::symmetric_tensor_components(dim)});
     if (p.materials.any_plastic())
       {
-        fields.emplace_back("plastic_strain", 1);
-        fields.emplace_back("yielding", 1);
+        fields.push_back({"plastic_strain", 1});
+        fields.push_back({"yielding", 1});
       }
     return fields;
   }
@@ -84,14 +95,21 @@ namespace strata::Scenes
             scene.refinement_conditions.push_back(make_parsed_function<dim>(
               condition, 1, p.materials.constants, reader, "Geometry/Refinement regions",
               centre));
+            check_finite_over_box(*scene.refinement_conditions.back(),
+                                  std::to_string(levels) + ":" + condition,
+                                  lower,
+                                  upper,
+                                  reader,
+                                  "Geometry/Refinement regions");
             regions.emplace_back(levels, scene.refinement_conditions.back().get());
           }
         // The parsers live on the heap, owned by the scene.
         scene.refinement_levels = [regions](const dealii::Point<dim> &x) {
           unsigned int levels = 0;
           for (const auto &[n, condition] : regions)
-            if (n > levels && condition->value(x) != 0.)
-              levels = n;
+            if (n > levels)
+              if (const double v = condition->value(x); v != 0. && !std::isnan(v))
+                levels = n;
           return levels;
         };
       }
@@ -144,7 +162,7 @@ namespace strata::Scenes
                                   "Materials/Initial stress",
                                   "needs " + std::to_string(n) +
                                     " expressions separated by ';' (" +
-                                    (dim == 2 ? "xx; yy; xy" : "xx; yy; zz; xy; xz; yz") + ")");
+                                    join_components(dim) + ")");
         for (const auto &part : parts)
           scene.initial_stress.push_back(make_parsed_function<dim>(
             part, 1, m.constants, reader, "Materials/Initial stress", centre));
@@ -164,7 +182,7 @@ namespace strata::Scenes
             props[first + k] = functions[k]->value(x);
         };
       }
-    scene.layout = std::make_unique<MaterialLayout<dim>>(m, reader, centre);
+    scene.layout = std::make_unique<MaterialLayout<dim>>(m, reader, lower, upper);
     const MaterialLayout<dim> *layout = scene.layout.get();
     scene.material_at = [layout](const dealii::Point<dim> &x) {
       return layout->material_at(x);
@@ -190,13 +208,14 @@ namespace strata::Scenes
             "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity",
             centre);
         if (!p.boundary.region[id].empty())
-          scene.boundary.region[id] = make_parsed_function<dim>(
-            p.boundary.region[id],
-            1,
-            m.constants,
-            reader,
-            "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity region",
-            centre);
+          {
+            const std::string path =
+              "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity region";
+            scene.boundary.region[id] = make_parsed_function<dim>(
+              p.boundary.region[id], 1, m.constants, reader, path, centre);
+            check_finite_over_box(
+              *scene.boundary.region[id], p.boundary.region[id], lower, upper, reader, path);
+          }
       }
     return scene;
   }

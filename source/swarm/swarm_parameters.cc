@@ -114,7 +114,36 @@ namespace strata::Swarm
               element == FE::StokesElement::q1_p0 ? WeightScheme::bilinear :
                                                     WeightScheme::bicubic;
     if (!enabled())
-      return;
+      {
+        // Every other parameter of the subsection acts on particles only.
+        std::vector<std::string> unused;
+        for (const auto &path : reader.set_paths_under("Particles/"))
+          if (path != "Particles/Particles per cell")
+            unused.push_back(path);
+        if (unused.empty())
+          return;
+        std::string list;
+        for (const auto &path : unused)
+          list += (list.empty() ? "'" : ", '") + path + "'";
+        // 'Particles per cell = 0' written out (in a file, a resolved
+        // parameters.prm or with --set) switches the particles off on
+        // purpose, e.g. for a Gauss-point run to compare with: say what it
+        // leaves unused. Left out, the options would silently do nothing.
+        if (reader.is_set("Particles/Particles per cell"))
+          reader.warn("Particles/Particles per cell",
+                      "is 0: no particles, so " + list + " " +
+                        (unused.size() == 1 ? "has" : "have") + " no effect");
+        else
+          Core::throw_input_error(reader,
+                                  unused.front(),
+                                  "acts on particles, but 'Particles/Particles per cell' is not "
+                                  "set (0: no particles), so " +
+                                    list +
+                                    " would have no effect; set 'Particles per cell' (e.g. 16) "
+                                    "or remove " +
+                                    (unused.size() == 1 ? "it" : "them"));
+        return;
+      }
 
     if (layout == InitialLayout::regular)
       {
