@@ -19,7 +19,7 @@ namespace strata::Energy
 
   /**
    * Subsection "Temperature": whether the scene has a temperature field and
-   * how it is defined and discretised (method.md section 7). Without
+   * how it is defined and discretised (doc/method.md section 7). Without
    * 'Model temperature' nothing of this exists in a run.
    */
   struct TemperatureParameters

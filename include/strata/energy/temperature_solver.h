@@ -44,7 +44,7 @@ namespace strata::Energy
   };
 
   /**
-   * The temperature field of a scene (method.md section 7): continuous
+   * The temperature field of a scene (doc/method.md section 7): continuous
    * FE_Q(k) on the Stokes mesh, advected with the Stokes velocity and
    * diffused, dT/dt + u . grad T = kappa laplace T + H, by the theta scheme
    * with SUPG stabilisation, solved by GMRES with algebraic multigrid.

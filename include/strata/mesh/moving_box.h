@@ -13,8 +13,8 @@ namespace strata::Mesh
   /**
    * The box whose faces move with a prescribed normal velocity (extension,
    * shortening): the mesh follows by scaling in the moving directions
-   * (method.md section 4, as in the paper), so that it stays a box of box
-   * cells. The corners advance with the midpoint rule in time, the same
+   * (doc/method.md section 4, as in the paper), so that it stays a box of
+   * box cells. The corners advance with the midpoint rule in time, the same
    * order as the particles' RK2.
    *
    * Every vertex moves, those of the coarse cells included (they are

@@ -22,7 +22,8 @@ namespace strata::Rheology
   /**
    * The materials of a prm scene, each composed of a viscous law (constant,
    * temperature dependent, power law), optionally Maxwell elasticity and
-   * plasticity, and optionally a bulk viscosity (method.md sections 5, 6):
+   * plasticity, and optionally a bulk viscosity (doc/method.md sections 1,
+   * 5 and 6):
    *   eta_v   = eta0 exp(-b T) (eps_II / eps_ref)^(1/n - 1),
    *   eta_eff, S from the Maxwell update over dte (elastic materials),
    *   eta', S' from the yield return (plastic materials),

@@ -5,7 +5,8 @@
 namespace strata::Rheology
 {
   /**
-   * Yield parameters of one material (method.md section 6; doc/rheology.md).
+   * Yield parameters of one material (doc/method.md section 6;
+   * doc/rheology.md).
    * Drucker-Prager in its plane-strain form, tau_y = C cos(phi) + p sin(phi),
    * which is von Mises (tau_y = C) for phi = 0; the cohesion C softens
    * linearly with the accumulated plastic strain; with a tension cut-off T

@@ -9,7 +9,7 @@ namespace strata::Rheology
 {
   /**
    * How the Maxwell stress is advanced over an elastic time step dte
-   * (method.md section 5; doc/rheology.md).
+   * (doc/method.md section 5; doc/rheology.md).
    *
    * With the relaxation time alpha = eta / mu, both schemes write the new
    * deviatoric stress as
@@ -25,10 +25,13 @@ namespace strata::Rheology
      * S = eta_eff / (mu dte) tau + eta_eff / mu (W tau - tau W).
      * First order in dte. */
     paper,
-    /** The exact solution of the Maxwell equation over dte for a constant
-     * strain rate: eta_eff = eta (1 - e^{-dte/alpha}),
+    /** The Maxwell equation integrated over dte with the rotation and the
+     * driving strain rate taken separately:
+     * eta_eff = eta (1 - e^{-dte/alpha}),
      * S = e^{-dte/alpha} R tau R^T with the rotation R = exp(dte W).
-     * Exact for constant D and W, second order otherwise. */
+     * Exact for constant D and W that commute (D = 0: relaxation, rigid
+     * rotation; W = 0: pure shear); otherwise, as in simple shear, first
+     * order in dte (doc/method.md section 5.1). */
     exponential
   };
 

@@ -12,11 +12,11 @@
 namespace strata::Swarm
 {
   /**
-   * Moves the particles with the finite element velocity (method.md
-   * section 4, eq. 2): forward Euler, the RK2 midpoint rule or classical
-   * RK4. The velocity of every stage is evaluated where the stage point
-   * lies: in the particle's cell, or in the neighbouring cell (owned or
-   * ghost) that contains the stage point, found by walking across faces.
+   * Moves the particles with the finite element velocity (doc/method.md
+   * section 4; the paper's eq. 2): forward Euler, the RK2 midpoint rule or
+   * classical RK4. The velocity of every stage is evaluated where the stage
+   * point lies: in the particle's cell, or in the neighbouring cell (owned
+   * or ghost) that contains the stage point, found by walking across faces.
    * The particles themselves move once, at the end of the step; the caller
    * then sorts them into their new cells and ranks (after moving the mesh,
    * if its faces move).

@@ -15,10 +15,10 @@
 namespace strata::Swarm
 {
   /**
-   * Integration points from particles (method.md section 3, eq. 13 and
-   * 18): in each cell, the particles of the cell with weights from the
-   * chosen scheme, or (scheme `gauss`) Gauss points carrying the material of
-   * the nearest particle of the cell.
+   * Integration points from particles (doc/method.md section 3; the
+   * paper's eq. 13 and 18): in each cell, the particles of the cell with
+   * weights from the chosen scheme, or (scheme `gauss`) Gauss points
+   * carrying the material of the nearest particle of the cell.
    *
    * A cell without particles should not occur (population control fills
    * cells); if one does, it is integrated with Gauss points and the initial

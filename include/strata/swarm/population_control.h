@@ -34,7 +34,7 @@ namespace strata::Swarm
   };
 
   /**
-   * Keeps every cell populated after the particles moved (method.md
+   * Keeps every cell populated after the particles moved (doc/method.md
    * section 4):
    * - split particles whose local volume is stretched beyond the threshold
    *   into two, at the centres of the halves of the stretched volume, with

@@ -9,7 +9,7 @@
 namespace strata::Swarm
 {
   /**
-   * How the weights of the particles of a cell are chosen (method.md
+   * How the weights of the particles of a cell are chosen (doc/method.md
    * section 3; doc/particles.md).
    */
   enum class WeightScheme
