@@ -529,3 +529,15 @@ strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)
 strata_script_test(restart/errors_np2 NP 2 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode errors)
+
+# Comments and documents cite only what is inside the repository: the method
+# as "doc/method.md section N" (with sections the page has), no folder of
+# notes beside the repository and no absolute path of one machine
+# (tests/scripts/check_citations.py; issue 21). The second test runs the
+# checker on a small tree of good and bad examples.
+add_test(NAME docs/citations_inside_repository
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_citations.py --root ${CMAKE_SOURCE_DIR})
+add_test(NAME docs/citations_checker_self_test
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_citations.py --self-test)
+set_tests_properties(docs/citations_inside_repository docs/citations_checker_self_test
+  PROPERTIES LABELS "docs;fast")
