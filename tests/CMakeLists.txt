@@ -540,3 +540,15 @@ add_test(NAME tools/labels_fast_or_validation
           --ctest ${CMAKE_CTEST_COMMAND})
 set_tests_properties(tools/labels_fast_or_validation PROPERTIES LABELS "tools;fast")
 strata_script_test(input/setup_foreign_build_dir LABELS "input;fast" SCRIPT setup_build_dir.py)
+
+# Comments and documents cite only what is inside the repository: the method
+# as "doc/method.md section N" (with sections the page has), no folder of
+# notes beside the repository and no absolute path of one machine
+# (tests/scripts/check_citations.py; issue 21). The second test runs the
+# checker on a small tree of good and bad examples.
+add_test(NAME docs/citations_inside_repository
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_citations.py --root ${CMAKE_SOURCE_DIR})
+add_test(NAME docs/citations_checker_self_test
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_citations.py --self-test)
+set_tests_properties(docs/citations_inside_repository docs/citations_checker_self_test
+  PROPERTIES LABELS "docs;fast")
