@@ -11,6 +11,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -146,6 +147,21 @@ main(int argc, char **argv)
     {
       if (root)
         std::cerr << "strata: the run stopped: " << e.what() << std::endl;
+      return 3;
+    }
+  catch (const std::filesystem::filesystem_error &e)
+    {
+      // Strata's own writes report their failures collectively as
+      // RunErrors; this is what a library call or an unforeseen path
+      // raised on this rank.
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+      std::cerr << "strata: the run stopped: a file operation failed"
+                << (n_ranks > 1 ? " on rank " +
+                                    std::to_string(dealii::Utilities::MPI::this_mpi_process(comm)) :
+                                  std::string())
+                << ": " << e.what() << std::endl;
+      if (n_ranks > 1)
+        MPI_Abort(comm, 3);
       return 3;
     }
   catch (const std::exception &e)

@@ -9,8 +9,6 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -18,35 +16,6 @@ namespace strata
 {
   namespace
   {
-    /**
-     * Create the output folder on rank 0 and check that it is writable;
-     * every rank throws the same InputError if not.
-     */
-    void
-    prepare_output_directory(const std::string     &directory,
-                             const Core::PrmReader &reader,
-                             MPI_Comm               comm)
-    {
-      std::string problem;
-      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-        {
-          std::error_code error;
-          std::filesystem::create_directories(directory, error);
-          const std::string probe = directory + "/.strata-write-test";
-          std::ofstream     out(probe);
-          out << "ok" << std::endl;
-          if (error || !out)
-            problem = "cannot create or write to the output directory '" +
-                      directory + "'" +
-                      (error ? " (" + error.message() + ")" : std::string());
-          out.close();
-          std::filesystem::remove(probe, error);
-        }
-      problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
-      if (!problem.empty())
-        Core::throw_input_error(reader, "Output directory", problem);
-    }
-
     /**
      * The outward velocity of each face with a prescribed normal velocity
      * (such faces move, and the mesh follows), checked to be uniform over
@@ -104,6 +73,7 @@ namespace strata
                             MPI_Comm                        comm,
                             const bool                      resume)
     : parameters(parameters)
+    , reader(reader)
     , resolved(resolved)
     , comm(comm)
     , resume_requested(resume)
@@ -125,7 +95,8 @@ namespace strata
                   parameters.checkpoint.n_slots,
                   comm)
   {
-    prepare_output_directory(parameters.run.output_directory, reader, comm);
+    // Nothing is written here: a fresh run writes from run() on, after
+    // prepare_output(); a resumed run once its checkpoint is accepted.
     if (!parameters.postprocess.reference_nodal_velocity.empty())
       reference_velocity = std::make_unique<Postprocess::ReferenceVelocity<dim>>(
         parameters.postprocess.reference_nodal_velocity,
@@ -167,22 +138,6 @@ namespace strata
         tracers = std::make_unique<Postprocess::Tracers<dim>>(
           pp.tracer_names, points, parameters.run.output_directory + "/tracers.csv", comm);
       }
-    std::string problem;
-    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      {
-        const std::string name = parameters.run.output_directory + "/parameters.prm";
-        std::ofstream     out(name);
-        out << "# The fully resolved parameters of this run: every parameter,\n"
-               "# with its default where the run changed it. Running strata on\n"
-               "# this file repeats the run.\n\n";
-        Core::print_documented_parameters(resolved, out);
-        out.close();
-        if (!out)
-          problem = "cannot write " + name + " (disk full?)";
-      }
-    problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
-    if (!problem.empty())
-      throw Core::RunError(problem);
   }
 
   template <int dim>
@@ -564,7 +519,10 @@ namespace strata
     if (resume_requested)
       resume(step, time, dt);
     else
-      setup();
+      {
+        prepare_output(false);
+        setup();
+      }
     setup_seconds = wall_clock.wall_time();
     const auto &checkpoint = parameters.checkpoint;
     if (checkpoint.on_signal)

@@ -315,6 +315,9 @@ namespace strata
     const unsigned int saved_ranks = r.number("ranks");
     const bool         same_ranks  = saved_ranks == n_ranks;
 
+    // Accepted: only now is anything written into the output directory.
+    prepare_output(true);
+
     step               = r.number("step");
     time               = r.number("time");
     dt                 = r.number("dt");
@@ -402,8 +405,23 @@ namespace strata
     // The series continue; rows and entries after the checkpoint are dropped.
     statistics.load(read_file(slot + "/statistics.csv"));
     pvd.load(read_file(slot + "/pvd.txt"));
-    if (rank == 0 && parameters.output.write_fields)
-      pvd.write();
+    if (parameters.output.write_fields)
+      {
+        std::string problem;
+        if (rank == 0)
+          try
+            {
+              pvd.write();
+            }
+          catch (const Core::RunError &e)
+            {
+              problem = e.what();
+            }
+        // Every rank stops alike, not only the one that writes.
+        problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+        if (!problem.empty())
+          throw Core::RunError(problem);
+      }
     if (tracers)
       tracers->load(read_file(slot + "/tracers.txt"));
 

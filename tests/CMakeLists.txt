@@ -465,3 +465,23 @@ strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)
 strata_script_test(restart/errors_np2 NP 2 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode errors)
+
+# Right answers or a clear stop (issue 14): output paths, checkpoints that
+# belong to a run.
+# Every path a run writes is checked before the first solve (a file where
+# fields/ or checkpoints/ should be, a folder where statistics.csv should
+# be: exit 2 naming 'Output directory' and the path, nothing changed); a
+# folder replaced by a file during the run stops it with one message
+# (exit 3; before: 'internal error ... filesystem error', once per rank).
+foreach(_np 1 2)
+  strata_script_test(output/paths_np${_np} NP ${_np} LABELS "output;input;fast"
+    SCRIPT output_paths.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+    --set "Geometry/Global refinement=4" --set "Time/End time=0"
+    --set "Time/Maximum number of steps=200")
+endforeach()
+# Checkpoints belong to one run: a new run next to another run's
+# checkpoints is refused and changes nothing (before: it ran, pruned by
+# counting the old slots and mixed its output with theirs); a resume from
+# an older slot whose newer slots are damaged keeps its new checkpoint.
+strata_script_test(restart/ownership_np1 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --mode ownership)

@@ -118,9 +118,21 @@ namespace strata
     void
     write_checkpoint(unsigned int step, double time, double dt);
 
-    /** Instead of setup(): the state of the newest valid checkpoint. */
+    /** Instead of setup(): the state of the newest valid checkpoint. The
+     * checkpoint and the parameters are accepted before anything is
+     * written into the output directory. */
     void
     resume(unsigned int &step, double &time, double &dt);
+
+    /**
+     * Before anything is computed: refuse a new run in an output directory
+     * that holds another run's checkpoints (not with resume); check that
+     * every path the run will write can be written (an InputError naming
+     * 'Output directory' and the path); write parameters.prm. With resume,
+     * called only once the checkpoint is accepted.
+     */
+    void
+    prepare_output(bool resuming);
 
     /** Call @p visit(name, member) for every scalar of the time state a
      * checkpoint keeps, so that writing and reading share one list. */
@@ -133,6 +145,9 @@ namespace strata
     setup_modules(bool generate_particles);
 
     const Parameters               &parameters;
+    /** For messages naming a parameter's file and line (it outlives the
+     * Simulator). */
+    const Core::PrmReader          &reader;
     const dealii::ParameterHandler &resolved;
     MPI_Comm                        comm;
     const bool                      resume_requested;

@@ -27,6 +27,13 @@ namespace strata::Checkpoint
       return s.str();
     }
 
+    /** The step of a slot folder "DIR/step-NNNNNN". */
+    unsigned long
+    slot_step(const std::string &folder)
+    {
+      return std::stoul(folder.substr(folder.rfind("step-") + 5));
+    }
+
     /** FNV-1a (64 bit) of a file's bytes; false if it cannot be read. */
     bool
     checksum(const std::string &file, std::uint64_t &hash, std::uint64_t &size)
@@ -111,8 +118,11 @@ namespace strata::Checkpoint
     if (is_root)
     {
       std::vector<std::string> files;
-      for (const auto &e : fs::directory_iterator(folder))
+      std::error_code          listing;
+      for (const auto &e : fs::directory_iterator(folder, listing))
         files.push_back(e.path().filename().string());
+      if (listing)
+        problem = "cannot list " + folder + " (" + listing.message() + ")";
       std::sort(files.begin(), files.end());
       std::ostringstream manifest;
       manifest << manifest_head << '\n';
@@ -156,11 +166,16 @@ namespace strata::Checkpoint
       }
       if (problem.empty())
       {
-        const auto all = slots();
-        for (std::size_t i = n_slots; i < all.size(); ++i)
+        // Slots of later steps are of the timeline this run left when it
+        // resumed from an older slot (the newer ones were damaged): they
+        // go, and do not count against the slots kept, which would delete
+        // the new checkpoint at once.
+        std::size_t kept = 0;
+        for (const auto &other : slots())
         {
           std::error_code error;
-          fs::remove_all(all[i], error);
+          if (slot_step(other) > step || ++kept > n_slots)
+            fs::remove_all(other, error);
         }
       }
     }
@@ -180,7 +195,8 @@ namespace strata::Checkpoint
       for (const auto &e : fs::directory_iterator(directory, error))
       {
         const std::string name = e.path().filename().string();
-        if (name.rfind("step-", 0) != 0 || !e.is_directory())
+        std::error_code kind;
+        if (name.rfind("step-", 0) != 0 || !e.is_directory(kind))
           continue;
         const std::string digits = name.substr(5);
         if (digits.empty() ||
@@ -241,7 +257,8 @@ namespace strata::Checkpoint
     std::string chosen, problem;
     if (is_root)
     {
-      const auto all = slots();
+      const auto                                       all = slots();
+      std::vector<std::pair<std::string, std::string>> skipped;
       for (const auto &slot : all)
       {
         const std::string what = check(slot);
@@ -250,18 +267,25 @@ namespace strata::Checkpoint
           chosen = slot;
           break;
         }
-        log << "Warning: skipping the checkpoint " << slot << ": " << what
-            << "; trying an older one" << std::endl;
+        skipped.emplace_back(slot, what);
       }
-      if (chosen.empty())
-        problem = all.empty() ?
-                    "--resume: there is no checkpoint in " + directory +
-                      " (write them with 'Checkpoints/Steps between "
-                      "checkpoints' or 'Checkpoints/Wall time between "
-                      "checkpoints')" :
-                    "--resume: none of the " + std::to_string(all.size()) +
-                      " checkpoint(s) in " + directory +
-                      " is complete and intact (see the warnings above)";
+      if (!chosen.empty())
+        for (const auto &[slot, what] : skipped)
+          log << "Warning: skipping the checkpoint " << slot << ": " << what
+              << "; trying an older one" << std::endl;
+      else if (all.empty())
+        problem = "--resume: there is no checkpoint in " + directory +
+                  " (write them with 'Checkpoints/Steps between "
+                  "checkpoints' or 'Checkpoints/Wall time between "
+                  "checkpoints')";
+      else
+      {
+        // The reasons are the message: nothing was printed before it.
+        problem = "--resume: none of the " + std::to_string(all.size()) +
+                  " checkpoint(s) in " + directory + " is complete and intact:";
+        for (const auto &[slot, what] : skipped)
+          problem += "\n  " + slot + ": " + what;
+      }
     }
     problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
     if (!problem.empty())

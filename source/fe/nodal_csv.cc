@@ -16,31 +16,41 @@ namespace strata::FE
                   const std::vector<std::pair<dealii::Point<dim>, std::vector<double>>> &rows,
                   const MPI_Comm                                                     comm)
   {
-    const auto all = dealii::Utilities::MPI::gather(comm, rows, 0);
-    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
-      return;
-    const std::string part = filename + ".tmp";
-    {
-      std::ofstream out(part);
-      static const char *axes[] = {"x", "y", "z"};
-      for (unsigned int d = 0; d < dim; ++d)
-        out << axes[d] << ",";
-      for (unsigned int c = 0; c < value_names.size(); ++c)
-        out << value_names[c] << (c + 1 < value_names.size() ? "," : "\n");
-      out.precision(17);
-      for (const auto &piece : all)
-        for (const auto &[x, values] : piece)
-          {
-            for (unsigned int d = 0; d < dim; ++d)
-              out << x[d] << ",";
-            for (unsigned int c = 0; c < values.size(); ++c)
-              out << values[c] << (c + 1 < values.size() ? "," : "\n");
-          }
-      if (!out)
-        throw Core::RunError("cannot write " + filename);
-    }
-    if (std::rename(part.c_str(), filename.c_str()) != 0)
-      throw Core::RunError("cannot replace " + filename);
+    const auto  all = dealii::Utilities::MPI::gather(comm, rows, 0);
+    std::string problem;
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        const std::string part = filename + ".tmp";
+        {
+          std::ofstream       out(part);
+          static const char *axes[] = {"x", "y", "z"};
+          for (unsigned int d = 0; d < dim; ++d)
+            out << axes[d] << ",";
+          for (unsigned int c = 0; c < value_names.size(); ++c)
+            out << value_names[c] << (c + 1 < value_names.size() ? "," : "\n");
+          out.precision(17);
+          for (const auto &piece : all)
+            for (const auto &[x, values] : piece)
+              {
+                for (unsigned int d = 0; d < dim; ++d)
+                  out << x[d] << ",";
+                for (unsigned int c = 0; c < values.size(); ++c)
+                  out << values[c] << (c + 1 < values.size() ? "," : "\n");
+              }
+          out.close();
+          if (!out)
+            {
+              std::remove(part.c_str());
+              problem = "cannot write " + filename + " (disk full or output folder not writable?)";
+            }
+        }
+        if (problem.empty() && std::rename(part.c_str(), filename.c_str()) != 0)
+          problem = "cannot replace " + filename;
+      }
+    // Every rank stops alike, not only the one that writes.
+    problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+    if (!problem.empty())
+      throw Core::RunError(problem);
   }
 
   template void

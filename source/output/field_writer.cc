@@ -1,4 +1,5 @@
 #include <strata/output/field_writer.h>
+#include <strata/output/output_paths.h>
 #include <strata/output/vtu_files.h>
 
 #include <deal.II/base/data_out_base.h>
@@ -6,7 +7,6 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
-#include <filesystem>
 
 namespace strata::Output
 {
@@ -89,7 +89,7 @@ namespace strata::Output
     data_out.build_patches(mapping, dofs.fe().degree);
 
     const std::string fields = directory + "/fields";
-    std::filesystem::create_directories(fields);
+    ensure_folder(fields, comm);
     dealii::DataOutBase::VtkFlags flags;
     flags.time  = time;
     flags.cycle = step;

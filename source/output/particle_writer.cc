@@ -1,9 +1,9 @@
 #include <strata/output/particle_writer.h>
+#include <strata/output/output_paths.h>
 #include <strata/output/vtu_files.h>
 
 #include <deal.II/particles/data_out.h>
 
-#include <filesystem>
 
 namespace strata::Output
 {
@@ -27,7 +27,7 @@ namespace strata::Output
     flags.cycle = step;
     data_out.set_flags(flags);
     const std::string fields = output_directory + "/fields";
-    std::filesystem::create_directories(fields);
+    ensure_folder(fields, comm);
     return "fields/" + write_vtu_files(data_out, fields, "particles", step, comm);
   }
 

@@ -14,7 +14,12 @@ checkpoint was written on, to --tolerance on another number of ranks.
   --mode corrupt  as stop, then truncate a file of the newest checkpoint: the
                   resume must name it and use the previous slot
   --mode signal   SIGTERM the run: it must write a checkpoint and exit with 5
-  --mode errors   --resume without checkpoint, with a changed parameter
+  --mode errors   --resume without checkpoint, with a changed parameter (the
+                  output directory byte for byte as before), with every
+                  checkpoint damaged (each named with what is wrong)
+  --mode ownership  a new run next to another run's checkpoints is refused
+                  (the folder unchanged); a resume from an older slot whose
+                  newer slots are damaged keeps its own new checkpoint
 
   restart.py --strata build/strata --prm P --np 1 [--resume-np 2] --mode M
              --every N --stop-at S --set ...
@@ -22,6 +27,7 @@ checkpoint was written on, to --tolerance on another number of ranks.
 
 import argparse
 import glob
+import hashlib
 import os
 import shutil
 import signal
@@ -208,7 +214,7 @@ def main():
     ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--mode", required=True,
-                    choices=("stop", "kill", "corrupt", "signal", "errors"))
+                    choices=("stop", "kill", "corrupt", "signal", "errors", "ownership"))
     ap.add_argument("--every", type=int, default=5, help="steps between checkpoints")
     ap.add_argument("--stop-at", type=int, default=12, help="where the interrupted run stops")
     ap.add_argument("--tolerance", type=float, default=1e-6)
@@ -231,6 +237,8 @@ def main():
     try:
         if a.mode == "errors":
             return errors(a, common, resumed)
+        if a.mode == "ownership":
+            return ownership(a, common, resumed)
         run(a, a.np if exact else resume_np, common + ["Output directory=" + reference])
 
         sets = common + ["Output directory=" + resumed]
@@ -304,26 +312,115 @@ def main():
     return 1 if failures else 0
 
 
+def checksums(folder):
+    """Every file and folder under @p folder with the SHA-1 of its bytes."""
+    result = {}
+    for root, dirs, files in os.walk(folder):
+        for name in dirs + files:
+            path = os.path.join(root, name)
+            if os.path.isfile(path):
+                with open(path, "rb") as f:
+                    result[os.path.relpath(path, folder)] = hashlib.sha1(f.read()).hexdigest()
+            else:
+                result[os.path.relpath(path, folder)] = "folder"
+    return result
+
+
+def changed_files(before, after):
+    return sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+
+
 def errors(a, common, folder):
-    """Clear InputErrors (exit 2, one message from rank 0) for bad resumes."""
+    """Clear InputErrors (exit 2, one message from rank 0) for bad resumes;
+    a rejected resume writes nothing."""
     failures = []
 
-    def check(sets, expect, what):
+    def check(sets, expect, what, unchanged=False):
+        before = checksums(folder)
         p = start(a, a.np, sets, resume=True)
         out, _ = p.communicate()
         ok = p.returncode == 2 and all(e in out for e in expect) and \
             out.count("strata: error") == 1
-        print("%s %s: exit %d: %s" % ("ok  " if ok else "FAIL", what, p.returncode,
+        changed = changed_files(before, checksums(folder)) if unchanged else []
+        print("%s %s: exit %d: %s" % ("ok  " if ok and not changed else "FAIL", what,
+                                      p.returncode,
                                       out.strip().splitlines()[-1] if out.strip() else ""))
         if not ok:
             failures.append(what + ":\n" + out[-2000:])
+        if changed:
+            failures.append(what + ": the rejected resume changed " + ", ".join(changed))
+        return out
 
     sets = common + ["Output directory=" + folder]
     check(sets, ["there is no checkpoint in"], "no checkpoint")
-    run(a, a.np, sets + ["Time/Maximum number of steps=%d" % a.every])
+    run(a, a.np, sets + ["Time/Maximum number of steps=%d" % (2 * a.every)])
     check(sets + ["Particles/Particles per cell=25"],
-          ["Particles/Particles per cell", "cannot continue this run"], "changed parameter")
-    check(sets + ["Time/Fixed time step=0.002"], ["Time/Fixed time step"], "changed time step")
+          ["Particles/Particles per cell", "cannot continue this run"], "changed parameter",
+          unchanged=True)
+    check(sets + ["Time/Fixed time step=0.002"], ["Time/Fixed time step"], "changed time step",
+          unchanged=True)
+    # Every slot damaged, each in its own way: each is named with its reason.
+    s = slots(folder)
+    if len(s) < 2:
+        failures.append("need two checkpoints, have %s" % s)
+    else:
+        victim = os.path.join(s[-1], "mesh_fixed.data")
+        size = os.path.getsize(victim)
+        with open(victim, "r+b") as f:
+            f.truncate(size // 2)
+        os.remove(os.path.join(s[-2], "MANIFEST"))
+        reasons = [os.path.basename(s[-1]), "mesh_fixed.data has %d bytes" % (size // 2),
+                   os.path.basename(s[-2]), "has no MANIFEST"]
+        out = check(sets, ["none of the 2 checkpoint(s)"] + reasons, "every checkpoint damaged",
+                    unchanged=True)
+        if "see the warnings above" in out:
+            failures.append("every checkpoint damaged: refers to warnings")
+    for f in failures:
+        print("FAIL: " + f)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+def ownership(a, common, folder):
+    """Checkpoints belong to one run: a new run (with other or the same
+    parameters, no --resume) next to them is refused and changes nothing;
+    a resume from an older slot, the newer ones damaged, with fewer slots
+    kept, keeps its own new checkpoint and the old valid one."""
+    failures = []
+    sets = common + ["Output directory=" + folder]
+    run(a, a.np, sets + ["Time/Maximum number of steps=%d" % (3 * a.every),
+                         "Checkpoints/Number of checkpoints kept=3"])
+    for what, extra in (("other parameters", ["Particles/Particles per cell=25"]),
+                        ("the same parameters", [])):
+        before = checksums(folder)
+        p = start(a, a.np, sets + extra)
+        out, _ = p.communicate()
+        changed = changed_files(before, checksums(folder))
+        ok = p.returncode == 2 and out.count("strata: error") == 1 and \
+            os.path.join(folder, "checkpoints") in out and "--resume" in out and not changed
+        print("%s a new run with %s next to another run's checkpoints: exit %d: %s"
+              % ("ok  " if ok else "FAIL", what, p.returncode,
+                 out.strip().splitlines()[-1][:300] if out.strip() else ""))
+        if not ok:
+            failures.append("new run with %s: exit %d, changed %s:\n%s"
+                            % (what, p.returncode, changed, out[-2000:]))
+    # Damage the two newest of the three slots; resume keeping 2, with a
+    # checkpoint after 2 steps.
+    s = slots(folder)
+    names = [os.path.basename(x) for x in s]
+    for victim in s[1:]:
+        os.remove(os.path.join(victim, "MANIFEST"))
+    first = int(names[0].split("-")[1])
+    mine = "step-%06d" % (first + 2)
+    out = run(a, a.np, sets + ["Checkpoints/Number of checkpoints kept=2",
+                               "Checkpoints/Steps between checkpoints=2",
+                               "Time/Maximum number of steps=%d" % (first + 2)], resume=True)
+    after = [os.path.basename(x) for x in slots(folder)]
+    ok = after == [names[0], mine]
+    print("%s resumed from %s (newer %s damaged), kept 2, checkpoint at %s: slots now %s"
+          % ("ok  " if ok else "FAIL", names[0], names[1:], mine, after))
+    if not ok:
+        failures.append("slots after the resume %s, expected %s" % (after, [names[0], mine]))
     for f in failures:
         print("FAIL: " + f)
     print("%d failure(s)" % len(failures))

@@ -17,7 +17,9 @@ namespace strata::Checkpoint
    * A checkpoint is written into `.writing-step-NNNNNN`; commit() reads
    * every file back for the manifest, flushes the files to disk, and only
    * then renames the folder into its slot and deletes the oldest slots
-   * beyond the number kept. A run killed while writing leaves a
+   * beyond the number kept, and any slot of a later step (left by the run a
+   * resume continued from an older slot, because the newer were damaged).
+   * A run killed while writing leaves a
    * `.writing-*` folder, which is never read and is removed by the next
    * begin(). A slot is valid if its manifest is complete and every file
    * has the listed size and checksum.
@@ -41,8 +43,9 @@ namespace strata::Checkpoint
 
     /**
      * Collective: the newest valid slot. Each slot skipped is named in
-     * @p log (rank 0 prints it) with what is wrong with it; throws
-     * Core::InputError when no valid slot exists.
+     * @p log (rank 0 prints it) with what is wrong with it; when no valid
+     * slot exists, throws Core::InputError listing every slot with what
+     * is wrong with it.
      */
     std::string
     newest_valid(std::ostream &log) const;
