@@ -11,8 +11,10 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,9 @@ namespace
     "  --resume                       continue from the newest complete\n"
     "                                 checkpoint in the output directory\n"
     "                                 (see the Checkpoints subsection)\n"
+    "  --no-memory-check              run even if the memory estimate\n"
+    "                                 exceeds the memory available (the\n"
+    "                                 estimate is a model: doc/memory.md)\n"
     "  --print-parameters             print every parameter with its\n"
     "                                 default, pattern and documentation\n"
     "  --help                         this text\n"
@@ -37,14 +42,16 @@ namespace
     "Run in parallel with: mpirun -np N strata FILE.prm\n"
     "\n"
     "Exit status: 0 finished, 2 input error, 3 the run stopped (solver\n"
-    "failure, NaN, failed write), 4 internal error, 5 stopped by SIGTERM,\n"
-    "SIGINT or SIGUSR1 after writing a checkpoint (continue with --resume).\n";
+    "failure, NaN, failed write, out of memory), 4 internal error, 5 stopped\n"
+    "by SIGTERM, SIGINT or SIGUSR1 after writing a checkpoint (continue with\n"
+    "--resume).\n";
 
   struct Options
   {
     bool                     help             = false;
     bool                     print_parameters = false;
     bool                     resume           = false;
+    bool                     memory_check     = true;
     std::string              file;
     std::vector<std::string> overrides;
   };
@@ -56,6 +63,7 @@ namespace
     Options                        o;
     const std::vector<std::string> known = {"--set",
                                             "--resume",
+                                            "--no-memory-check",
                                             "--print-parameters",
                                             "--help"};
     for (int i = 1; i < argc; ++i)
@@ -67,6 +75,8 @@ namespace
           o.print_parameters = true;
         else if (a == "--resume")
           o.resume = true;
+        else if (a == "--no-memory-check")
+          o.memory_check = false;
         else if (a == "--set")
           {
             if (i + 1 >= argc)
@@ -127,9 +137,13 @@ main(int argc, char **argv)
       parameters.parse_parameters(prm, reader);
 
       if (parameters.run.dimension == 2)
-        strata::Simulator<2>(parameters, reader, prm, comm, options.resume).run();
+        strata::Simulator<2>(
+          parameters, reader, prm, comm, options.resume, options.memory_check)
+          .run();
       else
-        strata::Simulator<3>(parameters, reader, prm, comm, options.resume).run();
+        strata::Simulator<3>(
+          parameters, reader, prm, comm, options.resume, options.memory_check)
+          .run();
     }
   catch (const strata::Checkpoint::Stopped &e)
     {
@@ -148,6 +162,27 @@ main(int argc, char **argv)
       if (root)
         std::cerr << "strata: the run stopped: " << e.what() << std::endl;
       return 3;
+    }
+  catch (const std::bad_alloc &)
+    {
+      // On one rank, usually: say so there, and end the others too (they
+      // may wait in a collective call for this one).
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+      std::cerr << "strata: the run stopped: out of memory"
+                << (n_ranks > 1 ? " on rank " +
+                                    std::to_string(dealii::Utilities::MPI::this_mpi_process(comm)) :
+                                  std::string())
+                << " (an allocation failed). The start-up line gives the estimated memory "
+                   "and what was available; use fewer cells or particles per rank, or more "
+                   "ranks on more nodes (doc/memory.md)"
+                << std::endl;
+      // Not through the destructors and MPI_Finalize: after a failed
+      // allocation the libraries' clean-up may fail too (measured: a
+      // segmentation fault after the message).
+      if (n_ranks > 1)
+        MPI_Abort(comm, 3);
+      std::cout.flush();
+      std::_Exit(3);
     }
   catch (const std::filesystem::filesystem_error &e)
     {

@@ -9,6 +9,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -71,7 +72,8 @@ namespace strata
                             const Core::PrmReader          &reader,
                             const dealii::ParameterHandler &resolved,
                             MPI_Comm                        comm,
-                            const bool                      resume)
+                            const bool                      resume,
+                            const bool                      memory_check)
     : parameters(parameters)
     , reader(reader)
     , resolved(resolved)
@@ -138,6 +140,7 @@ namespace strata
         tracers = std::make_unique<Postprocess::Tracers<dim>>(
           pp.tracer_names, points, parameters.run.output_directory + "/tracers.csv", comm);
       }
+    check_memory(memory_check);
   }
 
   template <int dim>
@@ -278,7 +281,14 @@ namespace strata
     if (temperature)
       pcout << ", temperature Q" << temperature->dof_handler().get_fe().degree << " ("
             << temperature->dof_handler().n_dofs() << " DoFs)";
-    pcout << std::endl;
+    // Estimated before the mesh existed (check_memory()).
+    char memory[128];
+    std::snprintf(memory,
+                  sizeof(memory),
+                  ", estimated memory %.3g GB of %.3g GB available per rank",
+                  memory_estimate.bytes_per_rank / 1e9,
+                  available_memory.bytes / 1e9);
+    pcout << memory << std::endl;
   }
 
   template <int dim>

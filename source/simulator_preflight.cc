@@ -1,7 +1,8 @@
-// The Simulator's checks before a run computes anything: can every output
-// path be written, does the output directory hold another run's checkpoints
-// (doc/restart.md).
+// The Simulator's checks before a run computes anything: is there memory
+// enough, can every output path be written, does the output directory hold
+// another run's checkpoints (doc/memory.md, doc/restart.md).
 
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,52 @@
 
 namespace strata
 {
+  template <int dim>
+  void
+  Simulator<dim>::check_memory(const bool refuse)
+  {
+    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    memory_estimate            = estimate_memory<dim>(parameters,
+                                           scene.refinement_levels,
+                                           parameters.swarm.enabled() ?
+                                                        properties.n_properties() :
+                                                        0,
+                                           n_ranks);
+    available_memory           = Core::available_memory(comm);
+    const auto &e              = memory_estimate;
+    if (!refuse || !(e.bytes_per_rank > available_memory.bytes))
+      return;
+
+    // Name what drives the estimate: the particles, or of the mesh's two
+    // factors the larger, coarse cells or refinement.
+    const auto &box          = parameters.scene.box;
+    double      coarse_cells = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      coarse_cells *= box.cells[d];
+    std::string path = "Geometry/Global refinement";
+    if (e.particle_bytes > e.mesh_bytes)
+      path = "Particles/Particles per cell";
+    else if (coarse_cells > std::pow(2., dim * box.global_refinement))
+      path = "Geometry/Cells per direction";
+    std::ostringstream what;
+    what.precision(3);
+    what << "gives a run too large for this machine: about " << e.cells
+         << " cells, " << e.stokes_dofs << " Stokes DoFs";
+    if (e.temperature_dofs > 0)
+      what << ", " << e.temperature_dofs << " temperature DoFs";
+    if (e.particles > 0)
+      what << ", " << e.particles << " particles";
+    what << ", an estimated " << Core::format_bytes(e.bytes_per_rank)
+         << " per rank on " << n_ranks << " rank(s), but "
+         << Core::format_bytes(available_memory.bytes)
+         << " per rank are available (" << available_memory.limit << ", "
+         << available_memory.ranks_on_node
+         << " rank(s) on this node). Coarsen the mesh, use fewer particles per "
+            "cell, or run "
+            "on more nodes (doc/memory.md explains the estimate)";
+    Core::throw_input_error(reader, path, what.str());
+  }
+
   template <int dim>
   void
   Simulator<dim>::prepare_output(const bool resuming)

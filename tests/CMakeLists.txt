@@ -466,18 +466,36 @@ strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
 strata_script_test(restart/errors_np2 NP 2 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode errors)
 
-# Right answers or a clear stop (issue 14): output paths, checkpoints that
-# belong to a run.
+# Right answers or a clear stop (issue 14): output paths, memory, signals,
+# checkpoints that belong to a run.
 # Every path a run writes is checked before the first solve (a file where
 # fields/ or checkpoints/ should be, a folder where statistics.csv should
 # be: exit 2 naming 'Output directory' and the path, nothing changed); a
 # folder replaced by a file during the run stops it with one message
 # (exit 3; before: 'internal error ... filesystem error', once per rank).
+# A run too large for the memory is refused at once with the estimate
+# (measured before, under a 3 GiB address-space limit: 'Global refinement =
+# 12' ended after 41 s in a p4est malloc abort, 'Cells per direction =
+# 100000, 100000' without a limit took the machine's memory until it was
+# killed after 267 s); the scene as given runs under the limit, its
+# estimate within a factor 1.5 of the measured peak.
 foreach(_np 1 2)
   strata_script_test(output/paths_np${_np} NP ${_np} LABELS "output;input;fast"
     SCRIPT output_paths.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
     --set "Geometry/Global refinement=4" --set "Time/End time=0"
     --set "Time/Maximum number of steps=200")
+  if(_np EQUAL 1)
+    # Past the check, under 0.6 GiB, refinement 7 fails in a C++
+    # allocation: 'out of memory', exit 3 (before: internal error, exit 4;
+    # other limits fail inside ML or p4est, which abort on their own).
+    set(_oom --oom-set "Geometry/Global refinement=7" --oom-limit-gb 0.6)
+  else()
+    set(_oom)
+  endif()
+  strata_script_test(input/memory_limit_np${_np} NP ${_np} LABELS "input;fast"
+    SCRIPT memory_limit.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+    --set "Time/End time=0" --set "Time/Maximum number of steps=1"
+    --set "Output/Write fields=false" --limit-gb 3 --max-seconds 5 ${_oom})
 endforeach()
 # Checkpoints belong to one run: a new run next to another run's
 # checkpoints is refused and changes nothing (before: it ran, pruned by

@@ -2,9 +2,11 @@
 
 #include <strata/checkpoint/checkpoint_store.h>
 #include <strata/core/prm_reader.h>
+#include <strata/core/system_memory.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
+#include <strata/memory_estimate.h>
 #include <strata/mesh/moving_box.h>
 #include <strata/output/field_writer.h>
 #include <strata/output/pvd_series.h>
@@ -58,7 +60,8 @@ namespace strata
               const Core::PrmReader          &reader,
               const dealii::ParameterHandler &resolved,
               MPI_Comm                        comm,
-              bool                            resume = false);
+              bool                            resume       = false,
+              bool                            memory_check = true);
 
     /**
      * Run to the end; with resume, from the newest valid checkpoint.
@@ -123,6 +126,14 @@ namespace strata
      * written into the output directory. */
     void
     resume(unsigned int &step, double &time, double &dt);
+
+    /**
+     * Estimate the run's memory before the mesh exists and, with
+     * @p refuse, refuse (InputError) a run whose estimate exceeds the
+     * memory available (doc/memory.md).
+     */
+    void
+    check_memory(bool refuse);
 
     /**
      * Before anything is computed: refuse a new run in an output directory
@@ -192,5 +203,8 @@ namespace strata
     /** Wall seconds of the run before its checkpoint (a resumed run). */
     double wall_offset = 0;
     Checkpoint::CheckpointStore                        checkpoints;
+    /** The memory estimate of the run and what the machine has (banner). */
+    MemoryEstimate        memory_estimate;
+    Core::AvailableMemory available_memory;
   };
 } // namespace strata
