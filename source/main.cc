@@ -44,7 +44,8 @@ namespace
     "Exit status: 0 finished, 2 input error, 3 the run stopped (solver\n"
     "failure, NaN, failed write, out of memory), 4 internal error, 5 stopped\n"
     "by SIGTERM, SIGINT or SIGUSR1 after writing a checkpoint (continue with\n"
-    "--resume).\n";
+    "--resume); a second such signal stops at once without a checkpoint:\n"
+    "130 (SIGINT), 143 (SIGTERM), 138 (SIGUSR1).\n";
 
   struct Options
   {

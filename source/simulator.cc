@@ -519,6 +519,33 @@ namespace strata
   }
 
   template <int dim>
+  StepReport
+  Simulator<dim>::solve_or_checkpoint(const unsigned int step, const double time, const double dt)
+  {
+    if (!parameters.checkpoint.on_signal)
+      return solve(step, time);
+    // The step's initial guess, for a checkpoint of the state before the
+    // step if a signal interrupts the solve (Checkpoint::StopSignal).
+    const dealii::TrilinosWrappers::MPI::BlockVector initial_guess = solution;
+    try
+      {
+        return solve(step, time);
+      }
+    catch (const Checkpoint::Interrupted &e)
+      {
+        solution         = initial_guess;
+        ghosted_solution = solution;
+        pcout << "The " << e.what() << " of step " << step << " was interrupted" << std::endl;
+        write_checkpoint(step, time, dt);
+        throw Checkpoint::Stopped(
+          std::string("stopped by ") +
+          Checkpoint::StopSignal::name(Checkpoint::StopSignal::received()) + " during step " +
+          std::to_string(step) + " (its " + e.what() + " was interrupted) with a checkpoint of "
+          "the state before it (t = " + std::to_string(time) + "); continue with --resume");
+      }
+  }
+
+  template <int dim>
   void
   Simulator<dim>::run()
   {
@@ -536,12 +563,13 @@ namespace strata
     setup_seconds = wall_clock.wall_time();
     const auto &checkpoint = parameters.checkpoint;
     if (checkpoint.on_signal)
-      Checkpoint::StopSignal::install();
+      Checkpoint::StopSignal::install(dealii::Utilities::MPI::this_mpi_process(comm) == 0);
     double last_checkpoint = 0;
     while (true)
       {
+        Checkpoint::StopSignal::set_step(step);
         apply_timed_changes(time);
-        const StepReport report = solve(step, time);
+        const StepReport report = solve_or_checkpoint(step, time, dt);
 
         const bool steps_done = run.max_steps > 0 && step >= run.max_steps;
         const bool time_done =
@@ -602,6 +630,7 @@ namespace strata
         advance(step, time, dt);
         time += dt;
         ++step;
+        Checkpoint::StopSignal::set_step(step);
 
         // Checkpoints after a complete step; the triggers agree on all ranks.
         const bool stop = checkpoint.on_signal && Checkpoint::StopSignal::requested(comm);

@@ -497,6 +497,17 @@ foreach(_np 1 2)
     --set "Time/End time=0" --set "Time/Maximum number of steps=1"
     --set "Output/Write fields=false" --limit-gb 3 --max-seconds 5 ${_oom})
 endforeach()
+# Signals during a long step (the restart scene at refinement 6, a few
+# seconds per step): the first SIGINT or SIGTERM is acknowledged within 1 s
+# naming the step, a second ends the run within 2 s with 128 + signal and
+# no checkpoint (before: nothing was printed and both waited for the step).
+foreach(_np 1 2)
+  strata_script_test(restart/interrupt_np${_np} NP ${_np} LABELS "restart;fast"
+    SCRIPT restart.py ARGS ${_restart} --set "Geometry/Global refinement=6" --mode interrupt)
+endforeach()
+strata_script_test(restart/interrupt_sigterm_np1 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --set "Geometry/Global refinement=6" --mode interrupt
+  --signal SIGTERM)
 # Checkpoints belong to one run: a new run next to another run's
 # checkpoints is refused and changes nothing (before: it ran, pruned by
 # counting the old slots and mixed its output with theirs); a resume from

@@ -78,6 +78,14 @@ namespace strata
     StepReport
     solve(unsigned int step, double time);
 
+    /**
+     * solve(); if a signal interrupts it (Checkpoint::Interrupted from the
+     * Krylov or Picard loop), write a checkpoint of the state before the
+     * step instead and throw Checkpoint::Stopped.
+     */
+    StepReport
+    solve_or_checkpoint(unsigned int step, double time, double dt);
+
     /** Statistics row, progress line and (when due) field output. */
     void
     postprocess(unsigned int step, double time, double dt, const StepReport &report,

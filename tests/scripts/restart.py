@@ -17,6 +17,9 @@ checkpoint was written on, to --tolerance on another number of ranks.
   --mode errors   --resume without checkpoint, with a changed parameter (the
                   output directory byte for byte as before), with every
                   checkpoint damaged (each named with what is wrong)
+  --mode interrupt  SIGINT (--signal) the ranks during a long step: the
+                  acknowledgement within 1 s, a second signal ends the run
+                  within 2 s with 128 + signal and no checkpoint
   --mode ownership  a new run next to another run's checkpoints is refused
                   (the folder unchanged); a resume from an older slot whose
                   newer slots are damaged keeps its own new checkpoint
@@ -34,6 +37,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 sys.path.insert(0, os.path.dirname(__file__))
@@ -214,7 +218,11 @@ def main():
     ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--mode", required=True,
-                    choices=("stop", "kill", "corrupt", "signal", "errors", "ownership"))
+                    choices=("stop", "kill", "corrupt", "signal", "errors", "interrupt",
+                             "ownership"))
+    ap.add_argument("--signal", default="SIGINT", help="interrupt: the signal sent twice")
+    ap.add_argument("--delay", type=float, default=1.0,
+                    help="interrupt: seconds after the progress line of step 0")
     ap.add_argument("--every", type=int, default=5, help="steps between checkpoints")
     ap.add_argument("--stop-at", type=int, default=12, help="where the interrupted run stops")
     ap.add_argument("--tolerance", type=float, default=1e-6)
@@ -237,6 +245,8 @@ def main():
     try:
         if a.mode == "errors":
             return errors(a, common, resumed)
+        if a.mode == "interrupt":
+            return interrupt(a, common, resumed)
         if a.mode == "ownership":
             return ownership(a, common, resumed)
         run(a, a.np if exact else resume_np, common + ["Output directory=" + reference])
@@ -375,6 +385,111 @@ def errors(a, common, folder):
                     unchanged=True)
         if "see the warnings above" in out:
             failures.append("every checkpoint damaged: refers to warnings")
+    for f in failures:
+        print("FAIL: " + f)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+def rank_pids(p, np):
+    """The processes of the ranks: the run itself, or mpirun's children
+    (Open MPI puts each rank in a process group of its own)."""
+    if np == 1:
+        return [p.pid]
+    t0 = time.time()
+    while time.time() - t0 < 60:
+        children = []
+        for entry in os.listdir("/proc"):
+            if not entry.isdigit():
+                continue
+            try:
+                with open("/proc/%s/stat" % entry) as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == p.pid:
+                children.append(int(entry))
+        if len(children) >= np:
+            return children
+        time.sleep(0.1)
+    raise RuntimeError("cannot find the %d ranks under mpirun %d" % (np, p.pid))
+
+
+def interrupt(a, common, folder):
+    """The first signal is acknowledged at once; a second one stops the run
+    at once, without a checkpoint, with exit status 128 + signal."""
+    sig = getattr(signal, a.signal)
+    failures = []
+    sets = common + ["Output directory=" + folder, "Checkpoints/Steps between checkpoints=0"]
+    p = start(a, a.np, sets)
+    lines = []
+
+    def read():
+        for line in p.stdout:
+            lines.append((time.time(), line))
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+
+    def wait_line(text, since, limit):
+        while time.time() - since < limit:
+            for t, line in list(lines):
+                if t >= since - 1 and text in line:
+                    return t
+            if p.poll() is not None:
+                break
+            time.sleep(0.01)
+        return None
+
+    # In the solve of step 1: its progress line comes after the solve, and
+    # the rest of step 0 (time step, particle motion) is short.
+    if wait_line("step    0", time.time(), 600) is None:
+        kill_group(p, signal.SIGKILL)
+        raise RuntimeError("no step 0:\n" + "".join(l for _, l in lines)[-3000:])
+    pids = rank_pids(p, a.np)
+    time.sleep(a.delay)
+    t1 = time.time()
+    for pid in pids:
+        os.kill(pid, sig)
+    t_ack = wait_line("received: finishing step ", t1, 5)
+    if t_ack is None:
+        failures.append("no acknowledgement within 5 s")
+    else:
+        print("  acknowledged %.3f s after the first %s" % (t_ack - t1, a.signal))
+        if t_ack - t1 > 1:
+            failures.append("acknowledged only after %.2f s" % (t_ack - t1))
+        ack = [l for t, l in lines if "received: finishing step " in l][0]
+        print("  " + ack.strip())
+        if "step 1," not in ack and "step 0," not in ack:
+            failures.append("the acknowledgement names another step: " + ack)
+    if p.poll() is not None:
+        failures.append("the run ended (exit %d) before the second signal; make the step "
+                        "longer" % p.returncode)
+    t2 = time.time()
+    for pid in pids:
+        try:
+            os.kill(pid, sig)
+        except ProcessLookupError:
+            pass
+    try:
+        p.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        kill_group(p, signal.SIGKILL)
+        p.wait()
+    t_end = time.time()
+    reader.join(timeout=5)
+    out = "".join(l for _, l in lines)
+    print("  ended %.3f s after the second %s with exit status %d"
+          % (t_end - t2, a.signal, p.returncode))
+    if t_end - t2 > 2:
+        failures.append("ended %.2f s after the second signal, more than 2 s" % (t_end - t2))
+    if p.returncode != 128 + sig:
+        failures.append("exit status %d, expected %d" % (p.returncode, 128 + sig))
+    if "without a checkpoint" not in out:
+        failures.append("no message for the second signal")
+    if slots(folder):
+        failures.append("a checkpoint was written: %s" % slots(folder))
+    if failures:
+        print(out[-3000:])
     for f in failures:
         print("FAIL: " + f)
     print("%d failure(s)" % len(failures))
