@@ -55,6 +55,7 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -102,6 +103,9 @@ def one_run(a, settings, modules):
                 result["message"] = stop_message(f.read())
         return result
     os.makedirs(directory, exist_ok=True)
+    # An unfinished run starts afresh: Strata refuses to start next to the
+    # checkpoints an interrupted run left (they would mix with the new run's).
+    shutil.rmtree(os.path.join(directory, "checkpoints"), ignore_errors=True)
     sets = list(a.set) + ["%s=%s" % kv for kv in settings.items()] + \
         ["Output directory=" + directory]
     if not a.fields:
