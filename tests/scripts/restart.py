@@ -459,8 +459,14 @@ def interrupt(a, common, folder):
             failures.append("acknowledged only after %.2f s" % (t_ack - t1))
         ack = [l for t, l in lines if "received: finishing step " in l][0]
         print("  " + ack.strip())
-        if "step 1," not in ack and "step 0," not in ack:
-            failures.append("the acknowledgement names another step: " + ack)
+        # The step computed then: the one after the last progress line (in
+        # its solve), or that one (in its particle motion).
+        done = [int(l.split()[1]) for t, l in lines
+                if t <= t_ack and l.startswith("step ") and l.split()[1].isdigit()]
+        named = int(ack.split("finishing step ")[1].split(",")[0])
+        if not done or named not in (done[-1], done[-1] + 1):
+            failures.append("the acknowledgement names step %d, the last progress line "
+                            "was step %s" % (named, done[-1] if done else None))
     if p.poll() is not None:
         failures.append("the run ended (exit %d) before the second signal; make the step "
                         "longer" % p.returncode)
