@@ -9,8 +9,7 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <filesystem>
-#include <fstream>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -18,35 +17,6 @@ namespace strata
 {
   namespace
   {
-    /**
-     * Create the output folder on rank 0 and check that it is writable;
-     * every rank throws the same InputError if not.
-     */
-    void
-    prepare_output_directory(const std::string     &directory,
-                             const Core::PrmReader &reader,
-                             MPI_Comm               comm)
-    {
-      std::string problem;
-      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-        {
-          std::error_code error;
-          std::filesystem::create_directories(directory, error);
-          const std::string probe = directory + "/.strata-write-test";
-          std::ofstream     out(probe);
-          out << "ok" << std::endl;
-          if (error || !out)
-            problem = "cannot create or write to the output directory '" +
-                      directory + "'" +
-                      (error ? " (" + error.message() + ")" : std::string());
-          out.close();
-          std::filesystem::remove(probe, error);
-        }
-      problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
-      if (!problem.empty())
-        Core::throw_input_error(reader, "Output directory", problem);
-    }
-
     /**
      * The outward velocity of each face with a prescribed normal velocity
      * (such faces move, and the mesh follows), checked to be uniform over
@@ -102,8 +72,10 @@ namespace strata
                             const Core::PrmReader          &reader,
                             const dealii::ParameterHandler &resolved,
                             MPI_Comm                        comm,
-                            const bool                      resume)
+                            const bool                      resume,
+                            const bool                      memory_check)
     : parameters(parameters)
+    , reader(reader)
     , resolved(resolved)
     , comm(comm)
     , resume_requested(resume)
@@ -125,7 +97,8 @@ namespace strata
                   parameters.checkpoint.n_slots,
                   comm)
   {
-    prepare_output_directory(parameters.run.output_directory, reader, comm);
+    // Nothing is written here: a fresh run writes from run() on, after
+    // prepare_output(); a resumed run once its checkpoint is accepted.
     if (!parameters.postprocess.reference_nodal_velocity.empty())
       reference_velocity = std::make_unique<Postprocess::ReferenceVelocity<dim>>(
         parameters.postprocess.reference_nodal_velocity,
@@ -167,22 +140,7 @@ namespace strata
         tracers = std::make_unique<Postprocess::Tracers<dim>>(
           pp.tracer_names, points, parameters.run.output_directory + "/tracers.csv", comm);
       }
-    std::string problem;
-    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      {
-        const std::string name = parameters.run.output_directory + "/parameters.prm";
-        std::ofstream     out(name);
-        out << "# The fully resolved parameters of this run: every parameter,\n"
-               "# with its default where the run changed it. Running strata on\n"
-               "# this file repeats the run.\n\n";
-        Core::print_documented_parameters(resolved, out);
-        out.close();
-        if (!out)
-          problem = "cannot write " + name + " (disk full?)";
-      }
-    problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
-    if (!problem.empty())
-      throw Core::RunError(problem);
+    check_memory(memory_check);
   }
 
   template <int dim>
@@ -336,7 +294,14 @@ namespace strata
     if (temperature)
       pcout << ", temperature Q" << temperature->dof_handler().get_fe().degree << " ("
             << temperature->dof_handler().n_dofs() << " DoFs)";
-    pcout << std::endl;
+    // Estimated before the mesh existed (check_memory()).
+    char memory[128];
+    std::snprintf(memory,
+                  sizeof(memory),
+                  ", estimated memory %.3g GB of %.3g GB available per rank",
+                  memory_estimate.bytes_per_rank / 1e9,
+                  available_memory.bytes / 1e9);
+    pcout << memory << std::endl;
   }
 
   template <int dim>
@@ -604,6 +569,33 @@ namespace strata
   }
 
   template <int dim>
+  StepReport
+  Simulator<dim>::solve_or_checkpoint(const unsigned int step, const double time, const double dt)
+  {
+    if (!parameters.checkpoint.on_signal)
+      return solve(step, time);
+    // The step's initial guess, for a checkpoint of the state before the
+    // step if a signal interrupts the solve (Checkpoint::StopSignal).
+    const dealii::TrilinosWrappers::MPI::BlockVector initial_guess = solution;
+    try
+      {
+        return solve(step, time);
+      }
+    catch (const Checkpoint::Interrupted &e)
+      {
+        solution         = initial_guess;
+        ghosted_solution = solution;
+        pcout << "The " << e.what() << " of step " << step << " was interrupted" << std::endl;
+        write_checkpoint(step, time, dt);
+        throw Checkpoint::Stopped(
+          std::string("stopped by ") +
+          Checkpoint::StopSignal::name(Checkpoint::StopSignal::received()) + " during step " +
+          std::to_string(step) + " (its " + e.what() + " was interrupted) with a checkpoint of "
+          "the state before it (t = " + std::to_string(time) + "); continue with --resume");
+      }
+  }
+
+  template <int dim>
   void
   Simulator<dim>::run()
   {
@@ -614,16 +606,20 @@ namespace strata
     if (resume_requested)
       resume(step, time, dt);
     else
-      setup();
+      {
+        prepare_output(false);
+        setup();
+      }
     setup_seconds = wall_clock.wall_time();
     const auto &checkpoint = parameters.checkpoint;
     if (checkpoint.on_signal)
-      Checkpoint::StopSignal::install();
+      Checkpoint::StopSignal::install(dealii::Utilities::MPI::this_mpi_process(comm) == 0);
     double last_checkpoint = 0;
     while (true)
       {
+        Checkpoint::StopSignal::set_step(step);
         apply_timed_changes(time);
-        const StepReport report = solve(step, time);
+        const StepReport report = solve_or_checkpoint(step, time, dt);
 
         const bool steps_done = run.max_steps > 0 && step >= run.max_steps;
         const bool time_done =
@@ -694,6 +690,7 @@ namespace strata
         advance(step, time, dt);
         time += dt;
         ++step;
+        Checkpoint::StopSignal::set_step(step);
 
         // Checkpoints after a complete step; the triggers agree on all ranks.
         const bool stop = checkpoint.on_signal && Checkpoint::StopSignal::requested(comm);

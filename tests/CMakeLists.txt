@@ -552,3 +552,52 @@ add_test(NAME docs/citations_checker_self_test
   COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_citations.py --self-test)
 set_tests_properties(docs/citations_inside_repository docs/citations_checker_self_test
   PROPERTIES LABELS "docs;fast")
+
+# Right answers or a clear stop (issue 14): output paths, memory, signals,
+# checkpoints that belong to a run.
+# Every path a run writes is checked before the first solve (a file where
+# fields/ or checkpoints/ should be, a folder where statistics.csv should
+# be: exit 2 naming 'Output directory' and the path, nothing changed); a
+# folder replaced by a file during the run stops it with one message
+# (exit 3; before: 'internal error ... filesystem error', once per rank).
+# A run too large for the memory is refused at once with the estimate
+# (measured before, under a 3 GiB address-space limit: 'Global refinement =
+# 12' ended after 41 s in a p4est malloc abort, 'Cells per direction =
+# 100000, 100000' without a limit took the machine's memory until it was
+# killed after 267 s); the scene as given runs under the limit, its
+# estimate within a factor 1.5 of the measured peak.
+foreach(_np 1 2)
+  strata_script_test(output/paths_np${_np} NP ${_np} LABELS "output;input;fast"
+    SCRIPT output_paths.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+    --set "Geometry/Global refinement=4" --set "Time/End time=0"
+    --set "Time/Maximum number of steps=200")
+  if(_np EQUAL 1)
+    # Past the check, under 0.6 GiB, refinement 7 fails in a C++
+    # allocation: 'out of memory', exit 3 (before: internal error, exit 4;
+    # other limits fail inside ML or p4est, which abort on their own).
+    set(_oom --oom-set "Geometry/Global refinement=7" --oom-limit-gb 0.6)
+  else()
+    set(_oom)
+  endif()
+  strata_script_test(input/memory_limit_np${_np} NP ${_np} LABELS "input;fast"
+    SCRIPT memory_limit.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+    --set "Time/End time=0" --set "Time/Maximum number of steps=1"
+    --set "Output/Write fields=false" --limit-gb 3 --max-seconds 5 ${_oom})
+endforeach()
+# Signals during a long step (the restart scene at refinement 6, a few
+# seconds per step): the first SIGINT or SIGTERM is acknowledged within 1 s
+# naming the step, a second ends the run within 2 s with 128 + signal and
+# no checkpoint (before: nothing was printed and both waited for the step).
+foreach(_np 1 2)
+  strata_script_test(restart/interrupt_np${_np} NP ${_np} LABELS "restart;fast"
+    SCRIPT restart.py ARGS ${_restart} --set "Geometry/Global refinement=6" --mode interrupt)
+endforeach()
+strata_script_test(restart/interrupt_sigterm_np1 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --set "Geometry/Global refinement=6" --mode interrupt
+  --signal SIGTERM)
+# Checkpoints belong to one run: a new run next to another run's
+# checkpoints is refused and changes nothing (before: it ran, pruned by
+# counting the old slots and mixed its output with theirs); a resume from
+# an older slot whose newer slots are damaged keeps its new checkpoint.
+strata_script_test(restart/ownership_np1 LABELS "restart;fast"
+  SCRIPT restart.py ARGS ${_restart} --mode ownership)

@@ -2,9 +2,11 @@
 
 #include <strata/checkpoint/checkpoint_store.h>
 #include <strata/core/prm_reader.h>
+#include <strata/core/system_memory.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
+#include <strata/memory_estimate.h>
 #include <strata/mesh/moving_box.h>
 #include <strata/output/field_writer.h>
 #include <strata/output/pvd_series.h>
@@ -59,7 +61,8 @@ namespace strata
               const Core::PrmReader          &reader,
               const dealii::ParameterHandler &resolved,
               MPI_Comm                        comm,
-              bool                            resume = false);
+              bool                            resume       = false,
+              bool                            memory_check = true);
 
     /**
      * Run to the end; with resume, from the newest valid checkpoint.
@@ -75,6 +78,14 @@ namespace strata
     /** Assemble and solve at @p time (Picard iterations if nonlinear). */
     StepReport
     solve(unsigned int step, double time);
+
+    /**
+     * solve(); if a signal interrupts it (Checkpoint::Interrupted from the
+     * Krylov or Picard loop), write a checkpoint of the state before the
+     * step instead and throw Checkpoint::Stopped.
+     */
+    StepReport
+    solve_or_checkpoint(unsigned int step, double time, double dt);
 
     /** Statistics row, progress line and (when due) field output. */
     void
@@ -123,9 +134,29 @@ namespace strata
     void
     write_checkpoint(unsigned int step, double time, double dt);
 
-    /** Instead of setup(): the state of the newest valid checkpoint. */
+    /** Instead of setup(): the state of the newest valid checkpoint. The
+     * checkpoint and the parameters are accepted before anything is
+     * written into the output directory. */
     void
     resume(unsigned int &step, double &time, double &dt);
+
+    /**
+     * Estimate the run's memory before the mesh exists and, with
+     * @p refuse, refuse (InputError) a run whose estimate exceeds the
+     * memory available (doc/memory.md).
+     */
+    void
+    check_memory(bool refuse);
+
+    /**
+     * Before anything is computed: refuse a new run in an output directory
+     * that holds another run's checkpoints (not with resume); check that
+     * every path the run will write can be written (an InputError naming
+     * 'Output directory' and the path); write parameters.prm. With resume,
+     * called only once the checkpoint is accepted.
+     */
+    void
+    prepare_output(bool resuming);
 
     /** Call @p visit(name, member) for every scalar of the time state a
      * checkpoint keeps, so that writing and reading share one list. */
@@ -138,6 +169,9 @@ namespace strata
     setup_modules(bool generate_particles);
 
     const Parameters               &parameters;
+    /** For messages naming a parameter's file and line (it outlives the
+     * Simulator). */
+    const Core::PrmReader          &reader;
     const dealii::ParameterHandler &resolved;
     MPI_Comm                        comm;
     const bool                      resume_requested;
@@ -186,5 +220,8 @@ namespace strata
     /** Wall seconds of the run before its checkpoint (a resumed run). */
     double wall_offset = 0;
     Checkpoint::CheckpointStore                        checkpoints;
+    /** The memory estimate of the run and what the machine has (banner). */
+    MemoryEstimate        memory_estimate;
+    Core::AvailableMemory available_memory;
   };
 } // namespace strata

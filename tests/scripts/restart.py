@@ -14,7 +14,15 @@ checkpoint was written on, to --tolerance on another number of ranks.
   --mode corrupt  as stop, then truncate a file of the newest checkpoint: the
                   resume must name it and use the previous slot
   --mode signal   SIGTERM the run: it must write a checkpoint and exit with 5
-  --mode errors   --resume without checkpoint, with a changed parameter
+  --mode errors   --resume without checkpoint, with a changed parameter (the
+                  output directory byte for byte as before), with every
+                  checkpoint damaged (each named with what is wrong)
+  --mode interrupt  SIGINT (--signal) the ranks during a long step: the
+                  acknowledgement within 1 s, a second signal ends the run
+                  within 2 s with 128 + signal and no checkpoint
+  --mode ownership  a new run next to another run's checkpoints is refused
+                  (the folder unchanged); a resume from an older slot whose
+                  newer slots are damaged keeps its own new checkpoint
 
   restart.py --strata build/strata --prm P --np 1 [--resume-np 2] --mode M
              --every N --stop-at S --set ...
@@ -22,12 +30,14 @@ checkpoint was written on, to --tolerance on another number of ranks.
 
 import argparse
 import glob
+import hashlib
 import os
 import shutil
 import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 sys.path.insert(0, os.path.dirname(__file__))
@@ -208,7 +218,11 @@ def main():
     ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--mode", required=True,
-                    choices=("stop", "kill", "corrupt", "signal", "errors"))
+                    choices=("stop", "kill", "corrupt", "signal", "errors", "interrupt",
+                             "ownership"))
+    ap.add_argument("--signal", default="SIGINT", help="interrupt: the signal sent twice")
+    ap.add_argument("--delay", type=float, default=1.0,
+                    help="interrupt: seconds after the progress line of step 0")
     ap.add_argument("--every", type=int, default=5, help="steps between checkpoints")
     ap.add_argument("--stop-at", type=int, default=12, help="where the interrupted run stops")
     ap.add_argument("--tolerance", type=float, default=1e-6)
@@ -231,6 +245,10 @@ def main():
     try:
         if a.mode == "errors":
             return errors(a, common, resumed)
+        if a.mode == "interrupt":
+            return interrupt(a, common, resumed)
+        if a.mode == "ownership":
+            return ownership(a, common, resumed)
         run(a, a.np if exact else resume_np, common + ["Output directory=" + reference])
 
         sets = common + ["Output directory=" + resumed]
@@ -304,26 +322,226 @@ def main():
     return 1 if failures else 0
 
 
+def checksums(folder):
+    """Every file and folder under @p folder with the SHA-1 of its bytes."""
+    result = {}
+    for root, dirs, files in os.walk(folder):
+        for name in dirs + files:
+            path = os.path.join(root, name)
+            if os.path.isfile(path):
+                with open(path, "rb") as f:
+                    result[os.path.relpath(path, folder)] = hashlib.sha1(f.read()).hexdigest()
+            else:
+                result[os.path.relpath(path, folder)] = "folder"
+    return result
+
+
+def changed_files(before, after):
+    return sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+
+
 def errors(a, common, folder):
-    """Clear InputErrors (exit 2, one message from rank 0) for bad resumes."""
+    """Clear InputErrors (exit 2, one message from rank 0) for bad resumes;
+    a rejected resume writes nothing."""
     failures = []
 
-    def check(sets, expect, what):
+    def check(sets, expect, what, unchanged=False):
+        before = checksums(folder)
         p = start(a, a.np, sets, resume=True)
         out, _ = p.communicate()
         ok = p.returncode == 2 and all(e in out for e in expect) and \
             out.count("strata: error") == 1
-        print("%s %s: exit %d: %s" % ("ok  " if ok else "FAIL", what, p.returncode,
+        changed = changed_files(before, checksums(folder)) if unchanged else []
+        print("%s %s: exit %d: %s" % ("ok  " if ok and not changed else "FAIL", what,
+                                      p.returncode,
                                       out.strip().splitlines()[-1] if out.strip() else ""))
         if not ok:
             failures.append(what + ":\n" + out[-2000:])
+        if changed:
+            failures.append(what + ": the rejected resume changed " + ", ".join(changed))
+        return out
 
     sets = common + ["Output directory=" + folder]
     check(sets, ["there is no checkpoint in"], "no checkpoint")
-    run(a, a.np, sets + ["Time/Maximum number of steps=%d" % a.every])
+    run(a, a.np, sets + ["Time/Maximum number of steps=%d" % (2 * a.every)])
     check(sets + ["Particles/Particles per cell=25"],
-          ["Particles/Particles per cell", "cannot continue this run"], "changed parameter")
-    check(sets + ["Time/Fixed time step=0.002"], ["Time/Fixed time step"], "changed time step")
+          ["Particles/Particles per cell", "cannot continue this run"], "changed parameter",
+          unchanged=True)
+    check(sets + ["Time/Fixed time step=0.002"], ["Time/Fixed time step"], "changed time step",
+          unchanged=True)
+    # Every slot damaged, each in its own way: each is named with its reason.
+    s = slots(folder)
+    if len(s) < 2:
+        failures.append("need two checkpoints, have %s" % s)
+    else:
+        victim = os.path.join(s[-1], "mesh_fixed.data")
+        size = os.path.getsize(victim)
+        with open(victim, "r+b") as f:
+            f.truncate(size // 2)
+        os.remove(os.path.join(s[-2], "MANIFEST"))
+        reasons = [os.path.basename(s[-1]), "mesh_fixed.data has %d bytes" % (size // 2),
+                   os.path.basename(s[-2]), "has no MANIFEST"]
+        out = check(sets, ["none of the 2 checkpoint(s)"] + reasons, "every checkpoint damaged",
+                    unchanged=True)
+        if "see the warnings above" in out:
+            failures.append("every checkpoint damaged: refers to warnings")
+    for f in failures:
+        print("FAIL: " + f)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+def rank_pids(p, np):
+    """The processes of the ranks: the run itself, or mpirun's children
+    (Open MPI puts each rank in a process group of its own)."""
+    if np == 1:
+        return [p.pid]
+    t0 = time.time()
+    while time.time() - t0 < 60:
+        children = []
+        for entry in os.listdir("/proc"):
+            if not entry.isdigit():
+                continue
+            try:
+                with open("/proc/%s/stat" % entry) as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == p.pid:
+                children.append(int(entry))
+        if len(children) >= np:
+            return children
+        time.sleep(0.1)
+    raise RuntimeError("cannot find the %d ranks under mpirun %d" % (np, p.pid))
+
+
+def interrupt(a, common, folder):
+    """The first signal is acknowledged at once; a second one stops the run
+    at once, without a checkpoint, with exit status 128 + signal."""
+    sig = getattr(signal, a.signal)
+    failures = []
+    sets = common + ["Output directory=" + folder, "Checkpoints/Steps between checkpoints=0"]
+    p = start(a, a.np, sets)
+    lines = []
+
+    def read():
+        for line in p.stdout:
+            lines.append((time.time(), line))
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+
+    def wait_line(text, since, limit):
+        while time.time() - since < limit:
+            for t, line in list(lines):
+                if t >= since - 1 and text in line:
+                    return t
+            if p.poll() is not None:
+                break
+            time.sleep(0.01)
+        return None
+
+    # In the solve of step 1: its progress line comes after the solve, and
+    # the rest of step 0 (time step, particle motion) is short.
+    if wait_line("step    0", time.time(), 600) is None:
+        kill_group(p, signal.SIGKILL)
+        raise RuntimeError("no step 0:\n" + "".join(l for _, l in lines)[-3000:])
+    pids = rank_pids(p, a.np)
+    time.sleep(a.delay)
+    t1 = time.time()
+    for pid in pids:
+        os.kill(pid, sig)
+    t_ack = wait_line("received: finishing step ", t1, 5)
+    if t_ack is None:
+        failures.append("no acknowledgement within 5 s")
+    else:
+        print("  acknowledged %.3f s after the first %s" % (t_ack - t1, a.signal))
+        if t_ack - t1 > 1:
+            failures.append("acknowledged only after %.2f s" % (t_ack - t1))
+        ack = [l for t, l in lines if "received: finishing step " in l][0]
+        print("  " + ack.strip())
+        # The step computed then: the one after the last progress line (in
+        # its solve), or that one (in its particle motion).
+        done = [int(l.split()[1]) for t, l in lines
+                if t <= t_ack and l.startswith("step ") and l.split()[1].isdigit()]
+        named = int(ack.split("finishing step ")[1].split(",")[0])
+        if not done or named not in (done[-1], done[-1] + 1):
+            failures.append("the acknowledgement names step %d, the last progress line "
+                            "was step %s" % (named, done[-1] if done else None))
+    if p.poll() is not None:
+        failures.append("the run ended (exit %d) before the second signal; make the step "
+                        "longer" % p.returncode)
+    t2 = time.time()
+    for pid in pids:
+        try:
+            os.kill(pid, sig)
+        except ProcessLookupError:
+            pass
+    try:
+        p.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        kill_group(p, signal.SIGKILL)
+        p.wait()
+    t_end = time.time()
+    reader.join(timeout=5)
+    out = "".join(l for _, l in lines)
+    print("  ended %.3f s after the second %s with exit status %d"
+          % (t_end - t2, a.signal, p.returncode))
+    if t_end - t2 > 2:
+        failures.append("ended %.2f s after the second signal, more than 2 s" % (t_end - t2))
+    if p.returncode != 128 + sig:
+        failures.append("exit status %d, expected %d" % (p.returncode, 128 + sig))
+    if "without a checkpoint" not in out:
+        failures.append("no message for the second signal")
+    if slots(folder):
+        failures.append("a checkpoint was written: %s" % slots(folder))
+    if failures:
+        print(out[-3000:])
+    for f in failures:
+        print("FAIL: " + f)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+def ownership(a, common, folder):
+    """Checkpoints belong to one run: a new run (with other or the same
+    parameters, no --resume) next to them is refused and changes nothing;
+    a resume from an older slot, the newer ones damaged, with fewer slots
+    kept, keeps its own new checkpoint and the old valid one."""
+    failures = []
+    sets = common + ["Output directory=" + folder]
+    run(a, a.np, sets + ["Time/Maximum number of steps=%d" % (3 * a.every),
+                         "Checkpoints/Number of checkpoints kept=3"])
+    for what, extra in (("other parameters", ["Particles/Particles per cell=25"]),
+                        ("the same parameters", [])):
+        before = checksums(folder)
+        p = start(a, a.np, sets + extra)
+        out, _ = p.communicate()
+        changed = changed_files(before, checksums(folder))
+        ok = p.returncode == 2 and out.count("strata: error") == 1 and \
+            os.path.join(folder, "checkpoints") in out and "--resume" in out and not changed
+        print("%s a new run with %s next to another run's checkpoints: exit %d: %s"
+              % ("ok  " if ok else "FAIL", what, p.returncode,
+                 out.strip().splitlines()[-1][:300] if out.strip() else ""))
+        if not ok:
+            failures.append("new run with %s: exit %d, changed %s:\n%s"
+                            % (what, p.returncode, changed, out[-2000:]))
+    # Damage the two newest of the three slots; resume keeping 2, with a
+    # checkpoint after 2 steps.
+    s = slots(folder)
+    names = [os.path.basename(x) for x in s]
+    for victim in s[1:]:
+        os.remove(os.path.join(victim, "MANIFEST"))
+    first = int(names[0].split("-")[1])
+    mine = "step-%06d" % (first + 2)
+    out = run(a, a.np, sets + ["Checkpoints/Number of checkpoints kept=2",
+                               "Checkpoints/Steps between checkpoints=2",
+                               "Time/Maximum number of steps=%d" % (first + 2)], resume=True)
+    after = [os.path.basename(x) for x in slots(folder)]
+    ok = after == [names[0], mine]
+    print("%s resumed from %s (newer %s damaged), kept 2, checkpoint at %s: slots now %s"
+          % ("ok  " if ok else "FAIL", names[0], names[1:], mine, after))
+    if not ok:
+        failures.append("slots after the resume %s, expected %s" % (after, [names[0], mine]))
     for f in failures:
         print("FAIL: " + f)
     print("%d failure(s)" % len(failures))
