@@ -101,6 +101,12 @@ fi
 if grep -q 'warning:' "$log"; then
   cat "$log"
   echo "setup.sh: the build printed $(grep -c 'warning:' "$log") warning(s) (above; also in $log)"
+  # CI sets this (.ci/run): a warning fails the build there, so that new
+  # ones are fixed when they appear (ccache replays them on cached builds).
+  if [ "${STRATA_WARNINGS_ARE_ERRORS:-0}" = 1 ]; then
+    echo "setup.sh: STRATA_WARNINGS_ARE_ERRORS=1: failing on the warnings above" >&2
+    exit 1
+  fi
 fi
 
 # 3. Run.
