@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <cmath>
+#include <strata/core/input_error.h>
 #include <strata/memory_estimate.h>
+
+#include <sstream>
 #include <vector>
 
 namespace strata
@@ -187,4 +190,52 @@ namespace strata
     const std::function<unsigned int(const dealii::Point<3> &)> &,
     unsigned int,
     unsigned int);
+
+  template <int dim>
+  void
+  refuse_if_too_large(const MemoryEstimate       &e,
+                      const Core::AvailableMemory &available_memory,
+                      const Parameters            &parameters,
+                      const Core::PrmReader       &reader,
+                      const unsigned int           n_ranks)
+  {
+    if (!(e.bytes_per_rank > available_memory.bytes))
+      return;
+
+    // Name what drives the estimate: the particles, or of the mesh's two
+    // factors the larger, coarse cells or refinement.
+    const auto &box          = parameters.scene.box;
+    double      coarse_cells = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      coarse_cells *= box.cells[d];
+    std::string path = "Geometry/Global refinement";
+    if (e.particle_bytes > e.mesh_bytes)
+      path = "Particles/Particles per cell";
+    else if (coarse_cells > std::pow(2., dim * box.global_refinement))
+      path = "Geometry/Cells per direction";
+    std::ostringstream what;
+    what.precision(3);
+    what << "gives a run too large for this machine: about " << e.cells
+         << " cells, " << e.stokes_dofs << " Stokes DoFs";
+    if (e.temperature_dofs > 0)
+      what << ", " << e.temperature_dofs << " temperature DoFs";
+    if (e.particles > 0)
+      what << ", " << e.particles << " particles";
+    what << ", an estimated " << Core::format_bytes(e.bytes_per_rank)
+         << " per rank on " << n_ranks << " rank(s), but "
+         << Core::format_bytes(available_memory.bytes)
+         << " per rank are available (" << available_memory.limit << ", "
+         << available_memory.ranks_on_node
+         << " rank(s) on this node). Coarsen the mesh, use fewer particles per "
+            "cell, or run "
+            "on more nodes (doc/memory.md explains the estimate)";
+    Core::throw_input_error(reader, path, what.str());
+  }
+
+  template void
+  refuse_if_too_large<2>(const MemoryEstimate &, const Core::AvailableMemory &,
+                         const Parameters &, const Core::PrmReader &, unsigned int);
+  template void
+  refuse_if_too_large<3>(const MemoryEstimate &, const Core::AvailableMemory &,
+                         const Parameters &, const Core::PrmReader &, unsigned int);
 } // namespace strata

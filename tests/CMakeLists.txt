@@ -553,6 +553,16 @@ add_test(NAME docs/citations_checker_self_test
 set_tests_properties(docs/citations_inside_repository docs/citations_checker_self_test
   PROPERTIES LABELS "docs;fast")
 
+# The layers of doc/architecture.md: a module includes only the modules
+# listed before it (tests/scripts/check_layers.py reads the order from the
+# document; issue 21). The second test runs the checker on examples.
+add_test(NAME tools/layers_follow_architecture
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_layers.py --root ${CMAKE_SOURCE_DIR})
+add_test(NAME tools/layers_checker_self_test
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_layers.py --self-test)
+set_tests_properties(tools/layers_follow_architecture tools/layers_checker_self_test
+  PROPERTIES LABELS "tools;fast")
+
 # Right answers or a clear stop (issue 14): output paths, memory, signals,
 # checkpoints that belong to a run.
 # Every path a run writes is checked before the first solve (a file where

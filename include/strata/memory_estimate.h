@@ -2,6 +2,8 @@
 
 #include <deal.II/base/point.h>
 #include <functional>
+#include <strata/core/prm_reader.h>
+#include <strata/core/system_memory.h>
 #include <strata/parameters.h>
 
 namespace strata
@@ -52,4 +54,18 @@ namespace strata
     const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels,
     unsigned int n_particle_properties,
     unsigned int n_ranks);
+
+  /**
+   * Refuse (InputError) a run whose estimate @p e exceeds the memory
+   * @p available per rank, naming what drives the estimate: the particles
+   * ('Particles/Particles per cell') or, of the mesh's two factors, the
+   * larger ('Geometry/Cells per direction' or 'Geometry/Global refinement').
+   */
+  template <int dim>
+  void
+  refuse_if_too_large(const MemoryEstimate        &e,
+                      const Core::AvailableMemory &available,
+                      const Parameters            &parameters,
+                      const Core::PrmReader       &reader,
+                      unsigned int                 n_ranks);
 } // namespace strata

@@ -1,9 +1,14 @@
 #pragma once
 
 #include <strata/checkpoint/checkpoint_store.h>
+#include <strata/checkpoint/run_checkpoint.h>
+#include <strata/checkpoint/schedule.h>
 #include <strata/core/prm_reader.h>
 #include <strata/core/system_memory.h>
+#include <strata/core/steady_state.h>
+#include <strata/core/time_stepper.h>
 #include <strata/energy/temperature_solver.h>
+#include <strata/fe/gauss_points.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/memory_estimate.h>
@@ -13,9 +18,11 @@
 #include <strata/output/statistics_table.h>
 #include <strata/parameters.h>
 #include <strata/postprocess/nodal_velocity.h>
+#include <strata/postprocess/postprocessors.h>
 #include <strata/postprocess/tracers.h>
 #include <strata/scenes/scene.h>
 #include <strata/stokes/history_update.h>
+#include <strata/stokes/nonlinear_solver.h>
 #include <strata/stokes/stokes_assembler.h>
 #include <strata/stokes/stokes_solver.h>
 #include <strata/stokes/stokes_system.h>
@@ -23,6 +30,7 @@
 #include <strata/swarm/property_layout.h>
 
 #include <deal.II/base/conditional_ostream.h>
+#include <boost/signals2/connection.hpp>
 #include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/fe/mapping_q1.h>
@@ -32,17 +40,8 @@
 
 namespace strata
 {
-  /** What the Stokes solve of one step did, Picard iterations included. */
-  struct StepReport
-  {
-    Stokes::SolveReport linear;       // of the last iteration
-    unsigned int        outer_total   = 0;
-    unsigned int        inner_total   = 0;
-    unsigned int        nonlinear_iterations = 1;
-    double              nonlinear_change     = 0;
-    std::string         nonlinear_history;
-    bool                nonlinear_converged = true;
-  };
+  /** What the Stokes solve of one step did, nonlinear iterations included. */
+  using StepReport = Stokes::NonlinearReport;
 
   /**
    * The thin orchestrator of a run: it owns the modules, calls them in the
@@ -87,6 +86,15 @@ namespace strata
     StepReport
     solve_or_checkpoint(unsigned int step, double time, double dt);
 
+    /** The postprocessors the scene needs, reading the run's objects. */
+    void
+    make_postprocessors();
+
+    /** One line on rank 0: dimension, element, cells, DoFs, ranks,
+     * particles and what they store, temperature, estimated memory. */
+    void
+    print_banner() const;
+
     /** Statistics row, progress line and (when due) field output. */
     void
     postprocess(unsigned int step, double time, double dt, const StepReport &report,
@@ -105,17 +113,10 @@ namespace strata
     void
     repartition(double time);
 
-    /** Warn (rank 0) about cells that had to fall back to Gauss points. */
-    void
-    report_fallback_cells(unsigned int step) const;
-
     /** Switch to the materials of the timed changes due at @p time. */
     void
     apply_timed_changes(double time);
 
-    /** The temperature at points of a cell (empty without temperature). */
-    Energy::TemperatureAt<dim>
-    temperature_at() const;
 
     /** What the particle history is updated with at @p time. */
     Stokes::HistoryInputs<dim>
@@ -125,12 +126,12 @@ namespace strata
     double
     elastic_time_step() const;
 
-    /**
-     * Write a checkpoint of the state at the start of step @p step (time
-     * @p time, reached by a step @p dt): mesh, Stokes solution, particles,
-     * temperature, time state, statistics and parameters
-     * (simulator_checkpoint.cc, doc/restart.md).
-     */
+    /** The run's objects that a checkpoint keeps. */
+    Checkpoint::RunState<dim>
+    run_state();
+
+    /** A checkpoint of the state at the start of step @p step (time
+     * @p time, reached by a step @p dt; checkpoint/run_checkpoint.h). */
     void
     write_checkpoint(unsigned int step, double time, double dt);
 
@@ -139,30 +140,6 @@ namespace strata
      * written into the output directory. */
     void
     resume(unsigned int &step, double &time, double &dt);
-
-    /**
-     * Estimate the run's memory before the mesh exists and, with
-     * @p refuse, refuse (InputError) a run whose estimate exceeds the
-     * memory available (doc/memory.md).
-     */
-    void
-    check_memory(bool refuse);
-
-    /**
-     * Before anything is computed: refuse a new run in an output directory
-     * that holds another run's checkpoints (not with resume); check that
-     * every path the run will write can be written (an InputError naming
-     * 'Output directory' and the path); write parameters.prm. With resume,
-     * called only once the checkpoint is accepted.
-     */
-    void
-    prepare_output(bool resuming);
-
-    /** Call @p visit(name, member) for every scalar of the time state a
-     * checkpoint keeps, so that writing and reading share one list. */
-    template <typename Visit>
-    void
-    visit_time_state(Visit &&visit);
 
     /** setup() after the mesh exists: DoFs, vectors, particles, solvers. */
     void
@@ -185,12 +162,13 @@ namespace strata
     FE::StokesDofs<dim>                                dofs;
     Stokes::StokesSystem<dim>                          system;
     std::unique_ptr<Mesh::MovingBox<dim>>              box;
-    std::unique_ptr<FE::IntegrationPointSource<dim>>   gauss_points;
+    std::unique_ptr<FE::GaussPoints<dim>>              gauss_points;
     std::unique_ptr<Swarm::LagrangianPoints<dim>>      lagrangian;
     /** gauss_points, or the particles of lagrangian. */
     FE::IntegrationPointSource<dim>                   *points = nullptr;
     std::unique_ptr<Stokes::StokesAssembler<dim>>      assembler;
     std::unique_ptr<Stokes::StokesSolver<dim>>         solver;
+    std::unique_ptr<Stokes::NonlinearSolver<dim>>      nonlinear_solver;
     dealii::TrilinosWrappers::MPI::BlockVector         solution, ghosted_solution;
     Stokes::CellMaterialFields                         cell_fields;
     Swarm::Census                                      census;
@@ -199,29 +177,24 @@ namespace strata
     /** The temperature field, when the scene has one. */
     std::unique_ptr<Energy::TemperatureSolver<dim>>      temperature;
     Energy::TemperatureReport                            temperature_report;
-    /** The next of parameters.scene.timed.changes to apply. */
-    unsigned int                                         next_change = 0;
-    /** For the steady-state test: the last vrms and Nusselt number, and for
-     * how many steps their rates of change have been small. */
-    double       last_vrms = 0, last_nusselt = 0, current_nusselt = 0;
-    unsigned int steady_steps = 0;
-    /** Steps whose length was capped (Simulator::time_step). */
-    unsigned int capped_steps = 0;
-    /** The largest speed of the last converged solution. */
-    double last_max_speed = 0;
-    /** Whether the last solve did not converge (its speeds were not
-     * taken), and the step of the last converged speeds (or none). */
-    bool         speeds_from_failed_solve = false;
-    unsigned int last_speed_step          = dealii::numbers::invalid_unsigned_int;
+
+    /** Step lengths, caps and the timed changes applied. */
+    Core::TimeStepper                                  time_stepper;
+    Core::SteadyState                                  steady_state;
     Output::StatisticsTable                            statistics;
     Output::FieldWriter<dim>                           fields;
     Output::PvdSeries                                  pvd;
-    double last_crossing_time = 0, setup_seconds = 0, assembly_seconds = 0;
+    double setup_seconds = 0, assembly_seconds = 0;
     /** Wall seconds of the run before its checkpoint (a resumed run). */
     double wall_offset = 0;
     Checkpoint::CheckpointStore                        checkpoints;
+    Checkpoint::Schedule                               checkpoint_schedule;
     /** The memory estimate of the run and what the machine has (banner). */
     MemoryEstimate        memory_estimate;
     Core::AvailableMemory available_memory;
+    /** The mesh-motion hook (setup_modules()). */
+    boost::signals2::scoped_connection                 mesh_moved;
+    /** The postprocessors of the run (Postprocess::make_postprocessors). */
+    std::vector<std::unique_ptr<Postprocess::Postprocessor<dim>>> postprocessors;
   };
 } // namespace strata

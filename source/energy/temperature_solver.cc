@@ -2,8 +2,9 @@
 #include <strata/core/named_list.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/fe/nodal_csv.h>
+#include <strata/fe/solution_check.h>
 #include <strata/fe/node_key.h>
-#include <strata/scenes/material_layout.h>
+#include <strata/core/parsed_function.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
@@ -91,14 +92,14 @@ namespace strata::Energy
     , reader(reader)
   {
     const dealii::Point<dim> probe;
-    initial = Scenes::make_parsed_function<dim>(parameters.initial_temperature,
+    initial = Core::make_parsed_function<dim>(parameters.initial_temperature,
                                                 1,
                                                 parameters.constants,
                                                 reader,
                                                 "Temperature/Initial temperature",
                                                 probe);
     for (const auto &[id, expression] : parameters.fixed)
-      fixed[id] = Scenes::make_parsed_function<dim>(
+      fixed[id] = Core::make_parsed_function<dim>(
         expression, 1, parameters.constants, reader, "Temperature/Fixed temperature", probe);
   }
 
@@ -200,6 +201,9 @@ namespace strata::Energy
     ghosted     = current;
     old_ghosted = current;
     last_dt     = 0;
+    check_finite("the initial temperature",
+                 "check 'Temperature/Initial temperature' and 'Temperature/Fixed temperature' "
+                 "(a division by zero, or the root or logarithm of a negative number?)");
   }
 
   template <int dim>
@@ -284,10 +288,37 @@ namespace strata::Energy
 
   template <int dim>
   TemperatureReport
-  TemperatureSolver<dim>::step(const dealii::DoFHandler<dim>                    &stokes_dofs,
+  TemperatureSolver<dim>::step(const unsigned int                                step,
+                               const dealii::DoFHandler<dim>                    &stokes_dofs,
                                const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
                                const double                                      time,
                                const double                                      dt)
+  {
+    TemperatureReport report;
+    try
+      {
+        report = solve_step(stokes_dofs, stokes_solution, time, dt);
+      }
+    catch (const Core::RunError &e)
+      {
+        throw Core::RunError("step " + std::to_string(step + 1) + ": " + e.what() +
+                             ". The output of the previous step is kept");
+      }
+    std::ostringstream which;
+    which << "the temperature of step " << step + 1 << " (t = " << time + dt << ")";
+    check_finite(which.str(),
+                 "check the temperature boundary conditions, the internal heating and the "
+                 "time step. The output of the previous step is kept");
+    return report;
+  }
+
+  template <int dim>
+  TemperatureReport
+  TemperatureSolver<dim>::solve_step(
+    const dealii::DoFHandler<dim>                    &stokes_dofs,
+    const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+    const double                                      time,
+    const double                                      dt)
   {
     dealii::Timer timer;
     old_ghosted = ghosted;
@@ -573,6 +604,20 @@ namespace strata::Energy
     old_ghosted = before;
     current     = now;
     last_dt     = dt;
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::check_finite(const std::string &which,
+                                       const std::string &advice) const
+  {
+    if (const auto bad = FE::find_non_finite(dof_handler(), solution()); bad.found)
+      {
+        std::ostringstream message;
+        message << which << " has a NaN or Inf value in the cell centred at ("
+                << bad.location << "); " << advice;
+        throw Core::RunError(message.str());
+      }
   }
 
   template class TemperatureSolver<2>;

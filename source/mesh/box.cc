@@ -2,6 +2,8 @@
 #include <strata/core/named_list.h>
 #include <strata/mesh/box.h>
 
+#include <limits>
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
 
@@ -136,6 +138,15 @@ namespace strata::Mesh
     for (const auto &region : refinement_regions)
       levels = std::max(levels, region.first);
     return levels;
+  }
+
+  double
+  BoxParameters::smallest_cell_side(const unsigned int dim) const
+  {
+    double h = std::numeric_limits<double>::max();
+    for (unsigned int d = 0; d < dim; ++d)
+      h = std::min(h, extent[d] / n_cells(d));
+    return h / double(1u << max_extra_levels());
   }
 
   std::string

@@ -70,6 +70,8 @@ namespace strata::Mesh
     map_vertices(tria, current_lower, current_upper, lower, upper);
     current_lower = lower;
     current_upper = upper;
+    // Whatever caches the cells' geometry listens to this signal.
+    tria.signals.mesh_movement();
   }
 
   template class MovingBox<2>;

@@ -1,4 +1,5 @@
 #include <strata/core/component_names.h>
+#include <strata/core/input_error.h>
 #include <strata/postprocess/tracers.h>
 
 #include <deal.II/base/mpi.h>
@@ -277,6 +278,41 @@ namespace strata::Postprocess
     table.load(csv.str());
   }
 
+  template <int dim>
+  std::unique_ptr<Tracers<dim>>
+  make_tracers(const PostprocessParameters &parameters,
+               const Mesh::BoxParameters   &box,
+               const std::string           &filename,
+               const Core::PrmReader       &reader,
+               MPI_Comm                     comm)
+  {
+    if (parameters.tracer_names.empty())
+      return nullptr;
+    std::vector<dealii::Point<dim>> points;
+    for (const auto &x : parameters.tracer_points)
+      {
+        dealii::Point<dim> p;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            p[d] = x[d];
+            if (!(x[d] >= box.origin[d] && x[d] <= box.origin[d] + box.extent[d]))
+              Core::throw_input_error(reader,
+                                      "Postprocess/Tracer points",
+                                      "has a point outside the box (coordinate " +
+                                        std::to_string(d) + " = " + std::to_string(x[d]) +
+                                        ")");
+          }
+        points.push_back(p);
+      }
+    return std::make_unique<Tracers<dim>>(parameters.tracer_names, points, filename, comm);
+  }
+
   template class Tracers<2>;
   template class Tracers<3>;
+  template std::unique_ptr<Tracers<2>>
+  make_tracers<2>(const PostprocessParameters &, const Mesh::BoxParameters &,
+                  const std::string &, const Core::PrmReader &, MPI_Comm);
+  template std::unique_ptr<Tracers<3>>
+  make_tracers<3>(const PostprocessParameters &, const Mesh::BoxParameters &,
+                  const std::string &, const Core::PrmReader &, MPI_Comm);
 } // namespace strata::Postprocess

@@ -92,10 +92,10 @@ namespace strata::Scenes
         std::vector<std::pair<unsigned int, const dealii::FunctionParser<dim> *>> regions;
         for (const auto &[levels, condition] : p.box.refinement_regions)
           {
-            scene.refinement_conditions.push_back(make_parsed_function<dim>(
+            scene.refinement_conditions.push_back(Core::make_parsed_function<dim>(
               condition, 1, p.materials.constants, reader, "Geometry/Refinement regions",
               centre));
-            check_finite_over_box(*scene.refinement_conditions.back(),
+            Core::check_finite_over_box(*scene.refinement_conditions.back(),
                                   std::to_string(levels) + ":" + condition,
                                   lower,
                                   upper,
@@ -164,7 +164,7 @@ namespace strata::Scenes
                                     " expressions separated by ';' (" +
                                     join_components(dim) + ")");
         for (const auto &part : parts)
-          scene.initial_stress.push_back(make_parsed_function<dim>(
+          scene.initial_stress.push_back(Core::make_parsed_function<dim>(
             part, 1, m.constants, reader, "Materials/Initial stress", centre));
         // The parsers live on the heap, owned by the scene; moving the
         // scene keeps these pointers valid.
@@ -200,7 +200,7 @@ namespace strata::Scenes
         const auto kind         = p.boundary.kind[id];
         if (kind == FE::BoundaryKind::velocity ||
             kind == FE::BoundaryKind::normal_velocity)
-          scene.boundary.function[id] = make_parsed_function<dim>(
+          scene.boundary.function[id] = Core::make_parsed_function<dim>(
             p.boundary.expression[id],
             kind == FE::BoundaryKind::velocity ? dim : 1,
             m.constants,
@@ -211,9 +211,9 @@ namespace strata::Scenes
           {
             const std::string path =
               "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity region";
-            scene.boundary.region[id] = make_parsed_function<dim>(
+            scene.boundary.region[id] = Core::make_parsed_function<dim>(
               p.boundary.region[id], 1, m.constants, reader, path, centre);
-            check_finite_over_box(
+            Core::check_finite_over_box(
               *scene.boundary.region[id], p.boundary.region[id], lower, upper, reader, path);
           }
       }

@@ -54,22 +54,27 @@ namespace strata::Stokes
     class GuardedControl : public dealii::SolverControl
     {
     public:
-      GuardedControl(const unsigned int            max_steps,
-                     const double                  tolerance,
-                     const unsigned int            window,
-                     const double                  decrease,
-                     const unsigned int            inner_budget,
-                     const unsigned int           &inner_used)
+      GuardedControl(const unsigned int           max_steps,
+                     const double                 tolerance,
+                     const unsigned int           window,
+                     const double                 decrease,
+                     const unsigned int           inner_budget,
+                     const unsigned int          &inner_used,
+                     const std::function<void()> &interruption_check)
         : dealii::SolverControl(max_steps, tolerance)
         , window(window)
         , decrease(decrease)
         , inner_budget(inner_budget)
         , inner_used(inner_used)
+        , interruption_check(interruption_check)
       {}
 
       State
       check(const unsigned int step, const double value) override
       {
+        // Called by the Krylov method at every iteration on every rank.
+        if (interruption_check)
+          interruption_check();
         const State state = dealii::SolverControl::check(step, value);
         if (state != iterate)
           {
@@ -125,6 +130,7 @@ namespace strata::Stokes
       const double         decrease;
       const unsigned int   inner_budget;
       const unsigned int  &inner_used;
+      const std::function<void()> &interruption_check;
       std::vector<double>  history;
       std::string          why;
       bool                 limit = false;
@@ -345,7 +351,8 @@ namespace strata::Stokes
                                parameters.stagnation_window,
                                parameters.stagnation_decrease,
                                parameters.max_inner_iterations,
-                               A_inverse.iterations);
+                               A_inverse.iterations,
+                               interruption_check);
         // 50 Krylov vectors (twice that stored by FGMRES): outer iterations
         // stay below that with inner CG solves; memory is 100 vectors.
         dealii::SolverFGMRES<BlockVector> fgmres(
@@ -388,7 +395,8 @@ namespace strata::Stokes
                                parameters.stagnation_window,
                                parameters.stagnation_decrease,
                                parameters.max_inner_iterations,
-                               A_inverse.iterations);
+                               A_inverse.iterations,
+                               interruption_check);
         dealii::SolverCG<Vector> cg(control);
         try
           {

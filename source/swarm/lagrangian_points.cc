@@ -98,6 +98,35 @@ namespace strata::Swarm
     return 1000 + static_cast<unsigned int>(cost * n);
   }
 
+  template <int dim>
+  void
+  LagrangianPoints<dim>::warn_about_fallback_cells(const unsigned int step,
+                                                   std::ostream      &out,
+                                                   const bool         print) const
+  {
+    const MPI_Comm comm  = particles.triangulation().get_communicator();
+    const auto    &local = integration_points->fallback_cells();
+    const auto  n     = dealii::Utilities::MPI::sum(local.size(), comm);
+    if (n == 0)
+      return;
+    const auto firsts = dealii::Utilities::MPI::all_gather(
+      comm,
+      local.empty() ? std::vector<dealii::Point<dim>>() :
+                      std::vector<dealii::Point<dim>>{local.front()});
+    for (const auto &f : firsts)
+      if (!f.empty())
+        {
+          if (print)
+            out << "Warning: step " << step << ": " << n
+                << " cell(s) had no particles at assembly (the first centred at " << f.front()
+                << "); they were integrated with Gauss points and the initial material "
+                   "layout. Raise 'Particles/Minimum particles per cell' or lower the "
+                   "Courant number."
+                << std::endl;
+          break;
+        }
+  }
+
   template class LagrangianPoints<2>;
   template class LagrangianPoints<3>;
 } // namespace strata::Swarm

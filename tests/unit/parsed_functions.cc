@@ -10,7 +10,7 @@
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/core/prm_reader.h>
-#include <strata/scenes/material_layout.h>
+#include <strata/core/parsed_function.h>
 
 using namespace strata;
 using namespace strata::test;
@@ -27,14 +27,14 @@ namespace
     try
     {
       const dealii::Point<2> lower(0, 0), upper(1, 1), centre(0.5, 0.5);
-      const auto             f = Scenes::make_parsed_function<2>(expression,
+      const auto             f = Core::make_parsed_function<2>(expression,
                                                      1,
                                                      constants,
                                                      reader,
                                                      "Materials/Layout",
                                                      centre);
       if (check_box)
-        Scenes::check_finite_over_box<2>(*f,
+        Core::check_finite_over_box<2>(*f,
                                          expression,
                                          lower,
                                          upper,

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <strata/fe/field_at.h>
+
 #include <strata/core/prm_reader.h>
 #include <strata/energy/temperature_parameters.h>
 
@@ -65,7 +67,8 @@ namespace strata::Energy
     setup();
 
     /** Interpolate the initial temperature, or read it from the
-     * 'Initial temperature file'. */
+     * 'Initial temperature file'; a NaN or Inf in it is a RunError naming
+     * the parameters (it would otherwise show first as a NaN velocity). */
     void
     initialize();
 
@@ -73,17 +76,35 @@ namespace strata::Energy
     void
     write_nodal(const std::string &filename) const;
 
+    /** A Core::RunError "@p which has a NaN or Inf value in the cell
+     * centred at (...); @p advice" if the temperature has one. */
+    void
+    check_finite(const std::string &which, const std::string &advice) const;
+
     /**
      * Advance from @p time by @p dt with the velocity of @p stokes_solution
-     * (ghosted, on @p stokes_dofs), at the start of the step.
+     * (ghosted, on @p stokes_dofs), at the start of the step: the solve of
+     * step @p step + 1. A solver failure or a NaN in the result is a
+     * Core::RunError naming that step (the previous step's output is kept).
      */
     TemperatureReport
-    step(const dealii::DoFHandler<dim>                    &stokes_dofs,
+    step(unsigned int                                      step,
+         const dealii::DoFHandler<dim>                    &stokes_dofs,
          const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
          double                                            time,
          double                                            dt);
 
-    /** Heat fluxes, Nusselt number, corner gradients, mean temperature, with
+    /** The temperature at unit-cell points of a cell, as the Stokes
+     * assembly and the history update read it (values()). */
+    FE::FieldAt<dim>
+    field_at() const
+    {
+      return [this](const auto &cell, const auto &reference, auto &out) {
+        values(cell, reference, out);
+      };
+    }
+
+        /** Heat fluxes, Nusselt number, corner gradients, mean temperature, with
      * the velocity of @p stokes_solution (for the flux of the last step). */
     HeatFlow
     heat_flow(const dealii::DoFHandler<dim>                    &stokes_dofs,
@@ -133,6 +154,12 @@ namespace strata::Energy
 
   private:
     /** Assemble the theta-scheme matrix and right-hand side. */
+    TemperatureReport
+    solve_step(const dealii::DoFHandler<dim>                    &stokes_dofs,
+               const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+               double                                            time,
+               double                                            dt);
+
     void
     assemble(const dealii::DoFHandler<dim>                    &stokes_dofs,
              const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,

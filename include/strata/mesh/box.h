@@ -46,6 +46,11 @@ namespace strata::Mesh
     /** The most extra levels any refinement region asks for. */
     unsigned int
     max_extra_levels() const;
+
+    /** The shortest side of the smallest cell, in the first @p dim
+     * directions (refinement regions included). */
+    double
+    smallest_cell_side(unsigned int dim) const;
   };
 
   /** Name of a box face ("left", "right", "bottom", "top", "front", "back"). */

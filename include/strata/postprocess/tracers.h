@@ -1,7 +1,10 @@
 #pragma once
 
+#include <strata/core/prm_reader.h>
 #include <strata/fe/velocity_shapes.h>
+#include <strata/mesh/box.h>
 #include <strata/output/statistics_table.h>
+#include <strata/postprocess/postprocess_parameters.h>
 #include <strata/swarm/swarm.h>
 
 #include <deal.II/base/point.h>
@@ -9,6 +12,7 @@
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -87,4 +91,17 @@ namespace strata::Postprocess
     MPI_Comm                        comm;
     Output::StatisticsTable         table;
   };
+
+  /**
+   * The tracers that @p parameters name (null when there are none), written
+   * to @p filename; a point outside the box of @p box is an InputError
+   * naming 'Postprocess/Tracer points'.
+   */
+  template <int dim>
+  std::unique_ptr<Tracers<dim>>
+  make_tracers(const PostprocessParameters &parameters,
+               const Mesh::BoxParameters   &box,
+               const std::string           &filename,
+               const Core::PrmReader       &reader,
+               MPI_Comm                     comm);
 } // namespace strata::Postprocess

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <strata/energy/temperature_field.h>
+#include <strata/fe/field_at.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/rheology/averaging.h>
@@ -21,7 +21,7 @@ namespace strata::Stokes
     Rheology::Averaging                    averaging = Rheology::Averaging::none;
     double                                 time      = 0;
     double                                 elastic_time_step = 0;
-    Energy::TemperatureAt<dim>             temperature;
+    FE::FieldAt<dim>                       temperature;
   };
 
   /**

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <strata/energy/temperature_field.h>
+#include <strata/fe/field_at.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/fe/pressure_shapes.h>
@@ -11,7 +11,9 @@
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/vector.h>
 
@@ -19,6 +21,14 @@
 
 namespace strata::Stokes
 {
+  /** Boussinesq buoyancy: body force -rho_ref alpha (T - T_ref) g. */
+  struct ThermalBuoyancy
+  {
+    double expansion             = 0;
+    double reference_density     = 1;
+    double reference_temperature = 0;
+  };
+
   /** Everything the assembly of one Stokes system depends on. */
   template <int dim>
   struct AssemblyInputs
@@ -35,8 +45,8 @@ namespace strata::Stokes
     double elastic_time_step = 0;
     /** The temperature at the points (empty: no temperature field) and its
      * buoyancy. */
-    Energy::TemperatureAt<dim> temperature;
-    Energy::ThermalBuoyancy    buoyancy;
+    FE::FieldAt<dim> temperature;
+    ThermalBuoyancy  buoyancy;
   };
 
   /** Per-cell material summaries for output (indexed by active cell). */
@@ -86,6 +96,59 @@ namespace strata::Stokes
     geometry_changed();
 
   private:
+    /** The local system of one cell and what it is built from. */
+    struct CellData
+    {
+      CellData(unsigned int n_dofs, unsigned int n_pressure_dofs);
+
+      FE::CellIntegrationPoints<dim>               points;
+      Rheology::MaterialInputs<dim>                material_in;
+      Rheology::MaterialOutputs<dim>               material_out;
+      /** The harmonic mean of the points' viscosities (Schur complement). */
+      double                                       eta_cell     = 0;
+      /** 1 / bulk viscosity of the cell, 0 where incompressible. */
+      double                                       inverse_bulk = 0;
+      dealii::FullMatrix<double>                   matrix;
+      dealii::Vector<double>                       rhs;
+      /** The scaled 1/eta pressure mass matrix, and the compressibility. */
+      dealii::FullMatrix<double>                   mass, compressibility;
+      std::vector<dealii::types::global_dof_index> dof_indices, pressure_indices;
+      std::vector<double>                          solution_values;
+    };
+
+    /** The material law at the cell's points, averaged if asked. */
+    void
+    evaluate_material(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                      const AssemblyInputs<dim>                                  &in,
+                      CellData                                                   &data);
+
+    /** The viscous block and the body force (and stress memory) at the
+     * integration points. */
+    void
+    viscous_block_and_force(const AssemblyInputs<dim> &in, CellData &data) const;
+
+    /** The divergence block, the 1/eta pressure mass matrix and the
+     * compressibility on Gauss points. */
+    void
+    geometric_blocks(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                     double                                                      pressure_scaling,
+                     CellData                                                   &data);
+
+    /** A += gamma B_K^T W_K^{-1} B_K (incompressible cells). */
+    void
+    augment(double gamma, CellData &data) const;
+
+    /** The pressure block -C of a compressible cell, added to the Schur
+     * approximation as well. */
+    void
+    add_compressibility(CellData &data) const;
+
+    /** Cell summaries for output. */
+    void
+    record_fields(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                  const CellData                                             &data,
+                  CellMaterialFields                                         &fields) const;
+
     const FE::StokesDofs<dim>  &dofs;
     const dealii::Mapping<dim> &mapping;
     const dealii::QGauss<dim>              gauss;
@@ -93,5 +156,7 @@ namespace strata::Stokes
     /** Velocity and pressure shape functions at the integration points. */
     FE::VelocityShapes<dim>     shapes;
     FE::PressureShapes<dim>     pressure_shapes;
+    /** Local DoFs of the velocity and of the pressure. */
+    std::vector<unsigned int>   u_dofs, p_dofs;
   };
 } // namespace strata::Stokes

@@ -7,6 +7,7 @@
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 
+#include <functional>
 #include <string>
 
 namespace strata::Stokes
@@ -54,9 +55,21 @@ namespace strata::Stokes
           bool                                        pressure_null_space,
           dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
 
+    /**
+     * A check called once per outer iteration, on every rank at the same
+     * iteration, that may throw to abandon the solve (a stop on signal:
+     * Checkpoint::StopSignal's contract); empty: none.
+     */
+    void
+    set_interruption_check(std::function<void()> check)
+    {
+      interruption_check = std::move(check);
+    }
+
   private:
     const FE::StokesDofs<dim>  &dofs;
     const dealii::Mapping<dim> &mapping;
     const SolverParameters     &parameters;
+    std::function<void()>       interruption_check;
   };
 } // namespace strata::Stokes

@@ -8,6 +8,7 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <functional>
+#include <ostream>
 #include <memory>
 #include <vector>
 
@@ -66,6 +67,11 @@ namespace strata::Swarm
     {
       return particles;
     }
+
+    /** A warning on @p out (collective) if cells had no particles at the
+     * last assembly of step @p step and fell back to Gauss points. */
+    void
+    warn_about_fallback_cells(unsigned int step, std::ostream &out, bool print) const;
 
     /** Load-balancing weight of a cell: 1000 plus its particles' cost. */
     unsigned int

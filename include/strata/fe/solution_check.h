@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-namespace strata::Postprocess
+namespace strata::FE
 {
   /** Where a solution first has a NaN or Inf value (the same on all ranks). */
   template <int dim>
@@ -26,4 +26,4 @@ namespace strata::Postprocess
   template <int dim, typename VectorType>
   NonFinite<dim>
   find_non_finite(const dealii::DoFHandler<dim> &dof_handler, const VectorType &solution);
-} // namespace strata::Postprocess
+} // namespace strata::FE

@@ -1,4 +1,4 @@
-#include <strata/postprocess/solution_check.h>
+#include <strata/fe/solution_check.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe.h>
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-namespace strata::Postprocess
+namespace strata::FE
 {
   template <int dim, typename VectorType>
   NonFinite<dim>
@@ -63,4 +63,4 @@ namespace strata::Postprocess
   find_non_finite<2>(const dealii::DoFHandler<2> &, const dealii::TrilinosWrappers::MPI::Vector &);
   template NonFinite<3>
   find_non_finite<3>(const dealii::DoFHandler<3> &, const dealii::TrilinosWrappers::MPI::Vector &);
-} // namespace strata::Postprocess
+} // namespace strata::FE
