@@ -275,7 +275,11 @@ def main():
             print("  signalled at %d rows: exit %d" % (a.stop_at, p.returncode))
             if p.returncode != 5:
                 failures.append("exit status %d after the signal, expected 5" % p.returncode)
-            if "with a checkpoint; continue with --resume" not in out:
+            # Either the signal came between steps (a checkpoint after the
+            # step), or during the next step's solve, which is abandoned
+            # with a checkpoint of the state before it: both resume alike.
+            if not ("with a checkpoint; continue with --resume" in out or
+                    "with a checkpoint of the state before it" in out):
                 failures.append("no stop message:\n" + out[-2000:])
             if not slots(resumed):
                 failures.append("no checkpoint after the signal")
