@@ -40,8 +40,9 @@ case "${1:-}" in
 esac
 
 # 1. Debian packages: deal.II 9.4 with MPI, p4est, Trilinos and muparser; the
-#    build tools; python3 with numpy, matplotlib and VTK for tests and plots.
-packages=(libdeal.ii-dev openmpi-bin cmake make g++ ccache
+#    build tools and clang-format (the suite checks the formatting);
+#    python3 with numpy, matplotlib and VTK for tests and plots.
+packages=(libdeal.ii-dev openmpi-bin cmake make g++ ccache clang-format
           python3 python3-numpy python3-matplotlib python3-vtk9)
 missing=()
 [ "${STRATA_SETUP_SKIP_PACKAGES:-0}" = 1 ] && packages=()

@@ -1,9 +1,8 @@
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <strata/core/input_error.h>
 #include <strata/memory_estimate.h>
-
-#include <sstream>
 #include <vector>
 
 namespace strata
@@ -40,11 +39,10 @@ namespace strata
 
   template <int dim>
   MemoryEstimate
-  estimate_memory(
-    const Parameters                                              &parameters,
-    const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels,
-    const unsigned int n_particle_properties,
-    const unsigned int n_ranks)
+  estimate_memory(const Parameters                                              &parameters,
+                  const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels,
+                  const unsigned int n_particle_properties,
+                  const unsigned int n_ranks)
   {
     const auto  &box = parameters.scene.box;
     const double r   = box.global_refinement;
@@ -66,13 +64,11 @@ namespace strata
     if (extra_levels && box.max_extra_levels() > 0)
     {
       std::vector<unsigned int> blocks(dim);
-      unsigned int              n_blocks = 1;
-      const unsigned int        per_direction =
-        static_cast<unsigned int>(std::pow(2., 14. / dim));
+      unsigned int              n_blocks      = 1;
+      const unsigned int        per_direction = static_cast<unsigned int>(std::pow(2., 14. / dim));
       for (unsigned int d = 0; d < dim; ++d)
       {
-        blocks[d] =
-          static_cast<unsigned int>(std::min<double>(n[d], per_direction));
+        blocks[d] = static_cast<unsigned int>(std::min<double>(n[d], per_direction));
         n_blocks *= blocks[d];
       }
       std::vector<unsigned int> level(n_blocks, 0);
@@ -99,8 +95,7 @@ namespace strata
           unsigned int       q = p;
           for (unsigned int d = 0; d < dim; ++d)
           {
-            x[d] = box.origin[d] +
-                   box.extent[d] * (i[d] + 0.5 * (q % 3)) / blocks[d];
+            x[d] = box.origin[d] + box.extent[d] * (i[d] + 0.5 * (q % 3)) / blocks[d];
             q /= 3;
           }
           wanted = std::max(wanted, extra_levels(x));
@@ -156,44 +151,37 @@ namespace strata
     const auto   element           = parameters.element.element;
     const bool   q1                = element == FE::StokesElement::q1_p0;
     const double pressure_per_cell = q1 ? 1 : dim + 1;
-    e.stokes_dofs =
-      dim * nodes(FE::velocity_degree(element)) + pressure_per_cell * e.cells;
+    e.stokes_dofs = dim * nodes(FE::velocity_degree(element)) + pressure_per_cell * e.cells;
     if (parameters.temperature.enabled)
-      e.temperature_dofs = nodes(parameters.temperature.degree > 0 ?
-                                   parameters.temperature.degree :
-                                   FE::velocity_degree(element));
+      e.temperature_dofs = nodes(parameters.temperature.degree > 0 ? parameters.temperature.degree :
+                                                                     FE::velocity_degree(element));
     if (parameters.swarm.enabled())
       e.particles = parameters.swarm.particles_per_cell * e.cells;
 
     const Factors &f = dim == 2 ? factors_2d : factors_3d;
-    e.mesh_bytes =
-      e.stokes_dofs * (q1 ? f.per_stokes_dof_q1 : f.per_stokes_dof) +
-      e.temperature_dofs * f.per_temperature_dof;
-    e.particle_bytes =
-      e.particles * (f.per_particle + f.per_property * n_particle_properties);
+    e.mesh_bytes     = e.stokes_dofs * (q1 ? f.per_stokes_dof_q1 : f.per_stokes_dof) +
+                   e.temperature_dofs * f.per_temperature_dof;
+    e.particle_bytes = e.particles * (f.per_particle + f.per_property * n_particle_properties);
     e.fixed_bytes    = f.fixed;
-    e.bytes_per_rank = f.fixed + (e.mesh_bytes + e.particle_bytes) /
-                                   std::max(1u, n_ranks) *
+    e.bytes_per_rank = f.fixed + (e.mesh_bytes + e.particle_bytes) / std::max(1u, n_ranks) *
                                    (n_ranks > 1 ? parallel_overhead : 1.);
     return e;
   }
 
   template MemoryEstimate
-  estimate_memory<2>(
-    const Parameters &,
-    const std::function<unsigned int(const dealii::Point<2> &)> &,
-    unsigned int,
-    unsigned int);
+  estimate_memory<2>(const Parameters &,
+                     const std::function<unsigned int(const dealii::Point<2> &)> &,
+                     unsigned int,
+                     unsigned int);
   template MemoryEstimate
-  estimate_memory<3>(
-    const Parameters &,
-    const std::function<unsigned int(const dealii::Point<3> &)> &,
-    unsigned int,
-    unsigned int);
+  estimate_memory<3>(const Parameters &,
+                     const std::function<unsigned int(const dealii::Point<3> &)> &,
+                     unsigned int,
+                     unsigned int);
 
   template <int dim>
   void
-  refuse_if_too_large(const MemoryEstimate       &e,
+  refuse_if_too_large(const MemoryEstimate        &e,
                       const Core::AvailableMemory &available_memory,
                       const Parameters            &parameters,
                       const Core::PrmReader       &reader,
@@ -215,15 +203,14 @@ namespace strata
       path = "Geometry/Cells per direction";
     std::ostringstream what;
     what.precision(3);
-    what << "gives a run too large for this machine: about " << e.cells
-         << " cells, " << e.stokes_dofs << " Stokes DoFs";
+    what << "gives a run too large for this machine: about " << e.cells << " cells, "
+         << e.stokes_dofs << " Stokes DoFs";
     if (e.temperature_dofs > 0)
       what << ", " << e.temperature_dofs << " temperature DoFs";
     if (e.particles > 0)
       what << ", " << e.particles << " particles";
-    what << ", an estimated " << Core::format_bytes(e.bytes_per_rank)
-         << " per rank on " << n_ranks << " rank(s), but "
-         << Core::format_bytes(available_memory.bytes)
+    what << ", an estimated " << Core::format_bytes(e.bytes_per_rank) << " per rank on " << n_ranks
+         << " rank(s), but " << Core::format_bytes(available_memory.bytes)
          << " per rank are available (" << available_memory.limit << ", "
          << available_memory.ranks_on_node
          << " rank(s) on this node). Coarsen the mesh, use fewer particles per "
@@ -233,9 +220,15 @@ namespace strata
   }
 
   template void
-  refuse_if_too_large<2>(const MemoryEstimate &, const Core::AvailableMemory &,
-                         const Parameters &, const Core::PrmReader &, unsigned int);
+  refuse_if_too_large<2>(const MemoryEstimate &,
+                         const Core::AvailableMemory &,
+                         const Parameters &,
+                         const Core::PrmReader &,
+                         unsigned int);
   template void
-  refuse_if_too_large<3>(const MemoryEstimate &, const Core::AvailableMemory &,
-                         const Parameters &, const Core::PrmReader &, unsigned int);
+  refuse_if_too_large<3>(const MemoryEstimate &,
+                         const Core::AvailableMemory &,
+                         const Parameters &,
+                         const Core::PrmReader &,
+                         unsigned int);
 } // namespace strata

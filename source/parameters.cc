@@ -24,8 +24,7 @@ namespace strata
   }
 
   void
-  Parameters::parse_parameters(dealii::ParameterHandler &prm,
-                               const Core::PrmReader    &reader)
+  Parameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader)
   {
     run.parse_parameters(prm, reader);
     const unsigned int dim = run.dimension;
@@ -51,8 +50,7 @@ namespace strata
                               "comes from the Courant condition, known only after the "
                               "first solve; elastic materials need 'Materials/Elastic "
                               "time step' or 'Time/Fixed time step'");
-    if ((m.any_elastic() || m.any_plastic()) && scene.benchmark.name == "none" &&
-        !swarm.enabled())
+    if ((m.any_elastic() || m.any_plastic()) && scene.benchmark.name == "none" && !swarm.enabled())
       Core::throw_input_error(reader,
                               "Particles/Particles per cell",
                               "is 0, but elastic and plastic materials keep their stress "

@@ -42,8 +42,7 @@ namespace strata
       if (!slots.empty())
         Core::throw_input_error(reader,
                                 "Output directory",
-                                "the folder " + dir + "/checkpoints holds " +
-                                  slots +
+                                "the folder " + dir + "/checkpoints holds " + slots +
                                   " of an earlier run; continue that run with "
                                   "--resume, or start afresh "
                                   "after removing that folder (or in another "

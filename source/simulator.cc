@@ -1,20 +1,18 @@
+#include <cstdio>
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <limits>
+#include <sstream>
 #include <strata/checkpoint/stop_signal.h>
-#include <strata/run_output.h>
-#include <strata/scenes/moving_faces.h>
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/core/parameter_printer.h>
 #include <strata/fe/gauss_points.h>
 #include <strata/fe/solution_check.h>
+#include <strata/run_output.h>
+#include <strata/scenes/moving_faces.h>
 #include <strata/simulator.h>
 #include <strata/stokes/history_update.h>
-
-#include <deal.II/base/mpi.h>
-#include <deal.II/distributed/solution_transfer.h>
-
-#include <cstdio>
-#include <limits>
-#include <sstream>
 
 namespace strata
 {
@@ -37,35 +35,36 @@ namespace strata
                             MPI_Comm                        comm,
                             const bool                      resume,
                             const bool                      memory_check)
-    : parameters(parameters)
-    , reader(reader)
-    , resolved(resolved)
-    , comm(comm)
-    , resume_requested(resume)
-    , pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-    , triangulation(comm)
-    , properties(Swarm::make_property_layout(parameters.swarm,
-                                             dim,
-                                             Scenes::history_fields(parameters.scene, dim)))
-    , scene(Scenes::make_scene<dim>(parameters.scene,
-                                    reader,
-                                    parameters.swarm.enabled() ? &properties : nullptr))
-    , dofs(triangulation, parameters.element.element)
-    , box(std::make_unique<Mesh::MovingBox<dim>>(parameters.scene.box,
-                                                 Scenes::moving_face_velocities(scene, parameters.scene.box, reader)))
-    , time_stepper(parameters.run,
-                   parameters.swarm.enabled(),
-                   parameters.scene.materials.any_elastic() ? elastic_time_step() : 0.,
-                   change_times(parameters.scene.timed),
-                   [this](const std::string &note) { pcout << note << std::endl; })
-    , steady_state(parameters.run.steady_tolerance)
-    , statistics(parameters.run.output_directory + "/statistics.csv", comm)
-    , fields(parameters.run.output_directory, comm)
-    , pvd(parameters.run.output_directory + "/solution.pvd")
-    , checkpoints(parameters.run.output_directory + "/checkpoints",
-                  parameters.checkpoint.n_slots,
-                  comm)
-    , checkpoint_schedule(parameters.checkpoint, comm)
+      : parameters(parameters)
+      , reader(reader)
+      , resolved(resolved)
+      , comm(comm)
+      , resume_requested(resume)
+      , pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      , triangulation(comm)
+      , properties(Swarm::make_property_layout(parameters.swarm,
+                                               dim,
+                                               Scenes::history_fields(parameters.scene, dim)))
+      , scene(Scenes::make_scene<dim>(parameters.scene,
+                                      reader,
+                                      parameters.swarm.enabled() ? &properties : nullptr))
+      , dofs(triangulation, parameters.element.element)
+      , box(std::make_unique<Mesh::MovingBox<dim>>(
+          parameters.scene.box,
+          Scenes::moving_face_velocities(scene, parameters.scene.box, reader)))
+      , time_stepper(parameters.run,
+                     parameters.swarm.enabled(),
+                     parameters.scene.materials.any_elastic() ? elastic_time_step() : 0.,
+                     change_times(parameters.scene.timed),
+                     [this](const std::string &note) { pcout << note << std::endl; })
+      , steady_state(parameters.run.steady_tolerance)
+      , statistics(parameters.run.output_directory + "/statistics.csv", comm)
+      , fields(parameters.run.output_directory, comm)
+      , pvd(parameters.run.output_directory + "/solution.pvd")
+      , checkpoints(parameters.run.output_directory + "/checkpoints",
+                    parameters.checkpoint.n_slots,
+                    comm)
+      , checkpoint_schedule(parameters.checkpoint, comm)
   {
     // Nothing is written here: a fresh run writes from run() on, after
     // prepare_output(); a resumed run once its checkpoint is accepted.
@@ -81,12 +80,12 @@ namespace strata
                               "on a moving mesh needs the mesh velocity in its advection "
                               "term, which Strata does not have yet");
     if (parameters.temperature.enabled)
-      temperature = std::make_unique<Energy::TemperatureSolver<dim>>(
-        parameters.temperature,
-        triangulation,
-        mapping,
-        FE::velocity_degree(parameters.element.element),
-        reader);
+      temperature = std::make_unique<Energy::TemperatureSolver<dim>>(parameters.temperature,
+                                                                     triangulation,
+                                                                     mapping,
+                                                                     FE::velocity_degree(
+                                                                       parameters.element.element),
+                                                                     reader);
     tracers = Postprocess::make_tracers<dim>(parameters.postprocess,
                                              parameters.scene.box,
                                              parameters.run.output_directory + "/tracers.csv",
@@ -94,11 +93,12 @@ namespace strata
                                              comm);
     // Estimated before the mesh exists, refused before it is built.
     const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-    memory_estimate            = estimate_memory<dim>(parameters,
-                                           scene.refinement_levels,
-                                           parameters.swarm.enabled() ? properties.n_properties() : 0,
-                                           n_ranks);
-    available_memory           = Core::available_memory(comm);
+    memory_estimate =
+      estimate_memory<dim>(parameters,
+                           scene.refinement_levels,
+                           parameters.swarm.enabled() ? properties.n_properties() : 0,
+                           n_ranks);
+    available_memory = Core::available_memory(comm);
     if (memory_check)
       refuse_if_too_large<dim>(memory_estimate, available_memory, parameters, reader, n_ranks);
   }
@@ -112,8 +112,9 @@ namespace strata
     for (const unsigned int c : due)
       pcout << "t = " << time << ": timed change '" << changes[c].text << "'" << std::endl;
     if (!due.empty())
-      scene.material_model = Scenes::make_material_model<dim>(
-        changes[due.back()].materials, parameters.swarm.enabled() ? &properties : nullptr);
+      scene.material_model =
+        Scenes::make_material_model<dim>(changes[due.back()].materials,
+                                         parameters.swarm.enabled() ? &properties : nullptr);
   }
 
   template <int dim>
@@ -155,69 +156,74 @@ namespace strata
 
     system.pressure_scaling =
       scene.reference_viscosity / parameters.scene.box.smallest_cell_side(dim);
-    system.augmentation     = parameters.solver.augmentation;
+    system.augmentation = parameters.solver.augmentation;
 
     solution.reinit(dofs.owned_partitioning(), comm);
     ghosted_solution.reinit(dofs.owned_partitioning(), dofs.relevant_partitioning(), comm);
 
     const unsigned int n_gauss = FE::velocity_degree(dofs.element()) + 1;
     if (parameters.swarm.enabled())
-      {
-        std::vector<bool> open(2 * dim);
-        for (unsigned int id = 0; id < 2 * dim; ++id)
-          open[id] = scene.boundary.kind[id] == FE::BoundaryKind::open;
-        lagrangian = std::make_unique<Swarm::LagrangianPoints<dim>>(triangulation,
-                                                                    mapping,
-                                                                    dofs.dof_handler(),
-                                                                    parameters.swarm,
-                                                                    n_gauss,
-                                                                    scene.material_at,
-                                                                    open,
-                                                                    properties,
-                                                                    scene.initial_history);
-        if (fresh_start)
-          census = lagrangian->generate(box->lower(), box->upper());
-        points = &lagrangian->points();
-        triangulation.signals.weight.connect([this](const auto &cell, const auto status) {
-          return lagrangian->cell_weight(cell, status);
-        });
-      }
+    {
+      std::vector<bool> open(2 * dim);
+      for (unsigned int id = 0; id < 2 * dim; ++id)
+        open[id] = scene.boundary.kind[id] == FE::BoundaryKind::open;
+      lagrangian = std::make_unique<Swarm::LagrangianPoints<dim>>(triangulation,
+                                                                  mapping,
+                                                                  dofs.dof_handler(),
+                                                                  parameters.swarm,
+                                                                  n_gauss,
+                                                                  scene.material_at,
+                                                                  open,
+                                                                  properties,
+                                                                  scene.initial_history);
+      if (fresh_start)
+        census = lagrangian->generate(box->lower(), box->upper());
+      points = &lagrangian->points();
+      triangulation.signals.weight.connect([this](const auto &cell, const auto status)
+                                           { return lagrangian->cell_weight(cell, status); });
+    }
     else
-      {
-        gauss_points =
-          std::make_unique<FE::GaussPoints<dim>>(mapping, n_gauss, scene.material_at);
-        points = gauss_points.get();
-      }
+    {
+      gauss_points = std::make_unique<FE::GaussPoints<dim>>(mapping, n_gauss, scene.material_at);
+      points       = gauss_points.get();
+    }
     if (temperature)
-      {
-        temperature->setup();
-        if (fresh_start)
-          temperature->initialize();
-      }
+    {
+      temperature->setup();
+      if (fresh_start)
+        temperature->initialize();
+    }
     assembler = std::make_unique<Stokes::StokesAssembler<dim>>(dofs, mapping);
     // The mesh-motion hook: what caches the cells' geometry refreshes it
     // when the mesh moves (Mesh::MovingBox fires the signal) or changes.
-    mesh_moved = triangulation.signals.mesh_movement.connect([this]() {
-      assembler->geometry_changed();
-      if (gauss_points)
-        gauss_points->geometry_changed();
-    });
-    solver = std::make_unique<Stokes::StokesSolver<dim>>(dofs, mapping, parameters.solver);
-    nonlinear_solver = std::make_unique<Stokes::NonlinearSolver<dim>>(
-      parameters.nonlinear, dofs, *assembler, *solver, system);
-    if (parameters.checkpoint.on_signal)
+    mesh_moved = triangulation.signals.mesh_movement.connect(
+      [this]()
       {
-        // A signal during a long solve abandons the step (a checkpoint of
-        // the state before it is written): Checkpoint::StopSignal.
-        const auto check = [this](const std::string &where) {
-          return [this, where]() {
-            if (Checkpoint::StopSignal::stop_now_requested(comm))
-              throw Checkpoint::Interrupted(where);
-          };
+        assembler->geometry_changed();
+        if (gauss_points)
+          gauss_points->geometry_changed();
+      });
+    solver = std::make_unique<Stokes::StokesSolver<dim>>(dofs, mapping, parameters.solver);
+    nonlinear_solver = std::make_unique<Stokes::NonlinearSolver<dim>>(parameters.nonlinear,
+                                                                      dofs,
+                                                                      *assembler,
+                                                                      *solver,
+                                                                      system);
+    if (parameters.checkpoint.on_signal)
+    {
+      // A signal during a long solve abandons the step (a checkpoint of
+      // the state before it is written): Checkpoint::StopSignal.
+      const auto check = [this](const std::string &where)
+      {
+        return [this, where]()
+        {
+          if (Checkpoint::StopSignal::stop_now_requested(comm))
+            throw Checkpoint::Interrupted(where);
         };
-        solver->set_interruption_check(check("Stokes solve"));
-        nonlinear_solver->set_interruption_check(check("nonlinear iterations"));
-      }
+      };
+      solver->set_interruption_check(check("Stokes solve"));
+      nonlinear_solver->set_interruption_check(check("nonlinear iterations"));
+    }
 
     make_postprocessors();
     print_banner();
@@ -246,12 +252,11 @@ namespace strata
       !scene.boundary.has_open_boundary() && !scene.material_model->is_compressible();
     std::function<void()> before_assembly, after_assembly;
     if (lagrangian)
-      {
-        before_assembly = [this]() { lagrangian->points().reset_counters(); };
-        after_assembly  = [this, step]() {
-          lagrangian->warn_about_fallback_cells(step, pcout.get_stream(), pcout.is_active());
-        };
-      }
+    {
+      before_assembly = [this]() { lagrangian->points().reset_counters(); };
+      after_assembly  = [this, step]()
+      { lagrangian->warn_about_fallback_cells(step, pcout.get_stream(), pcout.is_active()); };
+    }
     const StepReport report = nonlinear_solver->solve(in,
                                                       scene.material_model->is_nonlinear(),
                                                       null_space,
@@ -262,13 +267,16 @@ namespace strata
                                                       &cell_fields,
                                                       before_assembly,
                                                       after_assembly);
-    assembly_seconds = report.assembly_seconds;
+    assembly_seconds        = report.assembly_seconds;
 
     // The yield flags of the particles describe the solution now written
     // (their history advances later, with the same solution).
     if (lagrangian)
-      Stokes::record_particle_yield_state(
-        dofs, ghosted_solution, lagrangian->swarm(), *scene.material_model, history_inputs(time));
+      Stokes::record_particle_yield_state(dofs,
+                                          ghosted_solution,
+                                          lagrangian->swarm(),
+                                          *scene.material_model,
+                                          history_inputs(time));
 
     return report;
   }
@@ -290,19 +298,18 @@ namespace strata
     if (tracers)
       tracers->advance(dofs.dof_handler(), mapping, ghosted_solution, dt);
     if (temperature)
-      {
-        temperature_report =
-          temperature->step(step, dofs.dof_handler(), ghosted_solution, time, dt);
-      }
+    {
+      temperature_report = temperature->step(step, dofs.dof_handler(), ghosted_solution, time, dt);
+    }
     if (!lagrangian)
+    {
+      if (box->moves())
       {
-        if (box->moves())
-          {
-            const auto [lower, upper] = box->next(time, dt);
-            box->move_to(triangulation, lower, upper);
-          }
-        return;
+        const auto [lower, upper] = box->next(time, dt);
+        box->move_to(triangulation, lower, upper);
       }
+      return;
+    }
     Stokes::update_particle_history(dofs,
                                     ghosted_solution,
                                     lagrangian->swarm(),
@@ -312,9 +319,8 @@ namespace strata
     const auto [lower, upper] = box->next(time, dt);
     std::function<void()> move_mesh;
     if (box->moves())
-      move_mesh = [&, lower = lower, upper = upper]() {
-        box->move_to(triangulation, lower, upper);
-      };
+      move_mesh = [&, lower = lower, upper = upper]()
+      { box->move_to(triangulation, lower, upper); };
     census = lagrangian->move(ghosted_solution, dt, lower, upper, move_mesh);
 
     const unsigned int interval = parameters.swarm.repartition_interval;
@@ -383,17 +389,26 @@ namespace strata
   void
   Simulator<dim>::write_checkpoint(const unsigned int step, const double time, const double dt)
   {
-    Checkpoint::write_checkpoint<dim>(
-      checkpoints, run_state(), step, time, dt, wall_clock.wall_time() + wall_offset, comm, pcout);
+    Checkpoint::write_checkpoint<dim>(checkpoints,
+                                      run_state(),
+                                      step,
+                                      time,
+                                      dt,
+                                      wall_clock.wall_time() + wall_offset,
+                                      comm,
+                                      pcout);
   }
 
   template <int dim>
   void
   Simulator<dim>::resume(unsigned int &step, double &time, double &dt)
   {
-    dealii::Timer                  timer;
-    const Checkpoint::Resume<dim> from(
-      checkpoints, resolved, FE::to_string(dofs.element()), comm, pcout);
+    dealii::Timer                 timer;
+    const Checkpoint::Resume<dim> from(checkpoints,
+                                       resolved,
+                                       FE::to_string(dofs.element()),
+                                       comm,
+                                       pcout);
     // Accepted: only now is anything written into the output directory.
     prepare_output(parameters, reader, resolved, checkpoints, tracers != nullptr, true, comm);
     step        = from.step;
@@ -402,9 +417,9 @@ namespace strata
     wall_offset = from.wall_seconds;
     from.restore_time_state(run_state());
     if (const unsigned int applied = time_stepper.n_applied_changes(); applied > 0)
-      scene.material_model = Scenes::make_material_model<dim>(
-        parameters.scene.timed.changes[applied - 1].materials,
-        parameters.swarm.enabled() ? &properties : nullptr);
+      scene.material_model =
+        Scenes::make_material_model<dim>(parameters.scene.timed.changes[applied - 1].materials,
+                                         parameters.swarm.enabled() ? &properties : nullptr);
     from.restore_mesh(parameters.scene.box, run_state());
     setup_modules(false);
     from.restore_fields(run_state(), parameters.output.write_fields);
@@ -421,17 +436,17 @@ namespace strata
     // step if a signal interrupts the solve (Checkpoint::StopSignal).
     const dealii::TrilinosWrappers::MPI::BlockVector initial_guess = solution;
     try
-      {
-        return solve(step, time);
-      }
+    {
+      return solve(step, time);
+    }
     catch (const Checkpoint::Interrupted &e)
-      {
-        solution         = initial_guess;
-        ghosted_solution = solution;
-        pcout << "The " << e.what() << " of step " << step << " was interrupted" << std::endl;
-        write_checkpoint(step, time, dt);
-        throw Checkpoint::Stopped(Checkpoint::Schedule::interrupted_message(step, time, e.what()));
-      }
+    {
+      solution         = initial_guess;
+      ghosted_solution = solution;
+      pcout << "The " << e.what() << " of step " << step << " was interrupted" << std::endl;
+      write_checkpoint(step, time, dt);
+      throw Checkpoint::Stopped(Checkpoint::Schedule::interrupted_message(step, time, e.what()));
+    }
   }
 
   template <int dim>
@@ -445,69 +460,67 @@ namespace strata
     if (resume_requested)
       resume(step, time, dt);
     else
-      {
-        prepare_output(parameters, reader, resolved, checkpoints, tracers != nullptr, false, comm);
-        setup();
-      }
-    setup_seconds = wall_clock.wall_time();
+    {
+      prepare_output(parameters, reader, resolved, checkpoints, tracers != nullptr, false, comm);
+      setup();
+    }
+    setup_seconds          = wall_clock.wall_time();
     const auto &checkpoint = parameters.checkpoint;
     if (checkpoint.on_signal)
       Checkpoint::StopSignal::install(dealii::Utilities::MPI::this_mpi_process(comm) == 0);
     while (true)
+    {
+      Checkpoint::StopSignal::set_step(step);
+      apply_timed_changes(time);
+      const StepReport report = solve_or_checkpoint(step, time, dt);
+
+      const bool finished = time_stepper.finished(step, time);
+      const bool steady   = steady_state.reached();
+      const bool last     = finished || steady;
+      const bool failed   = !report.linear.converged || !report.nonlinear_converged;
+
+      // Always write a step whose solve failed, so that it can be seen.
+      postprocess(step, time, dt, report, last || failed || step % parameters.output.interval == 0);
+
+      Stokes::act_on_report(report,
+                            step,
+                            time,
+                            parameters.solver,
+                            parameters.nonlinear,
+                            parameters.scene.materials.averaging == Rheology::Averaging::harmonic,
+                            parameters.scene.materials.any_plastic(),
+                            pcout.get_stream(),
+                            pcout.is_active());
+      if (last)
       {
-        Checkpoint::StopSignal::set_step(step);
-        apply_timed_changes(time);
-        const StepReport report = solve_or_checkpoint(step, time, dt);
-
-        const bool finished = time_stepper.finished(step, time);
-        const bool steady   = steady_state.reached();
-        const bool last     = finished || steady;
-        const bool failed = !report.linear.converged || !report.nonlinear_converged;
-
-        // Always write a step whose solve failed, so that it can be seen.
-        postprocess(step, time, dt, report,
-                    last || failed || step % parameters.output.interval == 0);
-
-        Stokes::act_on_report(report,
-                                      step,
-                                      time,
-                                      parameters.solver,
-                                      parameters.nonlinear,
-                                      parameters.scene.materials.averaging ==
-                                        Rheology::Averaging::harmonic,
-                                      parameters.scene.materials.any_plastic(),
-                                      pcout.get_stream(),
-                                      pcout.is_active());
-        if (last)
-          {
-            if (steady && !finished)
-              pcout << "Steady state at t = " << time << " (step " << step
-                    << "): the relative rates of change stayed below "
-                    << parameters.run.steady_tolerance << " for 10 steps" << std::endl;
-            break;
-          }
-
-        // The step size needs this step's velocity (set by postprocess).
-        dt = time_step(time);
-        if (dt <= 0 && run.end_time > 0)
-          throw Core::RunError("the time step at step " + std::to_string(step) +
-                               " is zero (nothing moves and no 'Fixed time step' is set), "
-                               "so 'End time' cannot be reached");
-        advance(step, time, dt);
-        time += dt;
-        ++step;
-        Checkpoint::StopSignal::set_step(step);
-
-        // Checkpoints after a complete step; the triggers agree on all ranks.
-        const auto due = checkpoint_schedule.after_step(step, wall_clock.wall_time());
-        if (due.write)
-          {
-            write_checkpoint(step, time, dt);
-            checkpoint_schedule.written(wall_clock.wall_time());
-          }
-        if (due.stop)
-          throw Checkpoint::Stopped(Checkpoint::Schedule::stop_message(step, time));
+        if (steady && !finished)
+          pcout << "Steady state at t = " << time << " (step " << step
+                << "): the relative rates of change stayed below "
+                << parameters.run.steady_tolerance << " for 10 steps" << std::endl;
+        break;
       }
+
+      // The step size needs this step's velocity (set by postprocess).
+      dt = time_step(time);
+      if (dt <= 0 && run.end_time > 0)
+        throw Core::RunError("the time step at step " + std::to_string(step) +
+                             " is zero (nothing moves and no 'Fixed time step' is set), "
+                             "so 'End time' cannot be reached");
+      advance(step, time, dt);
+      time += dt;
+      ++step;
+      Checkpoint::StopSignal::set_step(step);
+
+      // Checkpoints after a complete step; the triggers agree on all ranks.
+      const auto due = checkpoint_schedule.after_step(step, wall_clock.wall_time());
+      if (due.write)
+      {
+        write_checkpoint(step, time, dt);
+        checkpoint_schedule.written(wall_clock.wall_time());
+      }
+      if (due.stop)
+        throw Checkpoint::Stopped(Checkpoint::Schedule::stop_message(step, time));
+    }
     if (temperature && parameters.temperature.write_final)
       temperature->write_nodal(run.output_directory + "/temperature.csv");
     pcout << "Output in " << run.output_directory

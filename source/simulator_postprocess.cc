@@ -2,12 +2,10 @@
 // they read, run on each step's state before the statistics row; the banner
 // of the run.
 
+#include <cstdio>
+#include <deal.II/base/mpi.h>
 #include <strata/postprocess/solution_norms.h>
 #include <strata/simulator.h>
-
-#include <deal.II/base/mpi.h>
-
-#include <cstdio>
 
 namespace strata
 {
@@ -35,11 +33,11 @@ namespace strata
     state.write_fields = write_fields && parameters.output.write_fields;
     Energy::HeatFlow heat_flow;
     if (temperature)
-      {
-        heat_flow         = temperature->heat_flow(dofs.dof_handler(), ghosted_solution);
-        state.heat_flow   = &heat_flow;
-        state.temperature = &temperature_report;
-      }
+    {
+      heat_flow         = temperature->heat_flow(dofs.dof_handler(), ghosted_solution);
+      state.heat_flow   = &heat_flow;
+      state.temperature = &temperature_report;
+    }
     for (const auto &p : postprocessors)
       p->execute(state, statistics);
     statistics.write_row();
@@ -62,16 +60,16 @@ namespace strata
     sources.reference        = reference_velocity.get();
     sources.nodal_velocity   = parameters.postprocess.write_nodal_velocity;
     if (temperature)
-      {
-        sources.temperature_dofs = &temperature->dof_handler();
-        sources.temperature      = &temperature->solution();
-      }
+    {
+      sources.temperature_dofs = &temperature->dof_handler();
+      sources.temperature      = &temperature->solution();
+    }
     if (parameters.output.write_fields)
-      {
-        sources.fields      = &fields;
-        sources.pvd         = &pvd;
-        sources.cell_fields = &cell_fields;
-      }
+    {
+      sources.fields      = &fields;
+      sources.pvd         = &pvd;
+      sources.cell_fields = &cell_fields;
+    }
     sources.wall_clock    = &wall_clock;
     sources.wall_offset   = &wall_offset;
     sources.setup_seconds = &setup_seconds;
@@ -83,22 +81,21 @@ namespace strata
   Simulator<dim>::print_banner() const
   {
     pcout << "Strata: " << dim << "D, " << FE::to_string(dofs.element()) << ", "
-          << triangulation.n_global_active_cells() << " cells, "
-          << dofs.dof_handler().n_dofs() << " DoFs (" << dofs.n_velocity_dofs()
-          << " velocity, " << dofs.n_pressure_dofs() << " pressure), "
-          << dealii::Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)";
+          << triangulation.n_global_active_cells() << " cells, " << dofs.dof_handler().n_dofs()
+          << " DoFs (" << dofs.n_velocity_dofs() << " velocity, " << dofs.n_pressure_dofs()
+          << " pressure), " << dealii::Utilities::MPI::n_mpi_processes(comm) << " MPI rank(s)";
     if (scene.benchmark_name != "none")
       pcout << ", benchmark " << scene.benchmark_name;
     if (lagrangian)
-      {
-        // What each particle stores: only what the scene's physics needs.
-        pcout << ", " << census.n_particles << " particles ("
-              << Swarm::to_string(parameters.swarm.weights) << " weights; "
-              << properties.n_properties() << " properties:";
-        for (const auto &name : properties.names())
-          pcout << " " << name;
-        pcout << ")";
-      }
+    {
+      // What each particle stores: only what the scene's physics needs.
+      pcout << ", " << census.n_particles << " particles ("
+            << Swarm::to_string(parameters.swarm.weights) << " weights; "
+            << properties.n_properties() << " properties:";
+      for (const auto &name : properties.names())
+        pcout << " " << name;
+      pcout << ")";
+    }
     if (temperature)
       pcout << ", temperature Q" << temperature->dof_handler().get_fe().degree << " ("
             << temperature->dof_handler().n_dofs() << " DoFs)";

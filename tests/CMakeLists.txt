@@ -563,6 +563,12 @@ add_test(NAME tools/layers_checker_self_test
 set_tests_properties(tools/layers_follow_architecture tools/layers_checker_self_test
   PROPERTIES LABELS "tools;fast")
 
+# Every C++ file is formatted as .clang-format says (clang-format 14; with
+# another version the test is skipped; issue 21).
+add_test(NAME tools/clang_format_clean
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/check_format.py --root ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools/clang_format_clean PROPERTIES LABELS "tools;fast" SKIP_RETURN_CODE 77)
+
 # Right answers or a clear stop (issue 14): output paths, memory, signals,
 # checkpoints that belong to a run.
 # Every path a run writes is checked before the first solve (a file where

@@ -49,11 +49,10 @@ namespace strata
    */
   template <int dim>
   MemoryEstimate
-  estimate_memory(
-    const Parameters                                              &parameters,
-    const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels,
-    unsigned int n_particle_properties,
-    unsigned int n_ranks);
+  estimate_memory(const Parameters                                              &parameters,
+                  const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels,
+                  unsigned int n_particle_properties,
+                  unsigned int n_ranks);
 
   /**
    * Refuse (InputError) a run whose estimate @p e exceeds the memory

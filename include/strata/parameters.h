@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/base/parameter_handler.h>
 #include <strata/checkpoint/checkpoint_parameters.h>
 #include <strata/core/prm_reader.h>
 #include <strata/core/run_parameters.h>
@@ -12,8 +13,6 @@
 #include <strata/stokes/solver_parameters.h>
 #include <strata/swarm/swarm_parameters.h>
 
-#include <deal.II/base/parameter_handler.h>
-
 namespace strata
 {
   /**
@@ -22,16 +21,16 @@ namespace strata
    */
   struct Parameters
   {
-    Core::RunParameters       run;
-    FE::ElementParameters     element;
-    Scenes::SceneParameters   scene;
-    Swarm::SwarmParameters    swarm;
-    Energy::TemperatureParameters temperature;
-    Stokes::SolverParameters  solver;
-    Stokes::NonlinearParameters nonlinear;
-    Output::OutputParameters  output;
+    Core::RunParameters                run;
+    FE::ElementParameters              element;
+    Scenes::SceneParameters            scene;
+    Swarm::SwarmParameters             swarm;
+    Energy::TemperatureParameters      temperature;
+    Stokes::SolverParameters           solver;
+    Stokes::NonlinearParameters        nonlinear;
+    Output::OutputParameters           output;
     Postprocess::PostprocessParameters postprocess;
-    Checkpoint::CheckpointParameters checkpoint;
+    Checkpoint::CheckpointParameters   checkpoint;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

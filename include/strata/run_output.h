@@ -1,10 +1,9 @@
 #pragma once
 
+#include <deal.II/base/parameter_handler.h>
 #include <strata/checkpoint/checkpoint_store.h>
 #include <strata/core/prm_reader.h>
 #include <strata/parameters.h>
-
-#include <deal.II/base/parameter_handler.h>
 
 namespace strata
 {

@@ -1,11 +1,17 @@
 #pragma once
 
+#include <boost/signals2/connection.hpp>
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <memory>
 #include <strata/checkpoint/checkpoint_store.h>
 #include <strata/checkpoint/run_checkpoint.h>
 #include <strata/checkpoint/schedule.h>
 #include <strata/core/prm_reader.h>
-#include <strata/core/system_memory.h>
 #include <strata/core/steady_state.h>
+#include <strata/core/system_memory.h>
 #include <strata/core/time_stepper.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/fe/gauss_points.h>
@@ -28,14 +34,6 @@
 #include <strata/stokes/stokes_system.h>
 #include <strata/swarm/lagrangian_points.h>
 #include <strata/swarm/property_layout.h>
-
-#include <deal.II/base/conditional_ostream.h>
-#include <boost/signals2/connection.hpp>
-#include <deal.II/base/timer.h>
-#include <deal.II/distributed/tria.h>
-#include <deal.II/fe/mapping_q1.h>
-
-#include <memory>
 #include <string>
 
 namespace strata
@@ -97,8 +95,11 @@ namespace strata
 
     /** Statistics row, progress line and (when due) field output. */
     void
-    postprocess(unsigned int step, double time, double dt, const StepReport &report,
-                bool write_fields);
+    postprocess(unsigned int      step,
+                double            time,
+                double            dt,
+                const StepReport &report,
+                bool              write_fields);
 
     /** The next time step from the Courant condition or the fixed step,
      * capped (and the caps counted) where it would be too long. */
@@ -145,55 +146,55 @@ namespace strata
     void
     setup_modules(bool generate_particles);
 
-    const Parameters               &parameters;
+    const Parameters &parameters;
     /** For messages naming a parameter's file and line (it outlives the
      * Simulator). */
     const Core::PrmReader          &reader;
     const dealii::ParameterHandler &resolved;
     MPI_Comm                        comm;
     const bool                      resume_requested;
-    dealii::ConditionalOStream pcout;
-    dealii::Timer              wall_clock;
+    dealii::ConditionalOStream      pcout;
+    dealii::Timer                   wall_clock;
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;
-    const dealii::MappingQ1<dim>                       mapping;
-    const Swarm::PropertyLayout                        properties;
-    Scenes::Scene<dim>                                 scene;
-    FE::StokesDofs<dim>                                dofs;
-    Stokes::StokesSystem<dim>                          system;
-    std::unique_ptr<Mesh::MovingBox<dim>>              box;
-    std::unique_ptr<FE::GaussPoints<dim>>              gauss_points;
-    std::unique_ptr<Swarm::LagrangianPoints<dim>>      lagrangian;
+    const dealii::MappingQ1<dim>                      mapping;
+    const Swarm::PropertyLayout                       properties;
+    Scenes::Scene<dim>                                scene;
+    FE::StokesDofs<dim>                               dofs;
+    Stokes::StokesSystem<dim>                         system;
+    std::unique_ptr<Mesh::MovingBox<dim>>             box;
+    std::unique_ptr<FE::GaussPoints<dim>>             gauss_points;
+    std::unique_ptr<Swarm::LagrangianPoints<dim>>     lagrangian;
     /** gauss_points, or the particles of lagrangian. */
-    FE::IntegrationPointSource<dim>                   *points = nullptr;
-    std::unique_ptr<Stokes::StokesAssembler<dim>>      assembler;
-    std::unique_ptr<Stokes::StokesSolver<dim>>         solver;
-    std::unique_ptr<Stokes::NonlinearSolver<dim>>      nonlinear_solver;
-    dealii::TrilinosWrappers::MPI::BlockVector         solution, ghosted_solution;
-    Stokes::CellMaterialFields                         cell_fields;
-    Swarm::Census                                      census;
+    FE::IntegrationPointSource<dim>                     *points = nullptr;
+    std::unique_ptr<Stokes::StokesAssembler<dim>>        assembler;
+    std::unique_ptr<Stokes::StokesSolver<dim>>           solver;
+    std::unique_ptr<Stokes::NonlinearSolver<dim>>        nonlinear_solver;
+    dealii::TrilinosWrappers::MPI::BlockVector           solution, ghosted_solution;
+    Stokes::CellMaterialFields                           cell_fields;
+    Swarm::Census                                        census;
     std::unique_ptr<Postprocess::ReferenceVelocity<dim>> reference_velocity;
     std::unique_ptr<Postprocess::Tracers<dim>>           tracers;
     /** The temperature field, when the scene has one. */
-    std::unique_ptr<Energy::TemperatureSolver<dim>>      temperature;
-    Energy::TemperatureReport                            temperature_report;
+    std::unique_ptr<Energy::TemperatureSolver<dim>> temperature;
+    Energy::TemperatureReport                       temperature_report;
 
     /** Step lengths, caps and the timed changes applied. */
-    Core::TimeStepper                                  time_stepper;
-    Core::SteadyState                                  steady_state;
-    Output::StatisticsTable                            statistics;
-    Output::FieldWriter<dim>                           fields;
-    Output::PvdSeries                                  pvd;
-    double setup_seconds = 0, assembly_seconds = 0;
+    Core::TimeStepper        time_stepper;
+    Core::SteadyState        steady_state;
+    Output::StatisticsTable  statistics;
+    Output::FieldWriter<dim> fields;
+    Output::PvdSeries        pvd;
+    double                   setup_seconds = 0, assembly_seconds = 0;
     /** Wall seconds of the run before its checkpoint (a resumed run). */
-    double wall_offset = 0;
-    Checkpoint::CheckpointStore                        checkpoints;
-    Checkpoint::Schedule                               checkpoint_schedule;
+    double                      wall_offset = 0;
+    Checkpoint::CheckpointStore checkpoints;
+    Checkpoint::Schedule        checkpoint_schedule;
     /** The memory estimate of the run and what the machine has (banner). */
     MemoryEstimate        memory_estimate;
     Core::AvailableMemory available_memory;
     /** The mesh-motion hook (setup_modules()). */
-    boost::signals2::scoped_connection                 mesh_moved;
+    boost::signals2::scoped_connection mesh_moved;
     /** The postprocessors of the run (Postprocess::make_postprocessors). */
     std::vector<std::unique_ptr<Postprocess::Postprocessor<dim>>> postprocessors;
   };

@@ -52,7 +52,6 @@ namespace strata::Checkpoint
     if (n_slots > 1000)
       Core::throw_input_error(reader,
                               "Checkpoints/Number of checkpoints kept",
-                              "is " + std::to_string(n_slots) +
-                                "; keep at most 1000 checkpoints");
+                              "is " + std::to_string(n_slots) + "; keep at most 1000 checkpoints");
   }
 } // namespace strata::Checkpoint

@@ -71,9 +71,7 @@ namespace strata::Checkpoint
     }
   } // namespace
 
-  CheckpointStore::CheckpointStore(std::string        directory,
-                                   const unsigned int n_slots,
-                                   MPI_Comm           comm)
+  CheckpointStore::CheckpointStore(std::string directory, const unsigned int n_slots, MPI_Comm comm)
       : directory(std::move(directory))
       , n_slots(n_slots)
       , comm(comm)
@@ -97,8 +95,7 @@ namespace strata::Checkpoint
       error.clear();
       fs::create_directories(folder, error);
       if (error)
-        problem = "cannot create the checkpoint folder " + folder + " (" +
-                  error.message() + ")";
+        problem = "cannot create the checkpoint folder " + folder + " (" + error.message() + ")";
     }
     problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
     if (!problem.empty())
@@ -135,8 +132,7 @@ namespace strata::Checkpoint
           break;
         }
         sync(folder + "/" + f);
-        manifest << f << ' ' << size << ' ' << std::hex << hash << std::dec
-                 << '\n';
+        manifest << f << ' ' << size << ' ' << std::hex << hash << std::dec << '\n';
         total += size;
       }
       manifest << "end\n";
@@ -160,8 +156,7 @@ namespace strata::Checkpoint
         fs::remove_all(slot, error);
         fs::rename(folder, slot, error);
         if (error)
-          problem = "cannot rename " + folder + " to " + slot + " (" +
-                    error.message() + ")";
+          problem = "cannot rename " + folder + " to " + slot + " (" + error.message() + ")";
         sync(directory);
       }
       if (problem.empty())
@@ -195,14 +190,12 @@ namespace strata::Checkpoint
       for (const auto &e : fs::directory_iterator(directory, error))
       {
         const std::string name = e.path().filename().string();
-        std::error_code kind;
+        std::error_code   kind;
         if (name.rfind("step-", 0) != 0 || !e.is_directory(kind))
           continue;
         const std::string digits = name.substr(5);
         if (digits.empty() ||
-            !std::all_of(digits.begin(),
-                         digits.end(),
-                         [](char c) { return std::isdigit(c); }))
+            !std::all_of(digits.begin(), digits.end(), [](char c) { return std::isdigit(c); }))
           continue;
         found.emplace_back(std::stoul(digits), e.path().string());
       }
@@ -218,8 +211,7 @@ namespace strata::Checkpoint
   {
     std::ifstream manifest(folder + "/" + manifest_name);
     if (!manifest)
-      return "it has no " + manifest_name +
-             " (the run stopped while writing it)";
+      return "it has no " + manifest_name + " (the run stopped while writing it)";
     std::string line;
     if (!std::getline(manifest, line) || line != manifest_head)
       return manifest_name + " does not start with '" + manifest_head + "'";
@@ -243,8 +235,7 @@ namespace strata::Checkpoint
         return "the file " + file + " has " + std::to_string(actual_size) +
                " bytes, the manifest lists " + std::to_string(size);
       if (actual_hash != hash)
-        return "the file " + file +
-               " has a wrong checksum (its contents changed)";
+        return "the file " + file + " has a wrong checksum (its contents changed)";
     }
     if (!complete)
       return manifest_name + " is incomplete";
@@ -281,8 +272,8 @@ namespace strata::Checkpoint
       else
       {
         // The reasons are the message: nothing was printed before it.
-        problem = "--resume: none of the " + std::to_string(all.size()) +
-                  " checkpoint(s) in " + directory + " is complete and intact:";
+        problem = "--resume: none of the " + std::to_string(all.size()) + " checkpoint(s) in " +
+                  directory + " is complete and intact:";
         for (const auto &[slot, what] : skipped)
           problem += "\n  " + slot + ": " + what;
       }

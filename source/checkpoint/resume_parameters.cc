@@ -10,9 +10,7 @@ namespace strata::Checkpoint
     using Tree = boost::property_tree::ptree;
 
     void
-    flatten(const Tree                         &tree,
-            const std::string                  &prefix,
-            std::map<std::string, std::string> &out)
+    flatten(const Tree &tree, const std::string &prefix, std::map<std::string, std::string> &out)
     {
       for (const auto &[name, node] : tree)
       {
@@ -88,8 +86,7 @@ namespace strata::Checkpoint
       const std::string before =
         it == saved.end() ? "(not a parameter then)" : "'" + it->second + "'";
       if (it == saved.end() || it->second != value)
-        return "'" + path + "' is '" + value +
-               "', but the checkpoint was written with " + before +
+        return "'" + path + "' is '" + value + "', but the checkpoint was written with " + before +
                "; a resumed run must keep every parameter that defines the "
                "state and its "
                "evolution (only the output directory, the end time, the "

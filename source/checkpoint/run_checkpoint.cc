@@ -14,11 +14,11 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
-#include <type_traits>
 #include <strata/checkpoint/resume_parameters.h>
 #include <strata/checkpoint/run_checkpoint.h>
 #include <strata/core/input_error.h>
 #include <strata/core/parameter_printer.h>
+#include <type_traits>
 
 namespace strata::Checkpoint
 {
@@ -56,8 +56,7 @@ namespace strata::Checkpoint
       {
         const auto it = values.find(key);
         if (it == values.end())
-          throw Core::RunError("the checkpoint's state.txt lacks '" + key +
-                               "'");
+          throw Core::RunError("the checkpoint's state.txt lacks '" + key + "'");
         return it->second;
       }
 
@@ -147,8 +146,7 @@ namespace strata::Checkpoint
     rank_file(const std::string &folder, const unsigned int rank)
     {
       std::ostringstream s;
-      s << folder << "/rank-" << std::setw(4) << std::setfill('0') << rank
-        << ".bin";
+      s << folder << "/rank-" << std::setw(4) << std::setfill('0') << rank << ".bin";
       return s.str();
     }
 
@@ -157,8 +155,9 @@ namespace strata::Checkpoint
     struct VisitorOf : public Core::StateVisitor
     {
       explicit VisitorOf(Visit &visit)
-        : f(visit)
-      {}
+          : f(visit)
+      {
+      }
       void
       visit(const std::string &name, double &value) override
       {
@@ -232,18 +231,17 @@ namespace strata::Checkpoint
                    const dealii::ConditionalOStream &out)
   {
     dealii::Timer      timer;
-    const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
-    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-    const std::string  folder  = store.begin(step);
+    const unsigned int rank          = dealii::Utilities::MPI::this_mpi_process(comm);
+    const unsigned int n_ranks       = dealii::Utilities::MPI::n_mpi_processes(comm);
+    const std::string  folder        = store.begin(step);
     auto              &triangulation = *state.triangulation;
 
     // Data attached to the cells, read back in the same order by
     // Resume::restore_fields().
     if (state.swarm)
       state.swarm->handler().prepare_for_serialization();
-    dealii::parallel::distributed::
-      SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
-        stokes(*state.stokes_dofs);
+    dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
+      stokes(*state.stokes_dofs);
     stokes.prepare_for_serialization(*state.ghosted_solution);
     if (state.temperature)
       state.temperature->prepare_for_serialization();
@@ -265,10 +263,11 @@ namespace strata::Checkpoint
     }
 
     // The rank-independent state, written by rank 0.
-    std::vector<unsigned long long> id_counters = dealii::Utilities::MPI::gather(
-      comm,
-      static_cast<unsigned long long>(state.swarm ? state.swarm->id_counter() : 0),
-      0);
+    std::vector<unsigned long long> id_counters =
+      dealii::Utilities::MPI::gather(comm,
+                                     static_cast<unsigned long long>(
+                                       state.swarm ? state.swarm->id_counter() : 0),
+                                     0);
     std::string problem;
     if (rank == 0)
     {
@@ -279,9 +278,8 @@ namespace strata::Checkpoint
       r.set("step", step);
       r.set("time", time);
       r.set("dt", dt);
-      const auto save = [&r](const std::string &name, const auto &value) {
-        r.set(name, static_cast<double>(value));
-      };
+      const auto save = [&r](const std::string &name, const auto &value)
+      { r.set(name, static_cast<double>(value)); };
       visit_time_state(state, save);
       r.set("wall_seconds", wall_seconds);
       for (unsigned int d = 0; d < dim; ++d)
@@ -300,8 +298,7 @@ namespace strata::Checkpoint
       }
       std::ostringstream prm;
       Core::print_documented_parameters(*state.resolved, prm);
-      for (const auto &[name, contents] :
-           std::vector<std::pair<std::string, std::string>>{
+      for (const auto &[name, contents] : std::vector<std::pair<std::string, std::string>>{
              {"state.txt", r.str()},
              {"statistics.csv", state.statistics->save()},
              {"pvd.txt", state.pvd->save()},
@@ -316,9 +313,9 @@ namespace strata::Checkpoint
     throw_if_any(problem, comm);
 
     const std::uint64_t bytes = store.commit(step);
-    out << "Checkpoint of step " << step << " (t = " << time << ") written: "
-        << std::setprecision(3) << bytes / 1e6 << " MB in " << timer.wall_time() << " s"
-        << std::setprecision(6) << std::endl;
+    out << "Checkpoint of step " << step << " (t = " << time
+        << ") written: " << std::setprecision(3) << bytes / 1e6 << " MB in " << timer.wall_time()
+        << " s" << std::setprecision(6) << std::endl;
   }
 
   template <int dim>
@@ -327,7 +324,7 @@ namespace strata::Checkpoint
                       const std::string                &element,
                       MPI_Comm                          comm,
                       const dealii::ConditionalOStream &out)
-    : comm(comm)
+      : comm(comm)
   {
     std::ostringstream log;
     slot = store.newest_valid(log);
@@ -335,9 +332,8 @@ namespace strata::Checkpoint
 
     // Every rank reads the small files (the checkpoint folder is shared, as
     // the mesh file must be).
-    const auto        saved = from_text(read_file(slot + "/parameters.txt"));
-    const std::string mismatch =
-      check_resume_parameters(saved, flatten_parameters(resolved));
+    const auto        saved    = from_text(read_file(slot + "/parameters.txt"));
+    const std::string mismatch = check_resume_parameters(saved, flatten_parameters(resolved));
     if (!mismatch.empty())
       throw Core::InputError("--resume: the checkpoint " + slot +
                              " cannot continue this run: " + mismatch);
@@ -346,8 +342,8 @@ namespace strata::Checkpoint
     if (static_cast<int>(number("dimension")) != dim || r.text("element") != element)
       throw Core::InputError("--resume: the checkpoint " + slot + " is of a " +
                              std::to_string(static_cast<int>(number("dimension"))) + "D " +
-                             r.text("element") + " run, this run is " + std::to_string(dim) +
-                             "D " + element);
+                             r.text("element") + " run, this run is " + std::to_string(dim) + "D " +
+                             element);
     saved_ranks  = number("ranks");
     step         = number("step");
     time         = number("time");
@@ -369,9 +365,8 @@ namespace strata::Checkpoint
   void
   Resume<dim>::restore_time_state(const RunState<dim> &state) const
   {
-    const auto load = [this](const std::string &name, auto &value) {
-      value = static_cast<std::remove_reference_t<decltype(value)>>(number(name));
-    };
+    const auto load = [this](const std::string &name, auto &value)
+    { value = static_cast<std::remove_reference_t<decltype(value)>>(number(name)); };
     visit_time_state(state, load);
     visit_census(*state.census, load);
   }
@@ -396,7 +391,7 @@ namespace strata::Checkpoint
       state.box->move_to(triangulation, lower, upper);
     if (saved_ranks != dealii::Utilities::MPI::n_mpi_processes(comm))
       return;
-    RankState local;
+    RankState          local;
     std::istringstream bytes(
       read_file(rank_file(slot, dealii::Utilities::MPI::this_mpi_process(comm))));
     boost::archive::binary_iarchive archive(bytes);
@@ -435,14 +430,15 @@ namespace strata::Checkpoint
         // New ids above every id in use.
         unsigned long long top = 0;
         for (unsigned int p = 0; p < saved_ranks; ++p)
-          top = std::max<unsigned long long>(
-            top, number("particle_id_counter_" + std::to_string(p)) * saved_ranks + p);
+          top = std::max<unsigned long long>(top,
+                                             number("particle_id_counter_" + std::to_string(p)) *
+                                                 saved_ranks +
+                                               p);
         state.swarm->set_id_counter((top + n_ranks) / n_ranks);
       }
     }
-    dealii::parallel::distributed::
-      SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
-        stokes(*state.stokes_dofs);
+    dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
+      stokes(*state.stokes_dofs);
     stokes.deserialize(*state.solution);
     *state.ghosted_solution = *state.solution;
     if (state.temperature)
@@ -487,11 +483,23 @@ namespace strata::Checkpoint
   }
 
   template void
-  write_checkpoint<2>(CheckpointStore &, const RunState<2> &, unsigned int, double, double,
-                      double, MPI_Comm, const dealii::ConditionalOStream &);
+  write_checkpoint<2>(CheckpointStore &,
+                      const RunState<2> &,
+                      unsigned int,
+                      double,
+                      double,
+                      double,
+                      MPI_Comm,
+                      const dealii::ConditionalOStream &);
   template void
-  write_checkpoint<3>(CheckpointStore &, const RunState<3> &, unsigned int, double, double,
-                      double, MPI_Comm, const dealii::ConditionalOStream &);
+  write_checkpoint<3>(CheckpointStore &,
+                      const RunState<3> &,
+                      unsigned int,
+                      double,
+                      double,
+                      double,
+                      MPI_Comm,
+                      const dealii::ConditionalOStream &);
   template class Resume<2>;
   template class Resume<3>;
 } // namespace strata::Checkpoint

@@ -46,8 +46,7 @@ namespace strata::Checkpoint
       write_out() const
       {
         // Nothing to be done if stderr is gone.
-        [[maybe_unused]] const auto written =
-          ::write(STDERR_FILENO, text, length);
+        [[maybe_unused]] const auto written = ::write(STDERR_FILENO, text, length);
       }
     };
 
@@ -66,8 +65,7 @@ namespace strata::Checkpoint
           l.add(" received: finishing step ");
           l.add(static_cast<long>(step_now));
           l.add(", then checkpointing; ");
-          l.add(signal == SIGINT ? "press Ctrl-C again" :
-                                   "send the signal again");
+          l.add(signal == SIGINT ? "press Ctrl-C again" : "send the signal again");
           l.add(" to stop now, without a checkpoint\n");
           l.write_out();
         }

@@ -1,11 +1,10 @@
-#include <strata/core/input_error.h>
-#include <strata/core/named_list.h>
-#include <strata/core/nearest_name.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
+#include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
+#include <strata/core/nearest_name.h>
 
 namespace strata::Core
 {
@@ -60,24 +59,20 @@ namespace strata::Core
   }
 
   double
-  parse_number(const std::string &text,
-               const PrmReader   &reader,
-               const std::string &path)
+  parse_number(const std::string &text, const PrmReader &reader, const std::string &path)
   {
     std::size_t used = 0;
     double      value;
     try
-      {
-        value = std::stod(text, &used);
-      }
+    {
+      value = std::stod(text, &used);
+    }
     catch (...)
-      {
-        used = 0;
-      }
+    {
+      used = 0;
+    }
     if (used == 0 || trim(text.substr(used)).size() > 0 || !std::isfinite(value))
-      throw_input_error(reader,
-                        path,
-                        "'" + abbreviate(text, 60) + "' is not a finite number");
+      throw_input_error(reader, path, "'" + abbreviate(text, 60) + "' is not a finite number");
     return value;
   }
 
@@ -87,10 +82,13 @@ namespace strata::Core
     bool
     looks_like_expression(const std::string &text)
     {
-      return std::any_of(text.begin(), text.end(), [](const char c) {
-        return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
-               std::string("()*/^").find(c) != std::string::npos;
-      });
+      return std::any_of(text.begin(),
+                         text.end(),
+                         [](const char c)
+                         {
+                           return std::isalpha(static_cast<unsigned char>(c)) || c == '_' ||
+                                  std::string("()*/^").find(c) != std::string::npos;
+                         });
     }
 
     /** parse_number() for an entry of a per-material list of numbers. */
@@ -101,19 +99,18 @@ namespace strata::Core
                           const std::string &expression_hint)
     {
       try
-        {
-          return parse_number(text, reader, path);
-        }
+      {
+        return parse_number(text, reader, path);
+      }
       catch (const InputError &e)
-        {
-          if (!looks_like_expression(text))
-            throw;
-          throw InputError(std::string(e.what()) + "; '" + path +
-                           "' takes numbers, not expressions: one for every material, "
-                           "one per material or 'name: value' entries" +
-                           (expression_hint.empty() ? std::string() :
-                                                      "; " + expression_hint));
-        }
+      {
+        if (!looks_like_expression(text))
+          throw;
+        throw InputError(std::string(e.what()) + "; '" + path +
+                         "' takes numbers, not expressions: one for every material, "
+                         "one per material or 'name: value' entries" +
+                         (expression_hint.empty() ? std::string() : "; " + expression_hint));
+      }
     }
   } // namespace
 
@@ -127,37 +124,36 @@ namespace strata::Core
     const std::vector<std::string> items = split_list(text);
     if (items.empty())
       return std::vector<std::string>(names.size(), fallback);
-    const bool named = std::any_of(items.begin(), items.end(), [](auto &s) {
-      return s.find(':') != std::string::npos;
-    });
+    const bool named = std::any_of(items.begin(),
+                                   items.end(),
+                                   [](auto &s) { return s.find(':') != std::string::npos; });
     if (!named)
-      {
-        if (items.size() == 1)
-          return std::vector<std::string>(names.size(), items[0]);
-        if (items.size() != names.size())
-          throw_input_error(reader,
-                            path,
-                            "has " + std::to_string(items.size()) + " entries for " +
-                              std::to_string(names.size()) +
-                              " materials; give one, one per material, or "
-                              "'name: value' entries");
-        return items;
-      }
+    {
+      if (items.size() == 1)
+        return std::vector<std::string>(names.size(), items[0]);
+      if (items.size() != names.size())
+        throw_input_error(reader,
+                          path,
+                          "has " + std::to_string(items.size()) + " entries for " +
+                            std::to_string(names.size()) +
+                            " materials; give one, one per material, or "
+                            "'name: value' entries");
+      return items;
+    }
     std::vector<std::string> words(names.size(), fallback);
     for (const auto &item : items)
-      {
-        const auto colon = item.find(':');
-        if (colon == std::string::npos)
-          throw_input_error(reader, path,
-                            "mixes named and unnamed entries ('" + item + "')");
-        const std::string name = trim(item.substr(0, colon));
-        const auto        it   = std::find(names.begin(), names.end(), name);
-        if (it == names.end())
-          throw_input_error(reader, path,
-                            "names an unknown material '" + name + "'" +
-                              did_you_mean(name, names));
-        words[it - names.begin()] = trim(item.substr(colon + 1));
-      }
+    {
+      const auto colon = item.find(':');
+      if (colon == std::string::npos)
+        throw_input_error(reader, path, "mixes named and unnamed entries ('" + item + "')");
+      const std::string name = trim(item.substr(0, colon));
+      const auto        it   = std::find(names.begin(), names.end(), name);
+      if (it == names.end())
+        throw_input_error(reader,
+                          path,
+                          "names an unknown material '" + name + "'" + did_you_mean(name, names));
+      words[it - names.begin()] = trim(item.substr(colon + 1));
+    }
     return words;
   }
 
@@ -171,70 +167,64 @@ namespace strata::Core
                         const std::string              &expression_hint)
   {
     const std::vector<std::string> items = split_list(text);
-    const bool named = std::any_of(items.begin(), items.end(), [](auto &s) {
-      return s.find(':') != std::string::npos;
-    });
+    const bool                     named = std::any_of(items.begin(),
+                                   items.end(),
+                                   [](auto &s) { return s.find(':') != std::string::npos; });
 
     if (items.empty())
-      {
-        if (fallback_allowed)
-          return std::vector<double>(names.size(), fallback);
-        throw_input_error(reader,
-                          path,
-                          "needs a value for each material (" +
-                            std::to_string(names.size()) + ")");
-      }
+    {
+      if (fallback_allowed)
+        return std::vector<double>(names.size(), fallback);
+      throw_input_error(reader,
+                        path,
+                        "needs a value for each material (" + std::to_string(names.size()) + ")");
+    }
 
     if (!named)
-      {
-        if (items.size() == 1)
-          return std::vector<double>(
-            names.size(), parse_material_number(items[0], reader, path, expression_hint));
-        if (items.size() != names.size())
-          throw_input_error(reader,
-                            path,
-                            "has " + std::to_string(items.size()) +
-                              " values for " + std::to_string(names.size()) +
-                              " materials; give one value, one per material, "
-                              "or 'name: value' entries");
-        std::vector<double> values;
-        for (const auto &item : items)
-          values.push_back(parse_material_number(item, reader, path, expression_hint));
-        return values;
-      }
+    {
+      if (items.size() == 1)
+        return std::vector<double>(names.size(),
+                                   parse_material_number(items[0], reader, path, expression_hint));
+      if (items.size() != names.size())
+        throw_input_error(reader,
+                          path,
+                          "has " + std::to_string(items.size()) + " values for " +
+                            std::to_string(names.size()) +
+                            " materials; give one value, one per material, "
+                            "or 'name: value' entries");
+      std::vector<double> values;
+      for (const auto &item : items)
+        values.push_back(parse_material_number(item, reader, path, expression_hint));
+      return values;
+    }
 
     std::vector<double> values(names.size(), fallback);
     std::vector<bool>   given(names.size(), false);
     for (const auto &item : items)
-      {
-        const auto colon = item.find(':');
-        if (colon == std::string::npos)
-          throw_input_error(reader,
-                            path,
-                            "mixes named and unnamed entries ('" + item +
-                              "'); write 'name: value' for every entry");
-        const std::string name = trim(item.substr(0, colon));
-        const auto        it   = std::find(names.begin(), names.end(), name);
-        if (it == names.end())
-          throw_input_error(reader,
-                            path,
-                            "names an unknown material '" + name + "'" +
-                              did_you_mean(name, names));
-        const auto i = static_cast<std::size_t>(it - names.begin());
-        if (given[i])
-          throw_input_error(reader,
-                            path,
-                            "gives material '" + name + "' twice");
-        values[i] =
-          parse_material_number(trim(item.substr(colon + 1)), reader, path, expression_hint);
-        given[i]  = true;
-      }
+    {
+      const auto colon = item.find(':');
+      if (colon == std::string::npos)
+        throw_input_error(reader,
+                          path,
+                          "mixes named and unnamed entries ('" + item +
+                            "'); write 'name: value' for every entry");
+      const std::string name = trim(item.substr(0, colon));
+      const auto        it   = std::find(names.begin(), names.end(), name);
+      if (it == names.end())
+        throw_input_error(reader,
+                          path,
+                          "names an unknown material '" + name + "'" + did_you_mean(name, names));
+      const auto i = static_cast<std::size_t>(it - names.begin());
+      if (given[i])
+        throw_input_error(reader, path, "gives material '" + name + "' twice");
+      values[i] =
+        parse_material_number(trim(item.substr(colon + 1)), reader, path, expression_hint);
+      given[i] = true;
+    }
     if (!fallback_allowed)
       for (std::size_t i = 0; i < names.size(); ++i)
         if (!given[i])
-          throw_input_error(reader,
-                            path,
-                            "has no value for material '" + names[i] + "'");
+          throw_input_error(reader, path, "has no value for material '" + names[i] + "'");
     return values;
   }
   const std::vector<std::string> &
@@ -247,12 +237,11 @@ namespace strata::Core
     // Not 'e': neither defines it (Euler's number is '_e'), and scenes use
     // it as a strain rate (prm/maxwell-buildup.prm).
     static const std::vector<std::string> names = {
-      "x",     "y",     "z",     "t",     "T",     "pi",    "_pi",   "_e",
-      "sin",   "cos",   "tan",   "asin",  "acos",  "atan",  "sinh",  "cosh", "tanh",
-      "asinh", "acosh", "atanh", "atan2", "log2",  "log10", "log",   "ln",   "exp",
-      "sqrt",  "sign",  "rint",  "abs",   "min",   "max",   "sum",   "avg",  "if",
-      "int",   "ceil",  "cot",   "csc",   "floor", "sec",   "pow",   "erf",  "erfc",
-      "rand",  "rand_seed"};
+      "x",     "y",    "z",     "t",    "T",    "pi",       "_pi",  "_e",    "sin",   "cos",
+      "tan",   "asin", "acos",  "atan", "sinh", "cosh",     "tanh", "asinh", "acosh", "atanh",
+      "atan2", "log2", "log10", "log",  "ln",   "exp",      "sqrt", "sign",  "rint",  "abs",
+      "min",   "max",  "sum",   "avg",  "if",   "int",      "ceil", "cot",   "csc",   "floor",
+      "sec",   "pow",  "erf",   "erfc", "rand", "rand_seed"};
     return names;
   }
 
@@ -261,61 +250,62 @@ namespace strata::Core
   {
     if (text.size() <= max_length)
       return text;
-    return text.substr(0, max_length) + "... (" + std::to_string(text.size()) +
-           " characters)";
+    return text.substr(0, max_length) + "... (" + std::to_string(text.size()) + " characters)";
   }
 
   std::vector<std::pair<std::string, double>>
   parse_constants(const std::string &text, const PrmReader &reader, const std::string &path)
   {
-    constexpr std::size_t max_name_length = 64;
+    constexpr std::size_t                       max_name_length = 64;
     std::vector<std::pair<std::string, double>> constants;
     for (const auto &item : split_list(text))
+    {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos)
+        throw_input_error(reader,
+                          path,
+                          "entry '" + abbreviate(item, 40) + "' needs the form 'name = value'");
+      const std::string name = trim(item.substr(0, eq));
+      const bool identifier = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
+                              std::all_of(name.begin(),
+                                          name.end(),
+                                          [](const char c)
+                                          {
+                                            // ASCII only: std::isalnum would accept letters of the
+                                            // locale.
+                                            return (c >= 'a' && c <= 'z') ||
+                                                   (c >= 'A' && c <= 'Z') ||
+                                                   (c >= '0' && c <= '9') || c == '_';
+                                          });
+      if (!identifier)
+        throw_input_error(reader,
+                          path,
+                          "'" + abbreviate(name, 40) +
+                            "' is not a valid constant name: a name is a letter or '_' "
+                            "followed by letters, digits and '_' (ASCII)");
+      if (name.size() > max_name_length)
+        throw_input_error(reader,
+                          path,
+                          "the constant name '" + abbreviate(name, 40) + "' is longer than " +
+                            std::to_string(max_name_length) + " characters");
+      const auto &reserved = reserved_expression_names();
+      if (std::find(reserved.begin(), reserved.end(), name) != reserved.end())
       {
-        const auto eq = item.find('=');
-        if (eq == std::string::npos)
-          throw_input_error(reader,
-                            path,
-                            "entry '" + abbreviate(item, 40) +
-                              "' needs the form 'name = value'");
-        const std::string name = trim(item.substr(0, eq));
-        const bool        identifier =
-          !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
-          std::all_of(name.begin(), name.end(), [](const char c) {
-            // ASCII only: std::isalnum would accept letters of the locale.
-            return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                   (c >= '0' && c <= '9') || c == '_';
-          });
-        if (!identifier)
-          throw_input_error(reader,
-                            path,
-                            "'" + abbreviate(name, 40) +
-                              "' is not a valid constant name: a name is a letter or '_' "
-                              "followed by letters, digits and '_' (ASCII)");
-        if (name.size() > max_name_length)
-          throw_input_error(reader,
-                            path,
-                            "the constant name '" + abbreviate(name, 40) +
-                              "' is longer than " + std::to_string(max_name_length) +
-                              " characters");
-        const auto &reserved = reserved_expression_names();
-        if (std::find(reserved.begin(), reserved.end(), name) != reserved.end())
-          {
-            std::string list;
-            for (const auto &r : reserved)
-              list += (list.empty() ? "" : ", ") + r;
-            throw_input_error(reader,
-                              path,
-                              "'" + name +
-                                "' is a reserved name (a variable, constant or function "
-                                "of the expressions); reserved are " +
-                                list);
-          }
-        for (const auto &c : constants)
-          if (c.first == name)
-            throw_input_error(reader, path, "defines '" + name + "' twice");
-        constants.emplace_back(name, parse_number(trim(item.substr(eq + 1)), reader, path));
+        std::string list;
+        for (const auto &r : reserved)
+          list += (list.empty() ? "" : ", ") + r;
+        throw_input_error(reader,
+                          path,
+                          "'" + name +
+                            "' is a reserved name (a variable, constant or function "
+                            "of the expressions); reserved are " +
+                            list);
       }
+      for (const auto &c : constants)
+        if (c.first == name)
+          throw_input_error(reader, path, "defines '" + name + "' twice");
+      constants.emplace_back(name, parse_number(trim(item.substr(eq + 1)), reader, path));
+    }
     return constants;
   }
 } // namespace strata::Core

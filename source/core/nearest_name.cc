@@ -1,8 +1,7 @@
-#include <strata/core/nearest_name.h>
-
 #include <algorithm>
 #include <cctype>
 #include <limits>
+#include <strata/core/nearest_name.h>
 
 namespace strata::Core
 {
@@ -14,15 +13,13 @@ namespace strata::Core
       std::string out;
       bool        previous_blank = false;
       for (const char c : s)
-        {
-          const bool blank = std::isspace(static_cast<unsigned char>(c));
-          if (blank && previous_blank)
-            continue;
-          out.push_back(blank ? ' ' :
-                                static_cast<char>(std::tolower(
-                                  static_cast<unsigned char>(c))));
-          previous_blank = blank;
-        }
+      {
+        const bool blank = std::isspace(static_cast<unsigned char>(c));
+        if (blank && previous_blank)
+          continue;
+        out.push_back(blank ? ' ' : static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+        previous_blank = blank;
+      }
       return out;
     }
   } // namespace
@@ -35,18 +32,17 @@ namespace strata::Core
     for (unsigned int j = 0; j <= b.size(); ++j)
       row[j] = j;
     for (unsigned int i = 1; i <= a.size(); ++i)
+    {
+      unsigned int diagonal = row[0];
+      row[0]                = i;
+      for (unsigned int j = 1; j <= b.size(); ++j)
       {
-        unsigned int diagonal = row[0];
-        row[0]                = i;
-        for (unsigned int j = 1; j <= b.size(); ++j)
-          {
-            const unsigned int above = row[j];
-            row[j] = std::min({row[j] + 1,
-                               row[j - 1] + 1,
-                               diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-            diagonal = above;
-          }
+        const unsigned int above = row[j];
+        row[j] =
+          std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+        diagonal = above;
       }
+    }
     return row[b.size()];
   }
 
@@ -60,24 +56,24 @@ namespace strata::Core
     if (n.size() >= 2)
       for (const auto &c : candidates)
         if (normalise(c).rfind(n, 0) == 0)
-          {
-            prefix_match = c;
-            ++n_prefix;
-          }
+        {
+          prefix_match = c;
+          ++n_prefix;
+        }
     if (n_prefix == 1)
       return prefix_match;
 
     std::string  best;
     unsigned int best_distance = std::numeric_limits<unsigned int>::max();
     for (const auto &c : candidates)
+    {
+      const unsigned int d = edit_distance(name, c);
+      if (d < best_distance)
       {
-        const unsigned int d = edit_distance(name, c);
-        if (d < best_distance)
-          {
-            best_distance = d;
-            best          = c;
-          }
+        best_distance = d;
+        best          = c;
       }
+    }
     // A third of the length, at least 2, but fewer edits than letters.
     const auto         length  = static_cast<unsigned int>(n.size());
     const unsigned int allowed = std::min(std::max(2u, length / 3), length - 1);

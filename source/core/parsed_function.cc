@@ -60,13 +60,12 @@ namespace strata::Core
 
   template <int dim>
   std::unique_ptr<dealii::FunctionParser<dim>>
-  make_parsed_function(
-    const std::string                                 &expression,
-    const unsigned int                                 n_components,
-    const std::vector<std::pair<std::string, double>> &constants,
-    const PrmReader                             &reader,
-    const std::string                                 &path,
-    const dealii::Point<dim>                          &probe)
+  make_parsed_function(const std::string                                 &expression,
+                       const unsigned int                                 n_components,
+                       const std::vector<std::pair<std::string, double>> &constants,
+                       const PrmReader                                   &reader,
+                       const std::string                                 &path,
+                       const dealii::Point<dim>                          &probe)
   {
     std::map<std::string, double> c(constants.begin(), constants.end());
     c.emplace("pi", dealii::numbers::PI);
@@ -74,10 +73,9 @@ namespace strata::Core
     const auto        fail      = [&](const std::string &why)
     {
       throw_input_error(reader,
-                              path,
-                              "cannot evaluate '" +
-                                abbreviate(expression, 200) +
-                                "' (variables " + variables + "): " + why);
+                        path,
+                        "cannot evaluate '" + abbreviate(expression, 200) + "' (variables " +
+                          variables + "): " + why);
     };
     // deal.II separates the components by ';'; a ',' outside parentheses
     // in one of them would make muparser drop what comes before it.
@@ -133,7 +131,7 @@ namespace strata::Core
                         const std::string           &expression,
                         const dealii::Point<dim>    &lower,
                         const dealii::Point<dim>    &upper,
-                        const PrmReader       &reader,
+                        const PrmReader             &reader,
                         const std::string           &path)
   {
     constexpr unsigned int n     = 9;
@@ -153,13 +151,12 @@ namespace strata::Core
         for (unsigned int d = 0; d < dim; ++d)
           where << (d ? ", " : "") << p[d];
         where << ")";
-        throw_input_error(
-          reader,
-          path,
-          "'" + abbreviate(expression, 200) + "' is " +
-            (std::isnan(v) ? "NaN" : "infinite") + " at " + where.str() +
-            "; a condition must be a number everywhere in the box "
-            "(nonzero where it holds, e.g. 'y > 0.5')");
+        throw_input_error(reader,
+                          path,
+                          "'" + abbreviate(expression, 200) + "' is " +
+                            (std::isnan(v) ? "NaN" : "infinite") + " at " + where.str() +
+                            "; a condition must be a number everywhere in the box "
+                            "(nonzero where it holds, e.g. 'y > 0.5')");
       }
     }
   }

@@ -1,14 +1,12 @@
-#include <strata/core/input_error.h>
-#include <strata/core/nearest_name.h>
-#include <strata/core/prm_reader.h>
-
-#include <deal.II/base/exceptions.h>
-
 #include <algorithm>
 #include <cctype>
+#include <deal.II/base/exceptions.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <strata/core/input_error.h>
+#include <strata/core/nearest_name.h>
+#include <strata/core/prm_reader.h>
 
 namespace strata::Core
 {
@@ -41,17 +39,17 @@ namespace strata::Core
     {
       std::string out;
       for (std::size_t i = 0; i < line.size(); ++i)
+      {
+        if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '#')
         {
-          if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '#')
-            {
-              out.push_back('#');
-              ++i;
-            }
-          else if (line[i] == '#')
-            break;
-          else
-            out.push_back(line[i]);
+          out.push_back('#');
+          ++i;
         }
+        else if (line[i] == '#')
+          break;
+        else
+          out.push_back(line[i]);
+      }
       return out;
     }
 
@@ -64,8 +62,7 @@ namespace strata::Core
       if (at == std::string::npos)
         return {};
       const auto  end  = description.find(']', at);
-      std::string body = trim(description.substr(at + key.size(),
-                                                 end - at - key.size()));
+      std::string body = trim(description.substr(at + key.size(), end - at - key.size()));
       std::vector<std::string> options;
       std::stringstream        ss(body);
       for (std::string item; std::getline(ss, item, '|');)
@@ -116,14 +113,14 @@ namespace strata::Core
       for (const char c : name)
         lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
       for (const auto &f : table)
-        {
-          std::string candidate;
-          for (const char *c = f.name; *c; ++c)
-            candidate.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(*c))));
-          if (candidate == lower)
-            return std::string(" (Strata's subsection for this is '") + f.strata + "'" +
-                   (*f.detail ? std::string(": ") + f.detail : std::string()) + ")";
-        }
+      {
+        std::string candidate;
+        for (const char *c = f.name; *c; ++c)
+          candidate.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(*c))));
+        if (candidate == lower)
+          return std::string(" (Strata's subsection for this is '") + f.strata + "'" +
+                 (*f.detail ? std::string(": ") + f.detail : std::string()) + ")";
+      }
       return "";
     }
 
@@ -160,7 +157,7 @@ namespace strata::Core
   } // namespace
 
   PrmReader::PrmReader(dealii::ParameterHandler &prm)
-    : prm(prm)
+      : prm(prm)
   {
     // The declared tree, read back from the handler's own short output.
     std::stringstream ss;
@@ -168,26 +165,26 @@ namespace strata::Core
     std::vector<Node *>      stack{&declared};
     std::vector<std::string> path;
     for (std::string line; std::getline(ss, line);)
+    {
+      const std::string t = trim(line);
+      if (t.rfind("subsection ", 0) == 0)
       {
-        const std::string t = trim(line);
-        if (t.rfind("subsection ", 0) == 0)
-          {
-            path.push_back(trim(t.substr(11)));
-            stack.push_back(&stack.back()->subsections[path.back()]);
-          }
-        else if (t == "end")
-          {
-            stack.pop_back();
-            path.pop_back();
-          }
-        else if (t.rfind("set ", 0) == 0)
-          {
-            const auto        eq   = t.find('=');
-            const std::string name = trim(t.substr(4, eq - 4));
-            stack.back()->entries.insert(name);
-            defaults[join(path, name)] = trim(t.substr(eq + 1));
-          }
+        path.push_back(trim(t.substr(11)));
+        stack.push_back(&stack.back()->subsections[path.back()]);
       }
+      else if (t == "end")
+      {
+        stack.pop_back();
+        path.pop_back();
+      }
+      else if (t.rfind("set ", 0) == 0)
+      {
+        const auto        eq   = t.find('=');
+        const std::string name = trim(t.substr(4, eq - 4));
+        stack.back()->entries.insert(name);
+        defaults[join(path, name)] = trim(t.substr(eq + 1));
+      }
+    }
   }
 
   void
@@ -199,11 +196,9 @@ namespace strata::Core
       throw InputError("'" + filename + "' " + directory_message(filename));
     std::ifstream in(filename);
     if (!in)
-      throw InputError("cannot open the parameter file '" + filename +
-                       "': " +
-                       (std::filesystem::exists(filename) ?
-                          "it exists but is not readable" :
-                          "no such file"));
+      throw InputError(
+        "cannot open the parameter file '" + filename + "': " +
+        (std::filesystem::exists(filename) ? "it exists but is not readable" : "no such file"));
     if (main_filename.empty())
       main_filename = filename;
     parse_stream(in, filename, 0);
@@ -219,133 +214,116 @@ namespace strata::Core
   }
 
   void
-  PrmReader::parse_stream(std::istream      &in,
-                          const std::string &name,
-                          const unsigned int depth)
+  PrmReader::parse_stream(std::istream &in, const std::string &name, const unsigned int depth)
   {
     if (depth > 16)
       throw InputError(name + ": include files nested more than 16 deep "
                               "(an include cycle?)");
 
-    std::vector<std::string>  path;
-    std::vector<unsigned int> opened_at;
+    std::vector<std::string>            path;
+    std::vector<unsigned int>           opened_at;
     std::map<std::string, unsigned int> set_here; // duplicates in this file
-    unsigned int line_number = 0;
+    unsigned int                        line_number = 0;
 
     for (std::string raw; std::getline(in, raw);)
+    {
+      ++line_number;
+      const unsigned int first_line = line_number;
+      std::string        line       = strip_comment(raw);
+      // A trailing backslash continues the line.
+      while (!trim(line).empty() && trim(line).back() == '\\')
       {
+        line = trim(line);
+        line.pop_back();
+        std::string next;
+        if (!std::getline(in, next))
+          break;
         ++line_number;
-        const unsigned int first_line = line_number;
-        std::string        line       = strip_comment(raw);
-        // A trailing backslash continues the line.
-        while (!trim(line).empty() && trim(line).back() == '\\')
-          {
-            line = trim(line);
-            line.pop_back();
-            std::string next;
-            if (!std::getline(in, next))
-              break;
-            ++line_number;
-            line += " " + trim(strip_comment(next));
-          }
-        const std::string t = trim(line);
-        if (t.empty())
-          continue;
-
-        const std::string location =
-          name + ":" + std::to_string(first_line) + ": ";
-        const Node *node = find_node(path);
-
-        if (t.rfind("subsection ", 0) == 0 || t == "subsection")
-          {
-            const std::string sub = trim(t.substr(10));
-            if (sub.empty())
-              throw InputError(location + "'subsection' needs a name");
-            if (node->subsections.count(sub) == 0)
-              {
-                std::vector<std::string> names;
-                for (const auto &s : node->subsections)
-                  names.push_back(s.first);
-                std::string hint = did_you_mean(sub, names);
-                if (hint.empty() && node->entries.count(sub))
-                  hint = " ('" + sub + "' is a parameter: write 'set " + sub +
-                         " = ...')";
-                if (hint.empty() && path.empty())
-                  hint = foreign_subsection_hint(sub);
-                throw InputError(location + "unknown subsection '" + sub +
-                                 "'" +
-                                 (path.empty() ? std::string(" at top level") :
-                                                 " in '" + join(path, "") +
-                                                   "'") +
-                                 hint);
-              }
-            path.push_back(sub);
-            opened_at.push_back(first_line);
-          }
-        else if (t == "end")
-          {
-            if (path.empty())
-              throw InputError(location +
-                               "'end' without a matching 'subsection'");
-            path.pop_back();
-            opened_at.pop_back();
-          }
-        else if (t.rfind("set ", 0) == 0)
-          {
-            const auto eq = t.find('=');
-            if (eq == std::string::npos)
-              throw InputError(location + "cannot parse '" + t +
-                               "': expected 'set NAME = VALUE'");
-            const std::string entry = trim(t.substr(4, eq - 4));
-            const std::string value = trim(t.substr(eq + 1));
-            const std::string full  = join(path, entry);
-            if (set_here.count(full))
-              throw InputError(location + "'" + full +
-                               "' is already set on line " +
-                               std::to_string(set_here[full]) +
-                               " of this file");
-            set_here[full] = first_line;
-            set_value(path, entry, value, location, {name, first_line});
-            ++n_file_sets;
-          }
-        else if (t.rfind("include ", 0) == 0)
-          {
-            std::filesystem::path file = trim(t.substr(8));
-            if (file.is_relative())
-              file = std::filesystem::path(name).parent_path() / file;
-            if (std::filesystem::is_directory(file))
-              throw InputError(location + "cannot include '" + file.string() + "': it " +
-                               directory_message(file));
-            std::ifstream included(file);
-            if (!included)
-              throw InputError(location + "cannot open the included file '" +
-                               file.string() + "'");
-            if (!path.empty())
-              throw InputError(location +
-                               "'include' is only allowed at top level");
-            parse_stream(included, file.string(), depth + 1);
-          }
-        else
-          {
-            const std::string keyword =
-              keyword_in_other_case(t.substr(0, t.find_first_of(" \t")));
-            if (!keyword.empty())
-              throw InputError(location + "cannot parse '" + t +
-                               "': keywords are lower case (did you mean '" + keyword +
-                               "'?)");
-            throw InputError(location + "cannot parse '" + t +
-                             "': expected 'set NAME = VALUE', "
-                             "'subsection NAME', 'end' or 'include FILE'");
-          }
+        line += " " + trim(strip_comment(next));
       }
+      const std::string t = trim(line);
+      if (t.empty())
+        continue;
+
+      const std::string location = name + ":" + std::to_string(first_line) + ": ";
+      const Node       *node     = find_node(path);
+
+      if (t.rfind("subsection ", 0) == 0 || t == "subsection")
+      {
+        const std::string sub = trim(t.substr(10));
+        if (sub.empty())
+          throw InputError(location + "'subsection' needs a name");
+        if (node->subsections.count(sub) == 0)
+        {
+          std::vector<std::string> names;
+          for (const auto &s : node->subsections)
+            names.push_back(s.first);
+          std::string hint = did_you_mean(sub, names);
+          if (hint.empty() && node->entries.count(sub))
+            hint = " ('" + sub + "' is a parameter: write 'set " + sub + " = ...')";
+          if (hint.empty() && path.empty())
+            hint = foreign_subsection_hint(sub);
+          throw InputError(
+            location + "unknown subsection '" + sub + "'" +
+            (path.empty() ? std::string(" at top level") : " in '" + join(path, "") + "'") + hint);
+        }
+        path.push_back(sub);
+        opened_at.push_back(first_line);
+      }
+      else if (t == "end")
+      {
+        if (path.empty())
+          throw InputError(location + "'end' without a matching 'subsection'");
+        path.pop_back();
+        opened_at.pop_back();
+      }
+      else if (t.rfind("set ", 0) == 0)
+      {
+        const auto eq = t.find('=');
+        if (eq == std::string::npos)
+          throw InputError(location + "cannot parse '" + t + "': expected 'set NAME = VALUE'");
+        const std::string entry = trim(t.substr(4, eq - 4));
+        const std::string value = trim(t.substr(eq + 1));
+        const std::string full  = join(path, entry);
+        if (set_here.count(full))
+          throw InputError(location + "'" + full + "' is already set on line " +
+                           std::to_string(set_here[full]) + " of this file");
+        set_here[full] = first_line;
+        set_value(path, entry, value, location, {name, first_line});
+        ++n_file_sets;
+      }
+      else if (t.rfind("include ", 0) == 0)
+      {
+        std::filesystem::path file = trim(t.substr(8));
+        if (file.is_relative())
+          file = std::filesystem::path(name).parent_path() / file;
+        if (std::filesystem::is_directory(file))
+          throw InputError(location + "cannot include '" + file.string() + "': it " +
+                           directory_message(file));
+        std::ifstream included(file);
+        if (!included)
+          throw InputError(location + "cannot open the included file '" + file.string() + "'");
+        if (!path.empty())
+          throw InputError(location + "'include' is only allowed at top level");
+        parse_stream(included, file.string(), depth + 1);
+      }
+      else
+      {
+        const std::string keyword = keyword_in_other_case(t.substr(0, t.find_first_of(" \t")));
+        if (!keyword.empty())
+          throw InputError(location + "cannot parse '" + t +
+                           "': keywords are lower case (did you mean '" + keyword + "'?)");
+        throw InputError(location + "cannot parse '" + t +
+                         "': expected 'set NAME = VALUE', "
+                         "'subsection NAME', 'end' or 'include FILE'");
+      }
+    }
 
     if (in.bad())
-      throw InputError(name + ": cannot read the file after line " +
-                       std::to_string(line_number));
+      throw InputError(name + ": cannot read the file after line " + std::to_string(line_number));
     if (!path.empty())
-      throw InputError(name + ":" + std::to_string(opened_at.back()) +
-                       ": subsection '" + path.back() +
-                       "' is not closed with 'end'");
+      throw InputError(name + ":" + std::to_string(opened_at.back()) + ": subsection '" +
+                       path.back() + "' is not closed with 'end'");
   }
 
   const PrmReader::Node *
@@ -353,12 +331,12 @@ namespace strata::Core
   {
     const Node *node = &declared;
     for (const auto &p : path)
-      {
-        const auto it = node->subsections.find(p);
-        if (it == node->subsections.end())
-          return nullptr;
-        node = &it->second;
-      }
+    {
+      const auto it = node->subsections.find(p);
+      if (it == node->subsections.end())
+        return nullptr;
+      node = &it->second;
+    }
     return node;
   }
 
@@ -374,61 +352,57 @@ namespace strata::Core
     if (node == nullptr)
       throw InputError(location + "unknown subsection in '" + full + "'");
     if (node->entries.count(name) == 0)
+    {
+      std::vector<std::string> names(node->entries.begin(), node->entries.end());
+      std::string              hint = did_you_mean(name, names);
+      if (hint.empty())
       {
-        std::vector<std::string> names(node->entries.begin(),
-                                       node->entries.end());
-        std::string hint = did_you_mean(name, names);
-        if (hint.empty())
+        // Perhaps the parameter exists, but in another subsection.
+        std::vector<std::pair<std::vector<std::string>, const Node *>> todo{{{}, &declared}};
+        while (!todo.empty() && hint.empty())
+        {
+          auto [p, n] = todo.back();
+          todo.pop_back();
+          if (n->entries.count(name) && p != subsections)
+            hint = " ('" + name + "' is a parameter of " +
+                   (p.empty() ? std::string("the top level") : "subsection '" + join(p, "") + "'") +
+                   ")";
+          for (const auto &s : n->subsections)
           {
-            // Perhaps the parameter exists, but in another subsection.
-            std::vector<std::pair<std::vector<std::string>, const Node *>>
-              todo{{{}, &declared}};
-            while (!todo.empty() && hint.empty())
-              {
-                auto [p, n] = todo.back();
-                todo.pop_back();
-                if (n->entries.count(name) && p != subsections)
-                  hint = " ('" + name + "' is a parameter of " +
-                         (p.empty() ? std::string("the top level") :
-                                      "subsection '" + join(p, "") + "'") +
-                         ")";
-                for (const auto &s : n->subsections)
-                  {
-                    auto q = p;
-                    q.push_back(s.first);
-                    todo.emplace_back(q, &s.second);
-                  }
-              }
+            auto q = p;
+            q.push_back(s.first);
+            todo.emplace_back(q, &s.second);
           }
-        throw InputError(location + "unknown parameter '" + name + "'" +
-                         (subsections.empty() ?
-                            std::string(" at top level") :
-                            " in subsection '" +
-                              full.substr(0, full.size() - name.size() - 1) +
-                              "'") +
-                         hint);
+        }
       }
+      throw InputError(
+        location + "unknown parameter '" + name + "'" +
+        (subsections.empty() ?
+           std::string(" at top level") :
+           " in subsection '" + full.substr(0, full.size() - name.size() - 1) + "'") +
+        hint);
+    }
 
     for (const auto &s : subsections)
       prm.enter_subsection(s);
     try
-      {
-        prm.set(name, value);
-      }
+    {
+      prm.set(name, value);
+    }
     catch (const dealii::ExceptionBase &e)
-      {
-        for (unsigned int i = 0; i < subsections.size(); ++i)
-          prm.leave_subsection();
-        std::ostringstream info;
-        e.print_info(info);
-        const std::string pattern = pattern_from_message(info.str());
-        std::string       hint;
-        const auto        options = selection_options(pattern);
-        if (!options.empty())
-          hint = did_you_mean(value, options);
-        throw InputError(location + "invalid value '" + value + "' for '" +
-                         full + "': expected " + pattern + hint);
-      }
+    {
+      for (unsigned int i = 0; i < subsections.size(); ++i)
+        prm.leave_subsection();
+      std::ostringstream info;
+      e.print_info(info);
+      const std::string pattern = pattern_from_message(info.str());
+      std::string       hint;
+      const auto        options = selection_options(pattern);
+      if (!options.empty())
+        hint = did_you_mean(value, options);
+      throw InputError(location + "invalid value '" + value + "' for '" + full + "': expected " +
+                       pattern + hint);
+    }
     for (unsigned int i = 0; i < subsections.size(); ++i)
       prm.leave_subsection();
     origins[full] = origin;
@@ -440,8 +414,7 @@ namespace strata::Core
   {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos)
-      throw InputError("--set '" + assignment +
-                       "': expected --set \"Subsection/Name=value\"");
+      throw InputError("--set '" + assignment + "': expected --set \"Subsection/Name=value\"");
     const std::string        path_text = trim(assignment.substr(0, eq));
     const std::string        value     = trim(assignment.substr(eq + 1));
     std::vector<std::string> parts;
@@ -456,21 +429,20 @@ namespace strata::Core
     // Check the subsections one by one, for a precise message.
     std::vector<std::string> prefix;
     for (const auto &p : parts)
+    {
+      const Node *node = find_node(prefix);
+      if (node->subsections.count(p) == 0)
       {
-        const Node *node = find_node(prefix);
-        if (node->subsections.count(p) == 0)
-          {
-            std::vector<std::string> names;
-            for (const auto &s : node->subsections)
-              names.push_back(s.first);
-            std::string hint = did_you_mean(p, names);
-            if (hint.empty() && prefix.empty())
-              hint = foreign_subsection_hint(p);
-            throw InputError("--set '" + assignment + "': unknown subsection '" + p + "'" +
-                             hint);
-          }
-        prefix.push_back(p);
+        std::vector<std::string> names;
+        for (const auto &s : node->subsections)
+          names.push_back(s.first);
+        std::string hint = did_you_mean(p, names);
+        if (hint.empty() && prefix.empty())
+          hint = foreign_subsection_hint(p);
+        throw InputError("--set '" + assignment + "': unknown subsection '" + p + "'" + hint);
       }
+      prefix.push_back(p);
+    }
     set_value(parts, name, value, "--set '" + assignment + "': ", {"--set", 0});
   }
 
@@ -528,12 +500,11 @@ namespace strata::Core
   {
     const auto it = origins.find(path);
     if (it == origins.end())
-      return (main_filename.empty() ? std::string("input") : main_filename) +
-             ": '" + path + "' (default value)";
+      return (main_filename.empty() ? std::string("input") : main_filename) + ": '" + path +
+             "' (default value)";
     if (it->second.line == 0)
       return "--set '" + path + "'";
-    return it->second.file + ":" + std::to_string(it->second.line) + ": '" +
-           path + "'";
+    return it->second.file + ":" + std::to_string(it->second.line) + ": '" + path + "'";
   }
 
   const std::string &
@@ -557,9 +528,7 @@ namespace strata::Core
   }
 
   void
-  throw_input_error(const PrmReader   &reader,
-                    const std::string &path,
-                    const std::string &what)
+  throw_input_error(const PrmReader &reader, const std::string &path, const std::string &what)
   {
     throw InputError(reader.where(path) + ": " + what);
   }

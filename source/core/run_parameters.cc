@@ -15,8 +15,7 @@ namespace strata::Core
                       "must then have this many entries.");
     prm.declare_entry("Output directory",
                       "output",
-                      dealii::Patterns::FileName(
-                        dealii::Patterns::FileName::output),
+                      dealii::Patterns::FileName(dealii::Patterns::FileName::output),
                       "Folder for the fields (VTU/PVTU/PVD), statistics.csv "
                       "and the resolved parameters of the run. Created if "
                       "missing; relative to the working directory.");
@@ -73,8 +72,7 @@ namespace strata::Core
   }
 
   void
-  RunParameters::parse_parameters(dealii::ParameterHandler &prm,
-                                  const PrmReader          &reader)
+  RunParameters::parse_parameters(dealii::ParameterHandler &prm, const PrmReader &reader)
   {
     dimension        = prm.get_integer("Dimension");
     output_directory = prm.get("Output directory");
@@ -82,11 +80,11 @@ namespace strata::Core
       throw_input_error(reader, "Output directory", "must not be empty");
 
     prm.enter_subsection("Time");
-    end_time        = prm.get_double("End time");
-    max_steps       = prm.get_integer("Maximum number of steps");
-    courant_number  = prm.get_double("Courant number");
-    fixed_time_step = prm.get_double("Fixed time step");
-    max_time_step   = prm.get_double("Maximum time step");
+    end_time         = prm.get_double("End time");
+    max_steps        = prm.get_integer("Maximum number of steps");
+    courant_number   = prm.get_double("Courant number");
+    fixed_time_step  = prm.get_double("Fixed time step");
+    max_time_step    = prm.get_double("Maximum time step");
     steady_tolerance = prm.get_double("Steady state tolerance");
     prm.leave_subsection();
 

@@ -89,9 +89,8 @@ namespace strata::Core
         const auto first = line.find(':'), second = line.find(':', first + 1);
         if (first == std::string::npos || second == std::string::npos)
           continue;
-        const std::string controllers =
-          line.substr(first + 1, second - first - 1);
-        const std::string        path = line.substr(second + 1);
+        const std::string        controllers = line.substr(first + 1, second - first - 1);
+        const std::string        path        = line.substr(second + 1);
         std::vector<std::string> bases;
         std::string              limit_file, usage_file, inactive_key;
         if (controllers.empty())
@@ -101,8 +100,7 @@ namespace strata::Core
           usage_file   = "memory.current";
           inactive_key = "inactive_file";
         }
-        else if (("," + controllers + ",").find(",memory,") !=
-                 std::string::npos)
+        else if (("," + controllers + ",").find(",memory,") != std::string::npos)
         {
           bases        = {"/sys/fs/cgroup/memory"};
           limit_file   = "memory.limit_in_bytes";
@@ -124,16 +122,11 @@ namespace strata::Core
             const double limit = file_number((dir / limit_file).string());
             if (limit >= 0 && limit < unlimited)
             {
-              const double usage =
-                std::max(0., file_number((dir / usage_file).string()));
-              const double cache =
-                stat_value((dir / "memory.stat").string(), inactive_key);
-              result =
-                std::min(result,
-                         std::max(0., limit - std::max(0., usage - cache)));
+              const double usage = std::max(0., file_number((dir / usage_file).string()));
+              const double cache = stat_value((dir / "memory.stat").string(), inactive_key);
+              result = std::min(result, std::max(0., limit - std::max(0., usage - cache)));
             }
-            if (dir == fs::path(base) || !dir.has_parent_path() ||
-                dir.parent_path() == dir)
+            if (dir == fs::path(base) || !dir.has_parent_path() || dir.parent_path() == dir)
               break;
             dir = dir.parent_path();
           }
@@ -177,8 +170,7 @@ namespace strata::Core
     };
     const double free = proc_value("/proc/meminfo", "MemAvailable");
     if (free >= 0)
-      consider(free / n_node + resident,
-               "the free memory of the node (MemAvailable)");
+      consider(free / n_node + resident, "the free memory of the node (MemAvailable)");
     const double cgroup = cgroup_free();
     if (cgroup < unlimited)
       consider(cgroup / n_node + resident, "the memory limit of the cgroup");
@@ -201,8 +193,7 @@ namespace strata::Core
     encoded << mine.bytes << ' ' << mine.ranks_on_node << ' ' << mine.limit;
     AvailableMemory least;
     least.bytes = unlimited;
-    for (const auto &text :
-         dealii::Utilities::MPI::all_gather(comm, encoded.str()))
+    for (const auto &text : dealii::Utilities::MPI::all_gather(comm, encoded.str()))
     {
       std::istringstream in(text);
       AvailableMemory    a;

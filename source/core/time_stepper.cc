@@ -1,10 +1,9 @@
-#include <strata/core/input_error.h>
-#include <strata/core/named_list.h>
-#include <strata/core/time_stepper.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
+#include <strata/core/time_stepper.h>
 
 namespace strata::Core
 {
@@ -13,12 +12,13 @@ namespace strata::Core
                            const double                             elastic_time_step,
                            std::vector<double>                      change_times,
                            std::function<void(const std::string &)> note)
-    : parameters(parameters)
-    , particles(particles)
-    , elastic_time_step(elastic_time_step)
-    , change_times(std::move(change_times))
-    , note(std::move(note))
-  {}
+      : parameters(parameters)
+      , particles(particles)
+      , elastic_time_step(elastic_time_step)
+      , change_times(std::move(change_times))
+      , note(std::move(note))
+  {
+  }
 
   void
   TimeStepper::observe(const unsigned int step,
@@ -41,21 +41,21 @@ namespace strata::Core
   {
     const auto &run = parameters;
     if (last_failed)
-      {
-        if (last_speed_step == dealii::numbers::invalid_unsigned_int && run.fixed_time_step <= 0)
-          throw RunError(
-            "the solve at t = " + format_number(time) +
-            " did not converge, and no earlier solve did, so there is no velocity to take "
-            "the time step from ('On nonconvergence = warn' lets the run go on, but not "
-            "with a step chosen from an unconverged velocity). Make the first solve "
-            "converge, or set 'Time/Fixed time step'");
-        note("Note: the solve at t = " + format_number(time) +
-             " did not converge; the next time step is taken from the velocity of " +
-             (last_speed_step == dealii::numbers::invalid_unsigned_int ?
-                std::string("no solve (the fixed step)") :
-                "step " + std::to_string(last_speed_step)) +
-             ", the last that converged");
-      }
+    {
+      if (last_speed_step == dealii::numbers::invalid_unsigned_int && run.fixed_time_step <= 0)
+        throw RunError(
+          "the solve at t = " + format_number(time) +
+          " did not converge, and no earlier solve did, so there is no velocity to take "
+          "the time step from ('On nonconvergence = warn' lets the run go on, but not "
+          "with a step chosen from an unconverged velocity). Make the first solve "
+          "converge, or set 'Time/Fixed time step'");
+      note("Note: the solve at t = " + format_number(time) +
+           " did not converge; the next time step is taken from the velocity of " +
+           (last_speed_step == dealii::numbers::invalid_unsigned_int ?
+              std::string("no solve (the fixed step)") :
+              "step " + std::to_string(last_speed_step)) +
+           ", the last that converged");
+    }
     double dt =
       run.fixed_time_step > 0 ? run.fixed_time_step : run.courant_number * last_crossing_time;
     if (run.max_time_step > 0)
@@ -70,18 +70,19 @@ namespace strata::Core
     //   explicitly (one Stokes solve per step), and longer steps make the
     //   coupled solution oscillate or diverge without any solver failing
     //   (Blankenbach 1a on 16 x 16 at Courant number 100: Nu off by 47%).
-    const auto cap = [&](const double limit, const std::string &why) {
+    const auto cap = [&](const double limit, const std::string &why)
+    {
       if (!(dt > limit))
         return;
       if (capped_steps == 0)
-        {
-          std::ostringstream text;
-          text << "Note: at t = " << time << " the time step " << dt << " would carry the "
-               << why << "; steps are capped at " << limit
-               << " while the flow is this fast (the count of capped steps is in "
-                  "statistics.csv, 'capped_time_steps')";
-          note(text.str());
-        }
+      {
+        std::ostringstream text;
+        text << "Note: at t = " << time << " the time step " << dt << " would carry the " << why
+             << "; steps are capped at " << limit
+             << " while the flow is this fast (the count of capped steps is in "
+                "statistics.csv, 'capped_time_steps')";
+        note(text.str());
+      }
       ++capped_steps;
       dt = limit;
     };
@@ -115,8 +116,7 @@ namespace strata::Core
   TimeStepper::due_changes(const double time)
   {
     std::vector<unsigned int> due;
-    while (next_change < change_times.size() &&
-           change_times[next_change] <= time * (1 + 1e-12))
+    while (next_change < change_times.size() && change_times[next_change] <= time * (1 + 1e-12))
       due.push_back(next_change++);
     return due;
   }

@@ -54,10 +54,7 @@ namespace strata::Energy
                       "entries separated by ';', e.g. 'bottom: 1; top: 0' (faces "
                       "left, right, bottom, top, front, back; expressions of x, y, "
                       "(z,) t). Every other face is insulating (zero flux).");
-    prm.declare_entry("Diffusivity",
-                      "1",
-                      Double(0),
-                      "Thermal diffusivity kappa (m^2/s).");
+    prm.declare_entry("Diffusivity", "1", Double(0), "Thermal diffusivity kappa (m^2/s).");
     prm.declare_entry("Internal heating",
                       "0",
                       Double(),
@@ -74,10 +71,7 @@ namespace strata::Energy
                       "1",
                       Double(0),
                       "rho_ref of the thermal buoyancy (kg/m^3).");
-    prm.declare_entry("Reference temperature",
-                      "0",
-                      Double(),
-                      "T_ref of the thermal buoyancy (K).");
+    prm.declare_entry("Reference temperature", "0", Double(), "T_ref of the thermal buoyancy (K).");
     prm.declare_entry("Stabilization",
                       "SUPG",
                       Selection("SUPG|none"),
@@ -104,21 +98,20 @@ namespace strata::Energy
                                           const unsigned int        dim)
   {
     prm.enter_subsection("Temperature");
-    enabled             = prm.get_bool("Model temperature");
-    degree              = prm.get_integer("Degree");
-    initial_temperature = prm.get("Initial temperature");
-    initial_file        = prm.get("Initial temperature file");
-    write_final         = prm.get_bool("Write final temperature");
+    enabled                          = prm.get_bool("Model temperature");
+    degree                           = prm.get_integer("Degree");
+    initial_temperature              = prm.get("Initial temperature");
+    initial_file                     = prm.get("Initial temperature file");
+    write_final                      = prm.get_bool("Write final temperature");
     const std::string constants_text = prm.get("Constants");
     const std::string fixed_text     = prm.get("Fixed temperature");
-    diffusivity           = prm.get_double("Diffusivity");
-    internal_heating      = prm.get_double("Internal heating");
-    thermal_expansion     = prm.get_double("Thermal expansion");
-    reference_density     = prm.get_double("Reference density");
-    reference_temperature = prm.get_double("Reference temperature");
-    stabilization =
-      prm.get("Stabilization") == "SUPG" ? Stabilization::supg : Stabilization::none;
-    theta            = prm.get_double("Theta");
+    diffusivity                      = prm.get_double("Diffusivity");
+    internal_heating                 = prm.get_double("Internal heating");
+    thermal_expansion                = prm.get_double("Thermal expansion");
+    reference_density                = prm.get_double("Reference density");
+    reference_temperature            = prm.get_double("Reference temperature");
+    stabilization = prm.get("Stabilization") == "SUPG" ? Stabilization::supg : Stabilization::none;
+    theta         = prm.get_double("Theta");
     solver_tolerance = prm.get_double("Solver tolerance");
     prm.leave_subsection();
 
@@ -129,32 +122,33 @@ namespace strata::Energy
     for (unsigned int id = 0; id < 2 * dim; ++id)
       faces.push_back(Mesh::face_name(id, dim));
     for (const auto &entry : Core::split_list(fixed_text, ';'))
-      {
-        const auto colon = entry.find(':');
-        if (colon == std::string::npos)
+    {
+      const auto colon = entry.find(':');
+      if (colon == std::string::npos)
+        Core::throw_input_error(reader,
+                                "Temperature/Fixed temperature",
+                                "has '" + entry +
+                                  "'; expected 'face: expression', e.g. "
+                                  "'bottom: 1'");
+      const auto   words = Core::split_list(entry.substr(0, colon));
+      const auto   face  = words.empty() ? std::string() : words[0];
+      unsigned int id    = 0;
+      while (id < faces.size() && faces[id] != face)
+        ++id;
+      if (id == faces.size())
+        Core::throw_input_error(reader,
+                                "Temperature/Fixed temperature",
+                                "names the face '" + face + "'; faces are " +
+                                  (dim == 2 ? "left, right, bottom, top" :
+                                              "left, right, bottom, top, front, back") +
+                                  Core::did_you_mean(face, faces));
+      for (const auto &f : fixed)
+        if (f.first == id)
           Core::throw_input_error(reader,
                                   "Temperature/Fixed temperature",
-                                  "has '" + entry + "'; expected 'face: expression', e.g. "
-                                                    "'bottom: 1'");
-        const auto   words = Core::split_list(entry.substr(0, colon));
-        const auto   face  = words.empty() ? std::string() : words[0];
-        unsigned int id    = 0;
-        while (id < faces.size() && faces[id] != face)
-          ++id;
-        if (id == faces.size())
-          Core::throw_input_error(reader,
-                                  "Temperature/Fixed temperature",
-                                  "names the face '" + face + "'; faces are " +
-                                    (dim == 2 ? "left, right, bottom, top" :
-                                                "left, right, bottom, top, front, back") +
-                                    Core::did_you_mean(face, faces));
-        for (const auto &f : fixed)
-          if (f.first == id)
-            Core::throw_input_error(reader,
-                                    "Temperature/Fixed temperature",
-                                    "names the face '" + face + "' twice");
-        fixed.emplace_back(id, entry.substr(colon + 1));
-      }
+                                  "names the face '" + face + "' twice");
+      fixed.emplace_back(id, entry.substr(colon + 1));
+    }
     if (!initial_file.empty() && reader.is_changed("Temperature/Initial temperature"))
       Core::throw_input_error(reader,
                               "Temperature/Initial temperature file",

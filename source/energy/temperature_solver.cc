@@ -1,11 +1,8 @@
-#include <strata/core/input_error.h>
-#include <strata/core/named_list.h>
-#include <strata/energy/temperature_solver.h>
-#include <strata/fe/nodal_csv.h>
-#include <strata/fe/solution_check.h>
-#include <strata/fe/node_key.h>
-#include <strata/core/parsed_function.h>
-
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -15,16 +12,17 @@
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
-
-#include <algorithm>
-#include <array>
-#include <cctype>
-#include <cstdio>
-#include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
+#include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
+#include <strata/core/parsed_function.h>
+#include <strata/energy/temperature_solver.h>
+#include <strata/fe/nodal_csv.h>
+#include <strata/fe/node_key.h>
+#include <strata/fe/solution_check.h>
 
 namespace strata::Energy
 {
@@ -38,20 +36,21 @@ namespace strata::Energy
     class CellVelocity
     {
     public:
-      CellVelocity(const dealii::Mapping<dim>       &mapping,
-                   const dealii::DoFHandler<dim>    &stokes_dofs,
-                   const dealii::Quadrature<dim>    &quadrature)
-        : stokes_dofs(stokes_dofs)
-        , flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values)
-        , u(quadrature.size())
-      {}
+      CellVelocity(const dealii::Mapping<dim>    &mapping,
+                   const dealii::DoFHandler<dim> &stokes_dofs,
+                   const dealii::Quadrature<dim> &quadrature)
+          : stokes_dofs(stokes_dofs)
+          , flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values)
+          , u(quadrature.size())
+      {
+      }
 
       const std::vector<dealii::Tensor<1, dim>> &
       at(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
          const dealii::TrilinosWrappers::MPI::BlockVector             &solution)
       {
-        const typename dealii::DoFHandler<dim>::active_cell_iterator stokes_cell(
-          &cell->get_triangulation(), cell->level(), cell->index(), &stokes_dofs);
+        const typename dealii::DoFHandler<dim>::active_cell_iterator
+          stokes_cell(&cell->get_triangulation(), cell->level(), cell->index(), &stokes_dofs);
         flow.reinit(stokes_cell);
         flow[dealii::FEValuesExtractors::Vector(0)].get_function_values(solution, u);
         return u;
@@ -83,24 +82,28 @@ namespace strata::Energy
     const dealii::Mapping<dim>                              &mapping,
     const unsigned int                                       velocity_degree,
     const Core::PrmReader                                   &reader)
-    : parameters(parameters)
-    , triangulation(triangulation)
-    , mapping(mapping)
-    , comm(triangulation.get_communicator())
-    , fe(parameters.degree > 0 ? parameters.degree : velocity_degree)
-    , dofs(triangulation)
-    , reader(reader)
+      : parameters(parameters)
+      , triangulation(triangulation)
+      , mapping(mapping)
+      , comm(triangulation.get_communicator())
+      , fe(parameters.degree > 0 ? parameters.degree : velocity_degree)
+      , dofs(triangulation)
+      , reader(reader)
   {
     const dealii::Point<dim> probe;
     initial = Core::make_parsed_function<dim>(parameters.initial_temperature,
-                                                1,
-                                                parameters.constants,
-                                                reader,
-                                                "Temperature/Initial temperature",
-                                                probe);
+                                              1,
+                                              parameters.constants,
+                                              reader,
+                                              "Temperature/Initial temperature",
+                                              probe);
     for (const auto &[id, expression] : parameters.fixed)
-      fixed[id] = Core::make_parsed_function<dim>(
-        expression, 1, parameters.constants, reader, "Temperature/Fixed temperature", probe);
+      fixed[id] = Core::make_parsed_function<dim>(expression,
+                                                  1,
+                                                  parameters.constants,
+                                                  reader,
+                                                  "Temperature/Fixed temperature",
+                                                  probe);
   }
 
   template <int dim>
@@ -111,10 +114,10 @@ namespace strata::Energy
     constraints.reinit(relevant);
     dealii::DoFTools::make_hanging_node_constraints(dofs, constraints);
     for (auto &[id, f] : fixed)
-      {
-        f->set_time(time);
-        dealii::VectorTools::interpolate_boundary_values(mapping, dofs, id, *f, constraints);
-      }
+    {
+      f->set_time(time);
+      dealii::VectorTools::interpolate_boundary_values(mapping, dofs, id, *f, constraints);
+    }
     constraints.close();
   }
 
@@ -148,54 +151,54 @@ namespace strata::Energy
     if (parameters.initial_file.empty())
       dealii::VectorTools::interpolate(mapping, dofs, *initial, current);
     else
+    {
+      const std::string  path = "Temperature/Initial temperature file";
+      const std::string &file = parameters.initial_file;
+      std::ifstream      in(file);
+      if (!in)
+        Core::throw_input_error(reader, path, "cannot open '" + file + "'");
+      std::map<std::array<long long, dim>, double> nodes;
+      std::string                                  line;
+      std::getline(in, line);
+      while (std::getline(in, line))
       {
-        const std::string  path = "Temperature/Initial temperature file";
-        const std::string &file = parameters.initial_file;
-        std::ifstream      in(file);
-        if (!in)
-          Core::throw_input_error(reader, path, "cannot open '" + file + "'");
-        std::map<std::array<long long, dim>, double> nodes;
-        std::string                                  line;
-        std::getline(in, line);
-        while (std::getline(in, line))
-          {
-            std::istringstream  s(line);
-            std::vector<double> v;
-            for (std::string item; std::getline(s, item, ',');)
-              v.push_back(std::atof(item.c_str()));
-            if (v.size() != dim + 1)
-              Core::throw_input_error(reader,
-                                      path,
-                                      "'" + file + "' does not have " + std::to_string(dim + 1) +
-                                        " columns per line (a temperature.csv of a " +
-                                        std::to_string(dim) + "D run)");
-            dealii::Point<dim> x;
-            for (unsigned int d = 0; d < dim; ++d)
-              x[d] = v[d];
-            nodes[FE::node_key(x)] = v[dim];
-          }
-        std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
-        dealii::DoFTools::map_dofs_to_support_points(mapping, dofs, support);
-        unsigned int missing = 0;
-        for (const auto &[i, x] : support)
-          if (owned.is_element(i))
-            {
-              const auto it = nodes.find(FE::node_key(x));
-              if (it == nodes.end())
-                ++missing;
-              else
-                current(i) = it->second;
-            }
-        current.compress(dealii::VectorOperation::insert);
-        missing = dealii::Utilities::MPI::sum(missing, comm);
-        if (missing > 0)
+        std::istringstream  s(line);
+        std::vector<double> v;
+        for (std::string item; std::getline(s, item, ',');)
+          v.push_back(std::atof(item.c_str()));
+        if (v.size() != dim + 1)
           Core::throw_input_error(reader,
                                   path,
-                                  "'" + file + "' lacks " + std::to_string(missing) +
-                                    " of the temperature nodes of this mesh; it must come "
-                                    "from a run on the same mesh or a finer one, with the "
-                                    "same box and temperature degree");
+                                  "'" + file + "' does not have " + std::to_string(dim + 1) +
+                                    " columns per line (a temperature.csv of a " +
+                                    std::to_string(dim) + "D run)");
+        dealii::Point<dim> x;
+        for (unsigned int d = 0; d < dim; ++d)
+          x[d] = v[d];
+        nodes[FE::node_key(x)] = v[dim];
       }
+      std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
+      dealii::DoFTools::map_dofs_to_support_points(mapping, dofs, support);
+      unsigned int missing = 0;
+      for (const auto &[i, x] : support)
+        if (owned.is_element(i))
+        {
+          const auto it = nodes.find(FE::node_key(x));
+          if (it == nodes.end())
+            ++missing;
+          else
+            current(i) = it->second;
+        }
+      current.compress(dealii::VectorOperation::insert);
+      missing = dealii::Utilities::MPI::sum(missing, comm);
+      if (missing > 0)
+        Core::throw_input_error(reader,
+                                path,
+                                "'" + file + "' lacks " + std::to_string(missing) +
+                                  " of the temperature nodes of this mesh; it must come "
+                                  "from a run on the same mesh or a finer one, with the "
+                                  "same box and temperature degree");
+    }
     make_constraints(0);
     constraints.distribute(current);
     ghosted     = current;
@@ -221,19 +224,22 @@ namespace strata::Energy
 
   template <int dim>
   void
-  TemperatureSolver<dim>::assemble(const dealii::DoFHandler<dim>                    &stokes_dofs,
-                                   const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
-                                   const double                                      dt)
+  TemperatureSolver<dim>::assemble(
+    const dealii::DoFHandler<dim>                    &stokes_dofs,
+    const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+    const double                                      dt)
   {
-    const unsigned int         k = fe.degree;
-    const dealii::QGauss<dim>  quadrature(k + 1);
-    dealii::FEValues<dim>      values(mapping, fe, quadrature,
+    const unsigned int                           k = fe.degree;
+    const dealii::QGauss<dim>                    quadrature(k + 1);
+    dealii::FEValues<dim>                        values(mapping,
+                                 fe,
+                                 quadrature,
                                  dealii::update_values | dealii::update_gradients |
                                    dealii::update_JxW_values);
-    CellVelocity<dim>          flow(mapping, stokes_dofs, quadrature);
-    const unsigned int         n = fe.n_dofs_per_cell(), n_q = quadrature.size();
-    dealii::FullMatrix<double> local_matrix(n, n);
-    dealii::Vector<double>     local_rhs(n);
+    CellVelocity<dim>                            flow(mapping, stokes_dofs, quadrature);
+    const unsigned int                           n = fe.n_dofs_per_cell(), n_q = quadrature.size();
+    dealii::FullMatrix<double>                   local_matrix(n, n);
+    dealii::Vector<double>                       local_rhs(n);
     std::vector<dealii::types::global_dof_index> local_dofs(n);
     std::vector<dealii::Tensor<1, dim>>          grad_old(n_q);
     std::vector<double>                          T_old(n_q), phi(n), u_grad_phi(n);
@@ -243,45 +249,45 @@ namespace strata::Energy
     matrix = 0;
     rhs    = 0;
     for (const auto &cell : dofs.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
-        values.reinit(cell);
-        const auto &u = flow.at(cell, stokes_solution);
-        values.get_function_values(old_ghosted, T_old);
-        values.get_function_gradients(old_ghosted, grad_old);
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      values.reinit(cell);
+      const auto &u = flow.at(cell, stokes_solution);
+      values.get_function_values(old_ghosted, T_old);
+      values.get_function_gradients(old_ghosted, grad_old);
 
-        double speed = 0;
-        for (const auto &v : u)
-          speed = std::max(speed, v.norm());
-        const double tau = parameters.stabilization == Stabilization::supg ?
-                             supg_tau(cell->diameter(), speed, kappa, k) :
-                             0.;
-        local_matrix = 0;
-        local_rhs    = 0;
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const double w = values.JxW(q);
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                phi[i]        = values.shape_value(i, q);
-                u_grad_phi[i] = u[q] * values.shape_grad(i, q);
-              }
-            const double old_residual = -(1 - theta) * (u[q] * grad_old[q]) + H;
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                const double test = phi[i] + tau * u_grad_phi[i];
-                for (unsigned int j = 0; j < n; ++j)
-                  local_matrix(i, j) +=
-                    w * (test * (phi[j] / dt + theta * u_grad_phi[j]) +
-                         theta * kappa * (values.shape_grad(i, q) * values.shape_grad(j, q)));
-                local_rhs(i) += w * (test * (T_old[q] / dt + old_residual) -
-                                     (1 - theta) * kappa * (values.shape_grad(i, q) * grad_old[q]));
-              }
-          }
-        cell->get_dof_indices(local_dofs);
-        constraints.distribute_local_to_global(local_matrix, local_rhs, local_dofs, matrix, rhs);
+      double speed = 0;
+      for (const auto &v : u)
+        speed = std::max(speed, v.norm());
+      const double tau = parameters.stabilization == Stabilization::supg ?
+                           supg_tau(cell->diameter(), speed, kappa, k) :
+                           0.;
+      local_matrix     = 0;
+      local_rhs        = 0;
+      for (unsigned int q = 0; q < n_q; ++q)
+      {
+        const double w = values.JxW(q);
+        for (unsigned int i = 0; i < n; ++i)
+        {
+          phi[i]        = values.shape_value(i, q);
+          u_grad_phi[i] = u[q] * values.shape_grad(i, q);
+        }
+        const double old_residual = -(1 - theta) * (u[q] * grad_old[q]) + H;
+        for (unsigned int i = 0; i < n; ++i)
+        {
+          const double test = phi[i] + tau * u_grad_phi[i];
+          for (unsigned int j = 0; j < n; ++j)
+            local_matrix(i, j) +=
+              w * (test * (phi[j] / dt + theta * u_grad_phi[j]) +
+                   theta * kappa * (values.shape_grad(i, q) * values.shape_grad(j, q)));
+          local_rhs(i) += w * (test * (T_old[q] / dt + old_residual) -
+                               (1 - theta) * kappa * (values.shape_grad(i, q) * grad_old[q]));
+        }
       }
+      cell->get_dof_indices(local_dofs);
+      constraints.distribute_local_to_global(local_matrix, local_rhs, local_dofs, matrix, rhs);
+    }
     matrix.compress(dealii::VectorOperation::add);
     rhs.compress(dealii::VectorOperation::add);
   }
@@ -296,14 +302,14 @@ namespace strata::Energy
   {
     TemperatureReport report;
     try
-      {
-        report = solve_step(stokes_dofs, stokes_solution, time, dt);
-      }
+    {
+      report = solve_step(stokes_dofs, stokes_solution, time, dt);
+    }
     catch (const Core::RunError &e)
-      {
-        throw Core::RunError("step " + std::to_string(step + 1) + ": " + e.what() +
-                             ". The output of the previous step is kept");
-      }
+    {
+      throw Core::RunError("step " + std::to_string(step + 1) + ": " + e.what() +
+                           ". The output of the previous step is kept");
+    }
     std::ostringstream which;
     which << "the temperature of step " << step + 1 << " (t = " << time + dt << ")";
     check_finite(which.str(),
@@ -332,7 +338,7 @@ namespace strata::Energy
     data.smoother_sweeps       = 2;
     // Chebyshev smoothing assumes a symmetric positive definite matrix; the
     // SUPG terms make this one nonsymmetric.
-    data.smoother_type = "symmetric Gauss-Seidel";
+    data.smoother_type         = "symmetric Gauss-Seidel";
     data.aggregation_threshold = 0.02;
 
     current = ghosted;
@@ -346,42 +352,44 @@ namespace strata::Energy
     const double rhs_norm = rhs.l2_norm();
     const double floor    = 100. * std::numeric_limits<double>::epsilon() *
                          (rhs_norm + matrix.linfty_norm() * current.l2_norm());
-    dealii::SolverControl control(1000,
-                                  std::max({parameters.solver_tolerance * rhs_norm, floor, 1e-300}));
+    dealii::SolverControl                                      control(1000,
+                                  std::max(
+                                    {parameters.solver_tolerance * rhs_norm, floor, 1e-300}));
     dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector> gmres(
       control,
       dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>::AdditionalData(
-        50, /*right_preconditioning=*/true));
-    const std::string what = "the temperature solve (GMRES with AMG) of the step to t = " +
-                             Core::format_number(time + dt);
+        50,
+        /*right_preconditioning=*/true));
+    const std::string what =
+      "the temperature solve (GMRES with AMG) of the step to t = " + Core::format_number(time + dt);
     try
-      {
-        amg.initialize(matrix, data);
-        gmres.solve(matrix, current, rhs, amg);
-      }
+    {
+      amg.initialize(matrix, data);
+      gmres.solve(matrix, current, rhs, amg);
+    }
     catch (const dealii::SolverControl::NoConvergence &e)
-      {
-        throw Core::RunError(what + " did not converge: " + std::to_string(e.last_step) +
-                             " iterations, residual " + Core::format_number(e.last_residual) +
-                             " (tolerance " + Core::format_number(control.tolerance()) +
-                             "). Shorten the time step ('Time/Courant number'), check the "
-                             "temperature boundary conditions, or loosen "
-                             "'Temperature/Solver tolerance'");
-      }
+    {
+      throw Core::RunError(what + " did not converge: " + std::to_string(e.last_step) +
+                           " iterations, residual " + Core::format_number(e.last_residual) +
+                           " (tolerance " + Core::format_number(control.tolerance()) +
+                           "). Shorten the time step ('Time/Courant number'), check the "
+                           "temperature boundary conditions, or loosen "
+                           "'Temperature/Solver tolerance'");
+    }
     catch (const dealii::ExceptionBase &e)
-      {
-        // A Trilinos or ML failure inside the preconditioner: its own words.
-        std::ostringstream info;
-        e.print_info(info);
-        std::string message = info.str();
-        while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
-          message.pop_back();
-        while (!message.empty() && std::isspace(static_cast<unsigned char>(message.front())))
-          message.erase(message.begin());
-        throw Core::RunError(what + " failed (" + message +
-                             "). Shorten the time step ('Time/Courant number') or loosen "
-                             "'Temperature/Solver tolerance'");
-      }
+    {
+      // A Trilinos or ML failure inside the preconditioner: its own words.
+      std::ostringstream info;
+      e.print_info(info);
+      std::string message = info.str();
+      while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+        message.pop_back();
+      while (!message.empty() && std::isspace(static_cast<unsigned char>(message.front())))
+        message.erase(message.begin());
+      throw Core::RunError(what + " failed (" + message +
+                           "). Shorten the time step ('Time/Courant number') or loosen "
+                           "'Temperature/Solver tolerance'");
+    }
     constraints.distribute(current);
     ghosted = current;
     last_dt = dt;
@@ -390,19 +398,24 @@ namespace strata::Energy
 
   template <int dim>
   HeatFlow
-  TemperatureSolver<dim>::heat_flow(const dealii::DoFHandler<dim>                    &stokes_dofs,
-                                    const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution) const
+  TemperatureSolver<dim>::heat_flow(
+    const dealii::DoFHandler<dim>                    &stokes_dofs,
+    const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution) const
   {
-    const unsigned int        k = fe.degree;
-    const dealii::QGauss<dim> quadrature(k + 1);
-    dealii::FEValues<dim>     values(mapping, fe, quadrature,
+    const unsigned int                           k = fe.degree;
+    const dealii::QGauss<dim>                    quadrature(k + 1);
+    dealii::FEValues<dim>                        values(mapping,
+                                 fe,
+                                 quadrature,
                                  dealii::update_values | dealii::update_gradients |
                                    dealii::update_JxW_values);
-    CellVelocity<dim>         flow(mapping, stokes_dofs, quadrature);
-    const dealii::QGauss<dim - 1> face_quadrature(k + 1);
-    dealii::FEFaceValues<dim>     face_values(mapping, fe, face_quadrature,
+    CellVelocity<dim>                            flow(mapping, stokes_dofs, quadrature);
+    const dealii::QGauss<dim - 1>                face_quadrature(k + 1);
+    dealii::FEFaceValues<dim>                    face_values(mapping,
+                                          fe,
+                                          face_quadrature,
                                           dealii::update_values | dealii::update_JxW_values);
-    const unsigned int n = fe.n_dofs_per_cell(), n_q = quadrature.size();
+    const unsigned int                           n = fe.n_dofs_per_cell(), n_q = quadrature.size();
     std::vector<dealii::types::global_dof_index> local_dofs(n);
     std::vector<dealii::Tensor<1, dim>>          grad(n_q);
     std::vector<double>                          T(n_q), T_old(n_q), T_face(face_quadrature.size());
@@ -411,47 +424,47 @@ namespace strata::Energy
     // Residual of the heat equation with the current temperature: at the
     // nodes of a fixed face it is the boundary flux int kappa dT/dn phi_i.
     dealii::TrilinosWrappers::MPI::Vector residual(owned, comm);
-    const unsigned int n_faces = 2 * dim;
+    const unsigned int                    n_faces = 2 * dim;
     std::vector<double> sums(3 + 2 * n_faces, 0.); // int T, volume, -, face T, face area
-    double t_min = std::numeric_limits<double>::max(), t_max = -t_min;
+    double              t_min = std::numeric_limits<double>::max(), t_max = -t_min;
     for (const auto &cell : dofs.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      values.reinit(cell);
+      const auto &u = flow.at(cell, stokes_solution);
+      values.get_function_values(ghosted, T);
+      values.get_function_values(old_ghosted, T_old);
+      values.get_function_gradients(ghosted, grad);
+      local = 0;
+      for (unsigned int q = 0; q < n_q; ++q)
       {
-        if (!cell->is_locally_owned())
-          continue;
-        values.reinit(cell);
-        const auto &u = flow.at(cell, stokes_solution);
-        values.get_function_values(ghosted, T);
-        values.get_function_values(old_ghosted, T_old);
-        values.get_function_gradients(ghosted, grad);
-        local = 0;
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const double w = values.JxW(q);
-            const double dTdt = last_dt > 0 ? (T[q] - T_old[q]) / last_dt : 0.;
-            const double r    = dTdt + u[q] * grad[q] - parameters.internal_heating;
-            for (unsigned int i = 0; i < n; ++i)
-              local(i) += w * (r * values.shape_value(i, q) +
-                               parameters.diffusivity * (grad[q] * values.shape_grad(i, q)));
-            sums[0] += w * T[q];
-            sums[1] += w;
-            t_min = std::min(t_min, T[q]);
-            t_max = std::max(t_max, T[q]);
-          }
-        cell->get_dof_indices(local_dofs);
-        residual.add(local_dofs, local);
-        for (const unsigned int f : cell->face_indices())
-          if (cell->at_boundary(f))
-            {
-              const unsigned int id = cell->face(f)->boundary_id();
-              face_values.reinit(cell, f);
-              face_values.get_function_values(ghosted, T_face);
-              for (unsigned int q = 0; q < T_face.size(); ++q)
-                {
-                  sums[3 + 2 * id] += face_values.JxW(q) * T_face[q];
-                  sums[4 + 2 * id] += face_values.JxW(q);
-                }
-            }
+        const double w    = values.JxW(q);
+        const double dTdt = last_dt > 0 ? (T[q] - T_old[q]) / last_dt : 0.;
+        const double r    = dTdt + u[q] * grad[q] - parameters.internal_heating;
+        for (unsigned int i = 0; i < n; ++i)
+          local(i) += w * (r * values.shape_value(i, q) +
+                           parameters.diffusivity * (grad[q] * values.shape_grad(i, q)));
+        sums[0] += w * T[q];
+        sums[1] += w;
+        t_min = std::min(t_min, T[q]);
+        t_max = std::max(t_max, T[q]);
       }
+      cell->get_dof_indices(local_dofs);
+      residual.add(local_dofs, local);
+      for (const unsigned int f : cell->face_indices())
+        if (cell->at_boundary(f))
+        {
+          const unsigned int id = cell->face(f)->boundary_id();
+          face_values.reinit(cell, f);
+          face_values.get_function_values(ghosted, T_face);
+          for (unsigned int q = 0; q < T_face.size(); ++q)
+          {
+            sums[3 + 2 * id] += face_values.JxW(q) * T_face[q];
+            sums[4 + 2 * id] += face_values.JxW(q);
+          }
+        }
+    }
     residual.compress(dealii::VectorOperation::add);
     dealii::Utilities::MPI::sum(sums, comm, sums);
 
@@ -460,78 +473,78 @@ namespace strata::Energy
     h.min_temperature  = dealii::Utilities::MPI::min(t_min, comm);
     h.max_temperature  = dealii::Utilities::MPI::max(t_max, comm);
     for (const auto &[id, f] : fixed)
-      {
-        const dealii::IndexSet face_dofs =
-          dealii::DoFTools::extract_boundary_dofs(dofs, dealii::ComponentMask(), {
-            static_cast<dealii::types::boundary_id>(id)});
-        double local_sum = 0;
-        for (const auto i : face_dofs)
-          if (owned.is_element(i))
-            local_sum += residual(i);
-        // int kappa dT/dn over the face = sum of the residual; the outward
-        // heat flux is its negative.
-        h.face_flux[id] = -dealii::Utilities::MPI::sum(local_sum, comm);
-      }
+    {
+      const dealii::IndexSet face_dofs =
+        dealii::DoFTools::extract_boundary_dofs(dofs,
+                                                dealii::ComponentMask(),
+                                                {static_cast<dealii::types::boundary_id>(id)});
+      double local_sum = 0;
+      for (const auto i : face_dofs)
+        if (owned.is_element(i))
+          local_sum += residual(i);
+      // int kappa dT/dn over the face = sum of the residual; the outward
+      // heat flux is its negative.
+      h.face_flux[id] = -dealii::Utilities::MPI::sum(local_sum, comm);
+    }
     const unsigned int top = 2 * dim - 1, bottom = 2 * dim - 2;
     if (fixed.count(top) && fixed.count(bottom))
-      {
-        const double dT     = sums[3 + 2 * bottom] / sums[4 + 2 * bottom] -
-                          sums[3 + 2 * top] / sums[4 + 2 * top];
-        const double height = sums[1] / sums[4 + 2 * top];
-        if (dT != 0)
-          h.nusselt = h.face_flux[top] * height /
-                      (parameters.diffusivity * dT * sums[4 + 2 * top]);
-      }
+    {
+      const double dT =
+        sums[3 + 2 * bottom] / sums[4 + 2 * bottom] - sums[3 + 2 * top] / sums[4 + 2 * top];
+      const double height = sums[1] / sums[4 + 2 * top];
+      if (dT != 0)
+        h.nusselt = h.face_flux[top] * height / (parameters.diffusivity * dT * sums[4 + 2 * top]);
+    }
 
     if (dim == 2)
+    {
+      // The corners of the box and -dT/dy there, from the cell that owns
+      // each corner vertex.
+      dealii::Point<dim> lo, hi;
+      for (unsigned int d = 0; d < dim; ++d)
       {
-        // The corners of the box and -dT/dy there, from the cell that owns
-        // each corner vertex.
-        dealii::Point<dim> lo, hi;
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            lo[d] = std::numeric_limits<double>::max();
-            hi[d] = -lo[d];
-          }
-        for (const auto &cell : dofs.active_cell_iterators())
-          if (cell->is_locally_owned())
-            for (const unsigned int v : cell->vertex_indices())
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-                  hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-                }
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            lo[d] = dealii::Utilities::MPI::min(lo[d], comm);
-            hi[d] = dealii::Utilities::MPI::max(hi[d], comm);
-          }
-        std::vector<dealii::Point<dim>> corners(4);
-        corners[0][0] = lo[0], corners[0][1] = hi[1];
-        corners[1][0] = hi[0], corners[1][1] = hi[1];
-        corners[2][0] = hi[0], corners[2][1] = lo[1];
-        corners[3][0] = lo[0], corners[3][1] = lo[1];
-        std::vector<double> g(8, 0.);
-        const double        tol = 1e-10 * (hi - lo).norm();
-        for (const auto &cell : dofs.active_cell_iterators())
-          if (cell->is_locally_owned())
-            for (const unsigned int v : cell->vertex_indices())
-              for (unsigned int c = 0; c < 4; ++c)
-                if (cell->vertex(v).distance(corners[c]) < tol && g[4 + c] == 0)
-                  {
-                    const dealii::Quadrature<dim> at_vertex(
-                      dealii::GeometryInfo<dim>::unit_cell_vertex(v));
-                    dealii::FEValues<dim> fv(mapping, fe, at_vertex, dealii::update_gradients);
-                    fv.reinit(cell);
-                    std::vector<dealii::Tensor<1, dim>> gr(1);
-                    fv.get_function_gradients(ghosted, gr);
-                    g[c]     = -gr[0][dim - 1];
-                    g[4 + c] = 1;
-                  }
-        dealii::Utilities::MPI::sum(g, comm, g);
-        for (unsigned int c = 0; c < 4; ++c)
-          h.corner_gradients.push_back(g[4 + c] > 0 ? g[c] / g[4 + c] : 0.);
+        lo[d] = std::numeric_limits<double>::max();
+        hi[d] = -lo[d];
       }
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int d = 0; d < dim; ++d)
+            {
+              lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+              hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+            }
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        lo[d] = dealii::Utilities::MPI::min(lo[d], comm);
+        hi[d] = dealii::Utilities::MPI::max(hi[d], comm);
+      }
+      std::vector<dealii::Point<dim>> corners(4);
+      corners[0][0] = lo[0], corners[0][1] = hi[1];
+      corners[1][0] = hi[0], corners[1][1] = hi[1];
+      corners[2][0] = hi[0], corners[2][1] = lo[1];
+      corners[3][0] = lo[0], corners[3][1] = lo[1];
+      std::vector<double> g(8, 0.);
+      const double        tol = 1e-10 * (hi - lo).norm();
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int c = 0; c < 4; ++c)
+              if (cell->vertex(v).distance(corners[c]) < tol && g[4 + c] == 0)
+              {
+                const dealii::Quadrature<dim> at_vertex(
+                  dealii::GeometryInfo<dim>::unit_cell_vertex(v));
+                dealii::FEValues<dim> fv(mapping, fe, at_vertex, dealii::update_gradients);
+                fv.reinit(cell);
+                std::vector<dealii::Tensor<1, dim>> gr(1);
+                fv.get_function_gradients(ghosted, gr);
+                g[c]     = -gr[0][dim - 1];
+                g[4 + c] = 1;
+              }
+      dealii::Utilities::MPI::sum(g, comm, g);
+      for (unsigned int c = 0; c < 4; ++c)
+        h.corner_gradients.push_back(g[4 + c] > 0 ? g[c] / g[4 + c] : 0.);
+    }
     return h;
   }
 
@@ -539,14 +552,14 @@ namespace strata::Energy
   void
   TemperatureSolver<dim>::values(
     const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-    const std::vector<dealii::Point<dim>>                          &reference,
-    std::vector<double>                                            &T) const
+    const std::vector<dealii::Point<dim>>                           &reference,
+    std::vector<double>                                             &T) const
   {
     const typename dealii::DoFHandler<dim>::active_cell_iterator c(&triangulation,
                                                                    cell->level(),
                                                                    cell->index(),
                                                                    &dofs);
-    std::vector<double> local(fe.n_dofs_per_cell());
+    std::vector<double>                                          local(fe.n_dofs_per_cell());
     c->get_dof_values(ghosted, local.begin(), local.end());
     T.assign(reference.size(), 0.);
     for (unsigned int q = 0; q < reference.size(); ++q)
@@ -570,7 +583,7 @@ namespace strata::Energy
   TemperatureSolver<dim>::finish_repartition()
   {
     setup();
-    dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm);
+    dealii::TrilinosWrappers::MPI::Vector                now(owned, comm), before(owned, comm);
     std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before};
     transfer->interpolate(out);
     transfer.reset();
@@ -594,7 +607,7 @@ namespace strata::Energy
   void
   TemperatureSolver<dim>::deserialize(const double dt)
   {
-    dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm);
+    dealii::TrilinosWrappers::MPI::Vector                now(owned, comm), before(owned, comm);
     std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before};
     dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>
       reader(dofs);
@@ -608,16 +621,15 @@ namespace strata::Energy
 
   template <int dim>
   void
-  TemperatureSolver<dim>::check_finite(const std::string &which,
-                                       const std::string &advice) const
+  TemperatureSolver<dim>::check_finite(const std::string &which, const std::string &advice) const
   {
     if (const auto bad = FE::find_non_finite(dof_handler(), solution()); bad.found)
-      {
-        std::ostringstream message;
-        message << which << " has a NaN or Inf value in the cell centred at ("
-                << bad.location << "); " << advice;
-        throw Core::RunError(message.str());
-      }
+    {
+      std::ostringstream message;
+      message << which << " has a NaN or Inf value in the cell centred at (" << bad.location
+              << "); " << advice;
+      throw Core::RunError(message.str());
+    }
   }
 
   template class TemperatureSolver<2>;

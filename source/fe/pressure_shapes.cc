@@ -4,14 +4,14 @@ namespace strata::FE
 {
   template <int dim>
   PressureShapes<dim>::PressureShapes(const dealii::FiniteElement<dim> &fe)
-    : base(fe.base_element(1))
+      : base(fe.base_element(1))
   {
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-      {
-        const auto b = fe.system_to_base_index(i);
-        if (b.first.first == 1)
-          dofs.emplace_back(i, b.second);
-      }
+    {
+      const auto b = fe.system_to_base_index(i);
+      if (b.first.first == 1)
+        dofs.emplace_back(i, b.second);
+    }
   }
 
   template <int dim>

@@ -1,11 +1,9 @@
-#include <strata/fe/solution_check.h>
-
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_vector.h>
-
-#include <cmath>
+#include <strata/fe/solution_check.h>
 #include <vector>
 
 namespace strata::FE
@@ -20,27 +18,26 @@ namespace strata::FE
     // found flag, component, location
     std::vector<double> local(2 + dim, 0.);
     for (const auto &cell : dof_handler.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
-        cell->get_dof_values(solution, values.begin(), values.end());
-        for (unsigned int i = 0; i < values.size(); ++i)
-          if (!std::isfinite(values[i]))
-            {
-              local[0] = 1;
-              local[1] = fe.system_to_component_index(i).first;
-              for (unsigned int d = 0; d < dim; ++d)
-                local[2 + d] = cell->center()[d];
-              break;
-            }
-        if (local[0] != 0)
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      cell->get_dof_values(solution, values.begin(), values.end());
+      for (unsigned int i = 0; i < values.size(); ++i)
+        if (!std::isfinite(values[i]))
+        {
+          local[0] = 1;
+          local[1] = fe.system_to_component_index(i).first;
+          for (unsigned int d = 0; d < dim; ++d)
+            local[2 + d] = cell->center()[d];
           break;
-      }
+        }
+      if (local[0] != 0)
+        break;
+    }
     const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
     const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-    const unsigned int first =
-      dealii::Utilities::MPI::min(local[0] != 0 ? rank : n_ranks, comm);
-    NonFinite<dim> result;
+    const unsigned int first   = dealii::Utilities::MPI::min(local[0] != 0 ? rank : n_ranks, comm);
+    NonFinite<dim>     result;
     if (first == n_ranks)
       return result;
     if (rank != first)

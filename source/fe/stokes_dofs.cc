@@ -1,17 +1,17 @@
-#include <strata/fe/stokes_dofs.h>
-
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <strata/fe/stokes_dofs.h>
 
 namespace strata::FE
 {
   template <int dim>
   StokesDofs<dim>::StokesDofs(const dealii::Triangulation<dim> &triangulation,
                               const StokesElement               element)
-    : element_type(element)
-    , fe_system(make_stokes_fe<dim>(element))
-    , handler(triangulation)
-  {}
+      : element_type(element)
+      , fe_system(make_stokes_fe<dim>(element))
+      , handler(triangulation)
+  {
+  }
 
   template <int dim>
   void
@@ -23,17 +23,14 @@ namespace strata::FE
     block_component[dim] = 1;
     dealii::DoFRenumbering::component_wise(handler, block_component);
 
-    dofs_per_block =
-      dealii::DoFTools::count_dofs_per_fe_block(handler, block_component);
+    dofs_per_block = dealii::DoFTools::count_dofs_per_fe_block(handler, block_component);
     const auto n_u = dofs_per_block[0], n_p = dofs_per_block[1];
 
     const dealii::IndexSet &locally_owned = handler.locally_owned_dofs();
-    owned = {locally_owned.get_view(0, n_u),
-             locally_owned.get_view(n_u, n_u + n_p)};
+    owned = {locally_owned.get_view(0, n_u), locally_owned.get_view(n_u, n_u + n_p)};
 
     dealii::DoFTools::extract_locally_relevant_dofs(handler, all_relevant);
-    relevant = {all_relevant.get_view(0, n_u),
-                all_relevant.get_view(n_u, n_u + n_p)};
+    relevant = {all_relevant.get_view(0, n_u), all_relevant.get_view(n_u, n_u + n_p)};
   }
 
   template <int dim>

@@ -1,7 +1,6 @@
-#include <strata/fe/stokes_element.h>
-
 #include <deal.II/fe/fe_dgp.h>
 #include <deal.II/fe/fe_q.h>
+#include <strata/fe/stokes_element.h>
 
 namespace strata::FE
 {
@@ -21,15 +20,14 @@ namespace strata::FE
   ElementParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Discretization");
-    prm.declare_entry(
-      "Stokes element",
-      "Q2-P1disc",
-      dealii::Patterns::Selection("Q1-P0|Q2-P1disc"),
-      "Mixed element for velocity and pressure. Q1-P0: bilinear/trilinear "
-      "velocity with a constant pressure per cell, the element of Moresi et "
-      "al. (2003); cheap, but not inf-sup stable. Q2-P1disc: quadratic "
-      "velocity with a discontinuous linear pressure; stable, third-order "
-      "velocity and second-order pressure for smooth solutions.");
+    prm.declare_entry("Stokes element",
+                      "Q2-P1disc",
+                      dealii::Patterns::Selection("Q1-P0|Q2-P1disc"),
+                      "Mixed element for velocity and pressure. Q1-P0: bilinear/trilinear "
+                      "velocity with a constant pressure per cell, the element of Moresi et "
+                      "al. (2003); cheap, but not inf-sup stable. Q2-P1disc: quadratic "
+                      "velocity with a discontinuous linear pressure; stable, third-order "
+                      "velocity and second-order pressure for smooth solutions.");
     prm.leave_subsection();
   }
 
@@ -37,8 +35,8 @@ namespace strata::FE
   ElementParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Discretization");
-    element = prm.get("Stokes element") == "Q1-P0" ? StokesElement::q1_p0 :
-                                                     StokesElement::q2_p1disc;
+    element =
+      prm.get("Stokes element") == "Q1-P0" ? StokesElement::q1_p0 : StokesElement::q2_p1disc;
     prm.leave_subsection();
   }
 
@@ -53,8 +51,6 @@ namespace strata::FE
                                                    1);
   }
 
-  template std::unique_ptr<dealii::FESystem<2>>
-  make_stokes_fe<2>(StokesElement);
-  template std::unique_ptr<dealii::FESystem<3>>
-  make_stokes_fe<3>(StokesElement);
+  template std::unique_ptr<dealii::FESystem<2>> make_stokes_fe<2>(StokesElement);
+  template std::unique_ptr<dealii::FESystem<3>> make_stokes_fe<3>(StokesElement);
 } // namespace strata::FE

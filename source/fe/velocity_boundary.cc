@@ -1,8 +1,7 @@
-#include <strata/fe/velocity_boundary.h>
-
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/component_mask.h>
 #include <deal.II/numerics/vector_tools_boundary.h>
+#include <strata/fe/velocity_boundary.h>
 
 namespace strata::FE
 {
@@ -17,18 +16,16 @@ namespace strata::FE
     class Embedded : public dealii::Function<dim>
     {
     public:
-      Embedded(const dealii::Function<dim> &inner,
-               const unsigned int           first,
-               const double                 sign)
-        : dealii::Function<dim>(dim + 1)
-        , inner(inner)
-        , first(first)
-        , sign(sign)
-      {}
+      Embedded(const dealii::Function<dim> &inner, const unsigned int first, const double sign)
+          : dealii::Function<dim>(dim + 1)
+          , inner(inner)
+          , first(first)
+          , sign(sign)
+      {
+      }
 
       double
-      value(const dealii::Point<dim> &p,
-            const unsigned int        component) const override
+      value(const dealii::Point<dim> &p, const unsigned int component) const override
       {
         if (component < first || component >= first + inner.n_components)
           return 0.;
@@ -47,22 +44,21 @@ namespace strata::FE
   velocity_support_points(const dealii::DoFHandler<dim> &dof_handler,
                           const dealii::Mapping<dim>    &mapping)
   {
-    const auto &fe      = dof_handler.get_fe();
-    const auto &unit    = fe.base_element(0).get_unit_support_points();
-    std::vector<dealii::types::global_dof_index> local(fe.n_dofs_per_cell());
+    const auto &fe   = dof_handler.get_fe();
+    const auto &unit = fe.base_element(0).get_unit_support_points();
+    std::vector<dealii::types::global_dof_index>                  local(fe.n_dofs_per_cell());
     std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (!cell->is_artificial())
+      {
+        cell->get_dof_indices(local);
+        for (unsigned int i = 0; i < local.size(); ++i)
         {
-          cell->get_dof_indices(local);
-          for (unsigned int i = 0; i < local.size(); ++i)
-            {
-              const auto base = fe.system_to_base_index(i);
-              if (base.first.first == 0 && support.count(local[i]) == 0)
-                support[local[i]] =
-                  mapping.transform_unit_to_real_cell(cell, unit[base.second]);
-            }
+          const auto base = fe.system_to_base_index(i);
+          if (base.first.first == 0 && support.count(local[i]) == 0)
+            support[local[i]] = mapping.transform_unit_to_real_cell(cell, unit[base.second]);
         }
+      }
     return support;
   }
 
@@ -75,27 +71,28 @@ namespace strata::FE
   to_string(const BoundaryKind kind)
   {
     switch (kind)
-      {
-        case BoundaryKind::free_slip:
-          return "free slip";
-        case BoundaryKind::no_slip:
-          return "no slip";
-        case BoundaryKind::velocity:
-          return "velocity";
-        case BoundaryKind::normal_velocity:
-          return "normal velocity";
-        case BoundaryKind::open:
-          return "open";
-      }
+    {
+      case BoundaryKind::free_slip:
+        return "free slip";
+      case BoundaryKind::no_slip:
+        return "no slip";
+      case BoundaryKind::velocity:
+        return "velocity";
+      case BoundaryKind::normal_velocity:
+        return "normal velocity";
+      case BoundaryKind::open:
+        return "open";
+    }
     return "";
   }
 
   template <int dim>
   VelocityBoundary<dim>::VelocityBoundary()
-    : kind(2 * dim, BoundaryKind::free_slip)
-    , function(2 * dim)
-    , region(2 * dim)
-  {}
+      : kind(2 * dim, BoundaryKind::free_slip)
+      , function(2 * dim)
+      , region(2 * dim)
+  {
+  }
 
   template <int dim>
   bool
@@ -109,66 +106,80 @@ namespace strata::FE
 
   template <int dim>
   void
-  VelocityBoundary<dim>::add_constraints(
-    const dealii::DoFHandler<dim>     &dof_handler,
-    const dealii::Mapping<dim>        &mapping,
-    const double                       time,
-    dealii::AffineConstraints<double> &constraints) const
+  VelocityBoundary<dim>::add_constraints(const dealii::DoFHandler<dim>     &dof_handler,
+                                         const dealii::Mapping<dim>        &mapping,
+                                         const double                       time,
+                                         dealii::AffineConstraints<double> &constraints) const
   {
     const dealii::Functions::ZeroFunction<dim> zero(dim + 1);
-    const BoundaryKind                         order[] = {
-      BoundaryKind::velocity,
-      BoundaryKind::normal_velocity,
-      BoundaryKind::no_slip,
-      BoundaryKind::free_slip};
+    const BoundaryKind                         order[] = {BoundaryKind::velocity,
+                                                          BoundaryKind::normal_velocity,
+                                                          BoundaryKind::no_slip,
+                                                          BoundaryKind::free_slip};
 
     for (const BoundaryKind k : order)
       for (unsigned int id = 0; id < kind.size(); ++id)
+      {
+        if (kind[id] != k)
+          continue;
+        const unsigned int normal = id / 2;
+        std::vector<bool>  mask(dim + 1, false);
+        switch (k)
         {
-          if (kind[id] != k)
-            continue;
-          const unsigned int normal = id / 2;
-          std::vector<bool>  mask(dim + 1, false);
-          switch (k)
+          case BoundaryKind::velocity:
+          {
+            function[id]->set_time(time);
+            const Embedded<dim> f(*function[id], 0, 1.);
+            if (region[id])
             {
-              case BoundaryKind::velocity:
-                {
-                  function[id]->set_time(time);
-                  const Embedded<dim> f(*function[id], 0, 1.);
-                  if (region[id])
-                    {
-                      add_region_constraints(dof_handler, mapping, time, id, f, constraints);
-                      break;
-                    }
-                  std::fill(mask.begin(), mask.begin() + dim, true);
-                  dealii::VectorTools::interpolate_boundary_values(
-                    mapping, dof_handler, id, f, constraints, mask);
-                  break;
-                }
-              case BoundaryKind::normal_velocity:
-                {
-                  function[id]->set_time(time);
-                  const double        outward = (id % 2 == 0) ? -1. : 1.;
-                  const Embedded<dim> f(*function[id], normal, outward);
-                  mask[normal] = true;
-                  dealii::VectorTools::interpolate_boundary_values(
-                    mapping, dof_handler, id, f, constraints, mask);
-                  break;
-                }
-              case BoundaryKind::no_slip:
-                std::fill(mask.begin(), mask.begin() + dim, true);
-                dealii::VectorTools::interpolate_boundary_values(
-                  mapping, dof_handler, id, zero, constraints, mask);
-                break;
-              case BoundaryKind::free_slip:
-                mask[normal] = true;
-                dealii::VectorTools::interpolate_boundary_values(
-                  mapping, dof_handler, id, zero, constraints, mask);
-                break;
-              case BoundaryKind::open:
-                break;
+              add_region_constraints(dof_handler, mapping, time, id, f, constraints);
+              break;
             }
+            std::fill(mask.begin(), mask.begin() + dim, true);
+            dealii::VectorTools::interpolate_boundary_values(mapping,
+                                                             dof_handler,
+                                                             id,
+                                                             f,
+                                                             constraints,
+                                                             mask);
+            break;
+          }
+          case BoundaryKind::normal_velocity:
+          {
+            function[id]->set_time(time);
+            const double        outward = (id % 2 == 0) ? -1. : 1.;
+            const Embedded<dim> f(*function[id], normal, outward);
+            mask[normal] = true;
+            dealii::VectorTools::interpolate_boundary_values(mapping,
+                                                             dof_handler,
+                                                             id,
+                                                             f,
+                                                             constraints,
+                                                             mask);
+            break;
+          }
+          case BoundaryKind::no_slip:
+            std::fill(mask.begin(), mask.begin() + dim, true);
+            dealii::VectorTools::interpolate_boundary_values(mapping,
+                                                             dof_handler,
+                                                             id,
+                                                             zero,
+                                                             constraints,
+                                                             mask);
+            break;
+          case BoundaryKind::free_slip:
+            mask[normal] = true;
+            dealii::VectorTools::interpolate_boundary_values(mapping,
+                                                             dof_handler,
+                                                             id,
+                                                             zero,
+                                                             constraints,
+                                                             mask);
+            break;
+          case BoundaryKind::open:
+            break;
         }
+      }
   }
 
   template <int dim>
@@ -182,27 +193,31 @@ namespace strata::FE
     dealii::AffineConstraints<double> &constraints) const
   {
     region[id]->set_time(time);
-    const auto support = velocity_support_points(dof_handler, mapping);
-    const unsigned int normal = id / 2;
+    const auto         support = velocity_support_points(dof_handler, mapping);
+    const unsigned int normal  = id / 2;
     for (unsigned int c = 0; c < dim; ++c)
+    {
+      std::vector<bool> mask(dim + 1, false);
+      mask[c] = true;
+      std::map<dealii::types::global_dof_index, double> values;
+      dealii::VectorTools::interpolate_boundary_values(mapping,
+                                                       dof_handler,
+                                                       id,
+                                                       velocity,
+                                                       values,
+                                                       mask);
+      for (const auto &[dof, value] : values)
       {
-        std::vector<bool> mask(dim + 1, false);
-        mask[c] = true;
-        std::map<dealii::types::global_dof_index, double> values;
-        dealii::VectorTools::interpolate_boundary_values(
-          mapping, dof_handler, id, velocity, values, mask);
-        for (const auto &[dof, value] : values)
-          {
-            if (!constraints.can_store_line(dof) || constraints.is_constrained(dof))
-              continue;
-            const bool inside = region[id]->value(support.at(dof)) != 0.;
-            if (inside || c == normal)
-              {
-                constraints.add_line(dof);
-                constraints.set_inhomogeneity(dof, inside ? value : 0.);
-              }
-          }
+        if (!constraints.can_store_line(dof) || constraints.is_constrained(dof))
+          continue;
+        const bool inside = region[id]->value(support.at(dof)) != 0.;
+        if (inside || c == normal)
+        {
+          constraints.add_line(dof);
+          constraints.set_inhomogeneity(dof, inside ? value : 0.);
+        }
       }
+    }
   }
 
   template struct VelocityBoundary<2>;

@@ -1,8 +1,7 @@
-#include <strata/fe/velocity_shapes.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <strata/fe/velocity_shapes.h>
 
 namespace strata::FE
 {
@@ -37,35 +36,35 @@ namespace strata::FE
       x = dealii::Point<dim>();
       J = dealii::Tensor<2, dim>();
       for (unsigned int v = 0; v < (1u << dim); ++v)
+      {
+        double                 phi = 1;
+        dealii::Tensor<1, dim> grad_phi;
+        for (unsigned int d = 0; d < dim; ++d)
+          grad_phi[d] = 1;
+        for (unsigned int d = 0; d < dim; ++d)
         {
-          double                 phi = 1;
-          dealii::Tensor<1, dim> grad_phi;
-          for (unsigned int d = 0; d < dim; ++d)
-            grad_phi[d] = 1;
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              const bool   upper = (v >> d) & 1;
-              const double f     = upper ? xi[d] : 1 - xi[d];
-              phi *= f;
-              for (unsigned int e = 0; e < dim; ++e)
-                grad_phi[e] *= (e == d) ? (upper ? 1. : -1.) : f;
-            }
-          for (unsigned int a = 0; a < dim; ++a)
-            {
-              x[a] += phi * X[v][a];
-              for (unsigned int d = 0; d < dim; ++d)
-                J[a][d] += X[v][a] * grad_phi[d];
-            }
+          const bool   upper = (v >> d) & 1;
+          const double f     = upper ? xi[d] : 1 - xi[d];
+          phi *= f;
+          for (unsigned int e = 0; e < dim; ++e)
+            grad_phi[e] *= (e == d) ? (upper ? 1. : -1.) : f;
         }
+        for (unsigned int a = 0; a < dim; ++a)
+        {
+          x[a] += phi * X[v][a];
+          for (unsigned int d = 0; d < dim; ++d)
+            J[a][d] += X[v][a] * grad_phi[d];
+        }
+      }
     }
   } // namespace
 
   template <int dim>
   VelocityShapes<dim>::VelocityShapes(const dealii::FiniteElement<dim> &fe)
   {
-    const auto &base = fe.base_element(0);
-    degree           = base.degree;
-    n_s              = base.n_dofs_per_cell();
+    const auto &base    = fe.base_element(0);
+    degree              = base.degree;
+    n_s                 = base.n_dofs_per_cell();
     const auto &support = base.get_unit_support_points();
 
     // 1D nodes: the distinct x coordinates of the support points.
@@ -86,19 +85,17 @@ namespace strata::FE
             index[s][d] = j;
 
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-      {
-        const auto base_index = fe.system_to_base_index(i);
-        if (base_index.first.first == 0)
-          velocity_dofs.push_back(
-            {i, base_index.first.second, base_index.second});
-      }
+    {
+      const auto base_index = fe.system_to_base_index(i);
+      if (base_index.first.first == 0)
+        velocity_dofs.push_back({i, base_index.first.second, base_index.second});
+    }
   }
 
   template <int dim>
   void
-  VelocityShapes<dim>::reinit(
-    const typename dealii::Triangulation<dim>::cell_iterator &cell,
-    const std::vector<dealii::Point<dim>>                   &reference)
+  VelocityShapes<dim>::reinit(const typename dealii::Triangulation<dim>::cell_iterator &cell,
+                              const std::vector<dealii::Point<dim>>                    &reference)
   {
     n_q = reference.size();
     values.resize(n_q * n_s);
@@ -106,98 +103,98 @@ namespace strata::FE
     det_J.resize(n_q);
     positions.resize(n_q);
 
-    constexpr unsigned int n_vertices = 1u << dim;
+    constexpr unsigned int                     n_vertices = 1u << dim;
     std::array<dealii::Point<dim>, n_vertices> X;
     for (unsigned int v = 0; v < n_vertices; ++v)
       X[v] = cell->vertex(v);
 
-    const unsigned int n1 = nodes.size();
-    std::vector<double> L(dim * n1), dL(dim * n1);
-    const bool          box = is_axis_aligned_box<dim>(cell);
+    const unsigned int     n1 = nodes.size();
+    std::vector<double>    L(dim * n1), dL(dim * n1);
+    const bool             box = is_axis_aligned_box<dim>(cell);
     dealii::Tensor<1, dim> box_extent;
     double                 box_det = 1;
     if (box)
       for (unsigned int d = 0; d < dim; ++d)
-        {
-          box_extent[d] = X[n_vertices - 1][d] - X[0][d];
-          box_det *= box_extent[d];
-        }
+      {
+        box_extent[d] = X[n_vertices - 1][d] - X[0][d];
+        box_det *= box_extent[d];
+      }
 
     for (unsigned int q = 0; q < n_q; ++q)
-      {
-        const auto &xi = reference[q];
-        // 1D Lagrange values and derivatives per direction.
-        for (unsigned int d = 0; d < dim; ++d)
-          for (unsigned int j = 0; j < n1; ++j)
+    {
+      const auto &xi = reference[q];
+      // 1D Lagrange values and derivatives per direction.
+      for (unsigned int d = 0; d < dim; ++d)
+        for (unsigned int j = 0; j < n1; ++j)
+        {
+          double value = 1, derivative = 0;
+          for (unsigned int m = 0; m < n1; ++m)
+            if (m != j)
             {
-              double value = 1, derivative = 0;
-              for (unsigned int m = 0; m < n1; ++m)
-                if (m != j)
-                  {
-                    const double denominator = nodes[j] - nodes[m];
-                    double       product     = 1. / denominator;
-                    for (unsigned int n = 0; n < n1; ++n)
-                      if (n != j && n != m)
-                        product *= (xi[d] - nodes[n]) / (nodes[j] - nodes[n]);
-                    derivative += product;
-                    value *= (xi[d] - nodes[m]) / denominator;
-                  }
-              L[d * n1 + j]  = value;
-              dL[d * n1 + j] = derivative;
+              const double denominator = nodes[j] - nodes[m];
+              double       product     = 1. / denominator;
+              for (unsigned int n = 0; n < n1; ++n)
+                if (n != j && n != m)
+                  product *= (xi[d] - nodes[n]) / (nodes[j] - nodes[n]);
+              derivative += product;
+              value *= (xi[d] - nodes[m]) / denominator;
             }
+          L[d * n1 + j]  = value;
+          dL[d * n1 + j] = derivative;
+        }
 
-        if (box)
-          {
-            // A box: the map is x = X_0 + diag(extent) xi.
-            for (unsigned int d = 0; d < dim; ++d)
-              positions[q][d] = X[0][d] + box_extent[d] * xi[d];
-            det_J[q] = box_det;
-            for (unsigned int s = 0; s < n_s; ++s)
-              {
-                double                 value = 1;
-                dealii::Tensor<1, dim> g;
-                for (unsigned int d = 0; d < dim; ++d)
-                  g[d] = 1;
-                for (unsigned int d = 0; d < dim; ++d)
-                  {
-                    const unsigned int j = index[s][d];
-                    value *= L[d * n1 + j];
-                    for (unsigned int e = 0; e < dim; ++e)
-                      g[e] *= (e == d) ? dL[d * n1 + j] : L[d * n1 + j];
-                  }
-                for (unsigned int d = 0; d < dim; ++d)
-                  g[d] /= box_extent[d];
-                values[q * n_s + s]    = value;
-                gradients[q * n_s + s] = g;
-              }
-            continue;
-          }
-
-        // The multilinear geometry: x(xi) and its Jacobian.
-        dealii::Tensor<2, dim> J;
-        dealii::Point<dim>     x;
-        multilinear_map<dim>(X, xi, x, J);
-        positions[q]                        = x;
-        det_J[q]                            = dealii::determinant(J);
-        const dealii::Tensor<2, dim> J_invT = dealii::transpose(dealii::invert(J));
-
+      if (box)
+      {
+        // A box: the map is x = X_0 + diag(extent) xi.
+        for (unsigned int d = 0; d < dim; ++d)
+          positions[q][d] = X[0][d] + box_extent[d] * xi[d];
+        det_J[q] = box_det;
         for (unsigned int s = 0; s < n_s; ++s)
+        {
+          double                 value = 1;
+          dealii::Tensor<1, dim> g;
+          for (unsigned int d = 0; d < dim; ++d)
+            g[d] = 1;
+          for (unsigned int d = 0; d < dim; ++d)
           {
-            double                 value = 1;
-            dealii::Tensor<1, dim> g;
-            for (unsigned int d = 0; d < dim; ++d)
-              g[d] = 1;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                const unsigned int j = index[s][d];
-                value *= L[d * n1 + j];
-                for (unsigned int e = 0; e < dim; ++e)
-                  g[e] *= (e == d) ? dL[d * n1 + j] : L[d * n1 + j];
-              }
-            values[q * n_s + s]    = value;
-            gradients[q * n_s + s] = J_invT * g;
+            const unsigned int j = index[s][d];
+            value *= L[d * n1 + j];
+            for (unsigned int e = 0; e < dim; ++e)
+              g[e] *= (e == d) ? dL[d * n1 + j] : L[d * n1 + j];
           }
+          for (unsigned int d = 0; d < dim; ++d)
+            g[d] /= box_extent[d];
+          values[q * n_s + s]    = value;
+          gradients[q * n_s + s] = g;
+        }
+        continue;
       }
+
+      // The multilinear geometry: x(xi) and its Jacobian.
+      dealii::Tensor<2, dim> J;
+      dealii::Point<dim>     x;
+      multilinear_map<dim>(X, xi, x, J);
+      positions[q]                        = x;
+      det_J[q]                            = dealii::determinant(J);
+      const dealii::Tensor<2, dim> J_invT = dealii::transpose(dealii::invert(J));
+
+      for (unsigned int s = 0; s < n_s; ++s)
+      {
+        double                 value = 1;
+        dealii::Tensor<1, dim> g;
+        for (unsigned int d = 0; d < dim; ++d)
+          g[d] = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          const unsigned int j = index[s][d];
+          value *= L[d * n1 + j];
+          for (unsigned int e = 0; e < dim; ++e)
+            g[e] *= (e == d) ? dL[d * n1 + j] : L[d * n1 + j];
+        }
+        values[q * n_s + s]    = value;
+        gradients[q * n_s + s] = J_invT * g;
+      }
+    }
   }
 
   template <int dim>
@@ -209,12 +206,12 @@ namespace strata::FE
     constexpr unsigned int n_vertices = 1u << dim;
     dealii::Point<dim>     xi;
     if (is_axis_aligned_box<dim>(cell))
-      {
-        const auto &a = cell->vertex(0), &b = cell->vertex(n_vertices - 1);
-        for (unsigned int d = 0; d < dim; ++d)
-          xi[d] = (x[d] - a[d]) / (b[d] - a[d]);
-        return xi;
-      }
+    {
+      const auto &a = cell->vertex(0), &b = cell->vertex(n_vertices - 1);
+      for (unsigned int d = 0; d < dim; ++d)
+        xi[d] = (x[d] - a[d]) / (b[d] - a[d]);
+      return xi;
+    }
     for (unsigned int d = 0; d < dim; ++d)
       xi[d] = 0.5;
     // For a parallelogram (parallelepiped) the map is affine: one Newton
@@ -230,22 +227,21 @@ namespace strata::FE
     for (unsigned int v = 0; v < n_vertices; ++v)
       X[v] = cell->vertex(v);
     for (unsigned int iteration = 0; iteration < 20; ++iteration)
-      {
-        dealii::Tensor<2, dim> J;
-        dealii::Point<dim>     y;
-        multilinear_map<dim>(X, xi, y, J);
-        const dealii::Tensor<1, dim> step = dealii::invert(J) * (x - y);
-        xi += step;
-        if (affine || step.norm() < 1e-13)
-          break;
-      }
+    {
+      dealii::Tensor<2, dim> J;
+      dealii::Point<dim>     y;
+      multilinear_map<dim>(X, xi, y, J);
+      const dealii::Tensor<1, dim> step = dealii::invert(J) * (x - y);
+      xi += step;
+      if (affine || step.norm() < 1e-13)
+        break;
+    }
     return xi;
   }
 
   template <int dim>
   dealii::Tensor<1, dim>
-  VelocityShapes<dim>::velocity(const unsigned int         q,
-                                const std::vector<double> &cell_values) const
+  VelocityShapes<dim>::velocity(const unsigned int q, const std::vector<double> &cell_values) const
   {
     dealii::Tensor<1, dim> u;
     for (const auto &dof : velocity_dofs)

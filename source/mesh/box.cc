@@ -1,13 +1,10 @@
+#include <algorithm>
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_generator.h>
+#include <limits>
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/mesh/box.h>
-
-#include <limits>
-
-#include <deal.II/base/mpi.h>
-#include <deal.II/grid/grid_generator.h>
-
-#include <algorithm>
 
 namespace strata::Mesh
 {
@@ -59,51 +56,50 @@ namespace strata::Mesh
                                   const unsigned int        dim)
   {
     prm.enter_subsection("Geometry");
-    auto o = Core::split_list(prm.get("Box origin"));
-    auto e = Core::split_list(prm.get("Box extent"));
-    auto c = Core::split_list(prm.get("Cells per direction"));
-    global_refinement = prm.get_integer("Global refinement");
+    auto o                    = Core::split_list(prm.get("Box origin"));
+    auto e                    = Core::split_list(prm.get("Box extent"));
+    auto c                    = Core::split_list(prm.get("Cells per direction"));
+    global_refinement         = prm.get_integer("Global refinement");
     const std::string regions = prm.get("Refinement regions");
     prm.leave_subsection();
 
     refinement_regions.clear();
     for (const auto &region : Core::split_list(regions, ';'))
+    {
+      if (region.empty())
+        continue;
+      const auto colon = region.find(':');
+      const auto bad   = [&](const std::string &why)
       {
-        if (region.empty())
-          continue;
-        const auto colon = region.find(':');
-        const auto bad   = [&](const std::string &why) {
-          Core::throw_input_error(reader,
-                                  "Geometry/Refinement regions",
-                                  "region '" + region + "' " + why);
-        };
-        if (colon == std::string::npos)
-          bad("needs the form 'levels: condition', e.g. '2: abs(y - 0.5) < 0.1'");
-        std::string levels = region.substr(0, colon);
-        levels.erase(0, levels.find_first_not_of(' '));
-        levels.erase(levels.find_last_not_of(' ') + 1);
-        if (levels.empty() ||
-            levels.find_first_not_of("0123456789") != std::string::npos)
-          bad("needs a whole number of extra levels before ':' (got '" + levels + "')");
-        const unsigned long n = levels.size() > 2 ? 99 : std::stoul(levels);
-        if (n > 8)
-          bad("asks for " + levels + " extra levels; at most 8 are allowed");
-        std::string condition = region.substr(colon + 1);
-        if (condition.find_first_not_of(' ') == std::string::npos)
-          bad("has no condition after ':'");
-        refinement_regions.emplace_back(static_cast<unsigned int>(n), condition);
-      }
+        Core::throw_input_error(reader,
+                                "Geometry/Refinement regions",
+                                "region '" + region + "' " + why);
+      };
+      if (colon == std::string::npos)
+        bad("needs the form 'levels: condition', e.g. '2: abs(y - 0.5) < 0.1'");
+      std::string levels = region.substr(0, colon);
+      levels.erase(0, levels.find_first_not_of(' '));
+      levels.erase(levels.find_last_not_of(' ') + 1);
+      if (levels.empty() || levels.find_first_not_of("0123456789") != std::string::npos)
+        bad("needs a whole number of extra levels before ':' (got '" + levels + "')");
+      const unsigned long n = levels.size() > 2 ? 99 : std::stoul(levels);
+      if (n > 8)
+        bad("asks for " + levels + " extra levels; at most 8 are allowed");
+      std::string condition = region.substr(colon + 1);
+      if (condition.find_first_not_of(' ') == std::string::npos)
+        bad("has no condition after ':'");
+      refinement_regions.emplace_back(static_cast<unsigned int>(n), condition);
+    }
 
-    const auto check = [&](std::vector<std::string> &v,
-                           const std::string        &name) {
+    const auto check = [&](std::vector<std::string> &v, const std::string &name)
+    {
       if (v.size() == 1)
         v.resize(dim, v[0]);
       if (v.size() != dim)
         Core::throw_input_error(reader,
                                 "Geometry/" + name,
                                 "has " + std::to_string(v.size()) +
-                                  " entries, but 'Dimension = " +
-                                  std::to_string(dim) + "' needs " +
+                                  " entries, but 'Dimension = " + std::to_string(dim) + "' needs " +
                                   std::to_string(dim) + " (or one for all)");
     };
     check(o, "Box origin");
@@ -114,15 +110,15 @@ namespace strata::Mesh
     extent.clear();
     cells.clear();
     for (unsigned int d = 0; d < dim; ++d)
-      {
-        origin.push_back(std::stod(o[d]));
-        extent.push_back(std::stod(e[d]));
-        cells.push_back(std::stoul(c[d]));
-        if (!(extent[d] > 0))
-          Core::throw_input_error(reader,
-                                  "Geometry/Box extent",
-                                  "must be positive in every direction");
-      }
+    {
+      origin.push_back(std::stod(o[d]));
+      extent.push_back(std::stod(e[d]));
+      cells.push_back(std::stoul(c[d]));
+      if (!(extent[d] > 0))
+        Core::throw_input_error(reader,
+                                "Geometry/Box extent",
+                                "must be positive in every direction");
+    }
   }
 
   unsigned int
@@ -153,8 +149,7 @@ namespace strata::Mesh
   face_name(const unsigned int boundary_id, const unsigned int dim)
   {
     static const char *names2[] = {"left", "right", "bottom", "top"};
-    static const char *names3[] = {
-      "left", "right", "front", "back", "bottom", "top"};
+    static const char *names3[] = {"left", "right", "front", "back", "bottom", "top"};
     return dim == 2 ? names2[boundary_id] : names3[boundary_id];
   }
 
@@ -172,17 +167,17 @@ namespace strata::Mesh
   {
     dealii::Point<dim> lower, upper;
     for (unsigned int d = 0; d < dim; ++d)
-      {
-        lower[d] = parameters.origin[d];
-        upper[d] = parameters.origin[d] + parameters.extent[d];
-      }
+    {
+      lower[d] = parameters.origin[d];
+      upper[d] = parameters.origin[d] + parameters.extent[d];
+    }
     return {lower, upper};
   }
 
   template <int dim>
   void
-  create_box(const BoxParameters                               &parameters,
-             dealii::parallel::distributed::Triangulation<dim> &triangulation,
+  create_box(const BoxParameters                                           &parameters,
+             dealii::parallel::distributed::Triangulation<dim>             &triangulation,
              const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels)
   {
     create_coarse_box<dim>(parameters, triangulation);
@@ -191,25 +186,25 @@ namespace strata::Mesh
       return;
     const unsigned int base = parameters.global_refinement;
     for (unsigned int pass = 0; pass < parameters.max_extra_levels(); ++pass)
+    {
+      bool any = false;
+      for (const auto &cell : triangulation.active_cell_iterators())
       {
-        bool any = false;
-        for (const auto &cell : triangulation.active_cell_iterators())
-          {
-            if (!cell->is_locally_owned())
-              continue;
-            unsigned int wanted = extra_levels(cell->center());
-            for (unsigned int v = 0; v < cell->n_vertices(); ++v)
-              wanted = std::max(wanted, extra_levels(cell->vertex(v)));
-            if (static_cast<unsigned int>(cell->level()) < base + wanted)
-              {
-                cell->set_refine_flag();
-                any = true;
-              }
-          }
-        if (!dealii::Utilities::MPI::logical_or(any, triangulation.get_communicator()))
-          break;
-        triangulation.execute_coarsening_and_refinement();
+        if (!cell->is_locally_owned())
+          continue;
+        unsigned int wanted = extra_levels(cell->center());
+        for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+          wanted = std::max(wanted, extra_levels(cell->vertex(v)));
+        if (static_cast<unsigned int>(cell->level()) < base + wanted)
+        {
+          cell->set_refine_flag();
+          any = true;
+        }
       }
+      if (!dealii::Utilities::MPI::logical_or(any, triangulation.get_communicator()))
+        break;
+      triangulation.execute_coarsening_and_refinement();
+    }
   }
 
   template <int dim>

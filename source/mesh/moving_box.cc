@@ -3,9 +3,9 @@
 namespace strata::Mesh
 {
   template <int dim>
-  MovingBox<dim>::MovingBox(const BoxParameters                        &box,
-                            std::vector<std::function<double(double)>>  outward_velocity)
-    : velocity(std::move(outward_velocity))
+  MovingBox<dim>::MovingBox(const BoxParameters                       &box,
+                            std::vector<std::function<double(double)>> outward_velocity)
+      : velocity(std::move(outward_velocity))
   {
     std::tie(original_lower, original_upper) = box_corners<dim>(box);
     current_lower                            = original_lower;
@@ -29,36 +29,36 @@ namespace strata::Mesh
     dealii::Point<dim> lower = current_lower, upper = current_upper;
     const double       midpoint = time + 0.5 * dt;
     for (unsigned int d = 0; d < dim; ++d)
-      {
-        if (velocity[2 * d])
-          lower[d] -= dt * velocity[2 * d](midpoint);
-        if (velocity[2 * d + 1])
-          upper[d] += dt * velocity[2 * d + 1](midpoint);
-      }
+    {
+      if (velocity[2 * d])
+        lower[d] -= dt * velocity[2 * d](midpoint);
+      if (velocity[2 * d + 1])
+        upper[d] += dt * velocity[2 * d + 1](midpoint);
+    }
     return {lower, upper};
   }
 
   template <int dim>
   void
   MovingBox<dim>::map_vertices(dealii::parallel::distributed::Triangulation<dim> &tria,
-                               const dealii::Point<dim> &from_lower,
-                               const dealii::Point<dim> &from_upper,
-                               const dealii::Point<dim> &to_lower,
-                               const dealii::Point<dim> &to_upper)
+                               const dealii::Point<dim>                          &from_lower,
+                               const dealii::Point<dim>                          &from_upper,
+                               const dealii::Point<dim>                          &to_lower,
+                               const dealii::Point<dim>                          &to_upper)
   {
     std::vector<bool> moved(tria.n_vertices(), false);
     for (const auto &cell : tria.active_cell_iterators())
       for (unsigned int v = 0; v < cell->n_vertices(); ++v)
-        {
-          const unsigned int index = cell->vertex_index(v);
-          if (moved[index])
-            continue;
-          dealii::Point<dim> &x = cell->vertex(v);
-          for (unsigned int d = 0; d < dim; ++d)
-            x[d] = to_lower[d] + (x[d] - from_lower[d]) * (to_upper[d] - to_lower[d]) /
-                                   (from_upper[d] - from_lower[d]);
-          moved[index] = true;
-        }
+      {
+        const unsigned int index = cell->vertex_index(v);
+        if (moved[index])
+          continue;
+        dealii::Point<dim> &x = cell->vertex(v);
+        for (unsigned int d = 0; d < dim; ++d)
+          x[d] = to_lower[d] + (x[d] - from_lower[d]) * (to_upper[d] - to_lower[d]) /
+                                 (from_upper[d] - from_lower[d]);
+        moved[index] = true;
+      }
   }
 
   template <int dim>

@@ -1,11 +1,10 @@
-#include <strata/output/field_writer.h>
-#include <strata/output/output_paths.h>
-#include <strata/output/vtu_files.h>
-
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/numerics/data_component_interpretation.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
+#include <strata/output/field_writer.h>
+#include <strata/output/output_paths.h>
+#include <strata/output/vtu_files.h>
 
 
 namespace strata::Output
@@ -18,37 +17,36 @@ namespace strata::Output
     {
     public:
       StrainRateInvariant()
-        : dealii::DataPostprocessorScalar<dim>("strain_rate_II",
-                                               dealii::update_gradients)
-      {}
+          : dealii::DataPostprocessorScalar<dim>("strain_rate_II", dealii::update_gradients)
+      {
+      }
 
       void
-      evaluate_vector_field(
-        const dealii::DataPostprocessorInputs::Vector<dim> &in,
-        std::vector<dealii::Vector<double>> &out) const override
+      evaluate_vector_field(const dealii::DataPostprocessorInputs::Vector<dim> &in,
+                            std::vector<dealii::Vector<double>>                &out) const override
       {
         for (unsigned int q = 0; q < in.solution_gradients.size(); ++q)
-          {
-            double sum = 0;
-            for (unsigned int i = 0; i < dim; ++i)
-              for (unsigned int j = 0; j < dim; ++j)
-                {
-                  const double e = 0.5 * (in.solution_gradients[q][i][j] +
-                                          in.solution_gradients[q][j][i]);
-                  sum += e * e;
-                }
-            out[q](0) = std::sqrt(0.5 * sum);
-          }
+        {
+          double sum = 0;
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = 0; j < dim; ++j)
+            {
+              const double e =
+                0.5 * (in.solution_gradients[q][i][j] + in.solution_gradients[q][j][i]);
+              sum += e * e;
+            }
+          out[q](0) = std::sqrt(0.5 * sum);
+        }
       }
     };
   } // namespace
 
   template <int dim>
-  FieldWriter<dim>::FieldWriter(const std::string &output_directory,
-                                MPI_Comm           comm)
-    : directory(output_directory)
-    , comm(comm)
-  {}
+  FieldWriter<dim>::FieldWriter(const std::string &output_directory, MPI_Comm comm)
+      : directory(output_directory)
+      , comm(comm)
+  {
+  }
 
   template <int dim>
   std::string
@@ -65,22 +63,18 @@ namespace strata::Output
     using namespace dealii::DataComponentInterpretation;
     std::vector<std::string> names(dim, "velocity");
     names.push_back("pressure");
-    std::vector<DataComponentInterpretation> interpretation(
-      dim, component_is_part_of_vector);
+    std::vector<DataComponentInterpretation> interpretation(dim, component_is_part_of_vector);
     interpretation.push_back(component_is_scalar);
 
     dealii::DataOut<dim> data_out;
     data_out.attach_dof_handler(dofs.dof_handler());
-    data_out.add_data_vector(solution,
-                             names,
-                             dealii::DataOut<dim>::type_dof_data,
-                             interpretation);
+    data_out.add_data_vector(solution, names, dealii::DataOut<dim>::type_dof_data, interpretation);
     const StrainRateInvariant<dim> strain_rate;
     data_out.add_data_vector(solution, strain_rate);
     data_out.add_data_vector(cell_fields.viscosity, "viscosity");
     data_out.add_data_vector(cell_fields.density, "density");
     data_out.add_data_vector(cell_fields.material, "material");
-    const auto &tria = dofs.dof_handler().get_triangulation();
+    const auto           &tria = dofs.dof_handler().get_triangulation();
     dealii::Vector<float> rank(tria.n_active_cells());
     rank = static_cast<float>(tria.locally_owned_subdomain());
     data_out.add_data_vector(rank, "rank");

@@ -52,8 +52,7 @@ namespace strata::Output
         // A broken link or a file in the way shows as an error here.
         fs::create_directories(p.path, error);
         if (error)
-          return "cannot create or write the folder '" + p.path + "' (" +
-                 error.message() + ")";
+          return "cannot create or write the folder '" + p.path + "' (" + error.message() + ")";
       }
       const std::string probe = p.path + "/.strata-write-test";
       {
@@ -81,8 +80,7 @@ namespace strata::Output
           continue;
         if (fs::is_directory(status))
           return "'" + name + "' is a folder, expected a file";
-        if (name == p.path && fs::is_regular_file(status) &&
-            ::access(name.c_str(), W_OK) != 0)
+        if (name == p.path && fs::is_regular_file(status) && ::access(name.c_str(), W_OK) != 0)
           return "'" + name + "' exists and is not writable";
       }
       return "";
@@ -115,14 +113,13 @@ namespace strata::Output
       std::error_code error;
       const auto      status = fs::status(folder, error);
       if (fs::exists(status) && !fs::is_directory(status))
-        problem = "cannot write into '" + folder + "': it is " + kind(status) +
-                  ", expected a folder";
+        problem =
+          "cannot write into '" + folder + "': it is " + kind(status) + ", expected a folder";
       else if (!fs::exists(status))
       {
         fs::create_directories(folder, error);
         if (error)
-          problem = "cannot create the folder '" + folder + "' (" +
-                    error.message() + ")";
+          problem = "cannot create the folder '" + folder + "' (" + error.message() + ")";
       }
     }
     problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);

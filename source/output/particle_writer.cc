@@ -1,15 +1,14 @@
-#include <strata/output/particle_writer.h>
-#include <strata/output/output_paths.h>
-#include <strata/output/vtu_files.h>
-
 #include <deal.II/particles/data_out.h>
+#include <strata/output/output_paths.h>
+#include <strata/output/particle_writer.h>
+#include <strata/output/vtu_files.h>
 
 
 namespace strata::Output
 {
   template <int dim>
   std::string
-  write_particles(const Swarm::Swarm<dim>        &swarm,
+  write_particles(const Swarm::ParticleSet<dim>  &swarm,
                   const std::vector<std::string> &material_names,
                   const std::string              &output_directory,
                   const unsigned int              step,
@@ -22,7 +21,8 @@ namespace strata::Output
       swarm.handler(),
       names,
       std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation>(
-        names.size(), dealii::DataComponentInterpretation::component_is_scalar));
+        names.size(),
+        dealii::DataComponentInterpretation::component_is_scalar));
     dealii::DataOutBase::VtkFlags flags;
     flags.time  = time;
     flags.cycle = step;
@@ -38,14 +38,14 @@ namespace strata::Output
   }
 
   template std::string
-  write_particles<2>(const Swarm::Swarm<2> &,
+  write_particles<2>(const Swarm::ParticleSet<2> &,
                      const std::vector<std::string> &,
                      const std::string &,
                      unsigned int,
                      double,
                      MPI_Comm);
   template std::string
-  write_particles<3>(const Swarm::Swarm<3> &,
+  write_particles<3>(const Swarm::ParticleSet<3> &,
                      const std::vector<std::string> &,
                      const std::string &,
                      unsigned int,

@@ -1,16 +1,16 @@
-#include <strata/core/input_error.h>
-#include <strata/output/pvd_series.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <strata/core/input_error.h>
+#include <strata/output/pvd_series.h>
 
 namespace strata::Output
 {
   PvdSeries::PvdSeries(std::string filename)
-    : filename(std::move(filename))
-  {}
+      : filename(std::move(filename))
+  {
+  }
 
   void
   PvdSeries::add(const double time, const unsigned int part, const std::string &file)
@@ -29,15 +29,15 @@ namespace strata::Output
              "  <Collection>\n";
       out.precision(16);
       for (const auto &e : entries)
-        out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\""
-            << e.part << "\" file=\"" << e.file << "\"/>\n";
+        out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part
+            << "\" file=\"" << e.file << "\"/>\n";
       out << "  </Collection>\n</VTKFile>\n";
       out.close();
       if (!out)
-        {
-          std::remove(tmp.c_str());
-          throw Core::RunError("cannot write " + filename + " (disk full?)");
-        }
+      {
+        std::remove(tmp.c_str());
+        throw Core::RunError("cannot write " + filename + " (disk full?)");
+      }
     }
     if (std::rename(tmp.c_str(), filename.c_str()) != 0)
       throw Core::RunError("cannot replace " + filename);
@@ -48,11 +48,11 @@ namespace strata::Output
   {
     std::ostringstream out;
     for (const auto &e : entries)
-      {
-        char time[64];
-        std::snprintf(time, sizeof(time), "%a", e.time);
-        out << time << ' ' << e.part << ' ' << e.file << '\n';
-      }
+    {
+      char time[64];
+      std::snprintf(time, sizeof(time), "%a", e.time);
+      out << time << ' ' << e.part << ' ' << e.file << '\n';
+    }
     return out.str();
   }
 

@@ -81,39 +81,38 @@ namespace strata::Output
     std::string xml = "<Array type=\"String\" Name=\"" + name + "\" NumberOfTuples=\"" +
                       std::to_string(values.size()) + "\" format=\"ascii\">\n";
     for (const auto &v : values)
-      {
-        for (const char c : v)
-          xml += std::to_string(static_cast<unsigned int>(static_cast<unsigned char>(c))) + " ";
-        xml += "0\n";
-      }
+    {
+      for (const char c : v)
+        xml += std::to_string(static_cast<unsigned int>(static_cast<unsigned char>(c))) + " ";
+      xml += "0\n";
+    }
     return xml + "</Array>\n";
   }
 
   template <int patch_dim, int spacedim>
   std::string
   write_vtu_files(const dealii::DataOutInterface<patch_dim, spacedim> &data_out,
-                  const std::string &directory,
-                  const std::string &base,
-                  const unsigned int step,
-                  MPI_Comm           comm,
-                  const std::string &field_data)
+                  const std::string                                   &directory,
+                  const std::string                                   &base,
+                  const unsigned int                                   step,
+                  MPI_Comm                                             comm,
+                  const std::string                                   &field_data)
   {
     const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
     const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
     const unsigned int digits  = dealii::Utilities::needed_digits(n_ranks - 1);
-    const std::string  stem =
-      base + "_" + dealii::Utilities::int_to_string(step, 5);
-    const auto piece = [&](const unsigned int r) {
-      return stem + "." + dealii::Utilities::int_to_string(r, digits) + ".vtu";
-    };
+    const std::string  stem    = base + "_" + dealii::Utilities::int_to_string(step, 5);
+    const auto         piece   = [&](const unsigned int r)
+    { return stem + "." + dealii::Utilities::int_to_string(r, digits) + ".vtu"; };
 
     throw_if_any(write_atomically(directory + "/" + piece(rank),
-                                  [&](std::ostream &out) {
+                                  [&](std::ostream &out)
+                                  {
                                     if (field_data.empty())
-                                      {
-                                        data_out.write_vtu(out);
-                                        return;
-                                      }
+                                    {
+                                      data_out.write_vtu(out);
+                                      return;
+                                    }
                                     std::ostringstream vtu;
                                     data_out.write_vtu(vtu);
                                     out << with_field_data(vtu.str(), field_data);
@@ -128,9 +127,9 @@ namespace strata::Output
       std::vector<std::string> pieces;
       for (unsigned int r = 0; r < n_ranks; ++r)
         pieces.push_back(piece(r));
-      problem = write_atomically(directory + "/" + record,
-                                 [&](std::ostream &out)
-                                 { data_out.write_pvtu_record(out, pieces); });
+      problem =
+        write_atomically(directory + "/" + record,
+                         [&](std::ostream &out) { data_out.write_pvtu_record(out, pieces); });
     }
     throw_if_any(problem, comm);
     return record;

@@ -12,8 +12,9 @@ namespace strata::Postprocess
     {
     public:
       explicit BenchmarkErrors(const dealii::Function<dim> &exact)
-        : exact(exact)
-      {}
+          : exact(exact)
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &s) override

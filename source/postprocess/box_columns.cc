@@ -11,18 +11,19 @@ namespace strata::Postprocess
     {
     public:
       explicit BoxColumns(const Mesh::MovingBox<dim> &box)
-        : box(box)
-      {}
+          : box(box)
+      {
+      }
 
       void
       execute(const StepState<dim> &, Output::StatisticsTable &s) override
       {
         for (unsigned int d = 0; d < dim; ++d)
-          {
-            const std::string axis(1, "xyz"[d]);
-            s.set("box_lower_" + axis, box.lower()[d]);
-            s.set("box_upper_" + axis, box.upper()[d]);
-          }
+        {
+          const std::string axis(1, "xyz"[d]);
+          s.set("box_lower_" + axis, box.lower()[d]);
+          s.set("box_upper_" + axis, box.upper()[d]);
+        }
       }
 
     private:

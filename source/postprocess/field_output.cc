@@ -1,11 +1,10 @@
 // Postprocessor: the fields (and the particles) of an output step as VTU,
 // listed in solution.pvd once their files are complete.
 
+#include <deal.II/base/mpi.h>
 #include <strata/core/input_error.h>
 #include <strata/output/particle_writer.h>
 #include <strata/postprocess/postprocessors.h>
-
-#include <deal.II/base/mpi.h>
 
 namespace strata::Postprocess
 {
@@ -16,8 +15,9 @@ namespace strata::Postprocess
     {
     public:
       explicit FieldOutput(const Sources<dim> &sources)
-        : sources(sources)
-      {}
+          : sources(sources)
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &) override
@@ -50,13 +50,13 @@ namespace strata::Postprocess
         std::string problem;
         if (dealii::Utilities::MPI::this_mpi_process(sources.comm) == 0)
           try
-            {
-              pvd.write();
-            }
+          {
+            pvd.write();
+          }
           catch (const Core::RunError &e)
-            {
-              problem = e.what();
-            }
+          {
+            problem = e.what();
+          }
         problem = dealii::Utilities::MPI::broadcast(sources.comm, problem, 0);
         if (!problem.empty())
           throw Core::RunError(problem);

@@ -13,19 +13,20 @@ namespace strata::Postprocess
     {
     public:
       MaterialColumns(Swarm::LagrangianPoints<dim> &lagrangian, std::vector<std::string> names)
-        : lagrangian(lagrangian)
-        , names(std::move(names))
-      {}
+          : lagrangian(lagrangian)
+          , names(std::move(names))
+      {
+      }
 
       void
       execute(const StepState<dim> &, Output::StatisticsTable &s) override
       {
         const auto c = material_centroids(lagrangian.swarm(), names.size());
         for (unsigned int m = 1; m < c.size(); ++m)
-          {
-            s.set(names[m] + "_volume", c[m].first);
-            s.set(names[m] + "_mean_height", c[m].second[dim - 1]);
-          }
+        {
+          s.set(names[m] + "_volume", c[m].first);
+          s.set(names[m] + "_mean_height", c[m].second[dim - 1]);
+        }
       }
 
     private:

@@ -12,8 +12,9 @@ namespace strata::Postprocess
     {
     public:
       explicit NodalVelocityFile(std::string filename)
-        : filename(std::move(filename))
-      {}
+          : filename(std::move(filename))
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &) override

@@ -1,9 +1,8 @@
 // Postprocessor: the particle census, the cost of the particles and of
 // their weights (statistics.csv).
 
-#include <strata/postprocess/postprocessors.h>
-
 #include <deal.II/base/mpi.h>
+#include <strata/postprocess/postprocessors.h>
 
 namespace strata::Postprocess
 {
@@ -14,9 +13,10 @@ namespace strata::Postprocess
     {
     public:
       ParticleColumns(Swarm::LagrangianPoints<dim> &lagrangian, MPI_Comm comm)
-        : lagrangian(lagrangian)
-        , comm(comm)
-      {}
+          : lagrangian(lagrangian)
+          , comm(comm)
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &s) override

@@ -1,7 +1,6 @@
+#include <sstream>
 #include <strata/core/named_list.h>
 #include <strata/postprocess/postprocess_parameters.h>
-
-#include <sstream>
 
 namespace strata::Postprocess
 {
@@ -66,39 +65,38 @@ namespace strata::Postprocess
           groups.push_back(group);
     }
     for (const auto &g : groups)
+    {
+      std::vector<double> x;
+      for (const auto &word : Core::split_list(g))
       {
-        std::vector<double> x;
-        for (const auto &word : Core::split_list(g))
-          {
-            std::size_t used = 0;
-            double      v    = 0;
-            try
-              {
-                v = std::stod(word, &used);
-              }
-            catch (const std::exception &)
-              {
-                used = 0;
-              }
-            if (used != word.size())
-              Core::throw_input_error(reader,
-                                      "Postprocess/Tracer points",
-                                      "has '" + word + "', which is not a number");
-            x.push_back(v);
-          }
-        if (x.size() != dim)
+        std::size_t used = 0;
+        double      v    = 0;
+        try
+        {
+          v = std::stod(word, &used);
+        }
+        catch (const std::exception &)
+        {
+          used = 0;
+        }
+        if (used != word.size())
           Core::throw_input_error(reader,
                                   "Postprocess/Tracer points",
-                                  "has the point '" + g + "' with " +
-                                    std::to_string(x.size()) + " coordinates; expected " +
-                                    std::to_string(dim) + " (Dimension)");
-        tracer_points.push_back(x);
+                                  "has '" + word + "', which is not a number");
+        x.push_back(v);
       }
+      if (x.size() != dim)
+        Core::throw_input_error(reader,
+                                "Postprocess/Tracer points",
+                                "has the point '" + g + "' with " + std::to_string(x.size()) +
+                                  " coordinates; expected " + std::to_string(dim) + " (Dimension)");
+      tracer_points.push_back(x);
+    }
     if (tracer_points.size() != tracer_names.size())
       Core::throw_input_error(reader,
                               "Postprocess/Tracer points",
-                              "gives " + std::to_string(tracer_points.size()) +
-                                " point(s) for " + std::to_string(tracer_names.size()) +
+                              "gives " + std::to_string(tracer_points.size()) + " point(s) for " +
+                                std::to_string(tracer_names.size()) +
                                 " name(s) in 'Postprocess/Tracer names'; give one point "
                                 "per name");
   }

@@ -9,20 +9,19 @@ namespace strata::Postprocess
   make_postprocessors(const Sources<dim> &s)
   {
     std::vector<std::unique_ptr<Postprocessor<dim>>> list;
-    const auto add = [&list](std::unique_ptr<Postprocessor<dim>> p) {
-      list.push_back(std::move(p));
-    };
+    const auto add = [&list](std::unique_ptr<Postprocessor<dim>> p)
+    { list.push_back(std::move(p)); };
     add(make_solver_columns(s));
     add(make_flow_columns<dim>());
     if (s.box && s.box->moves())
       add(make_box_columns(s));
     if (s.lagrangian)
-      {
-        add(make_particle_columns(s));
-        if (s.scene->material_names.size() > 1)
-          add(make_material_columns(s));
-        add(make_stress_columns(s));
-      }
+    {
+      add(make_particle_columns(s));
+      if (s.scene->material_names.size() > 1)
+        add(make_material_columns(s));
+      add(make_stress_columns(s));
+    }
     if (s.temperature_dofs)
       add(make_heat_flow_columns<dim>());
     if (s.tracers)

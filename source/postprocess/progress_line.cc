@@ -1,9 +1,8 @@
 // Postprocessor: one line per step on standard output (rank 0).
 
-#include <strata/postprocess/postprocessors.h>
-
 #include <iomanip>
 #include <sstream>
+#include <strata/postprocess/postprocessors.h>
 
 namespace strata::Postprocess
 {
@@ -14,8 +13,9 @@ namespace strata::Postprocess
     {
     public:
       explicit ProgressLine(const Sources<dim> &sources)
-        : sources(sources)
-      {}
+          : sources(sources)
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &) override
@@ -24,15 +24,14 @@ namespace strata::Postprocess
         std::ostringstream line;
         line << "step " << std::setw(4) << state.step << "  t " << std::setw(10)
              << std::setprecision(4) << state.time << "  dt " << std::setw(10) << state.dt
-             << "  solver " << std::setw(3) << report.outer_total << " ("
-             << report.inner_total << " inner, residual " << std::setprecision(2)
-             << std::scientific << report.linear.relative_residual << std::defaultfloat << ")";
+             << "  solver " << std::setw(3) << report.outer_total << " (" << report.inner_total
+             << " inner, residual " << std::setprecision(2) << std::scientific
+             << report.linear.relative_residual << std::defaultfloat << ")";
         if (sources.scene->material_model->is_nonlinear())
           line << "  nonlinear " << report.nonlinear_iterations;
-        line << "  vrms " << std::setprecision(5) << state.velocity->vrms << "  wall "
-             << std::fixed << std::setprecision(1)
-             << *sources.wall_offset + sources.wall_clock->wall_time() << " s"
-             << std::defaultfloat;
+        line << "  vrms " << std::setprecision(5) << state.velocity->vrms << "  wall " << std::fixed
+             << std::setprecision(1) << *sources.wall_offset + sources.wall_clock->wall_time()
+             << " s" << std::defaultfloat;
         *sources.out << line.str() << std::endl;
       }
 

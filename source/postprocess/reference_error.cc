@@ -12,8 +12,9 @@ namespace strata::Postprocess
     {
     public:
       explicit ReferenceError(const ReferenceVelocity<dim> &reference)
-        : reference(reference)
-      {}
+          : reference(reference)
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &s) override

@@ -11,9 +11,10 @@ namespace strata::Postprocess
     {
     public:
       SolverColumns(const Scenes::Scene<dim> &scene, const Core::TimeStepper &time_stepper)
-        : scene(scene)
-        , time_stepper(time_stepper)
-      {}
+          : scene(scene)
+          , time_stepper(time_stepper)
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &s) override
@@ -28,11 +29,11 @@ namespace strata::Postprocess
         s.set("residual", report.linear.relative_residual);
         s.set("converged", report.converged() ? 1. : 0.);
         if (scene.material_model->is_nonlinear())
-          {
-            s.set("nonlinear_iterations", report.nonlinear_iterations);
-            s.set("nonlinear_change", report.nonlinear_change);
-            s.set("nonlinear_history", report.nonlinear_history);
-          }
+        {
+          s.set("nonlinear_iterations", report.nonlinear_iterations);
+          s.set("nonlinear_change", report.nonlinear_change);
+          s.set("nonlinear_history", report.nonlinear_history);
+        }
         s.set("capped_time_steps", time_stepper.n_capped_steps());
       }
 

@@ -15,9 +15,10 @@ namespace strata::Postprocess
     {
     public:
       StressColumns(Swarm::LagrangianPoints<dim> &lagrangian, const Scenes::Scene<dim> &scene)
-        : lagrangian(lagrangian)
-        , scene(scene)
-      {}
+          : lagrangian(lagrangian)
+          , scene(scene)
+      {
+      }
 
       void
       execute(const StepState<dim> &, Output::StatisticsTable &s) override
@@ -25,9 +26,9 @@ namespace strata::Postprocess
         // A timed change may replace the law (not the particles' layout).
         if (!scene.material_model->has_history())
           return;
-        const auto h = particle_history_statistics(lagrangian.swarm());
+        const auto             h = particle_history_statistics(lagrangian.swarm());
         constexpr unsigned int n = dealii::SymmetricTensor<2, dim>::n_independent_components;
-        const auto components = Core::symmetric_tensor_components(dim);
+        const auto             components = Core::symmetric_tensor_components(dim);
         for (unsigned int k = 0; k < n; ++k)
           s.set("stress_" + components[k] + "_mean",
                 h.mean_stress[h.mean_stress.unrolled_to_component_indices(k)]);

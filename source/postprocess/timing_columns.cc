@@ -1,10 +1,9 @@
 // Postprocessor: where the time of a step went, and the peak memory
 // (statistics.csv).
 
-#include <strata/postprocess/postprocessors.h>
-
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
+#include <strata/postprocess/postprocessors.h>
 
 namespace strata::Postprocess
 {
@@ -18,11 +17,12 @@ namespace strata::Postprocess
                     const double        &wall_offset,
                     const double        &setup_seconds,
                     MPI_Comm             comm)
-        : wall_clock(wall_clock)
-        , wall_offset(wall_offset)
-        , setup_seconds(setup_seconds)
-        , comm(comm)
-      {}
+          : wall_clock(wall_clock)
+          , wall_offset(wall_offset)
+          , setup_seconds(setup_seconds)
+          , comm(comm)
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &s) override

@@ -11,9 +11,10 @@ namespace strata::Postprocess
     {
     public:
       TracerRows(Tracers<dim> &tracers, Swarm::LagrangianPoints<dim> *lagrangian)
-        : tracers(tracers)
-        , lagrangian(lagrangian)
-      {}
+          : tracers(tracers)
+          , lagrangian(lagrangian)
+      {
+      }
 
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &) override

@@ -1,17 +1,15 @@
-#include <strata/core/component_names.h>
-#include <strata/core/input_error.h>
-#include <strata/postprocess/tracers.h>
-
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/symmetric_tensor.h>
-#include <deal.II/grid/grid_tools.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/grid/grid_tools.h>
 #include <iostream>
 #include <limits>
+#include <sstream>
+#include <strata/core/component_names.h>
+#include <strata/core/input_error.h>
+#include <strata/postprocess/tracers.h>
 
 namespace strata::Postprocess
 {
@@ -37,13 +35,14 @@ namespace strata::Postprocess
                         std::vector<dealii::Point<dim>> points,
                         const std::string              &filename,
                         MPI_Comm                        comm)
-    : names(std::move(names))
-    , initial(points)
-    , position(std::move(points))
-    , lost(this->names.size(), false)
-    , comm(comm)
-    , table(filename, comm)
-  {}
+      : names(std::move(names))
+      , initial(points)
+      , position(std::move(points))
+      , lost(this->names.size(), false)
+      , comm(comm)
+      , table(filename, comm)
+  {
+  }
 
   template <int dim>
   std::vector<typename Tracers<dim>::cell_iterator>
@@ -51,43 +50,42 @@ namespace strata::Postprocess
                        const dealii::Mapping<dim>            &mapping,
                        const std::vector<dealii::Point<dim>> &x) const
   {
-    const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(comm);
-    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    const unsigned int         rank    = dealii::Utilities::MPI::this_mpi_process(comm);
+    const unsigned int         n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
     std::vector<cell_iterator> cells(x.size());
     std::vector<unsigned int>  owner(x.size(), n_ranks);
     for (unsigned int i = 0; i < x.size(); ++i)
+    {
+      if (lost[i])
+        continue;
+      cell_iterator cell;
+      try
       {
-        if (lost[i])
-          continue;
-        cell_iterator cell;
-        try
-          {
-            cell = dealii::GridTools::find_active_cell_around_point(mapping, dof_handler, x[i])
-                     .first;
-          }
-        catch (...)
-          {
-            continue;
-          }
-        // Not found (an end iterator) or in an artificial cell.
-        if (cell.state() != dealii::IteratorState::valid || cell->is_artificial())
-          continue;
-        // On a face between ranks the search may return the other rank's
-        // cell: look at its owned neighbours too.
-        if (!cell->is_locally_owned())
-          {
-            cell_iterator found;
-            for (const unsigned int f : cell->face_indices())
-              if (!cell->at_boundary(f) && cell->neighbor(f)->is_active() &&
-                  cell->neighbor(f)->is_locally_owned() && contains<dim>(cell->neighbor(f), x[i]))
-                found = cell->neighbor(f);
-            if (found.state() != dealii::IteratorState::valid)
-              continue;
-            cell = found;
-          }
-        cells[i] = cell;
-        owner[i] = rank;
+        cell = dealii::GridTools::find_active_cell_around_point(mapping, dof_handler, x[i]).first;
       }
+      catch (...)
+      {
+        continue;
+      }
+      // Not found (an end iterator) or in an artificial cell.
+      if (cell.state() != dealii::IteratorState::valid || cell->is_artificial())
+        continue;
+      // On a face between ranks the search may return the other rank's
+      // cell: look at its owned neighbours too.
+      if (!cell->is_locally_owned())
+      {
+        cell_iterator found;
+        for (const unsigned int f : cell->face_indices())
+          if (!cell->at_boundary(f) && cell->neighbor(f)->is_active() &&
+              cell->neighbor(f)->is_locally_owned() && contains<dim>(cell->neighbor(f), x[i]))
+            found = cell->neighbor(f);
+        if (found.state() != dealii::IteratorState::valid)
+          continue;
+        cell = found;
+      }
+      cells[i] = cell;
+      owner[i] = rank;
+    }
     dealii::Utilities::MPI::min(owner, comm, owner);
     for (unsigned int i = 0; i < x.size(); ++i)
       if (owner[i] != rank)
@@ -107,28 +105,28 @@ namespace strata::Postprocess
     std::vector<double>     values(dof_handler.get_fe().n_dofs_per_cell());
     for (unsigned int i = 0; i < x.size(); ++i)
       if (cells[i].state() == dealii::IteratorState::valid)
-        {
-          shapes.reinit(cells[i], {FE::VelocityShapes<dim>::reference_point(cells[i], x[i])});
-          cells[i]->get_dof_values(solution, values.begin(), values.end());
-          const auto v = shapes.velocity(0, values);
-          for (unsigned int d = 0; d < dim; ++d)
-            u[dim * i + d] = v[d];
-          u[dim * x.size() + i] = 1;
-        }
+      {
+        shapes.reinit(cells[i], {FE::VelocityShapes<dim>::reference_point(cells[i], x[i])});
+        cells[i]->get_dof_values(solution, values.begin(), values.end());
+        const auto v = shapes.velocity(0, values);
+        for (unsigned int d = 0; d < dim; ++d)
+          u[dim * i + d] = v[d];
+        u[dim * x.size() + i] = 1;
+      }
     dealii::Utilities::MPI::sum(u, comm, u);
     std::vector<dealii::Tensor<1, dim>> result(x.size());
     for (unsigned int i = 0; i < x.size(); ++i)
+    {
+      if (u[dim * x.size() + i] == 0 && !lost[i])
       {
-        if (u[dim * x.size() + i] == 0 && !lost[i])
-          {
-            lost[i] = true;
-            if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-              std::cout << "Note: tracer '" << names[i] << "' left the mesh near " << x[i]
-                        << "; it is no longer followed." << std::endl;
-          }
-        for (unsigned int d = 0; d < dim; ++d)
-          result[i][d] = u[dim * i + d];
+        lost[i] = true;
+        if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+          std::cout << "Note: tracer '" << names[i] << "' left the mesh near " << x[i]
+                    << "; it is no longer followed." << std::endl;
       }
+      for (unsigned int d = 0; d < dim; ++d)
+        result[i][d] = u[dim * i + d];
+    }
     return result;
   }
 
@@ -142,8 +140,9 @@ namespace strata::Postprocess
     if (names.empty())
       return;
     // The midpoint rule, as for the particles.
-    const auto u0  = velocity(dof_handler, locate(dof_handler, mapping, position), solution, position);
-    auto       mid = position;
+    const auto u0 =
+      velocity(dof_handler, locate(dof_handler, mapping, position), solution, position);
+    auto mid = position;
     for (unsigned int i = 0; i < mid.size(); ++i)
       mid[i] += 0.5 * dt * u0[i];
     const auto u1 = velocity(dof_handler, locate(dof_handler, mapping, mid), solution, mid);
@@ -159,75 +158,75 @@ namespace strata::Postprocess
                       const dealii::DoFHandler<dim>                    &dof_handler,
                       const dealii::Mapping<dim>                       &mapping,
                       const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                      const Swarm::Swarm<dim>                          *swarm)
+                      const Swarm::ParticleSet<dim>                    *swarm)
   {
     if (names.empty())
       return;
-    const auto cells = locate(dof_handler, mapping, position);
-    const auto u     = velocity(dof_handler, cells, solution, position);
+    const auto             cells    = locate(dof_handler, mapping, position);
+    const auto             u        = velocity(dof_handler, cells, solution, position);
     constexpr unsigned int n_stress = dealii::SymmetricTensor<2, dim>::n_independent_components;
     Swarm::Slot            stress, plastic, yielding;
     if (swarm)
-      {
-        stress   = swarm->layout().find("stress");
-        plastic  = swarm->layout().find("plastic_strain");
-        yielding = swarm->layout().find("yielding");
-      }
+    {
+      stress   = swarm->layout().find("stress");
+      plastic  = swarm->layout().find("plastic_strain");
+      yielding = swarm->layout().find("yielding");
+    }
     // Per tracer: found flag, stress components, plastic strain, yield flag.
     const unsigned int  width = 3 + n_stress;
     std::vector<double> data(width * names.size(), 0.);
     for (unsigned int i = 0; i < names.size(); ++i)
       if (cells[i].state() == dealii::IteratorState::valid && swarm)
+      {
+        const auto range = swarm->handler().particles_in_cell(cells[i]);
+        double     best  = std::numeric_limits<double>::max();
+        for (auto p = range.begin(); p != range.end(); ++p)
         {
-          const auto range = swarm->handler().particles_in_cell(cells[i]);
-          double     best  = std::numeric_limits<double>::max();
-          for (auto p = range.begin(); p != range.end(); ++p)
-            {
-              const double r = p->get_location().distance_square(position[i]);
-              if (r >= best)
-                continue;
-              best        = r;
-              const auto props = p->get_properties();
-              double    *row   = &data[width * i];
-              row[0]           = 1;
-              for (unsigned int k = 0; stress.present() && k < n_stress; ++k)
-                row[1 + k] = props[stress.first + k];
-              row[1 + n_stress] = plastic.present() ? props[plastic.first] : 0.;
-              row[2 + n_stress] = yielding.present() ? props[yielding.first] : 0.;
-            }
+          const double r = p->get_location().distance_square(position[i]);
+          if (r >= best)
+            continue;
+          best             = r;
+          const auto props = p->get_properties();
+          double    *row   = &data[width * i];
+          row[0]           = 1;
+          for (unsigned int k = 0; stress.present() && k < n_stress; ++k)
+            row[1 + k] = props[stress.first + k];
+          row[1 + n_stress] = plastic.present() ? props[plastic.first] : 0.;
+          row[2 + n_stress] = yielding.present() ? props[yielding.first] : 0.;
         }
+      }
     dealii::Utilities::MPI::sum(data, comm, data);
 
-    static const char *axes = "xyz";
-    const auto components = Core::symmetric_tensor_components(dim);
+    static const char *axes       = "xyz";
+    const auto         components = Core::symmetric_tensor_components(dim);
     table.set("step", step);
     table.set("time", time);
     for (unsigned int i = 0; i < names.size(); ++i)
+    {
+      if (lost[i])
+        continue;
+      const std::string &n = names[i];
+      for (unsigned int d = 0; d < dim; ++d)
+        table.set(n + "_" + axes[d], position[i][d]);
+      for (unsigned int d = 0; d < dim; ++d)
+        table.set(n + "_displacement_" + axes[d], position[i][d] - initial[i][d]);
+      for (unsigned int d = 0; d < dim; ++d)
+        table.set(n + "_velocity_" + axes[d], u[i][d]);
+      const double *row = &data[width * i];
+      if (!stress.present() || row[0] == 0)
+        continue;
+      dealii::SymmetricTensor<2, dim> tau;
+      for (unsigned int k = 0; k < n_stress; ++k)
       {
-        if (lost[i])
-          continue;
-        const std::string &n = names[i];
-        for (unsigned int d = 0; d < dim; ++d)
-          table.set(n + "_" + axes[d], position[i][d]);
-        for (unsigned int d = 0; d < dim; ++d)
-          table.set(n + "_displacement_" + axes[d], position[i][d] - initial[i][d]);
-        for (unsigned int d = 0; d < dim; ++d)
-          table.set(n + "_velocity_" + axes[d], u[i][d]);
-        const double *row = &data[width * i];
-        if (!stress.present() || row[0] == 0)
-          continue;
-        dealii::SymmetricTensor<2, dim> tau;
-        for (unsigned int k = 0; k < n_stress; ++k)
-          {
-            tau[tau.unrolled_to_component_indices(k)] = row[1 + k];
-            table.set(n + "_stress_" + components[k], row[1 + k]);
-          }
-        table.set(n + "_stress_II", std::sqrt(0.5 * (tau * tau)));
-        if (plastic.present())
-          table.set(n + "_plastic_strain", row[1 + n_stress]);
-        if (yielding.present())
-          table.set(n + "_yielding", row[2 + n_stress]);
+        tau[tau.unrolled_to_component_indices(k)] = row[1 + k];
+        table.set(n + "_stress_" + components[k], row[1 + k]);
       }
+      table.set(n + "_stress_II", std::sqrt(0.5 * (tau * tau)));
+      if (plastic.present())
+        table.set(n + "_plastic_strain", row[1 + n_stress]);
+      if (yielding.present())
+        table.set(n + "_yielding", row[2 + n_stress]);
+    }
     table.write_row();
   }
 
@@ -238,16 +237,16 @@ namespace strata::Postprocess
     std::ostringstream out;
     out << names.size() << '\n';
     for (unsigned int i = 0; i < names.size(); ++i)
+    {
+      out << (lost[i] ? 1 : 0);
+      for (unsigned int d = 0; d < dim; ++d)
       {
-        out << (lost[i] ? 1 : 0);
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            char x[64];
-            std::snprintf(x, sizeof(x), "%a", position[i][d]);
-            out << ' ' << x;
-          }
-        out << '\n';
+        char x[64];
+        std::snprintf(x, sizeof(x), "%a", position[i][d]);
+        out << ' ' << x;
       }
+      out << '\n';
+    }
     return out.str() + table.save();
   }
 
@@ -260,17 +259,17 @@ namespace strata::Postprocess
     in >> n;
     AssertThrow(n == names.size(), dealii::ExcMessage("tracer count differs"));
     for (unsigned int i = 0; i < n; ++i)
+    {
+      int flag = 0;
+      in >> flag;
+      lost[i] = flag != 0;
+      for (unsigned int d = 0; d < dim; ++d)
       {
-        int flag = 0;
-        in >> flag;
-        lost[i] = flag != 0;
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            std::string x;
-            in >> x;
-            position[i][d] = std::strtod(x.c_str(), nullptr);
-          }
+        std::string x;
+        in >> x;
+        position[i][d] = std::strtod(x.c_str(), nullptr);
       }
+    }
     std::string rest;
     std::getline(in, rest);
     std::ostringstream csv;
@@ -290,29 +289,34 @@ namespace strata::Postprocess
       return nullptr;
     std::vector<dealii::Point<dim>> points;
     for (const auto &x : parameters.tracer_points)
+    {
+      dealii::Point<dim> p;
+      for (unsigned int d = 0; d < dim; ++d)
       {
-        dealii::Point<dim> p;
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            p[d] = x[d];
-            if (!(x[d] >= box.origin[d] && x[d] <= box.origin[d] + box.extent[d]))
-              Core::throw_input_error(reader,
-                                      "Postprocess/Tracer points",
-                                      "has a point outside the box (coordinate " +
-                                        std::to_string(d) + " = " + std::to_string(x[d]) +
-                                        ")");
-          }
-        points.push_back(p);
+        p[d] = x[d];
+        if (!(x[d] >= box.origin[d] && x[d] <= box.origin[d] + box.extent[d]))
+          Core::throw_input_error(reader,
+                                  "Postprocess/Tracer points",
+                                  "has a point outside the box (coordinate " + std::to_string(d) +
+                                    " = " + std::to_string(x[d]) + ")");
       }
+      points.push_back(p);
+    }
     return std::make_unique<Tracers<dim>>(parameters.tracer_names, points, filename, comm);
   }
 
   template class Tracers<2>;
   template class Tracers<3>;
   template std::unique_ptr<Tracers<2>>
-  make_tracers<2>(const PostprocessParameters &, const Mesh::BoxParameters &,
-                  const std::string &, const Core::PrmReader &, MPI_Comm);
+  make_tracers<2>(const PostprocessParameters &,
+                  const Mesh::BoxParameters &,
+                  const std::string &,
+                  const Core::PrmReader &,
+                  MPI_Comm);
   template std::unique_ptr<Tracers<3>>
-  make_tracers<3>(const PostprocessParameters &, const Mesh::BoxParameters &,
-                  const std::string &, const Core::PrmReader &, MPI_Comm);
+  make_tracers<3>(const PostprocessParameters &,
+                  const Mesh::BoxParameters &,
+                  const std::string &,
+                  const Core::PrmReader &,
+                  MPI_Comm);
 } // namespace strata::Postprocess

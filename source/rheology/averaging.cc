@@ -1,9 +1,7 @@
-#include <strata/rheology/averaging.h>
-
-#include <deal.II/base/exceptions.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/exceptions.h>
+#include <strata/rheology/averaging.h>
 
 namespace strata::Rheology
 {
@@ -24,16 +22,16 @@ namespace strata::Rheology
   to_string(const Averaging averaging)
   {
     switch (averaging)
-      {
-        case Averaging::arithmetic:
-          return "arithmetic";
-        case Averaging::harmonic:
-          return "harmonic";
-        case Averaging::geometric:
-          return "geometric";
-        default:
-          return "none";
-      }
+    {
+      case Averaging::arithmetic:
+        return "arithmetic";
+      case Averaging::harmonic:
+        return "harmonic";
+      case Averaging::geometric:
+        return "geometric";
+      default:
+        return "none";
+    }
   }
 
   double
@@ -44,30 +42,30 @@ namespace strata::Rheology
     AssertDimension(weights.size(), values.size());
     double sum_w = 0, sum = 0;
     for (std::size_t i = 0; i < values.size(); ++i)
-      {
-        sum_w += weights[i];
-        switch (averaging)
-          {
-            case Averaging::harmonic:
-              sum += weights[i] / values[i];
-              break;
-            case Averaging::geometric:
-              sum += weights[i] * std::log(values[i]);
-              break;
-            default:
-              sum += weights[i] * values[i];
-          }
-      }
-    Assert(sum_w > 0, dealii::ExcMessage("weights must have a positive sum"));
-    switch (averaging)
+    {
+      sum_w += weights[i];
+      switch (averaging)
       {
         case Averaging::harmonic:
-          return sum_w / sum;
+          sum += weights[i] / values[i];
+          break;
         case Averaging::geometric:
-          return std::exp(sum / sum_w);
+          sum += weights[i] * std::log(values[i]);
+          break;
         default:
-          return sum / sum_w;
+          sum += weights[i] * values[i];
       }
+    }
+    Assert(sum_w > 0, dealii::ExcMessage("weights must have a positive sum"));
+    switch (averaging)
+    {
+      case Averaging::harmonic:
+        return sum_w / sum;
+      case Averaging::geometric:
+        return std::exp(sum / sum_w);
+      default:
+        return sum / sum_w;
+    }
   }
 
   void
@@ -93,20 +91,20 @@ namespace strata::Rheology
     AssertDimension(weights.size(), viscosity.size());
     const double eta = weighted_mean(averaging, weights, viscosity);
     if (!memory.empty())
+    {
+      AssertDimension(memory.size(), viscosity.size());
+      dealii::SymmetricTensor<2, dim> sum;
+      double                          sum_w = 0;
+      for (std::size_t q = 0; q < memory.size(); ++q)
       {
-        AssertDimension(memory.size(), viscosity.size());
-        dealii::SymmetricTensor<2, dim> sum;
-        double                          sum_w = 0;
-        for (std::size_t q = 0; q < memory.size(); ++q)
-          {
-            sum_w += weights[q];
-            sum += averaging == Averaging::arithmetic ? weights[q] * memory[q] :
-                                                        (weights[q] / viscosity[q]) * memory[q];
-          }
-        const dealii::SymmetricTensor<2, dim> S =
-          averaging == Averaging::arithmetic ? sum / sum_w : (eta / sum_w) * sum;
-        std::fill(memory.begin(), memory.end(), S);
+        sum_w += weights[q];
+        sum += averaging == Averaging::arithmetic ? weights[q] * memory[q] :
+                                                    (weights[q] / viscosity[q]) * memory[q];
       }
+      const dealii::SymmetricTensor<2, dim> S =
+        averaging == Averaging::arithmetic ? sum / sum_w : (eta / sum_w) * sum;
+      std::fill(memory.begin(), memory.end(), S);
+    }
     std::fill(viscosity.begin(), viscosity.end(), eta);
   }
 

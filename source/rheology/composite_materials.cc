@@ -1,23 +1,22 @@
+#include <algorithm>
+#include <cmath>
 #include <strata/rheology/composite_materials.h>
 #include <strata/rheology/plasticity.h>
 #include <strata/rheology/viscoelasticity.h>
-
-#include <algorithm>
-#include <cmath>
 
 namespace strata::Rheology
 {
   template <int dim>
   CompositeMaterials<dim>::CompositeMaterials(const MaterialParameters &parameters,
                                               const HistorySlots        slots)
-    : parameters(parameters)
-    , slots(slots)
+      : parameters(parameters)
+      , slots(slots)
   {
     for (unsigned int m = 0; m < parameters.names.size(); ++m)
-      {
-        nonlinear |= parameters.plastic[m] || parameters.stress_exponent[m] != 1.;
-        compressible |= parameters.bulk_viscosity[m] > 0;
-      }
+    {
+      nonlinear |= parameters.plastic[m] || parameters.stress_exponent[m] != 1.;
+      compressible |= parameters.bulk_viscosity[m] > 0;
+    }
   }
 
   template <int dim>
@@ -57,23 +56,24 @@ namespace strata::Rheology
   typename CompositeMaterials<dim>::PointLaw
   CompositeMaterials<dim>::at_point(const MaterialInputs<dim> &in, const unsigned int q) const
   {
-    const unsigned int m = in.material[q];
-    const auto        &p = parameters;
-    const dealii::SymmetricTensor<2, dim> D =
-      in.strain_rate.empty() ? dealii::SymmetricTensor<2, dim>() :
-                               dealii::deviator(in.strain_rate[q]);
+    const unsigned int                    m = in.material[q];
+    const auto                           &p = parameters;
+    const dealii::SymmetricTensor<2, dim> D = in.strain_rate.empty() ?
+                                                dealii::SymmetricTensor<2, dim>() :
+                                                dealii::deviator(in.strain_rate[q]);
 
     // Viscous law.
     double eta = p.viscosity[m];
     if (p.temperature_factor[m] != 0 && !in.temperature.empty())
       eta *= std::exp(-p.temperature_factor[m] * in.temperature[q]);
     if (p.stress_exponent[m] != 1.)
-      {
-        const double eps_II = std::sqrt(0.5 * (D * D));
-        const double ratio  = eps_II > 0 ? eps_II / p.reference_strain_rate[m] : 1.;
-        eta *= std::pow(ratio, 1. / p.stress_exponent[m] - 1.);
-      }
-    const auto bound = [&](double v) {
+    {
+      const double eps_II = std::sqrt(0.5 * (D * D));
+      const double ratio  = eps_II > 0 ? eps_II / p.reference_strain_rate[m] : 1.;
+      eta *= std::pow(ratio, 1. / p.stress_exponent[m] - 1.);
+    }
+    const auto bound = [&](double v)
+    {
       if (p.minimum_viscosity > 0)
         v = std::max(v, p.minimum_viscosity);
       if (p.maximum_viscosity > 0)
@@ -86,36 +86,33 @@ namespace strata::Rheology
     double                          eta_eff = eta;
     dealii::SymmetricTensor<2, dim> S;
     if (p.elastic[m] && in.elastic_time_step > 0)
-      {
-        const double           mu  = p.shear_modulus[m];
-        const double           dte = in.elastic_time_step;
-        const dealii::Tensor<2, dim> W =
-          in.spin.empty() ? dealii::Tensor<2, dim>() : in.spin[q];
-        eta_eff = maxwell_effective_viscosity(eta, mu, dte, p.stress_update);
-        S       = maxwell_memory<dim>(stored_stress(in.history[q]), W, eta, mu, dte,
-                                p.stress_update);
-      }
+    {
+      const double                 mu  = p.shear_modulus[m];
+      const double                 dte = in.elastic_time_step;
+      const dealii::Tensor<2, dim> W   = in.spin.empty() ? dealii::Tensor<2, dim>() : in.spin[q];
+      eta_eff                          = maxwell_effective_viscosity(eta, mu, dte, p.stress_update);
+      S = maxwell_memory<dim>(stored_stress(in.history[q]), W, eta, mu, dte, p.stress_update);
+    }
 
     // Plasticity.
     if (p.plastic[m])
-      {
-        const double plastic_strain =
-          (in.history[q] && slots.plastic_strain != dealii::numbers::invalid_unsigned_int) ?
-            in.history[q][slots.plastic_strain] :
-            0.;
-        const double pressure = in.pressure.empty() ? 0. : in.pressure[q];
-        const double tau_y =
-          yield_stress(p.yield[m], pressure, plastic_strain, 1e-6 * p.yield[m].cohesion);
-        const auto r = yield_return<dim>(eta_eff, D, S, tau_y);
-        return {bound(r.viscosity), r.memory, r.yielding, r.plastic_strain_rate};
-      }
+    {
+      const double plastic_strain =
+        (in.history[q] && slots.plastic_strain != dealii::numbers::invalid_unsigned_int) ?
+          in.history[q][slots.plastic_strain] :
+          0.;
+      const double pressure = in.pressure.empty() ? 0. : in.pressure[q];
+      const double tau_y =
+        yield_stress(p.yield[m], pressure, plastic_strain, 1e-6 * p.yield[m].cohesion);
+      const auto r = yield_return<dim>(eta_eff, D, S, tau_y);
+      return {bound(r.viscosity), r.memory, r.yielding, r.plastic_strain_rate};
+    }
     return {eta_eff, S, false, 0.};
   }
 
   template <int dim>
   void
-  CompositeMaterials<dim>::evaluate(const MaterialInputs<dim> &in,
-                                    MaterialOutputs<dim>      &out) const
+  CompositeMaterials<dim>::evaluate(const MaterialInputs<dim> &in, MaterialOutputs<dim> &out) const
   {
     const unsigned int n = in.size();
     out.resize(n);
@@ -123,17 +120,17 @@ namespace strata::Rheology
     out.stress_memory.resize(memory ? n : 0);
     out.inverse_bulk_viscosity.resize(compressible ? n : 0);
     for (unsigned int q = 0; q < n; ++q)
-      {
-        const unsigned int m = in.material[q];
-        out.density[q]       = parameters.density[m];
-        const PointLaw law   = at_point(in, q);
-        out.viscosity[q]     = law.viscosity;
-        if (memory)
-          out.stress_memory[q] = law.memory;
-        if (compressible)
-          out.inverse_bulk_viscosity[q] =
-            parameters.bulk_viscosity[m] > 0 ? 1. / parameters.bulk_viscosity[m] : 0.;
-      }
+    {
+      const unsigned int m = in.material[q];
+      out.density[q]       = parameters.density[m];
+      const PointLaw law   = at_point(in, q);
+      out.viscosity[q]     = law.viscosity;
+      if (memory)
+        out.stress_memory[q] = law.memory;
+      if (compressible)
+        out.inverse_bulk_viscosity[q] =
+          parameters.bulk_viscosity[m] > 0 ? 1. / parameters.bulk_viscosity[m] : 0.;
+    }
   }
 
   template <int dim>
@@ -145,30 +142,30 @@ namespace strata::Rheology
   {
     const double dte = in.elastic_time_step;
     for (unsigned int q = 0; q < in.size(); ++q)
+    {
+      if (history[q] == nullptr)
+        continue;
+      const unsigned int m   = in.material[q];
+      const PointLaw     law = at_point(in, q);
+      if (slots.stress != dealii::numbers::invalid_unsigned_int && parameters.elastic[m])
       {
-        if (history[q] == nullptr)
-          continue;
-        const unsigned int m   = in.material[q];
-        const PointLaw     law = at_point(in, q);
-        if (slots.stress != dealii::numbers::invalid_unsigned_int && parameters.elastic[m])
-          {
-            const dealii::SymmetricTensor<2, dim> D   = dealii::deviator(in.strain_rate[q]);
-            const dealii::SymmetricTensor<2, dim> old = stored_stress(history[q]);
-            // The stress the solve used: the point's own law, or the law
-            // averaged over the cell (doc/rheology.md).
-            dealii::SymmetricTensor<2, dim> tau =
-              averaged ? 2. * averaged->viscosity * D + averaged->memory :
-                         2. * law.viscosity * D + law.memory;
-            if (dt < dte)
-              tau = old + (dt / dte) * (tau - old); // eq. (30)
-            for (unsigned int k = 0; k < tau.n_independent_components; ++k)
-              history[q][slots.stress + k] = tau[tau.unrolled_to_component_indices(k)];
-          }
-        if (slots.plastic_strain != dealii::numbers::invalid_unsigned_int)
-          history[q][slots.plastic_strain] += dt * law.plastic_strain_rate;
-        if (slots.yielding != dealii::numbers::invalid_unsigned_int)
-          history[q][slots.yielding] = law.yielding ? 1. : 0.;
+        const dealii::SymmetricTensor<2, dim> D   = dealii::deviator(in.strain_rate[q]);
+        const dealii::SymmetricTensor<2, dim> old = stored_stress(history[q]);
+        // The stress the solve used: the point's own law, or the law
+        // averaged over the cell (doc/rheology.md).
+        dealii::SymmetricTensor<2, dim> tau = averaged ?
+                                                2. * averaged->viscosity * D + averaged->memory :
+                                                2. * law.viscosity * D + law.memory;
+        if (dt < dte)
+          tau = old + (dt / dte) * (tau - old); // eq. (30)
+        for (unsigned int k = 0; k < tau.n_independent_components; ++k)
+          history[q][slots.stress + k] = tau[tau.unrolled_to_component_indices(k)];
       }
+      if (slots.plastic_strain != dealii::numbers::invalid_unsigned_int)
+        history[q][slots.plastic_strain] += dt * law.plastic_strain_rate;
+      if (slots.yielding != dealii::numbers::invalid_unsigned_int)
+        history[q][slots.yielding] = law.yielding ? 1. : 0.;
+    }
   }
 
   template <int dim>

@@ -1,15 +1,13 @@
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <deal.II/base/numbers.h>
+#include <limits>
+#include <map>
+#include <set>
 #include <strata/core/named_list.h>
 #include <strata/core/nearest_name.h>
 #include <strata/rheology/material_parameters.h>
-
-#include <deal.II/base/numbers.h>
-
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <map>
-#include <cctype>
-#include <set>
 
 namespace strata::Rheology
 {
@@ -44,38 +42,44 @@ namespace strata::Rheology
     const auto laws =
       Core::parse_material_words(rheology_text, names, reader, "Materials/Rheology", "viscous");
     for (unsigned int m = 0; m < n; ++m)
+    {
+      bool viscous = false;
+      for (const auto &part : Core::split_list(laws[m], '+'))
       {
-        bool viscous = false;
-        for (const auto &part : Core::split_list(laws[m], '+'))
-          {
-            if (part == "viscous")
-              viscous = true;
-            else if (part == "elastic")
-              elastic[m] = true;
-            else if (part == "plastic")
-              plastic[m] = true;
-            else
-              Core::throw_input_error(reader,
-                                      "Materials/Rheology",
-                                      "material '" + names[m] + "' has an unknown part '" +
-                                        part + "'" +
-                                        Core::did_you_mean(part, {"viscous", "elastic", "plastic"}) +
-                                        "; parts are viscous, elastic and plastic, joined by '+'");
-          }
-        if (!viscous)
+        if (part == "viscous")
+          viscous = true;
+        else if (part == "elastic")
+          elastic[m] = true;
+        else if (part == "plastic")
+          plastic[m] = true;
+        else
           Core::throw_input_error(reader,
                                   "Materials/Rheology",
-                                  "material '" + names[m] +
-                                    "' needs 'viscous' (every law has a viscosity; e.g. "
-                                    "'viscous+elastic')");
+                                  "material '" + names[m] + "' has an unknown part '" + part + "'" +
+                                    Core::did_you_mean(part, {"viscous", "elastic", "plastic"}) +
+                                    "; parts are viscous, elastic and plastic, joined by '+'");
       }
+      if (!viscous)
+        Core::throw_input_error(reader,
+                                "Materials/Rheology",
+                                "material '" + names[m] +
+                                  "' needs 'viscous' (every law has a viscosity; e.g. "
+                                  "'viscous+elastic')");
+    }
 
-    const auto values = [&](const std::string &key, const double fallback) {
-      return Core::parse_material_values(text.at(key), names, reader, "Materials/" + key,
-                                         true, fallback, layout_hint);
+    const auto values = [&](const std::string &key, const double fallback)
+    {
+      return Core::parse_material_values(text.at(key),
+                                         names,
+                                         reader,
+                                         "Materials/" + key,
+                                         true,
+                                         fallback,
+                                         layout_hint);
     };
-    const auto required = [&](const std::string &key, const std::vector<bool> &needed,
-                              const std::string &what) {
+    const auto required =
+      [&](const std::string &key, const std::vector<bool> &needed, const std::string &what)
+    {
       const auto v = values(key, std::numeric_limits<double>::quiet_NaN());
       for (unsigned int m = 0; m < n; ++m)
         if (needed[m] && !(v[m] > 0))
@@ -85,41 +89,42 @@ namespace strata::Rheology
                                     names[m] + "'");
       return v;
     };
-    shear_modulus = required("Shear modulus", elastic, "elastic");
-    const auto C  = required("Yield stress", plastic, "plastic");
-    const auto phi = values("Friction angle", 0.);
+    shear_modulus   = required("Shear modulus", elastic, "elastic");
+    const auto C    = required("Yield stress", plastic, "plastic");
+    const auto phi  = values("Friction angle", 0.);
     const auto soft = values("Softened yield stress", std::numeric_limits<double>::quiet_NaN());
     const auto soft_strain = values("Softening strain", 0.);
-    const auto tensile = values("Tensile strength", -1.);
-    stress_exponent = values("Stress exponent", 1.);
-    reference_strain_rate = values("Reference strain rate", 1.);
-    temperature_factor = values("Temperature factor", 0.);
-    bulk_viscosity = values("Bulk viscosity", 0.);
+    const auto tensile     = values("Tensile strength", -1.);
+    stress_exponent        = values("Stress exponent", 1.);
+    reference_strain_rate  = values("Reference strain rate", 1.);
+    temperature_factor     = values("Temperature factor", 0.);
+    bulk_viscosity         = values("Bulk viscosity", 0.);
     yield.assign(n, YieldParameters());
     for (unsigned int m = 0; m < n; ++m)
-      {
-        if (phi[m] < 0 || phi[m] >= 90)
-          Core::throw_input_error(reader, "Materials/Friction angle",
-                                  "must be in [0, 90) degrees");
-        if (!(stress_exponent[m] >= 1))
-          Core::throw_input_error(reader, "Materials/Stress exponent", "must be at least 1");
-        if (!(reference_strain_rate[m] > 0))
-          Core::throw_input_error(reader, "Materials/Reference strain rate", "must be positive");
-        if (bulk_viscosity[m] < 0)
-          Core::throw_input_error(reader, "Materials/Bulk viscosity",
-                                  "must be 0 (incompressible) or positive");
-        if (!plastic[m])
-          continue;
-        yield[m].cohesion          = C[m];
-        yield[m].friction_angle    = phi[m] * dealii::numbers::PI / 180.;
-        yield[m].softened_cohesion = std::isnan(soft[m]) ? C[m] : soft[m];
-        yield[m].softening_strain  = soft_strain[m];
-        yield[m].tensile_strength  = tensile[m];
-        if (!std::isnan(soft[m]) && !(soft_strain[m] > 0))
-          Core::throw_input_error(reader, "Materials/Softening strain",
-                                  "must be positive for material '" + names[m] +
-                                    "', which has a 'Softened yield stress'");
-      }
+    {
+      if (phi[m] < 0 || phi[m] >= 90)
+        Core::throw_input_error(reader, "Materials/Friction angle", "must be in [0, 90) degrees");
+      if (!(stress_exponent[m] >= 1))
+        Core::throw_input_error(reader, "Materials/Stress exponent", "must be at least 1");
+      if (!(reference_strain_rate[m] > 0))
+        Core::throw_input_error(reader, "Materials/Reference strain rate", "must be positive");
+      if (bulk_viscosity[m] < 0)
+        Core::throw_input_error(reader,
+                                "Materials/Bulk viscosity",
+                                "must be 0 (incompressible) or positive");
+      if (!plastic[m])
+        continue;
+      yield[m].cohesion          = C[m];
+      yield[m].friction_angle    = phi[m] * dealii::numbers::PI / 180.;
+      yield[m].softened_cohesion = std::isnan(soft[m]) ? C[m] : soft[m];
+      yield[m].softening_strain  = soft_strain[m];
+      yield[m].tensile_strength  = tensile[m];
+      if (!std::isnan(soft[m]) && !(soft_strain[m] > 0))
+        Core::throw_input_error(reader,
+                                "Materials/Softening strain",
+                                "must be positive for material '" + names[m] +
+                                  "', which has a 'Softened yield stress'");
+    }
   }
 
   void
@@ -144,114 +149,142 @@ namespace strata::Rheology
                       Anything(),
                       "Shear viscosity of each material (Pa s), in the same "
                       "forms as 'Density'.");
-    prm.declare_entry(
-      "Layout",
-      "",
-      Anything(),
-      "Initial material layout: regions 'name: condition' separated by ';'. "
-      "A condition is a muparser expression of the coordinates x, y (and z in "
-      "3D) and the 'Constants'; it claims the points where it is nonzero, "
-      "e.g. 'block: (x-0.5)^2 + (y-0.7)^2 < r^2'. Later regions win; points "
-      "that no region claims get the first material.");
+    prm.declare_entry("Layout",
+                      "",
+                      Anything(),
+                      "Initial material layout: regions 'name: condition' separated by ';'. "
+                      "A condition is a muparser expression of the coordinates x, y (and z in "
+                      "3D) and the 'Constants'; it claims the points where it is nonzero, "
+                      "e.g. 'block: (x-0.5)^2 + (y-0.7)^2 < r^2'. Later regions win; points "
+                      "that no region claims get the first material.");
     prm.declare_entry("Constants",
                       "",
                       Anything(),
                       "Named constants for the layout expressions, e.g. "
                       "'r = 0.1, x0 = 0.5'. pi is always defined.");
-    prm.declare_entry(
-      "Rheology",
-      "viscous",
-      Anything(),
-      "The law of each material, composed of 'viscous' (always), 'elastic' "
-      "(Maxwell viscoelasticity with the Jaumann rate; needs 'Shear "
-      "modulus') and 'plastic' (yield through an effective viscosity; "
-      "needs 'Yield stress'), joined by '+': e.g. 'matrix: viscous, layer: "
-      "viscous+elastic+plastic'. Forms as for 'Density'.");
-    prm.declare_entry("Shear modulus", "", Anything(),
+    prm.declare_entry("Rheology",
+                      "viscous",
+                      Anything(),
+                      "The law of each material, composed of 'viscous' (always), 'elastic' "
+                      "(Maxwell viscoelasticity with the Jaumann rate; needs 'Shear "
+                      "modulus') and 'plastic' (yield through an effective viscosity; "
+                      "needs 'Yield stress'), joined by '+': e.g. 'matrix: viscous, layer: "
+                      "viscous+elastic+plastic'. Forms as for 'Density'.");
+    prm.declare_entry("Shear modulus",
+                      "",
+                      Anything(),
                       "Shear modulus mu of the elastic materials (Pa), in the "
                       "forms of 'Density'; the relaxation time is eta / mu.");
-    prm.declare_entry("Yield stress", "", Anything(),
+    prm.declare_entry("Yield stress",
+                      "",
+                      Anything(),
                       "Cohesion C of the plastic materials (Pa): the yield "
                       "stress tau_y = C cos(phi) + p sin(phi) bounds the "
                       "second invariant sqrt(tau : tau / 2).");
-    prm.declare_entry("Friction angle", "0", Anything(),
+    prm.declare_entry("Friction angle",
+                      "0",
+                      Anything(),
                       "Friction angle phi of the plastic materials (degrees); "
                       "0: von Mises, otherwise Drucker-Prager (plane-strain "
                       "form) with the pressure of the previous iteration.");
-    prm.declare_entry("Softened yield stress", "", Anything(),
+    prm.declare_entry("Softened yield stress",
+                      "",
+                      Anything(),
                       "Cohesion after strain softening (Pa); empty: no "
                       "softening. C falls linearly with the accumulated "
                       "plastic strain over 'Softening strain'.");
-    prm.declare_entry("Softening strain", "0", Anything(),
+    prm.declare_entry("Softening strain",
+                      "0",
+                      Anything(),
                       "Accumulated plastic strain (dimensionless) over which "
                       "the cohesion falls to 'Softened yield stress'.");
-    prm.declare_entry("Tensile strength", "-1", Anything(),
+    prm.declare_entry("Tensile strength",
+                      "-1",
+                      Anything(),
                       "Tension cut-off T (Pa): the largest principal stress "
                       "-p + |tau| of a plastic material cannot exceed T. "
                       "Negative: no cut-off.");
-    prm.declare_entry("Stress exponent", "1", Anything(),
+    prm.declare_entry("Stress exponent",
+                      "1",
+                      Anything(),
                       "Power-law exponent n of the viscosity, eta = eta0 "
                       "(eps_II / eps_ref)^(1/n - 1) (dimensionless); 1: linear.");
-    prm.declare_entry("Reference strain rate", "1", Anything(),
-                      "eps_ref of the power law (1/s).");
-    prm.declare_entry("Temperature factor", "0", Anything(),
+    prm.declare_entry("Reference strain rate", "1", Anything(), "eps_ref of the power law (1/s).");
+    prm.declare_entry("Temperature factor",
+                      "0",
+                      Anything(),
                       "b in eta = eta0 exp(-b T) (1/K); 0: no temperature "
                       "dependence.");
-    prm.declare_entry("Bulk viscosity", "0", Anything(),
+    prm.declare_entry("Bulk viscosity",
+                      "0",
+                      Anything(),
                       "Bulk viscosity zeta of compressible materials (Pa s): "
                       "the continuity equation becomes div u + p / zeta = 0 "
                       "there. 0: incompressible. For a weak surrounding that "
                       "must not resist a change of volume (the extension "
                       "test of Moresi et al.).");
-    prm.declare_entry("Minimum viscosity", "0", Double(0),
+    prm.declare_entry("Minimum viscosity",
+                      "0",
+                      Double(0),
                       "Lower bound on every effective viscosity (Pa s); 0: none.");
-    prm.declare_entry("Maximum viscosity", "0", Double(0),
+    prm.declare_entry("Maximum viscosity",
+                      "0",
+                      Double(0),
                       "Upper bound on every effective viscosity (Pa s); 0: none.");
-    prm.declare_entry("Stress update", "exponential", Selection("paper|exponential"),
+    prm.declare_entry("Stress update",
+                      "exponential",
+                      Selection("paper|exponential"),
                       "How the elastic stress is advanced over the elastic "
                       "time step: 'paper' is eq. (24)-(27) of Moresi et al. "
                       "(first order in dte); 'exponential' integrates the "
                       "Maxwell equation exactly for a constant strain rate, "
                       "with the stress rotated by exp(dte W).");
-    prm.declare_entry("Elastic time step", "0", Double(0),
+    prm.declare_entry("Elastic time step",
+                      "0",
+                      Double(0),
                       "dte of the elastic stress update (s), independent of "
                       "the advection step; when the advection step dt is "
                       "shorter, the stored stress moves by dt/dte towards "
                       "the new one (eq. 30). 0: dte = dt.");
-    prm.declare_entry("Initial stress", "", Anything(),
+    prm.declare_entry("Initial stress",
+                      "",
+                      Anything(),
                       "Initial deviatoric stress of the elastic materials "
                       "(Pa): expressions of x, y, (z) for the components xx; "
                       "yy; xy (2D) or xx; yy; zz; xy; xz; yz (3D), separated "
                       "by ';'. Empty: zero.");
-    prm.declare_entry(
-      "Viscosity averaging",
-      "none",
-      Selection("none|arithmetic|harmonic|geometric"),
-      "How the viscosities at the integration points of a cell are combined "
-      "before assembly: 'none' keeps each point's value; the others use one "
-      "weighted mean per cell. Harmonic averaging makes high contrasts "
-      "robust (it is exact for layers in series) at the cost of smearing an "
-      "interface over one cell.");
+    prm.declare_entry("Viscosity averaging",
+                      "none",
+                      Selection("none|arithmetic|harmonic|geometric"),
+                      "How the viscosities at the integration points of a cell are combined "
+                      "before assembly: 'none' keeps each point's value; the others use one "
+                      "weighted mean per cell. Harmonic averaging makes high contrasts "
+                      "robust (it is exact for layers in series) at the cost of smearing an "
+                      "interface over one cell.");
     prm.leave_subsection();
   }
 
   void
-  MaterialParameters::parse_parameters(dealii::ParameterHandler &prm,
-                                       const Core::PrmReader    &reader)
+  MaterialParameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader)
   {
     prm.enter_subsection("Materials");
-    names = Core::split_list(prm.get("Names"));
+    names                            = Core::split_list(prm.get("Names"));
     const std::string density_text   = prm.get("Density");
     const std::string viscosity_text = prm.get("Viscosity");
     const std::string layout_text    = prm.get("Layout");
     const std::string constants_text = prm.get("Constants");
-    averaging = parse_averaging(prm.get("Viscosity averaging"));
-    const std::string rheology_text = prm.get("Rheology");
+    averaging                        = parse_averaging(prm.get("Viscosity averaging"));
+    const std::string                  rheology_text = prm.get("Rheology");
     std::map<std::string, std::string> text;
-    for (const char *key : {"Shear modulus", "Yield stress", "Friction angle",
-                            "Softened yield stress", "Softening strain",
-                            "Tensile strength", "Stress exponent",
-                            "Reference strain rate", "Temperature factor",
+    for (const char *key : {"Shear modulus",
+                            "Yield stress",
+                            "Friction angle",
+                            "Softened yield stress",
+                            "Softening strain",
+                            "Tensile strength",
+                            "Stress exponent",
+                            "Reference strain rate",
+                            "Temperature factor",
                             "Bulk viscosity"})
       text[key] = prm.get(key);
     minimum_viscosity = prm.get_double("Minimum viscosity");
@@ -263,22 +296,21 @@ namespace strata::Rheology
 
     std::set<std::string> seen;
     for (const auto &n : names)
-      {
-        const bool valid =
-          !n.empty() && std::all_of(n.begin(), n.end(), [](char c) {
-            return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-          });
-        if (!valid)
-          Core::throw_input_error(reader,
-                                  "Materials/Names",
-                                  "'" + n +
-                                    "' is not a valid material name (letters, "
-                                    "digits and '_')");
-        if (!seen.insert(n).second)
-          Core::throw_input_error(reader,
-                                  "Materials/Names",
-                                  "names material '" + n + "' twice");
-      }
+    {
+      const bool valid =
+        !n.empty() &&
+        std::all_of(n.begin(),
+                    n.end(),
+                    [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+      if (!valid)
+        Core::throw_input_error(reader,
+                                "Materials/Names",
+                                "'" + n +
+                                  "' is not a valid material name (letters, "
+                                  "digits and '_')");
+      if (!seen.insert(n).second)
+        Core::throw_input_error(reader, "Materials/Names", "names material '" + n + "' twice");
+    }
 
     // Until the material parameters take expressions, say where values that
     // vary can be had today.
@@ -288,9 +320,8 @@ namespace strata::Rheology
                                           "Materials/Density",
                                           false,
                                           0.,
-                                          layout_hint +
-                                            "; 'Temperature/Thermal expansion' adds a "
-                                            "thermal buoyancy");
+                                          layout_hint + "; 'Temperature/Thermal expansion' adds a "
+                                                          "thermal buoyancy");
     viscosity = Core::parse_material_values(
       viscosity_text,
       names,
@@ -305,60 +336,57 @@ namespace strata::Rheology
       if (!(viscosity[m] > 0))
         Core::throw_input_error(reader,
                                 "Materials/Viscosity",
-                                "must be positive (material '" + names[m] +
-                                  "' has " + Core::format_number(viscosity[m]) +
-                                  ")");
+                                "must be positive (material '" + names[m] + "' has " +
+                                  Core::format_number(viscosity[m]) + ")");
 
     parse_rheology(rheology_text, text, reader);
 
     layout.clear();
     for (const auto &region : Core::split_list(layout_text, ';'))
+    {
+      if (region.empty())
+        continue;
+      const auto colon = region.find(':');
+      if (colon == std::string::npos)
+        Core::throw_input_error(reader,
+                                "Materials/Layout",
+                                "region '" + region + "' needs the form 'name: condition'");
+      std::string name = region.substr(0, colon);
+      name.erase(0, name.find_first_not_of(' '));
+      name.erase(name.find_last_not_of(' ') + 1);
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end())
+        Core::throw_input_error(reader,
+                                "Materials/Layout",
+                                "names an unknown material '" + name + "'" +
+                                  Core::did_you_mean(name, names));
+      const std::string condition = region.substr(colon + 1);
+      if (const auto comma = Core::find_top_level(condition, ','); comma != std::string::npos)
       {
-        if (region.empty())
-          continue;
-        const auto colon = region.find(':');
-        if (colon == std::string::npos)
-          Core::throw_input_error(reader,
-                                  "Materials/Layout",
-                                  "region '" + region +
-                                    "' needs the form 'name: condition'");
-        std::string name = region.substr(0, colon);
-        name.erase(0, name.find_first_not_of(' '));
-        name.erase(name.find_last_not_of(' ') + 1);
-        const auto it = std::find(names.begin(), names.end(), name);
-        if (it == names.end())
-          Core::throw_input_error(reader,
-                                  "Materials/Layout",
-                                  "names an unknown material '" + name + "'" +
-                                    Core::did_you_mean(name, names));
-        const std::string condition = region.substr(colon + 1);
-        if (const auto comma = Core::find_top_level(condition, ',');
-            comma != std::string::npos)
-          {
-            // "sphere: (cond), y > 0.85" would claim y > 0.85 only.
-            const auto trim = [](const std::string &t) {
-              const auto first = t.find_first_not_of(' ');
-              return first == std::string::npos ?
-                       std::string() :
-                       t.substr(first, t.find_last_not_of(' ') - first + 1);
-            };
-            const std::string before = trim(condition.substr(0, comma));
-            const std::string after  = trim(condition.substr(comma + 1));
-            const bool        named  = after.find(':') != std::string::npos;
-            Core::throw_input_error(
-              reader,
-              "Materials/Layout",
-              "region '" + Core::abbreviate(name + ": " + trim(condition), 80) +
-                "' has a ',' outside parentheses, and muparser would keep only the "
-                "condition after it ('" +
-                Core::abbreviate(after, 40) + "'); use ';' to separate regions" +
-                (named ? std::string() :
-                         " ('" + Core::abbreviate(name + ": " + before, 40) + "; " +
-                           Core::abbreviate(name + ": " + after, 40) + "')") +
-                ", or join conditions with && or ||");
-          }
-        layout.emplace_back(static_cast<unsigned int>(it - names.begin()), condition);
+        // "sphere: (cond), y > 0.85" would claim y > 0.85 only.
+        const auto trim = [](const std::string &t)
+        {
+          const auto first = t.find_first_not_of(' ');
+          return first == std::string::npos ? std::string() :
+                                              t.substr(first, t.find_last_not_of(' ') - first + 1);
+        };
+        const std::string before = trim(condition.substr(0, comma));
+        const std::string after  = trim(condition.substr(comma + 1));
+        const bool        named  = after.find(':') != std::string::npos;
+        Core::throw_input_error(
+          reader,
+          "Materials/Layout",
+          "region '" + Core::abbreviate(name + ": " + trim(condition), 80) +
+            "' has a ',' outside parentheses, and muparser would keep only the "
+            "condition after it ('" +
+            Core::abbreviate(after, 40) + "'); use ';' to separate regions" +
+            (named ? std::string() :
+                     " ('" + Core::abbreviate(name + ": " + before, 40) + "; " +
+                       Core::abbreviate(name + ": " + after, 40) + "')") +
+            ", or join conditions with && or ||");
       }
+      layout.emplace_back(static_cast<unsigned int>(it - names.begin()), condition);
+    }
 
     constants = Core::parse_constants(constants_text, reader, "Materials/Constants");
   }

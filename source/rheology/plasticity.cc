@@ -1,14 +1,15 @@
-#include <strata/rheology/plasticity.h>
-#include <strata/rheology/viscoelasticity.h>
-
 #include <algorithm>
 #include <cmath>
+#include <strata/rheology/plasticity.h>
+#include <strata/rheology/viscoelasticity.h>
 
 namespace strata::Rheology
 {
   double
-  yield_stress(const YieldParameters &y, const double p, const double plastic_strain,
-               const double floor)
+  yield_stress(const YieldParameters &y,
+               const double           p,
+               const double           plastic_strain,
+               const double           floor)
   {
     double C = y.cohesion;
     if (y.softening_strain > 0)
@@ -28,7 +29,7 @@ namespace strata::Rheology
                const double                           tau_yield)
   {
     const dealii::SymmetricTensor<2, dim> D_eff = D + S / (2. * eta_eff);
-    const double trial = second_invariant<dim>(2. * eta_eff * D_eff);
+    const double                          trial = second_invariant<dim>(2. * eta_eff * D_eff);
     if (trial <= tau_yield)
       return {eta_eff, S, false, 0.};
     const double ratio = tau_yield / trial;
@@ -37,9 +38,13 @@ namespace strata::Rheology
   }
 
   template YieldReturn<2>
-  yield_return<2>(double, const dealii::SymmetricTensor<2, 2> &,
-                  const dealii::SymmetricTensor<2, 2> &, double);
+  yield_return<2>(double,
+                  const dealii::SymmetricTensor<2, 2> &,
+                  const dealii::SymmetricTensor<2, 2> &,
+                  double);
   template YieldReturn<3>
-  yield_return<3>(double, const dealii::SymmetricTensor<2, 3> &,
-                  const dealii::SymmetricTensor<2, 3> &, double);
+  yield_return<3>(double,
+                  const dealii::SymmetricTensor<2, 3> &,
+                  const dealii::SymmetricTensor<2, 3> &,
+                  double);
 } // namespace strata::Rheology

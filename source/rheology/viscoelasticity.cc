@@ -1,8 +1,6 @@
-#include <strata/rheology/viscoelasticity.h>
-
-#include <deal.II/base/exceptions.h>
-
 #include <cmath>
+#include <deal.II/base/exceptions.h>
+#include <strata/rheology/viscoelasticity.h>
 
 namespace strata::Rheology
 {
@@ -16,7 +14,9 @@ namespace strata::Rheology
   }
 
   double
-  maxwell_effective_viscosity(const double eta, const double mu, const double dte,
+  maxwell_effective_viscosity(const double       eta,
+                              const double       mu,
+                              const double       dte,
                               const StressUpdate scheme)
   {
     const double alpha = eta / mu;
@@ -39,12 +39,12 @@ namespace strata::Rheology
   {
     // W = [w]_x for the axial vector w; exp(tW) = I + sin(a)/a tW
     // + (1 - cos(a))/a^2 (tW)^2 with a = t |w|.
-    const dealii::Tensor<2, dim> A = t * W;
+    const dealii::Tensor<2, dim> A  = t * W;
     double                       a2 = 0;
     for (unsigned int i = 0; i < dim; ++i)
       for (unsigned int j = i + 1; j < dim; ++j)
         a2 += A[i][j] * A[i][j];
-    const double a = std::sqrt(a2);
+    const double           a = std::sqrt(a2);
     dealii::Tensor<2, dim> R;
     for (unsigned int i = 0; i < dim; ++i)
       R[i][i] = 1;
@@ -65,11 +65,11 @@ namespace strata::Rheology
                  const StressUpdate                     scheme)
   {
     if (scheme == StressUpdate::exponential)
-      {
-        const dealii::Tensor<2, dim> R = rotation(W, dte);
-        const dealii::Tensor<2, dim> t = tau;
-        return std::exp(-dte * mu / eta) * dealii::symmetrize(R * t * dealii::transpose(R));
-      }
+    {
+      const dealii::Tensor<2, dim> R = rotation(W, dte);
+      const dealii::Tensor<2, dim> t = tau;
+      return std::exp(-dte * mu / eta) * dealii::symmetrize(R * t * dealii::transpose(R));
+    }
     const double eta_eff = maxwell_effective_viscosity(eta, mu, dte, scheme);
     return eta_eff / (mu * dte) * tau + eta_eff / mu * jaumann_term(tau, W);
   }
@@ -90,11 +90,19 @@ namespace strata::Rheology
   template dealii::Tensor<2, 3>
   rotation<3>(const dealii::Tensor<2, 3> &, double);
   template dealii::SymmetricTensor<2, 2>
-  maxwell_memory<2>(const dealii::SymmetricTensor<2, 2> &, const dealii::Tensor<2, 2> &,
-                    double, double, double, StressUpdate);
+  maxwell_memory<2>(const dealii::SymmetricTensor<2, 2> &,
+                    const dealii::Tensor<2, 2> &,
+                    double,
+                    double,
+                    double,
+                    StressUpdate);
   template dealii::SymmetricTensor<2, 3>
-  maxwell_memory<3>(const dealii::SymmetricTensor<2, 3> &, const dealii::Tensor<2, 3> &,
-                    double, double, double, StressUpdate);
+  maxwell_memory<3>(const dealii::SymmetricTensor<2, 3> &,
+                    const dealii::Tensor<2, 3> &,
+                    double,
+                    double,
+                    double,
+                    StressUpdate);
   template double
   second_invariant<2>(const dealii::SymmetricTensor<2, 2> &);
   template double

@@ -8,24 +8,20 @@ namespace strata::Scenes
   {
     using namespace dealii::Patterns;
     prm.enter_subsection("Benchmark");
-    prm.declare_entry(
-      "Name",
-      "none",
-      Selection("none|SolCx|SolKz|Manufactured"),
-      "A built-in benchmark with an analytic solution, on the unit square "
-      "(SolCx, SolKz: 2D only) or cube (Manufactured: 2D and 3D), with free "
-      "slip on every face. The benchmark supplies materials, boundary "
-      "conditions, gravity and the exact solution; error norms go to "
-      "statistics.csv. 'none': the scene of the other subsections.");
+    prm.declare_entry("Name",
+                      "none",
+                      Selection("none|SolCx|SolKz|Manufactured"),
+                      "A built-in benchmark with an analytic solution, on the unit square "
+                      "(SolCx, SolKz: 2D only) or cube (Manufactured: 2D and 3D), with free "
+                      "slip on every face. The benchmark supplies materials, boundary "
+                      "conditions, gravity and the exact solution; error norms go to "
+                      "statistics.csv. 'none': the scene of the other subsections.");
     prm.enter_subsection("SolCx");
     prm.declare_entry("Viscosity left",
                       "1",
                       Double(0),
                       "Viscosity left of the jump (nondimensional).");
-    prm.declare_entry("Viscosity right",
-                      "1e6",
-                      Double(0),
-                      "Viscosity right of the jump.");
+    prm.declare_entry("Viscosity right", "1e6", Double(0), "Viscosity right of the jump.");
     prm.declare_entry("Jump position",
                       "0.5",
                       Double(0.01, 0.99),
@@ -52,14 +48,13 @@ namespace strata::Scenes
   }
 
   void
-  BenchmarkParameters::parse_parameters(dealii::ParameterHandler &prm,
-                                        const Core::PrmReader &)
+  BenchmarkParameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &)
   {
     prm.enter_subsection("Benchmark");
     name = prm.get("Name");
     prm.enter_subsection("SolCx");
-    solcx_eta_left  = prm.get_double("Viscosity left");
-    solcx_eta_right = prm.get_double("Viscosity right");
+    solcx_eta_left      = prm.get_double("Viscosity left");
+    solcx_eta_right     = prm.get_double("Viscosity right");
     solcx_jump_position = prm.get_double("Jump position");
     prm.leave_subsection();
     prm.enter_subsection("SolKz");
@@ -73,24 +68,22 @@ namespace strata::Scenes
 
   template <int dim>
   std::unique_ptr<Benchmark<dim>>
-  make_benchmark(const BenchmarkParameters &parameters,
-                 const Core::PrmReader     &reader)
+  make_benchmark(const BenchmarkParameters &parameters, const Core::PrmReader &reader)
   {
     if (parameters.name == "none")
       return nullptr;
     if (parameters.name == "Manufactured")
       return make_manufactured<dim>(parameters);
     if constexpr (dim == 2)
-      {
-        if (parameters.name == "SolCx")
-          return make_solcx(parameters);
-        return make_solkz(parameters);
-      }
+    {
+      if (parameters.name == "SolCx")
+        return make_solcx(parameters);
+      return make_solkz(parameters);
+    }
     Core::throw_input_error(reader,
                             "Benchmark/Name",
-                            parameters.name +
-                              " is a 2D benchmark; set 'Dimension = 2' or use "
-                              "'Manufactured' in 3D");
+                            parameters.name + " is a 2D benchmark; set 'Dimension = 2' or use "
+                                              "'Manufactured' in 3D");
   }
 
   template std::unique_ptr<Benchmark<2>>

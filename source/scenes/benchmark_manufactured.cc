@@ -10,9 +10,10 @@ namespace strata::Scenes
     {
     public:
       explicit ManufacturedFunction(const ManufacturedSolution<dim> &s)
-        : dealii::Function<dim>(dim + 1)
-        , s(s)
-      {}
+          : dealii::Function<dim>(dim + 1)
+          , s(s)
+      {
+      }
 
       double
       value(const dealii::Point<dim> &p, const unsigned int c) const override
@@ -30,8 +31,9 @@ namespace strata::Scenes
     {
     public:
       explicit ManufacturedMaterial(const ManufacturedSolution<dim> &s)
-        : s(s)
-      {}
+          : s(s)
+      {
+      }
 
       void
       evaluate(const Rheology::MaterialInputs<dim> &in,
@@ -40,11 +42,11 @@ namespace strata::Scenes
         out.resize(in.size());
         out.additional_force.resize(in.size());
         for (unsigned int q = 0; q < in.size(); ++q)
-          {
-            out.viscosity[q]        = s.viscosity(in.position[q]);
-            out.density[q]          = 0;
-            out.additional_force[q] = s.body_force(in.position[q]);
-          }
+        {
+          out.viscosity[q]        = s.viscosity(in.position[q]);
+          out.density[q]          = 0;
+          out.additional_force[q] = s.body_force(in.position[q]);
+        }
       }
 
     private:
@@ -56,9 +58,10 @@ namespace strata::Scenes
     {
     public:
       explicit Manufactured(const BenchmarkParameters &p)
-        : solution(p.manufactured_contrast)
-        , function(solution)
-      {}
+          : solution(p.manufactured_contrast)
+          , function(solution)
+      {
+      }
 
       std::vector<std::string>
       material_names() const override
@@ -85,8 +88,8 @@ namespace strata::Scenes
       }
 
     private:
-      ManufacturedSolution<dim>  solution;
-      ManufacturedFunction<dim>  function;
+      ManufacturedSolution<dim> solution;
+      ManufacturedFunction<dim> function;
     };
   } // namespace
 

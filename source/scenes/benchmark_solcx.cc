@@ -9,9 +9,10 @@ namespace strata::Scenes
     {
     public:
       explicit SolCxFunction(const SolCxSolution &s)
-        : dealii::Function<2>(3)
-        , s(s)
-      {}
+          : dealii::Function<2>(3)
+          , s(s)
+      {
+      }
 
       double
       value(const dealii::Point<2> &p, const unsigned int c) const override
@@ -30,8 +31,9 @@ namespace strata::Scenes
     {
     public:
       SolCxMaterial(const double eta_left, const double eta_right)
-        : eta{eta_left, eta_right}
-      {}
+          : eta{eta_left, eta_right}
+      {
+      }
 
       void
       evaluate(const Rheology::MaterialInputs<2> &in,
@@ -39,11 +41,10 @@ namespace strata::Scenes
       {
         out.resize(in.size());
         for (unsigned int q = 0; q < in.size(); ++q)
-          {
-            out.viscosity[q] = eta[in.material[q]];
-            out.density[q] =
-              SolCxSolution::density(in.position[q][0], in.position[q][1]);
-          }
+        {
+          out.viscosity[q] = eta[in.material[q]];
+          out.density[q]   = SolCxSolution::density(in.position[q][0], in.position[q][1]);
+        }
       }
 
     private:
@@ -54,12 +55,13 @@ namespace strata::Scenes
     {
     public:
       explicit SolCx(const BenchmarkParameters &p)
-        : eta_left(p.solcx_eta_left)
-        , eta_right(p.solcx_eta_right)
-        , x_jump(p.solcx_jump_position)
-        , solution(eta_left, eta_right, x_jump)
-        , function(solution)
-      {}
+          : eta_left(p.solcx_eta_left)
+          , eta_right(p.solcx_eta_right)
+          , x_jump(p.solcx_jump_position)
+          , solution(eta_left, eta_right, x_jump)
+          , function(solution)
+      {
+      }
 
       std::vector<std::string>
       material_names() const override

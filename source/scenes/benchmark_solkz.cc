@@ -9,9 +9,10 @@ namespace strata::Scenes
     {
     public:
       explicit SolKzFunction(const SolKzSolution &s)
-        : dealii::Function<2>(3)
-        , s(s)
-      {}
+          : dealii::Function<2>(3)
+          , s(s)
+      {
+      }
 
       double
       value(const dealii::Point<2> &p, const unsigned int c) const override
@@ -30,8 +31,9 @@ namespace strata::Scenes
     {
     public:
       explicit SolKzMaterial(const SolKzSolution &s)
-        : s(s)
-      {}
+          : s(s)
+      {
+      }
 
       void
       evaluate(const Rheology::MaterialInputs<2> &in,
@@ -39,10 +41,10 @@ namespace strata::Scenes
       {
         out.resize(in.size());
         for (unsigned int q = 0; q < in.size(); ++q)
-          {
-            out.viscosity[q] = s.viscosity(in.position[q][1]);
-            out.density[q]   = s.density(in.position[q][0], in.position[q][1]);
-          }
+        {
+          out.viscosity[q] = s.viscosity(in.position[q][1]);
+          out.density[q]   = s.density(in.position[q][0], in.position[q][1]);
+        }
       }
 
     private:
@@ -53,9 +55,10 @@ namespace strata::Scenes
     {
     public:
       explicit SolKz(const BenchmarkParameters &p)
-        : solution(p.solkz_contrast)
-        , function(solution)
-      {}
+          : solution(p.solkz_contrast)
+          , function(solution)
+      {
+      }
 
       std::vector<std::string>
       material_names() const override

@@ -1,35 +1,33 @@
+#include <cmath>
 #include <deal.II/base/exceptions.h>
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/scenes/material_layout.h>
 
-#include <cmath>
-
 namespace strata::Scenes
 {
   template <int dim>
-  MaterialLayout<dim>::MaterialLayout(
-    const Rheology::MaterialParameters &parameters,
-    const Core::PrmReader              &reader,
-    const dealii::Point<dim>           &lower,
-    const dealii::Point<dim>           &upper)
+  MaterialLayout<dim>::MaterialLayout(const Rheology::MaterialParameters &parameters,
+                                      const Core::PrmReader              &reader,
+                                      const dealii::Point<dim>           &lower,
+                                      const dealii::Point<dim>           &upper)
   {
     const dealii::Point<dim> centre = 0.5 * (lower + upper);
     for (const auto &[m, text] : parameters.layout)
     {
       material.push_back(m);
       condition.push_back(Core::make_parsed_function<dim>(text,
-                                                    1,
-                                                    parameters.constants,
-                                                    reader,
-                                                    "Materials/Layout",
-                                                    centre));
+                                                          1,
+                                                          parameters.constants,
+                                                          reader,
+                                                          "Materials/Layout",
+                                                          centre));
       Core::check_finite_over_box(*condition.back(),
-                            parameters.names[m] + ":" + text,
-                            lower,
-                            upper,
-                            reader,
-                            "Materials/Layout");
+                                  parameters.names[m] + ":" + text,
+                                  lower,
+                                  upper,
+                                  reader,
+                                  "Materials/Layout");
     }
   }
 

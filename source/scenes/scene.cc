@@ -1,12 +1,10 @@
-#include <strata/core/input_error.h>
-#include <strata/rheology/composite_materials.h>
-#include <strata/scenes/scene.h>
-
-#include <strata/core/component_names.h>
-#include <strata/core/named_list.h>
-
 #include <algorithm>
 #include <cmath>
+#include <strata/core/component_names.h>
+#include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
+#include <strata/rheology/composite_materials.h>
+#include <strata/scenes/scene.h>
 
 namespace strata::Scenes
 {
@@ -24,25 +22,21 @@ namespace strata::Scenes
 
     /** A benchmark's own definitions must not be overridden silently. */
     void
-    refuse_overrides(const std::string     &benchmark,
-                     const Core::PrmReader &reader)
+    refuse_overrides(const std::string &benchmark, const Core::PrmReader &reader)
     {
-      for (const std::string prefix : {"Materials/",
-                                       "Boundary conditions/",
-                                       "Gravity/"})
-        {
-          const auto set = reader.set_paths_under(prefix);
-          // Averaging is a discretisation choice, allowed with benchmarks.
-          for (const auto &path : set)
-            if (path != "Materials/Viscosity averaging")
-              Core::throw_input_error(reader,
-                                      path,
-                                      "is defined by 'Benchmark/Name = " +
-                                        benchmark +
-                                        "' itself (unit box, free slip, its "
-                                        "own materials and gravity); remove "
-                                        "this setting or set 'Name = none'");
-        }
+      for (const std::string prefix : {"Materials/", "Boundary conditions/", "Gravity/"})
+      {
+        const auto set = reader.set_paths_under(prefix);
+        // Averaging is a discretisation choice, allowed with benchmarks.
+        for (const auto &path : set)
+          if (path != "Materials/Viscosity averaging")
+            Core::throw_input_error(reader,
+                                    path,
+                                    "is defined by 'Benchmark/Name = " + benchmark +
+                                      "' itself (unit box, free slip, its "
+                                      "own materials and gravity); remove "
+                                      "this setting or set 'Name = none'");
+      }
     }
   } // namespace
 
@@ -55,10 +49,10 @@ namespace strata::Scenes
     if (p.materials.any_elastic())
       fields.push_back({"stress", dim * (dim + 1) / 2, Core::symmetric_tensor_components(dim)});
     if (p.materials.any_plastic())
-      {
-        fields.push_back({"plastic_strain", 1});
-        fields.push_back({"yielding", 1});
-      }
+    {
+      fields.push_back({"plastic_strain", 1});
+      fields.push_back({"yielding", 1});
+    }
     return fields;
   }
 
@@ -69,11 +63,11 @@ namespace strata::Scenes
   {
     Rheology::HistorySlots slots;
     if (properties)
-      {
-        slots.stress         = properties->find("stress").first;
-        slots.plastic_strain = properties->find("plastic_strain").first;
-        slots.yielding       = properties->find("yielding").first;
-      }
+    {
+      slots.stress         = properties->find("stress").first;
+      slots.plastic_strain = properties->find("plastic_strain").first;
+      slots.yielding       = properties->find("yielding").first;
+    }
     return std::make_unique<Rheology::CompositeMaterials<dim>>(materials, slots);
   }
 
@@ -84,61 +78,63 @@ namespace strata::Scenes
              const Swarm::PropertyLayout *properties)
   {
     Scene<dim> scene;
-    const auto [lower, upper] = Mesh::box_corners<dim>(p.box);
+    const auto [lower, upper]       = Mesh::box_corners<dim>(p.box);
     const dealii::Point<dim> centre = 0.5 * (lower + upper);
 
     if (!p.box.refinement_regions.empty())
+    {
+      std::vector<std::pair<unsigned int, const dealii::FunctionParser<dim> *>> regions;
+      for (const auto &[levels, condition] : p.box.refinement_regions)
       {
-        std::vector<std::pair<unsigned int, const dealii::FunctionParser<dim> *>> regions;
-        for (const auto &[levels, condition] : p.box.refinement_regions)
-          {
-            scene.refinement_conditions.push_back(Core::make_parsed_function<dim>(
-              condition, 1, p.materials.constants, reader, "Geometry/Refinement regions",
-              centre));
-            Core::check_finite_over_box(*scene.refinement_conditions.back(),
-                                  std::to_string(levels) + ":" + condition,
-                                  lower,
-                                  upper,
-                                  reader,
-                                  "Geometry/Refinement regions");
-            regions.emplace_back(levels, scene.refinement_conditions.back().get());
-          }
-        // The parsers live on the heap, owned by the scene.
-        scene.refinement_levels = [regions](const dealii::Point<dim> &x) {
-          unsigned int levels = 0;
-          for (const auto &[n, condition] : regions)
-            if (n > levels)
-              if (const double v = condition->value(x); v != 0. && !std::isnan(v))
-                levels = n;
-          return levels;
-        };
+        scene.refinement_conditions.push_back(
+          Core::make_parsed_function<dim>(condition,
+                                          1,
+                                          p.materials.constants,
+                                          reader,
+                                          "Geometry/Refinement regions",
+                                          centre));
+        Core::check_finite_over_box(*scene.refinement_conditions.back(),
+                                    std::to_string(levels) + ":" + condition,
+                                    lower,
+                                    upper,
+                                    reader,
+                                    "Geometry/Refinement regions");
+        regions.emplace_back(levels, scene.refinement_conditions.back().get());
       }
+      // The parsers live on the heap, owned by the scene.
+      scene.refinement_levels = [regions](const dealii::Point<dim> &x)
+      {
+        unsigned int levels = 0;
+        for (const auto &[n, condition] : regions)
+          if (n > levels)
+            if (const double v = condition->value(x); v != 0. && !std::isnan(v))
+              levels = n;
+        return levels;
+      };
+    }
 
     scene.benchmark = make_benchmark<dim>(p.benchmark, reader);
     if (scene.benchmark)
-      {
-        refuse_overrides(p.benchmark.name, reader);
-        for (unsigned int d = 0; d < dim; ++d)
-          if (p.box.origin[d] != 0. || p.box.extent[d] != 1.)
-            Core::throw_input_error(reader,
-                                    p.box.origin[d] != 0. ?
-                                      "Geometry/Box origin" :
-                                      "Geometry/Box extent",
-                                    "must describe the unit box for 'Benchmark/"
-                                    "Name = " +
-                                      p.benchmark.name + "'");
-        scene.benchmark_name = p.benchmark.name;
-        scene.material_names = scene.benchmark->material_names();
-        scene.material_model = scene.benchmark->make_material_model();
-        const Benchmark<dim> *b = scene.benchmark.get();
-        scene.material_at = [b](const dealii::Point<dim> &x) {
-          return b->material_at(x);
-        };
-        scene.gravity[dim - 1] = -scene.benchmark->gravity();
-        scene.exact_solution   = &scene.benchmark->exact_solution();
-        scene.reference_viscosity = 1;
-        return scene; // free slip everywhere is the default boundary
-      }
+    {
+      refuse_overrides(p.benchmark.name, reader);
+      for (unsigned int d = 0; d < dim; ++d)
+        if (p.box.origin[d] != 0. || p.box.extent[d] != 1.)
+          Core::throw_input_error(reader,
+                                  p.box.origin[d] != 0. ? "Geometry/Box origin" :
+                                                          "Geometry/Box extent",
+                                  "must describe the unit box for 'Benchmark/"
+                                  "Name = " +
+                                    p.benchmark.name + "'");
+      scene.benchmark_name      = p.benchmark.name;
+      scene.material_names      = scene.benchmark->material_names();
+      scene.material_model      = scene.benchmark->make_material_model();
+      const Benchmark<dim> *b   = scene.benchmark.get();
+      scene.material_at         = [b](const dealii::Point<dim> &x) { return b->material_at(x); };
+      scene.gravity[dim - 1]    = -scene.benchmark->gravity();
+      scene.exact_solution      = &scene.benchmark->exact_solution();
+      scene.reference_viscosity = 1;
+      return scene; // free slip everywhere is the default boundary
+    }
 
     const auto &m        = p.materials;
     scene.material_names = m.names;
@@ -150,43 +146,46 @@ namespace strata::Scenes
     scene.material_model = make_material_model<dim>(m, properties);
 
     if (!m.initial_stress.empty())
+    {
+      if (!m.any_elastic())
+        Core::throw_input_error(reader,
+                                "Materials/Initial stress",
+                                "is set, but no material is elastic");
+      constexpr unsigned int n     = dim * (dim + 1) / 2;
+      const auto             parts = Core::split_list(m.initial_stress, ';');
+      if (parts.size() != n)
+        Core::throw_input_error(reader,
+                                "Materials/Initial stress",
+                                "needs " + std::to_string(n) + " expressions separated by ';' (" +
+                                  join_components(dim) + ")");
+      for (const auto &part : parts)
+        scene.initial_stress.push_back(Core::make_parsed_function<dim>(part,
+                                                                       1,
+                                                                       m.constants,
+                                                                       reader,
+                                                                       "Materials/Initial stress",
+                                                                       centre));
+      // The parsers live on the heap, owned by the scene; moving the
+      // scene keeps these pointers valid.
+      std::vector<const dealii::FunctionParser<dim> *> functions;
+      for (const auto &f : scene.initial_stress)
+        functions.push_back(f.get());
+      const unsigned int first         = properties->find("stress").first;
+      const auto         elastic       = m.elastic;
+      const unsigned int material_slot = properties->material.first;
+      scene.initial_history =
+        [functions, first, elastic, material_slot](const dealii::Point<dim> &x,
+                                                   dealii::ArrayView<double> props)
       {
-        if (!m.any_elastic())
-          Core::throw_input_error(reader,
-                                  "Materials/Initial stress",
-                                  "is set, but no material is elastic");
-        constexpr unsigned int n = dim * (dim + 1) / 2;
-        const auto parts = Core::split_list(m.initial_stress, ';');
-        if (parts.size() != n)
-          Core::throw_input_error(reader,
-                                  "Materials/Initial stress",
-                                  "needs " + std::to_string(n) +
-                                    " expressions separated by ';' (" +
-                                    join_components(dim) + ")");
-        for (const auto &part : parts)
-          scene.initial_stress.push_back(Core::make_parsed_function<dim>(
-            part, 1, m.constants, reader, "Materials/Initial stress", centre));
-        // The parsers live on the heap, owned by the scene; moving the
-        // scene keeps these pointers valid.
-        std::vector<const dealii::FunctionParser<dim> *> functions;
-        for (const auto &f : scene.initial_stress)
-          functions.push_back(f.get());
-        const unsigned int first         = properties->find("stress").first;
-        const auto         elastic       = m.elastic;
-        const unsigned int material_slot = properties->material.first;
-        scene.initial_history = [functions, first, elastic, material_slot](
-                                  const dealii::Point<dim> &x, dealii::ArrayView<double> props) {
-          if (!elastic[static_cast<unsigned int>(props[material_slot])])
-            return;
-          for (unsigned int k = 0; k < functions.size(); ++k)
-            props[first + k] = functions[k]->value(x);
-        };
-      }
+        if (!elastic[static_cast<unsigned int>(props[material_slot])])
+          return;
+        for (unsigned int k = 0; k < functions.size(); ++k)
+          props[first + k] = functions[k]->value(x);
+      };
+    }
     scene.layout = std::make_unique<MaterialLayout<dim>>(m, reader, lower, upper);
     const MaterialLayout<dim> *layout = scene.layout.get();
-    scene.material_at = [layout](const dealii::Point<dim> &x) {
-      return layout->material_at(x);
-    };
+    scene.material_at = [layout](const dealii::Point<dim> &x) { return layout->material_at(x); };
     scene.gravity[dim - 1] = -p.gravity.magnitude;
 
     double log_sum = 0;
@@ -195,28 +194,36 @@ namespace strata::Scenes
     scene.reference_viscosity = std::exp(log_sum / m.viscosity.size());
 
     for (unsigned int id = 0; id < 2 * dim; ++id)
+    {
+      scene.boundary.kind[id] = p.boundary.kind[id];
+      const auto kind         = p.boundary.kind[id];
+      if (kind == FE::BoundaryKind::velocity || kind == FE::BoundaryKind::normal_velocity)
+        scene.boundary.function[id] =
+          Core::make_parsed_function<dim>(p.boundary.expression[id],
+                                          kind == FE::BoundaryKind::velocity ? dim : 1,
+                                          m.constants,
+                                          reader,
+                                          "Boundary conditions/" + Mesh::face_key(id, dim) +
+                                            " velocity",
+                                          centre);
+      if (!p.boundary.region[id].empty())
       {
-        scene.boundary.kind[id] = p.boundary.kind[id];
-        const auto kind         = p.boundary.kind[id];
-        if (kind == FE::BoundaryKind::velocity ||
-            kind == FE::BoundaryKind::normal_velocity)
-          scene.boundary.function[id] = Core::make_parsed_function<dim>(
-            p.boundary.expression[id],
-            kind == FE::BoundaryKind::velocity ? dim : 1,
-            m.constants,
-            reader,
-            "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity",
-            centre);
-        if (!p.boundary.region[id].empty())
-          {
-            const std::string path =
-              "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity region";
-            scene.boundary.region[id] = Core::make_parsed_function<dim>(
-              p.boundary.region[id], 1, m.constants, reader, path, centre);
-            Core::check_finite_over_box(
-              *scene.boundary.region[id], p.boundary.region[id], lower, upper, reader, path);
-          }
+        const std::string path =
+          "Boundary conditions/" + Mesh::face_key(id, dim) + " velocity region";
+        scene.boundary.region[id] = Core::make_parsed_function<dim>(p.boundary.region[id],
+                                                                    1,
+                                                                    m.constants,
+                                                                    reader,
+                                                                    path,
+                                                                    centre);
+        Core::check_finite_over_box(*scene.boundary.region[id],
+                                    p.boundary.region[id],
+                                    lower,
+                                    upper,
+                                    reader,
+                                    path);
       }
+    }
     return scene;
   }
 

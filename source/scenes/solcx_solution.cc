@@ -1,7 +1,6 @@
+#include <cmath>
 #include <strata/core/dense_solve.h>
 #include <strata/scenes/solcx_solution.h>
-
-#include <cmath>
 #include <vector>
 
 namespace strata::Scenes
@@ -26,16 +25,13 @@ namespace strata::Scenes
     double
     particular(const double x, const unsigned int n, const double eta)
     {
-      return std::pow(pi, n) * std::sin(pi * x + n * pi / 2.) /
-             (4. * pi * pi * pi * eta);
+      return std::pow(pi, n) * std::sin(pi * x + n * pi / 2.) / (4. * pi * pi * pi * eta);
     }
   } // namespace
 
-  SolCxSolution::SolCxSolution(const double eta_left,
-                               const double eta_right,
-                               const double x_jump)
-    : eta{eta_left, eta_right}
-    , x_jump(x_jump)
+  SolCxSolution::SolCxSolution(const double eta_left, const double eta_right, const double x_jump)
+      : eta{eta_left, eta_right}
+      , x_jump(x_jump)
   {
     std::vector<std::vector<double>> A;
     std::vector<double>              b;
@@ -46,16 +42,17 @@ namespace strata::Scenes
       unsigned int side, n;
       double       weight;
     };
-    const auto add_condition = [&](const double x, const std::vector<Term> &terms) {
+    const auto add_condition = [&](const double x, const std::vector<Term> &terms)
+    {
       std::vector<double> row(8, 0.);
       double              rhs = 0;
       for (const auto &t : terms)
-        {
-          const auto h = homogeneous_row(x - x_jump, t.n);
-          for (unsigned int k = 0; k < 4; ++k)
-            row[4 * t.side + k] += t.weight * h[k];
-          rhs -= t.weight * particular(x, t.n, eta[t.side]);
-        }
+      {
+        const auto h = homogeneous_row(x - x_jump, t.n);
+        for (unsigned int k = 0; k < 4; ++k)
+          row[4 * t.side + k] += t.weight * h[k];
+        rhs -= t.weight * particular(x, t.n, eta[t.side]);
+      }
       A.push_back(row);
       b.push_back(rhs);
     };
@@ -68,14 +65,10 @@ namespace strata::Scenes
     add_condition(x_jump, {{0, 0, 1.}, {1, 0, -1.}});
     add_condition(x_jump, {{0, 1, 1.}, {1, 1, -1.}});
     // Shear traction eta (Psi'' + pi^2 Psi).
-    add_condition(x_jump,
-                  {{0, 2, eL}, {0, 0, eL * pi * pi}, {1, 2, -eR}, {1, 0, -eR * pi * pi}});
+    add_condition(x_jump, {{0, 2, eL}, {0, 0, eL * pi * pi}, {1, 2, -eR}, {1, 0, -eR * pi * pi}});
     // Normal traction -p + 2 eta u_x: eta (-Psi'''/pi + 3 pi Psi') + const.
     add_condition(x_jump,
-                  {{0, 3, -eL / pi},
-                   {0, 1, 3. * pi * eL},
-                   {1, 3, eR / pi},
-                   {1, 1, -3. * pi * eR}});
+                  {{0, 3, -eL / pi}, {0, 1, 3. * pi * eL}, {1, 3, eR / pi}, {1, 1, -3. * pi * eR}});
 
     const auto x = Core::solve_dense(A, b);
     for (unsigned int k = 0; k < 8; ++k)
@@ -115,7 +108,6 @@ namespace strata::Scenes
   SolCxSolution::pressure(const double x, const double z) const
   {
     const double e = viscosity(x);
-    return (e * (Psi(x, 3) - pi * pi * Psi(x, 1)) + std::cos(pi * x)) / pi *
-           std::cos(pi * z);
+    return (e * (Psi(x, 3) - pi * pi * Psi(x, 1)) + std::cos(pi * x)) / pi * std::cos(pi * z);
   }
 } // namespace strata::Scenes

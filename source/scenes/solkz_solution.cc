@@ -1,7 +1,6 @@
+#include <cmath>
 #include <strata/core/dense_solve.h>
 #include <strata/scenes/solkz_solution.h>
-
-#include <cmath>
 #include <vector>
 
 namespace strata::Scenes
@@ -15,10 +14,10 @@ namespace strata::Scenes
                                const double       k_m,
                                const unsigned int n,
                                const double       sigma)
-    : B(0.5 * std::log(viscosity_contrast))
-    , k_m(k_m)
-    , k(n * pi)
-    , sigma(sigma)
+      : B(0.5 * std::log(viscosity_contrast))
+      , k_m(k_m)
+      , k(n * pi)
+      , sigma(sigma)
   {
     using C = std::complex<double>;
     // Re(mu_0) = Re(root) - B > 0 grows with z and Re(mu_1) < 0 decays: the
@@ -29,11 +28,10 @@ namespace strata::Scenes
     mu[1]        = -B - root;
 
     // Particular solution of L[Phi] = Im(-sigma k e^{lambda z}).
-    lambda        = C(-2. * B, k_m);
-    const C l     = lambda;
-    const C P     = l * l * l * l + 4. * B * l * l * l +
-                (4. * B * B - 2. * k * k) * l * l - 4. * B * k * k * l +
-                k * k * (k * k + 4. * B * B);
+    lambda    = C(-2. * B, k_m);
+    const C l = lambda;
+    const C P = l * l * l * l + 4. * B * l * l * l + (4. * B * B - 2. * k * k) * l * l -
+                4. * B * k * k * l + k * k * (k * k + 4. * B * B);
     A = -sigma * k / P;
 
     // Phi(0) = Phi''(0) = Phi(1) = Phi''(1) = 0.
@@ -42,12 +40,12 @@ namespace strata::Scenes
     c.fill(0.);
     for (const double z : {0., 1.})
       for (const unsigned int d : {0u, 2u})
-        {
-          const C e0 = std::pow(mu[0], d) * std::exp(mu[0] * (z - 1.));
-          const C e1 = std::pow(mu[1], d) * std::exp(mu[1] * z);
-          M.push_back({e0.real(), e0.imag(), e1.real(), e1.imag()});
-          rhs.push_back(-(A * std::pow(lambda, d) * std::exp(lambda * z)).imag());
-        }
+      {
+        const C e0 = std::pow(mu[0], d) * std::exp(mu[0] * (z - 1.));
+        const C e1 = std::pow(mu[1], d) * std::exp(mu[1] * z);
+        M.push_back({e0.real(), e0.imag(), e1.real(), e1.imag()});
+        rhs.push_back(-(A * std::pow(lambda, d) * std::exp(lambda * z)).imag());
+      }
     const auto x = Core::solve_dense(M, rhs);
     for (unsigned int i = 0; i < 4; ++i)
       c[i] = x[i];
@@ -58,8 +56,7 @@ namespace strata::Scenes
   {
     const auto e0 = std::pow(mu[0], n) * std::exp(mu[0] * (z - 1.));
     const auto e1 = std::pow(mu[1], n) * std::exp(mu[1] * z);
-    return c[0] * e0.real() + c[1] * e0.imag() + c[2] * e1.real() +
-           c[3] * e1.imag() +
+    return c[0] * e0.real() + c[1] * e0.imag() + c[2] * e1.real() + c[3] * e1.imag() +
            (A * std::pow(lambda, n) * std::exp(lambda * z)).imag();
   }
 
@@ -73,8 +70,7 @@ namespace strata::Scenes
   SolKzSolution::pressure(const double x, const double z) const
   {
     return -std::exp(2. * B * z) / k *
-           (Phi(z, 3) + 2. * B * Phi(z, 2) - k * k * Phi(z, 1) +
-            2. * B * k * k * Phi(z, 0)) *
+           (Phi(z, 3) + 2. * B * Phi(z, 2) - k * k * Phi(z, 1) + 2. * B * k * k * Phi(z, 0)) *
            std::cos(k * x);
   }
 

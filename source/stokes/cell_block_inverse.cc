@@ -12,9 +12,8 @@ namespace strata::Stokes
   }
 
   void
-  CellBlockInverse::add_inverse_of(
-    const std::vector<dealii::types::global_dof_index> &dofs,
-    dealii::FullMatrix<double>                           block)
+  CellBlockInverse::add_inverse_of(const std::vector<dealii::types::global_dof_index> &dofs,
+                                   dealii::FullMatrix<double>                          block)
   {
     const unsigned int n = dofs.size();
     AssertDimension(block.m(), n);
@@ -35,16 +34,16 @@ namespace strata::Stokes
     double       *out = dst.begin();
     std::size_t   e   = 0;
     for (std::size_t b = 0; b + 1 < offset.size(); ++b)
+    {
+      const unsigned int begin = offset[b], n = offset[b + 1] - begin;
+      for (unsigned int i = 0; i < n; ++i)
       {
-        const unsigned int begin = offset[b], n = offset[b + 1] - begin;
-        for (unsigned int i = 0; i < n; ++i)
-          {
-            double sum = 0;
-            for (unsigned int j = 0; j < n; ++j)
-              sum += entries[e + i * n + j] * in[local_index[begin + j]];
-            out[local_index[begin + i]] = sum;
-          }
-        e += n * n;
+        double sum = 0;
+        for (unsigned int j = 0; j < n; ++j)
+          sum += entries[e + i * n + j] * in[local_index[begin + j]];
+        out[local_index[begin + i]] = sum;
       }
+      e += n * n;
+    }
   }
 } // namespace strata::Stokes

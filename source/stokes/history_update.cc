@@ -18,12 +18,13 @@ namespace strata::Stokes
       CellInputs(const FE::StokesDofs<dim>                        &dofs,
                  const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                  const HistoryInputs<dim>                         &inputs)
-        : solution(solution)
-        , inputs(inputs)
-        , shapes(dofs.fe())
-        , pressure_shapes(dofs.fe())
-        , values(dofs.fe().n_dofs_per_cell())
-      {}
+          : solution(solution)
+          , inputs(inputs)
+          , shapes(dofs.fe())
+          , pressure_shapes(dofs.fe())
+          , values(dofs.fe().n_dofs_per_cell())
+      {
+      }
 
       /**
        * The particles of @p cell into @p in and @p history (writable
@@ -31,7 +32,7 @@ namespace strata::Stokes
        */
       bool
       particles(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-                Swarm::Swarm<dim>                                            &swarm,
+                Swarm::ParticleSet<dim>                                      &swarm,
                 Rheology::MaterialInputs<dim>                                &in,
                 std::vector<double *>                                        &history)
       {
@@ -44,13 +45,13 @@ namespace strata::Stokes
         in.position.clear();
         in.material.clear();
         for (auto p = range.begin(); p != range.end(); ++p)
-          {
-            reference.push_back(p->get_reference_location());
-            in.position.push_back(p->get_location());
-            auto props = p->get_properties();
-            in.material.push_back(static_cast<unsigned int>(props[layout.material.first]));
-            history.push_back(props.data());
-          }
+        {
+          reference.push_back(p->get_reference_location());
+          in.position.push_back(p->get_location());
+          auto props = p->get_properties();
+          in.material.push_back(static_cast<unsigned int>(props[layout.material.first]));
+          history.push_back(props.data());
+        }
         in.history.assign(history.begin(), history.end());
         solution_at(cell, reference, in);
         return true;
@@ -98,12 +99,12 @@ namespace strata::Stokes
         in.spin.resize(n);
         in.pressure.resize(n);
         for (unsigned int q = 0; q < n; ++q)
-          {
-            const auto G      = shapes.velocity_gradient(q, values);
-            in.strain_rate[q] = dealii::symmetrize(G);
-            in.spin[q]        = 0.5 * (G - dealii::transpose(G));
-            in.pressure[q]    = pressure_shapes.pressure(q, values);
-          }
+        {
+          const auto G      = shapes.velocity_gradient(q, values);
+          in.strain_rate[q] = dealii::symmetrize(G);
+          in.spin[q]        = 0.5 * (G - dealii::transpose(G));
+          in.pressure[q]    = pressure_shapes.pressure(q, values);
+        }
         if (inputs.temperature)
           inputs.temperature(cell, at, in.temperature);
       }
@@ -123,36 +124,36 @@ namespace strata::Stokes
   void
   update_particle_history(const FE::StokesDofs<dim>                        &dofs,
                           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                          Swarm::Swarm<dim>                                &swarm,
+                          Swarm::ParticleSet<dim>                          &swarm,
                           const Rheology::MaterialModel<dim>               &model,
                           const HistoryInputs<dim>                         &inputs,
                           const double                                      dt)
   {
     if (!model.has_history())
       return;
-    const bool averaged = inputs.averaging != Rheology::Averaging::none && inputs.points;
-    CellInputs<dim>               cell_inputs(dofs, solution, inputs);
+    const bool      averaged = inputs.averaging != Rheology::Averaging::none && inputs.points;
+    CellInputs<dim> cell_inputs(dofs, solution, inputs);
     Rheology::MaterialInputs<dim> in;
     std::vector<double *>         history;
     for (const auto &cell : dofs.dof_handler().active_cell_iterators())
+    {
+      if (!cell->is_locally_owned() || !cell_inputs.particles(cell, swarm, in, history))
+        continue;
+      if (averaged)
       {
-        if (!cell->is_locally_owned() || !cell_inputs.particles(cell, swarm, in, history))
-          continue;
-        if (averaged)
-          {
-            const auto law = cell_inputs.averaged_law(cell, model);
-            model.update_history(in, dt, history, &law);
-          }
-        else
-          model.update_history(in, dt, history);
+        const auto law = cell_inputs.averaged_law(cell, model);
+        model.update_history(in, dt, history, &law);
       }
+      else
+        model.update_history(in, dt, history);
+    }
   }
 
   template <int dim>
   void
   record_particle_yield_state(const FE::StokesDofs<dim>                        &dofs,
                               const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                              Swarm::Swarm<dim>                                &swarm,
+                              Swarm::ParticleSet<dim>                          &swarm,
                               const Rheology::MaterialModel<dim>               &model,
                               const HistoryInputs<dim>                         &inputs)
   {
@@ -169,27 +170,27 @@ namespace strata::Stokes
   template void
   update_particle_history<2>(const FE::StokesDofs<2> &,
                              const dealii::TrilinosWrappers::MPI::BlockVector &,
-                             Swarm::Swarm<2> &,
+                             Swarm::ParticleSet<2> &,
                              const Rheology::MaterialModel<2> &,
                              const HistoryInputs<2> &,
                              double);
   template void
   update_particle_history<3>(const FE::StokesDofs<3> &,
                              const dealii::TrilinosWrappers::MPI::BlockVector &,
-                             Swarm::Swarm<3> &,
+                             Swarm::ParticleSet<3> &,
                              const Rheology::MaterialModel<3> &,
                              const HistoryInputs<3> &,
                              double);
   template void
   record_particle_yield_state<2>(const FE::StokesDofs<2> &,
                                  const dealii::TrilinosWrappers::MPI::BlockVector &,
-                                 Swarm::Swarm<2> &,
+                                 Swarm::ParticleSet<2> &,
                                  const Rheology::MaterialModel<2> &,
                                  const HistoryInputs<2> &);
   template void
   record_particle_yield_state<3>(const FE::StokesDofs<3> &,
                                  const dealii::TrilinosWrappers::MPI::BlockVector &,
-                                 Swarm::Swarm<3> &,
+                                 Swarm::ParticleSet<3> &,
                                  const Rheology::MaterialModel<3> &,
                                  const HistoryInputs<3> &);
 } // namespace strata::Stokes

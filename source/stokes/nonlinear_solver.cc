@@ -1,11 +1,9 @@
+#include <deal.II/base/timer.h>
+#include <sstream>
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/fe/solution_check.h>
 #include <strata/stokes/nonlinear_solver.h>
-
-#include <deal.II/base/timer.h>
-
-#include <sstream>
 
 namespace strata::Stokes
 {
@@ -15,12 +13,13 @@ namespace strata::Stokes
                                         StokesAssembler<dim>      &assembler,
                                         const StokesSolver<dim>   &solver,
                                         StokesSystem<dim>         &system)
-    : parameters(parameters)
-    , dofs(dofs)
-    , assembler(assembler)
-    , solver(solver)
-    , system(system)
-  {}
+      : parameters(parameters)
+      , dofs(dofs)
+      , assembler(assembler)
+      , solver(solver)
+      , system(system)
+  {
+  }
 
   template <int dim>
   NonlinearReport
@@ -38,124 +37,124 @@ namespace strata::Stokes
     const unsigned int max_iterations = nonlinear ? parameters.max_iterations : 1;
     NonlinearReport    report;
     for (unsigned int iteration = 1; iteration <= max_iterations; ++iteration)
+    {
+      if (iteration > 1 && interruption_check)
+        interruption_check();
+      dealii::Timer assembly_timer;
+      if (before_assembly)
+        before_assembly();
+      assembler.assemble(in, system, fields);
+      report.assembly_seconds += assembly_timer.wall_time();
+      if (after_assembly)
+        after_assembly();
+
+      const dealii::TrilinosWrappers::MPI::Vector previous = solution.block(0);
+      try
       {
-        if (iteration > 1 && interruption_check)
-          interruption_check();
-        dealii::Timer assembly_timer;
-        if (before_assembly)
-          before_assembly();
-        assembler.assemble(in, system, fields);
-        report.assembly_seconds += assembly_timer.wall_time();
-        if (after_assembly)
-          after_assembly();
-
-        const dealii::TrilinosWrappers::MPI::Vector previous = solution.block(0);
-        try
-          {
-            report.linear = solver.solve(system, null_space, solution);
-          }
-        catch (const Core::RunError &e)
-          {
-            throw Core::RunError("step " + std::to_string(step) + " (t = " +
-                                 Core::format_number(time) + "): " + e.what());
-          }
-        report.outer_total += report.linear.outer_iterations;
-        report.inner_total += report.linear.inner_iterations;
-        ghosted_solution = solution;
-
-        if (const auto bad = FE::find_non_finite(dofs.dof_handler(), ghosted_solution);
-            bad.found || !std::isfinite(report.linear.relative_residual))
-          {
-            std::ostringstream message;
-            message << "the Stokes solution of step " << step << " (t = " << time << ") has a "
-                    << "NaN or Inf value";
-            if (bad.found)
-              message << " in the " << (bad.component < dim ? "velocity" : "pressure")
-                      << ", in the cell centred at (" << bad.location << ")";
-            message << "; check the material properties, the boundary conditions and the "
-                       "expressions there. The output of the previous step is kept";
-            throw Core::RunError(message.str());
-          }
-        if (!nonlinear)
-          break;
-
-        dealii::TrilinosWrappers::MPI::Vector change = solution.block(0);
-        change -= previous;
-        const double norm            = solution.block(0).l2_norm();
-        report.nonlinear_change     = norm > 0 ? change.l2_norm() / norm : 0.;
-        report.nonlinear_iterations = iteration;
-        std::ostringstream h;
-        h.precision(3);
-        h << (report.nonlinear_history.empty() ? "" : ";") << report.nonlinear_change;
-        report.nonlinear_history += h.str();
-        report.nonlinear_converged = report.nonlinear_change < parameters.tolerance;
-        if (report.nonlinear_converged)
-          break;
+        report.linear = solver.solve(system, null_space, solution);
       }
+      catch (const Core::RunError &e)
+      {
+        throw Core::RunError("step " + std::to_string(step) + " (t = " + Core::format_number(time) +
+                             "): " + e.what());
+      }
+      report.outer_total += report.linear.outer_iterations;
+      report.inner_total += report.linear.inner_iterations;
+      ghosted_solution = solution;
+
+      if (const auto bad = FE::find_non_finite(dofs.dof_handler(), ghosted_solution);
+          bad.found || !std::isfinite(report.linear.relative_residual))
+      {
+        std::ostringstream message;
+        message << "the Stokes solution of step " << step << " (t = " << time << ") has a "
+                << "NaN or Inf value";
+        if (bad.found)
+          message << " in the " << (bad.component < dim ? "velocity" : "pressure")
+                  << ", in the cell centred at (" << bad.location << ")";
+        message << "; check the material properties, the boundary conditions and the "
+                   "expressions there. The output of the previous step is kept";
+        throw Core::RunError(message.str());
+      }
+      if (!nonlinear)
+        break;
+
+      dealii::TrilinosWrappers::MPI::Vector change = solution.block(0);
+      change -= previous;
+      const double norm           = solution.block(0).l2_norm();
+      report.nonlinear_change     = norm > 0 ? change.l2_norm() / norm : 0.;
+      report.nonlinear_iterations = iteration;
+      std::ostringstream h;
+      h.precision(3);
+      h << (report.nonlinear_history.empty() ? "" : ";") << report.nonlinear_change;
+      report.nonlinear_history += h.str();
+      report.nonlinear_converged = report.nonlinear_change < parameters.tolerance;
+      if (report.nonlinear_converged)
+        break;
+    }
     return report;
   }
 
   void
   act_on_report(const NonlinearReport     &report,
-                        const unsigned int         step,
-                        const double               time,
-                        const SolverParameters    &solver,
-                        const NonlinearParameters &nonlinear,
-                        const bool                 averaging_is_harmonic,
-                        const bool                 any_plastic,
-                        std::ostream              &out,
-                        const bool                 print)
+                const unsigned int         step,
+                const double               time,
+                const SolverParameters    &solver,
+                const NonlinearParameters &nonlinear,
+                const bool                 averaging_is_harmonic,
+                const bool                 any_plastic,
+                std::ostream              &out,
+                const bool                 print)
   {
     if (report.linear.removed_inconsistency > 1e-6 && print)
       out << "Warning: the prescribed boundary velocities have a net flux through "
-               "the closed box ("
-            << report.linear.removed_inconsistency
-            << " of the continuity right-hand side); incompressible flow cannot satisfy "
-               "them and the solver used the nearest consistent data. Open a boundary, "
-               "balance the fluxes, or give a material a bulk viscosity."
-            << std::endl;
+             "the closed box ("
+          << report.linear.removed_inconsistency
+          << " of the continuity right-hand side); incompressible flow cannot satisfy "
+             "them and the solver used the nearest consistent data. Open a boundary, "
+             "balance the fluxes, or give a material a bulk viscosity."
+          << std::endl;
     if (!report.linear.converged)
-      {
-        std::ostringstream message;
-        message << "the Stokes solve of step " << step << " (t = " << time
-                << ") did not converge: " << report.linear.outer_iterations
-                << " iterations, relative residual " << report.linear.relative_residual
-                << " (tolerance " << solver.tolerance << ")";
-        if (!report.linear.stop_reason.empty())
-          message << "; it stopped because " << report.linear.stop_reason;
-        message << ". ";
-        if (report.linear.iteration_limit)
-          message << "Raise 'Stokes solver/Maximum iterations', ";
-        else
-          message << "More iterations will not help: ";
-        message << "check the viscosity contrast (";
-        if (!averaging_is_harmonic)
-          message << "try 'Materials/Viscosity averaging = harmonic', or ";
-        message << "bound it with 'Materials/Minimum viscosity' and "
-                   "'Materials/Maximum viscosity'";
-        if (any_plastic)
-          message << "; yielding materials can weaken without bound: give "
-                     "'Materials/Minimum viscosity'";
-        message << "), or set 'Stokes solver/On nonconvergence = warn'";
-        if (solver.stop_on_failure)
-          throw Core::RunError(message.str() + ". The output of this step was written.");
-        if (print)
-          out << "Warning: " << message.str() << std::endl;
-      }
+    {
+      std::ostringstream message;
+      message << "the Stokes solve of step " << step << " (t = " << time
+              << ") did not converge: " << report.linear.outer_iterations
+              << " iterations, relative residual " << report.linear.relative_residual
+              << " (tolerance " << solver.tolerance << ")";
+      if (!report.linear.stop_reason.empty())
+        message << "; it stopped because " << report.linear.stop_reason;
+      message << ". ";
+      if (report.linear.iteration_limit)
+        message << "Raise 'Stokes solver/Maximum iterations', ";
+      else
+        message << "More iterations will not help: ";
+      message << "check the viscosity contrast (";
+      if (!averaging_is_harmonic)
+        message << "try 'Materials/Viscosity averaging = harmonic', or ";
+      message << "bound it with 'Materials/Minimum viscosity' and "
+                 "'Materials/Maximum viscosity'";
+      if (any_plastic)
+        message << "; yielding materials can weaken without bound: give "
+                   "'Materials/Minimum viscosity'";
+      message << "), or set 'Stokes solver/On nonconvergence = warn'";
+      if (solver.stop_on_failure)
+        throw Core::RunError(message.str() + ". The output of this step was written.");
+      if (print)
+        out << "Warning: " << message.str() << std::endl;
+    }
     if (!report.nonlinear_converged)
-      {
-        std::ostringstream message;
-        message << "the nonlinear iterations of step " << step << " (t = " << time
-                << ") did not converge: velocity change " << report.nonlinear_change
-                << " after " << report.nonlinear_iterations << " iterations (tolerance "
-                << nonlinear.tolerance << "; history " << report.nonlinear_history
-                << "). Raise 'Nonlinear solver/Maximum iterations', shorten the time "
-                   "step, or set 'Nonlinear solver/On nonconvergence = warn'";
-        if (nonlinear.stop_on_failure)
-          throw Core::RunError(message.str() + ". The output of this step was written.");
-        if (print)
-          out << "Warning: " << message.str() << std::endl;
-      }
+    {
+      std::ostringstream message;
+      message << "the nonlinear iterations of step " << step << " (t = " << time
+              << ") did not converge: velocity change " << report.nonlinear_change << " after "
+              << report.nonlinear_iterations << " iterations (tolerance " << nonlinear.tolerance
+              << "; history " << report.nonlinear_history
+              << "). Raise 'Nonlinear solver/Maximum iterations', shorten the time "
+                 "step, or set 'Nonlinear solver/On nonconvergence = warn'";
+      if (nonlinear.stop_on_failure)
+        throw Core::RunError(message.str() + ". The output of this step was written.");
+      if (print)
+        out << "Warning: " << message.str() << std::endl;
+    }
   }
 
   template class NonlinearSolver<2>;

@@ -1,7 +1,6 @@
-#include <strata/stokes/pressure_null_space.h>
-
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
+#include <strata/stokes/pressure_null_space.h>
 
 namespace strata::Stokes
 {
@@ -17,31 +16,30 @@ namespace strata::Stokes
     // FE_DGP's basis is a Legendre basis whose first function is the
     // constant 1, so the constant mode is 1 on the first pressure DoF of
     // every cell and 0 elsewhere.
-    const dealii::QGauss<dim> quadrature(dofs.fe().degree + 1);
-    dealii::FEValues<dim>     values(mapping,
+    const dealii::QGauss<dim>                    quadrature(dofs.fe().degree + 1);
+    dealii::FEValues<dim>                        values(mapping,
                                  dofs.fe(),
                                  quadrature,
-                                 dealii::update_values |
-                                   dealii::update_JxW_values);
+                                 dealii::update_values | dealii::update_JxW_values);
     std::vector<dealii::types::global_dof_index> local(dofs.fe().n_dofs_per_cell());
     for (const auto &cell : dofs.dof_handler().active_cell_iterators())
       if (cell->is_locally_owned())
-        {
-          values.reinit(cell);
-          cell->get_dof_indices(local);
-          for (unsigned int i = 0; i < local.size(); ++i)
-            if (dofs.fe().system_to_component_index(i).first == dim)
-              {
-                if (dofs.fe().system_to_component_index(i).second == 0)
-                  constant_mode[local[i] - dofs.n_velocity_dofs()] = 1.;
-                double integral = 0;
-                for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  integral += values.shape_value(i, q) * values.JxW(q);
-                integrals[local[i] - dofs.n_velocity_dofs()] = integral;
-              }
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            volume += values.JxW(q);
-        }
+      {
+        values.reinit(cell);
+        cell->get_dof_indices(local);
+        for (unsigned int i = 0; i < local.size(); ++i)
+          if (dofs.fe().system_to_component_index(i).first == dim)
+          {
+            if (dofs.fe().system_to_component_index(i).second == 0)
+              constant_mode[local[i] - dofs.n_velocity_dofs()] = 1.;
+            double integral = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              integral += values.shape_value(i, q) * values.JxW(q);
+            integrals[local[i] - dofs.n_velocity_dofs()] = integral;
+          }
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          volume += values.JxW(q);
+      }
     constant_mode.compress(dealii::VectorOperation::insert);
     integrals.compress(dealii::VectorOperation::insert);
     volume = dealii::Utilities::MPI::sum(volume, comm);
@@ -54,9 +52,7 @@ namespace strata::Stokes
     const double norm_before = v.l2_norm();
     const double along       = (v * constant_mode) / constant_mode.norm_sqr();
     v.add(-along, constant_mode);
-    return norm_before > 0 ?
-             std::abs(along) * constant_mode.l2_norm() / norm_before :
-             0.;
+    return norm_before > 0 ? std::abs(along) * constant_mode.l2_norm() / norm_before : 0.;
   }
 
   template <int dim>

@@ -1,7 +1,6 @@
+#include <cmath>
 #include <strata/core/named_list.h>
 #include <strata/stokes/solver_parameters.h>
-
-#include <cmath>
 
 namespace strata::Stokes
 {
@@ -10,16 +9,15 @@ namespace strata::Stokes
   {
     using namespace dealii::Patterns;
     prm.enter_subsection("Stokes solver");
-    prm.declare_entry(
-      "Method",
-      "FGMRES",
-      Selection("FGMRES|Uzawa"),
-      "FGMRES: flexible GMRES right-preconditioned by a block upper-"
-      "triangular preconditioner (AMG on the velocity block, the cell-wise "
-      "exact inverse of the 1/viscosity-weighted pressure mass matrix for "
-      "the Schur complement). Uzawa: the paper's scheme, conjugate gradients "
-      "on the pressure Schur complement with an inner velocity solve per "
-      "iteration; offered for comparison.");
+    prm.declare_entry("Method",
+                      "FGMRES",
+                      Selection("FGMRES|Uzawa"),
+                      "FGMRES: flexible GMRES right-preconditioned by a block upper-"
+                      "triangular preconditioner (AMG on the velocity block, the cell-wise "
+                      "exact inverse of the 1/viscosity-weighted pressure mass matrix for "
+                      "the Schur complement). Uzawa: the paper's scheme, conjugate gradients "
+                      "on the pressure Schur complement with an inner velocity solve per "
+                      "iteration; offered for comparison.");
     prm.declare_entry("Relative tolerance",
                       "1e-8",
                       Double(1e-16, 1),
@@ -77,57 +75,52 @@ namespace strata::Stokes
                       Double(0, 1),
                       "Strength-of-connection threshold of the ML AMG "
                       "aggregation (dimensionless).");
-    prm.declare_entry(
-      "Augmented Lagrangian",
-      "automatic",
-      Anything(),
-      "gamma >= 0, or 'automatic' (10 for Q1-P0, 0 for Q2-P1disc): solve "
-      "the equivalent system with the velocity block "
-      "A + gamma B^T W^{-1} B (W: the 1/viscosity-weighted pressure mass "
-      "matrix, block diagonal for the discontinuous pressure). The solution "
-      "is the same; larger gamma makes the Schur complement better "
-      "conditioned (fewer outer iterations, notably for the unstable Q1-P0 "
-      "element) and the velocity block harder for AMG (dimensionless).");
+    prm.declare_entry("Augmented Lagrangian",
+                      "automatic",
+                      Anything(),
+                      "gamma >= 0, or 'automatic' (10 for Q1-P0, 0 for Q2-P1disc): solve "
+                      "the equivalent system with the velocity block "
+                      "A + gamma B^T W^{-1} B (W: the 1/viscosity-weighted pressure mass "
+                      "matrix, block diagonal for the discontinuous pressure). The solution "
+                      "is the same; larger gamma makes the Schur complement better "
+                      "conditioned (fewer outer iterations, notably for the unstable Q1-P0 "
+                      "element) and the velocity block harder for AMG (dimensionless).");
     prm.leave_subsection();
   }
 
   void
-  SolverParameters::resolve(const FE::StokesElement element,
-                            const Core::PrmReader  &reader)
+  SolverParameters::resolve(const FE::StokesElement element, const Core::PrmReader &reader)
   {
     if (inner_budget_text == "automatic")
       max_inner_iterations = 20 * max_iterations;
     else
-      {
-        const double n = Core::parse_number(inner_budget_text,
-                                            reader,
-                                            "Stokes solver/Maximum inner iterations");
-        if (!(n >= 1) || n != std::floor(n) || n > 4e9)
-          Core::throw_input_error(reader,
-                                  "Stokes solver/Maximum inner iterations",
-                                  "must be 'automatic' or a whole number >= 1");
-        max_inner_iterations = static_cast<unsigned int>(n);
-      }
+    {
+      const double n =
+        Core::parse_number(inner_budget_text, reader, "Stokes solver/Maximum inner iterations");
+      if (!(n >= 1) || n != std::floor(n) || n > 4e9)
+        Core::throw_input_error(reader,
+                                "Stokes solver/Maximum inner iterations",
+                                "must be 'automatic' or a whole number >= 1");
+      max_inner_iterations = static_cast<unsigned int>(n);
+    }
     if (augmentation_text == "automatic")
       augmentation = element == FE::StokesElement::q1_p0 ? 10. : 0.;
     else
-      {
-        augmentation = Core::parse_number(augmentation_text,
-                                          reader,
-                                          "Stokes solver/Augmented Lagrangian");
-        if (augmentation < 0)
-          Core::throw_input_error(reader,
-                                  "Stokes solver/Augmented Lagrangian",
-                                  "must be 'automatic' or a number >= 0");
-      }
+    {
+      augmentation =
+        Core::parse_number(augmentation_text, reader, "Stokes solver/Augmented Lagrangian");
+      if (augmentation < 0)
+        Core::throw_input_error(reader,
+                                "Stokes solver/Augmented Lagrangian",
+                                "must be 'automatic' or a number >= 0");
+    }
   }
 
   void
-  SolverParameters::parse_parameters(dealii::ParameterHandler &prm,
-                                     const Core::PrmReader &)
+  SolverParameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &)
   {
     prm.enter_subsection("Stokes solver");
-    method = prm.get("Method") == "Uzawa" ? Method::uzawa : Method::fgmres;
+    method              = prm.get("Method") == "Uzawa" ? Method::uzawa : Method::fgmres;
     tolerance           = prm.get_double("Relative tolerance");
     max_iterations      = prm.get_integer("Maximum iterations");
     inner_cg            = prm.get("Velocity block solve") == "CG";

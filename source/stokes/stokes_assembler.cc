@@ -1,31 +1,31 @@
-#include <strata/core/input_error.h>
-#include <strata/stokes/stokes_assembler.h>
-
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values_extractors.h>
+#include <strata/core/input_error.h>
+#include <strata/stokes/stokes_assembler.h>
 
 namespace strata::Stokes
 {
   template <int dim>
   StokesAssembler<dim>::CellData::CellData(const unsigned int n_dofs,
                                            const unsigned int n_pressure_dofs)
-    : matrix(n_dofs, n_dofs)
-    , rhs(n_dofs)
-    , mass(n_pressure_dofs, n_pressure_dofs)
-    , compressibility(n_pressure_dofs, n_pressure_dofs)
-    , dof_indices(n_dofs)
-    , pressure_indices(n_pressure_dofs)
-    , solution_values(n_dofs)
-  {}
+      : matrix(n_dofs, n_dofs)
+      , rhs(n_dofs)
+      , mass(n_pressure_dofs, n_pressure_dofs)
+      , compressibility(n_pressure_dofs, n_pressure_dofs)
+      , dof_indices(n_dofs)
+      , pressure_indices(n_pressure_dofs)
+      , solution_values(n_dofs)
+  {
+  }
 
   template <int dim>
   StokesAssembler<dim>::StokesAssembler(const FE::StokesDofs<dim>  &dofs,
                                         const dealii::Mapping<dim> &mapping)
-    : dofs(dofs)
-    , mapping(mapping)
-    , gauss(FE::velocity_degree(dofs.element()) + 1)
-    , shapes(dofs.fe())
-    , pressure_shapes(dofs.fe())
+      : dofs(dofs)
+      , mapping(mapping)
+      , gauss(FE::velocity_degree(dofs.element()) + 1)
+      , shapes(dofs.fe())
+      , pressure_shapes(dofs.fe())
   {
     const auto &fe = dofs.fe();
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
@@ -37,11 +37,12 @@ namespace strata::Stokes
   void
   StokesAssembler<dim>::geometry_changed()
   {
-    gauss_values_storage = std::make_unique<dealii::FEValues<dim>>(
-      mapping,
-      dofs.fe(),
-      gauss,
-      dealii::update_values | dealii::update_gradients | dealii::update_JxW_values);
+    gauss_values_storage =
+      std::make_unique<dealii::FEValues<dim>>(mapping,
+                                              dofs.fe(),
+                                              gauss,
+                                              dealii::update_values | dealii::update_gradients |
+                                                dealii::update_JxW_values);
   }
 
   template <int dim>
@@ -55,45 +56,48 @@ namespace strata::Stokes
     system.rhs          = 0;
     system.schur_inverse.reinit(dofs.owned_partitioning()[1]);
     if (fields)
-      {
-        const auto n_cells = handler.get_triangulation().n_active_cells();
-        fields->viscosity.reinit(n_cells);
-        fields->density.reinit(n_cells);
-        fields->material.reinit(n_cells);
-      }
+    {
+      const auto n_cells = handler.get_triangulation().n_active_cells();
+      fields->viscosity.reinit(n_cells);
+      fields->density.reinit(n_cells);
+      fields->material.reinit(n_cells);
+    }
 
     CellData     data(dofs.fe().n_dofs_per_cell(), p_dofs.size());
     unsigned int empty_cells = 0;
     for (const auto &cell : handler.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      cell->get_dof_indices(data.dof_indices);
+      in.points->fill(cell, data.points);
+      if (data.points.size() == 0)
       {
-        if (!cell->is_locally_owned())
-          continue;
-        cell->get_dof_indices(data.dof_indices);
-        in.points->fill(cell, data.points);
-        if (data.points.size() == 0)
-          {
-            ++empty_cells;
-            continue;
-          }
-        shapes.reinit(cell, data.points.reference);
-        evaluate_material(cell, in, data);
-        viscous_block_and_force(in, data);
-        geometric_blocks(cell, system.pressure_scaling, data);
-        if (system.augmentation > 0 && data.inverse_bulk == 0)
-          augment(system.augmentation, data);
-        if (data.inverse_bulk > 0)
-          add_compressibility(data);
-
-        dofs.constraints().distribute_local_to_global(
-          data.matrix, data.rhs, data.dof_indices, system.matrix, system.rhs);
-        for (unsigned int a = 0; a < p_dofs.size(); ++a)
-          data.pressure_indices[a] = data.dof_indices[p_dofs[a]] - dofs.n_velocity_dofs();
-        // With augmentation, S^{-1} ~ W^{-1} + gamma W^{-1}.
-        data.mass *= 1. / (1. + system.augmentation);
-        system.schur_inverse.add_inverse_of(data.pressure_indices, data.mass);
-        if (fields)
-          record_fields(cell, data, *fields);
+        ++empty_cells;
+        continue;
       }
+      shapes.reinit(cell, data.points.reference);
+      evaluate_material(cell, in, data);
+      viscous_block_and_force(in, data);
+      geometric_blocks(cell, system.pressure_scaling, data);
+      if (system.augmentation > 0 && data.inverse_bulk == 0)
+        augment(system.augmentation, data);
+      if (data.inverse_bulk > 0)
+        add_compressibility(data);
+
+      dofs.constraints().distribute_local_to_global(data.matrix,
+                                                    data.rhs,
+                                                    data.dof_indices,
+                                                    system.matrix,
+                                                    system.rhs);
+      for (unsigned int a = 0; a < p_dofs.size(); ++a)
+        data.pressure_indices[a] = data.dof_indices[p_dofs[a]] - dofs.n_velocity_dofs();
+      // With augmentation, S^{-1} ~ W^{-1} + gamma W^{-1}.
+      data.mass *= 1. / (1. + system.augmentation);
+      system.schur_inverse.add_inverse_of(data.pressure_indices, data.mass);
+      if (fields)
+        record_fields(cell, data, *fields);
+    }
 
     system.matrix.compress(dealii::VectorOperation::add);
     system.rhs.compress(dealii::VectorOperation::add);
@@ -110,8 +114,8 @@ namespace strata::Stokes
   void
   StokesAssembler<dim>::evaluate_material(
     const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-    const AssemblyInputs<dim>                                  &in,
-    CellData                                                   &data)
+    const AssemblyInputs<dim>                                    &in,
+    CellData                                                     &data)
   {
     const auto        &points = data.points;
     auto              &m_in   = data.material_in;
@@ -122,22 +126,22 @@ namespace strata::Stokes
     m_in.time                 = in.time;
     m_in.elastic_time_step    = in.elastic_time_step;
     if (in.material->needs_strain_rate() && in.current_solution)
+    {
+      cell->get_dof_values(*in.current_solution,
+                           data.solution_values.begin(),
+                           data.solution_values.end());
+      pressure_shapes.reinit(points.reference);
+      m_in.strain_rate.resize(n_q);
+      m_in.spin.resize(n_q);
+      m_in.pressure.resize(n_q);
+      for (unsigned int q = 0; q < n_q; ++q)
       {
-        cell->get_dof_values(*in.current_solution,
-                             data.solution_values.begin(),
-                             data.solution_values.end());
-        pressure_shapes.reinit(points.reference);
-        m_in.strain_rate.resize(n_q);
-        m_in.spin.resize(n_q);
-        m_in.pressure.resize(n_q);
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const auto G        = shapes.velocity_gradient(q, data.solution_values);
-            m_in.strain_rate[q] = dealii::symmetrize(G);
-            m_in.spin[q]        = 0.5 * (G - dealii::transpose(G));
-            m_in.pressure[q]    = pressure_shapes.pressure(q, data.solution_values);
-          }
+        const auto G        = shapes.velocity_gradient(q, data.solution_values);
+        m_in.strain_rate[q] = dealii::symmetrize(G);
+        m_in.spin[q]        = 0.5 * (G - dealii::transpose(G));
+        m_in.pressure[q]    = pressure_shapes.pressure(q, data.solution_values);
       }
+    }
     if (in.temperature)
       in.temperature(cell, points.reference, m_in.temperature);
     in.material->evaluate(m_in, data.material_out);
@@ -156,8 +160,7 @@ namespace strata::Stokes
 
   template <int dim>
   void
-  StokesAssembler<dim>::viscous_block_and_force(const AssemblyInputs<dim> &in,
-                                                CellData                  &data) const
+  StokesAssembler<dim>::viscous_block_and_force(const AssemblyInputs<dim> &in, CellData &data) const
   {
     // A_ij = sum_q w 2 eta eps(phi_i) : eps(phi_j) with phi = psi e_c:
     // eps_i : eps_j = (delta_cd grad psi_a . grad psi_b + d_d psi_a d_c psi_b) / 2.
@@ -169,40 +172,38 @@ namespace strata::Stokes
     matrix              = 0;
     rhs                 = 0;
     for (unsigned int q = 0; q < points.size(); ++q)
+    {
+      const double           eta_w = out.viscosity[q] * points.JxW[q];
+      dealii::Tensor<1, dim> force = out.density[q] * in.gravity;
+      if (in.temperature)
+        force -= in.buoyancy.reference_density * in.buoyancy.expansion *
+                 (data.material_in.temperature[q] - in.buoyancy.reference_temperature) * in.gravity;
+      if (!out.additional_force.empty())
+        force += out.additional_force[q];
+      for (unsigned int a = 0; a < u_shape.size(); ++a)
       {
-        const double           eta_w = out.viscosity[q] * points.JxW[q];
-        dealii::Tensor<1, dim> force = out.density[q] * in.gravity;
-        if (in.temperature)
-          force -= in.buoyancy.reference_density * in.buoyancy.expansion *
-                   (data.material_in.temperature[q] - in.buoyancy.reference_temperature) *
-                   in.gravity;
-        if (!out.additional_force.empty())
-          force += out.additional_force[q];
-        for (unsigned int a = 0; a < u_shape.size(); ++a)
-          {
-            const auto &ia = u_shape[a];
-            const auto &ga = shapes.gradient(ia.scalar, q);
-            for (unsigned int b = 0; b <= a; ++b)
-              {
-                const auto &ib = u_shape[b];
-                const auto &gb = shapes.gradient(ib.scalar, q);
-                double      v  = ga[ib.component] * gb[ia.component];
-                if (ia.component == ib.component)
-                  v += ga * gb;
-                matrix(ia.system_index, ib.system_index) += eta_w * v;
-              }
-            rhs(ia.system_index) +=
-              points.JxW[q] * force[ia.component] * shapes.value(ia.scalar, q);
-            if (!out.stress_memory.empty())
-              {
-                // - S : eps(phi) = - sum_j S_cj d_j psi.
-                double s_eps = 0;
-                for (unsigned int j = 0; j < dim; ++j)
-                  s_eps += out.stress_memory[q][ia.component][j] * ga[j];
-                rhs(ia.system_index) -= points.JxW[q] * s_eps;
-              }
-          }
+        const auto &ia = u_shape[a];
+        const auto &ga = shapes.gradient(ia.scalar, q);
+        for (unsigned int b = 0; b <= a; ++b)
+        {
+          const auto &ib = u_shape[b];
+          const auto &gb = shapes.gradient(ib.scalar, q);
+          double      v  = ga[ib.component] * gb[ia.component];
+          if (ia.component == ib.component)
+            v += ga * gb;
+          matrix(ia.system_index, ib.system_index) += eta_w * v;
+        }
+        rhs(ia.system_index) += points.JxW[q] * force[ia.component] * shapes.value(ia.scalar, q);
+        if (!out.stress_memory.empty())
+        {
+          // - S : eps(phi) = - sum_j S_cj d_j psi.
+          double s_eps = 0;
+          for (unsigned int j = 0; j < dim; ++j)
+            s_eps += out.stress_memory[q][ia.component][j] * ga[j];
+          rhs(ia.system_index) -= points.JxW[q] * s_eps;
+        }
       }
+    }
     for (unsigned int a = 0; a < u_shape.size(); ++a)
       for (unsigned int b = 0; b < a; ++b)
         matrix(u_shape[b].system_index, u_shape[a].system_index) =
@@ -213,8 +214,8 @@ namespace strata::Stokes
   void
   StokesAssembler<dim>::geometric_blocks(
     const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-    const double                                                pressure_scaling,
-    CellData                                                   &data)
+    const double                                                  pressure_scaling,
+    CellData                                                     &data)
   {
     const dealii::FEValuesExtractors::Vector velocities(0);
     const dealii::FEValuesExtractors::Scalar pressure(dim);
@@ -224,25 +225,25 @@ namespace strata::Stokes
     data.mass            = 0;
     data.compressibility = 0;
     for (unsigned int q = 0; q < gauss.size(); ++q)
+    {
+      const double w = values.JxW(q);
+      for (unsigned int a = 0; a < p_dofs.size(); ++a)
       {
-        const double w = values.JxW(q);
-        for (unsigned int a = 0; a < p_dofs.size(); ++a)
-          {
-            const double psi_a = values[pressure].value(p_dofs[a], q);
-            for (const unsigned int j : u_dofs)
-              {
-                const double b = -s * psi_a * values[velocities].divergence(j, q) * w;
-                data.matrix(p_dofs[a], j) += b;
-                data.matrix(j, p_dofs[a]) += b;
-              }
-            for (unsigned int c = 0; c < p_dofs.size(); ++c)
-              {
-                const double m = s * s * psi_a * values[pressure].value(p_dofs[c], q) * w;
-                data.mass(a, c) += m / data.eta_cell;
-                data.compressibility(a, c) += m * data.inverse_bulk;
-              }
-          }
+        const double psi_a = values[pressure].value(p_dofs[a], q);
+        for (const unsigned int j : u_dofs)
+        {
+          const double b = -s * psi_a * values[velocities].divergence(j, q) * w;
+          data.matrix(p_dofs[a], j) += b;
+          data.matrix(j, p_dofs[a]) += b;
+        }
+        for (unsigned int c = 0; c < p_dofs.size(); ++c)
+        {
+          const double m = s * s * psi_a * values[pressure].value(p_dofs[c], q) * w;
+          data.mass(a, c) += m / data.eta_cell;
+          data.compressibility(a, c) += m * data.inverse_bulk;
+        }
       }
+    }
   }
 
   template <int dim>
@@ -256,13 +257,13 @@ namespace strata::Stokes
     auto &matrix = data.matrix;
     for (const unsigned int i : u_dofs)
       for (const unsigned int j : u_dofs)
-        {
-          double sum = 0;
-          for (unsigned int a = 0; a < p_dofs.size(); ++a)
-            for (unsigned int c = 0; c < p_dofs.size(); ++c)
-              sum += matrix(p_dofs[a], i) * W_inverse(a, c) * matrix(p_dofs[c], j);
-          matrix(i, j) += gamma * sum;
-        }
+      {
+        double sum = 0;
+        for (unsigned int a = 0; a < p_dofs.size(); ++a)
+          for (unsigned int c = 0; c < p_dofs.size(); ++c)
+            sum += matrix(p_dofs[a], i) * W_inverse(a, c) * matrix(p_dofs[c], j);
+        matrix(i, j) += gamma * sum;
+      }
   }
 
   template <int dim>
@@ -272,33 +273,33 @@ namespace strata::Stokes
     // The pressure block -C, and S ~ B A^-1 B^T + C.
     for (unsigned int a = 0; a < p_dofs.size(); ++a)
       for (unsigned int c = 0; c < p_dofs.size(); ++c)
-        {
-          data.matrix(p_dofs[a], p_dofs[c]) -= data.compressibility(a, c);
-          data.mass(a, c) += data.compressibility(a, c);
-        }
+      {
+        data.matrix(p_dofs[a], p_dofs[c]) -= data.compressibility(a, c);
+        data.mass(a, c) += data.compressibility(a, c);
+      }
   }
 
   template <int dim>
   void
   StokesAssembler<dim>::record_fields(
     const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-    const CellData                                             &data,
-    CellMaterialFields                                         &fields) const
+    const CellData                                               &data,
+    CellMaterialFields                                           &fields) const
   {
     const auto  &points = data.points;
     const auto   c      = cell->active_cell_index();
     double       rho = 0, w_sum = 0, w_best = -1;
     unsigned int best = 0;
     for (unsigned int q = 0; q < points.size(); ++q)
+    {
+      rho += points.JxW[q] * data.material_out.density[q];
+      w_sum += points.JxW[q];
+      if (points.JxW[q] > w_best)
       {
-        rho += points.JxW[q] * data.material_out.density[q];
-        w_sum += points.JxW[q];
-        if (points.JxW[q] > w_best)
-          {
-            w_best = points.JxW[q];
-            best   = points.material[q];
-          }
+        w_best = points.JxW[q];
+        best   = points.material[q];
       }
+    }
     fields.viscosity[c] = data.eta_cell;
     fields.density[c]   = rho / w_sum;
     fields.material[c]  = best;

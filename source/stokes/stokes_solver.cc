@@ -1,16 +1,14 @@
-#include <strata/core/input_error.h>
-#include <strata/stokes/pressure_null_space.h>
-#include <strata/stokes/stokes_solver.h>
-
+#include <cctype>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
-
-#include <cctype>
 #include <sstream>
+#include <strata/core/input_error.h>
+#include <strata/stokes/pressure_null_space.h>
+#include <strata/stokes/stokes_solver.h>
 #include <string>
 #include <vector>
 
@@ -61,13 +59,14 @@ namespace strata::Stokes
                      const unsigned int           inner_budget,
                      const unsigned int          &inner_used,
                      const std::function<void()> &interruption_check)
-        : dealii::SolverControl(max_steps, tolerance)
-        , window(window)
-        , decrease(decrease)
-        , inner_budget(inner_budget)
-        , inner_used(inner_used)
-        , interruption_check(interruption_check)
-      {}
+          : dealii::SolverControl(max_steps, tolerance)
+          , window(window)
+          , decrease(decrease)
+          , inner_budget(inner_budget)
+          , inner_used(inner_used)
+          , interruption_check(interruption_check)
+      {
+      }
 
       State
       check(const unsigned int step, const double value) override
@@ -77,31 +76,31 @@ namespace strata::Stokes
           interruption_check();
         const State state = dealii::SolverControl::check(step, value);
         if (state != iterate)
+        {
+          if (state == failure)
           {
-            if (state == failure)
-              {
-                limit = std::isfinite(value);
-                why   = limit ? "it reached 'Stokes solver/Maximum iterations'" :
-                                "its residual is not a number";
-              }
-            return state;
+            limit = std::isfinite(value);
+            why   = limit ? "it reached 'Stokes solver/Maximum iterations'" :
+                            "its residual is not a number";
           }
+          return state;
+        }
         history.push_back(value);
         if (window > 0 && history.size() > window &&
             value > (1. - decrease) * history[history.size() - 1 - window])
-          {
-            why = "it stagnated: the residual fell by less than " +
-                  std::to_string(static_cast<int>(100 * decrease + 0.5)) + "% over the last " +
-                  std::to_string(window) + " iterations";
-            return fail();
-          }
+        {
+          why = "it stagnated: the residual fell by less than " +
+                std::to_string(static_cast<int>(100 * decrease + 0.5)) + "% over the last " +
+                std::to_string(window) + " iterations";
+          return fail();
+        }
         if (inner_used > inner_budget)
-          {
-            why = "its inner velocity solves used " + std::to_string(inner_used) +
-                  " iterations, more than 'Stokes solver/Maximum inner iterations' (" +
-                  std::to_string(inner_budget) + ")";
-            return fail();
-          }
+        {
+          why = "its inner velocity solves used " + std::to_string(inner_used) +
+                " iterations, more than 'Stokes solver/Maximum inner iterations' (" +
+                std::to_string(inner_budget) + ")";
+          return fail();
+        }
         return iterate;
       }
 
@@ -126,51 +125,52 @@ namespace strata::Stokes
         return failure;
       }
 
-      const unsigned int   window;
-      const double         decrease;
-      const unsigned int   inner_budget;
-      const unsigned int  &inner_used;
+      const unsigned int           window;
+      const double                 decrease;
+      const unsigned int           inner_budget;
+      const unsigned int          &inner_used;
       const std::function<void()> &interruption_check;
-      std::vector<double>  history;
-      std::string          why;
-      bool                 limit = false;
+      std::vector<double>          history;
+      std::string                  why;
+      bool                         limit = false;
     };
 
     /** Applies A^{-1}: one AMG V-cycle, or CG + AMG to a relative tolerance. */
     class VelocityInverse
     {
     public:
-      VelocityInverse(const Matrix                            &A,
+      VelocityInverse(const Matrix                                    &A,
                       const dealii::TrilinosWrappers::PreconditionAMG &amg,
-                      const bool                               use_cg,
-                      const double                             tolerance)
-        : A(A)
-        , amg(amg)
-        , use_cg(use_cg)
-        , tolerance(tolerance)
-      {}
+                      const bool                                       use_cg,
+                      const double                                     tolerance)
+          : A(A)
+          , amg(amg)
+          , use_cg(use_cg)
+          , tolerance(tolerance)
+      {
+      }
 
       void
       vmult(Vector &dst, const Vector &src) const
       {
         if (!use_cg)
-          {
-            amg.vmult(dst, src);
-            ++iterations;
-            return;
-          }
-        dealii::SolverControl control(max_inner_per_solve, tolerance * src.l2_norm());
+        {
+          amg.vmult(dst, src);
+          ++iterations;
+          return;
+        }
+        dealii::SolverControl    control(max_inner_per_solve, tolerance * src.l2_norm());
         dealii::SolverCG<Vector> cg(control);
         dst = 0;
         try
-          {
-            cg.solve(A, dst, src, amg);
-          }
+        {
+          cg.solve(A, dst, src, amg);
+        }
         catch (const dealii::SolverControl::NoConvergence &)
-          {
-            // Inside a flexible preconditioner an inexact solve is fine; the
-            // outer iteration decides convergence.
-          }
+        {
+          // Inside a flexible preconditioner an inexact solve is fine; the
+          // outer iteration decides convergence.
+        }
         iterations += control.last_step();
       }
 
@@ -188,12 +188,13 @@ namespace strata::Stokes
     {
     public:
       BlockTriangular(const dealii::TrilinosWrappers::BlockSparseMatrix &K,
-                      const VelocityInverse                            &A_inverse,
-                      const CellBlockInverse                           &S_inverse)
-        : K(K)
-        , A_inverse(A_inverse)
-        , S_inverse(S_inverse)
-      {}
+                      const VelocityInverse                             &A_inverse,
+                      const CellBlockInverse                            &S_inverse)
+          : K(K)
+          , A_inverse(A_inverse)
+          , S_inverse(S_inverse)
+      {
+      }
 
       void
       vmult(BlockVector &dst, const BlockVector &src) const
@@ -208,9 +209,9 @@ namespace strata::Stokes
 
     private:
       const dealii::TrilinosWrappers::BlockSparseMatrix &K;
-      const VelocityInverse                            &A_inverse;
-      const CellBlockInverse                           &S_inverse;
-      mutable Vector                                    tmp;
+      const VelocityInverse                             &A_inverse;
+      const CellBlockInverse                            &S_inverse;
+      mutable Vector                                     tmp;
     };
 
     /** S = B A^{-1} B^T applied with an inner solve. */
@@ -218,16 +219,16 @@ namespace strata::Stokes
     {
     public:
       SchurComplement(const dealii::TrilinosWrappers::BlockSparseMatrix &K,
-                      const VelocityInverse                            &A_inverse)
-        : K(K)
-        , A_inverse(A_inverse)
-      {}
+                      const VelocityInverse                             &A_inverse)
+          : K(K)
+          , A_inverse(A_inverse)
+      {
+      }
 
       void
       vmult(Vector &dst, const Vector &src) const
       {
-        u1.reinit(K.block(0, 1).locally_owned_range_indices(),
-                  src.get_mpi_communicator());
+        u1.reinit(K.block(0, 1).locally_owned_range_indices(), src.get_mpi_communicator());
         u2.reinit(u1, true);
         K.block(0, 1).vmult(u1, src);
         A_inverse.vmult(u2, u1);
@@ -240,8 +241,8 @@ namespace strata::Stokes
 
     private:
       const dealii::TrilinosWrappers::BlockSparseMatrix &K;
-      const VelocityInverse                            &A_inverse;
-      mutable Vector                                    u1, u2, p1;
+      const VelocityInverse                             &A_inverse;
+      mutable Vector                                     u1, u2, p1;
     };
 
     /** The Schur preconditioner with the constant mode filtered out. */
@@ -249,11 +250,12 @@ namespace strata::Stokes
     class FilteredSchurPreconditioner
     {
     public:
-      FilteredSchurPreconditioner(const CellBlockInverse        &S_inverse,
+      FilteredSchurPreconditioner(const CellBlockInverse       &S_inverse,
                                   const PressureNullSpace<dim> *null_space)
-        : S_inverse(S_inverse)
-        , null_space(null_space)
-      {}
+          : S_inverse(S_inverse)
+          , null_space(null_space)
+      {
+      }
 
       void
       vmult(Vector &dst, const Vector &src) const
@@ -273,10 +275,11 @@ namespace strata::Stokes
   StokesSolver<dim>::StokesSolver(const FE::StokesDofs<dim>  &dofs,
                                   const dealii::Mapping<dim> &mapping,
                                   const SolverParameters     &parameters)
-    : dofs(dofs)
-    , mapping(mapping)
-    , parameters(parameters)
-  {}
+      : dofs(dofs)
+      , mapping(mapping)
+      , parameters(parameters)
+  {
+  }
 
   template <int dim>
   SolveReport
@@ -292,7 +295,7 @@ namespace strata::Stokes
     // AMG on the velocity block, with the constant modes of each component.
     dealii::TrilinosWrappers::PreconditionAMG                 amg;
     dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-    std::vector<bool> velocity_mask(dim + 1, true);
+    std::vector<bool>                                         velocity_mask(dim + 1, true);
     velocity_mask[dim] = false;
     dealii::DoFTools::extract_constant_modes(dofs.dof_handler(),
                                              velocity_mask,
@@ -302,21 +305,21 @@ namespace strata::Stokes
     amg_data.smoother_sweeps       = parameters.amg_smoother_sweeps;
     amg_data.aggregation_threshold = parameters.amg_threshold;
     try
-      {
-        amg.initialize(system.matrix.block(0, 0), amg_data);
-      }
+    {
+      amg.initialize(system.matrix.block(0, 0), amg_data);
+    }
     catch (const dealii::ExceptionBase &e)
-      {
-        throw_solver_failure("building the AMG preconditioner of the velocity block", e);
-      }
+    {
+      throw_solver_failure("building the AMG preconditioner of the velocity block", e);
+    }
 
     std::unique_ptr<PressureNullSpace<dim>> null_space;
     BlockVector                             rhs(system.rhs);
     if (pressure_null_space)
-      {
-        null_space = std::make_unique<PressureNullSpace<dim>>(dofs, mapping);
-        report.removed_inconsistency = null_space->filter(rhs.block(1));
-      }
+    {
+      null_space                   = std::make_unique<PressureNullSpace<dim>>(dofs, mapping);
+      report.removed_inconsistency = null_space->filter(rhs.block(1));
+    }
     report.setup_seconds = timer.wall_time();
     timer.restart();
 
@@ -333,100 +336,97 @@ namespace strata::Stokes
     }
 
     if (rhs_norm == 0)
+    {
+      x                = 0;
+      report.converged = true;
+    }
+    else if (parameters.method == SolverParameters::Method::fgmres)
+    {
+      const VelocityInverse A_inverse(system.matrix.block(0, 0),
+                                      amg,
+                                      parameters.inner_cg,
+                                      parameters.inner_tolerance);
+      const BlockTriangular preconditioner(system.matrix, A_inverse, system.schur_inverse);
+      GuardedControl        control(parameters.max_iterations,
+                             parameters.tolerance * rhs_norm,
+                             parameters.stagnation_window,
+                             parameters.stagnation_decrease,
+                             parameters.max_inner_iterations,
+                             A_inverse.iterations,
+                             interruption_check);
+      // 50 Krylov vectors (twice that stored by FGMRES): outer iterations
+      // stay below that with inner CG solves; memory is 100 vectors.
+      dealii::SolverFGMRES<BlockVector> fgmres(control,
+                                               dealii::SolverFGMRES<BlockVector>::AdditionalData(
+                                                 50));
+      try
       {
-        x = 0;
+        fgmres.solve(system.matrix, x, rhs, preconditioner);
         report.converged = true;
       }
-    else if (parameters.method == SolverParameters::Method::fgmres)
+      catch (const dealii::SolverControl::NoConvergence &)
       {
-        const VelocityInverse A_inverse(system.matrix.block(0, 0),
-                                        amg,
-                                        parameters.inner_cg,
-                                        parameters.inner_tolerance);
-        const BlockTriangular preconditioner(system.matrix,
-                                             A_inverse,
-                                             system.schur_inverse);
-        GuardedControl control(parameters.max_iterations,
-                               parameters.tolerance * rhs_norm,
-                               parameters.stagnation_window,
-                               parameters.stagnation_decrease,
-                               parameters.max_inner_iterations,
-                               A_inverse.iterations,
-                               interruption_check);
-        // 50 Krylov vectors (twice that stored by FGMRES): outer iterations
-        // stay below that with inner CG solves; memory is 100 vectors.
-        dealii::SolverFGMRES<BlockVector> fgmres(
-          control, dealii::SolverFGMRES<BlockVector>::AdditionalData(50));
-        try
-          {
-            fgmres.solve(system.matrix, x, rhs, preconditioner);
-            report.converged = true;
-          }
-        catch (const dealii::SolverControl::NoConvergence &)
-          {
-            report.stop_reason     = control.reason();
-            report.iteration_limit = control.at_iteration_limit();
-          }
-        catch (const dealii::ExceptionBase &e)
-          {
-            throw_solver_failure("FGMRES", e);
-          }
-        report.outer_iterations = control.last_step();
-        report.inner_iterations = A_inverse.iterations;
+        report.stop_reason     = control.reason();
+        report.iteration_limit = control.at_iteration_limit();
       }
+      catch (const dealii::ExceptionBase &e)
+      {
+        throw_solver_failure("FGMRES", e);
+      }
+      report.outer_iterations = control.last_step();
+      report.inner_iterations = A_inverse.iterations;
+    }
     else
+    {
+      // Uzawa: S p = B A^{-1} f - g, then u = A^{-1} (f - B^T p).
+      const double                           inner = 1e-2 * parameters.tolerance;
+      const VelocityInverse                  A_inverse(system.matrix.block(0, 0), amg, true, inner);
+      const SchurComplement                  S(system.matrix, A_inverse);
+      const FilteredSchurPreconditioner<dim> preconditioner(system.schur_inverse, null_space.get());
+
+      Vector u(rhs.block(0)), schur_rhs(rhs.block(1));
+      A_inverse.vmult(u, rhs.block(0));
+      system.matrix.block(1, 0).vmult(schur_rhs, u);
+      schur_rhs -= rhs.block(1);
+      if (null_space)
+        null_space->filter(schur_rhs);
+
+      GuardedControl           control(parameters.max_iterations,
+                             parameters.tolerance * std::max(schur_rhs.l2_norm(), 1e-300),
+                             parameters.stagnation_window,
+                             parameters.stagnation_decrease,
+                             parameters.max_inner_iterations,
+                             A_inverse.iterations,
+                             interruption_check);
+      dealii::SolverCG<Vector> cg(control);
+      try
       {
-        // Uzawa: S p = B A^{-1} f - g, then u = A^{-1} (f - B^T p).
-        const double inner = 1e-2 * parameters.tolerance;
-        const VelocityInverse A_inverse(system.matrix.block(0, 0), amg, true, inner);
-        const SchurComplement S(system.matrix, A_inverse);
-        const FilteredSchurPreconditioner<dim> preconditioner(
-          system.schur_inverse, null_space.get());
-
-        Vector u(rhs.block(0)), schur_rhs(rhs.block(1));
-        A_inverse.vmult(u, rhs.block(0));
-        system.matrix.block(1, 0).vmult(schur_rhs, u);
-        schur_rhs -= rhs.block(1);
-        if (null_space)
-          null_space->filter(schur_rhs);
-
-        GuardedControl control(parameters.max_iterations,
-                               parameters.tolerance * std::max(schur_rhs.l2_norm(), 1e-300),
-                               parameters.stagnation_window,
-                               parameters.stagnation_decrease,
-                               parameters.max_inner_iterations,
-                               A_inverse.iterations,
-                               interruption_check);
-        dealii::SolverCG<Vector> cg(control);
-        try
-          {
-            cg.solve(S, x.block(1), schur_rhs, preconditioner);
-            report.converged = true;
-          }
-        catch (const dealii::SolverControl::NoConvergence &)
-          {
-            report.stop_reason     = control.reason();
-            report.iteration_limit = control.at_iteration_limit();
-          }
-        catch (const dealii::ExceptionBase &e)
-          {
-            throw_solver_failure("Uzawa's CG", e);
-          }
-        report.outer_iterations = control.last_step();
-
-        Vector f(rhs.block(0));
-        system.matrix.block(0, 1).vmult(f, x.block(1));
-        f.sadd(-1., rhs.block(0));
-        A_inverse.vmult(x.block(0), f);
-        report.inner_iterations = A_inverse.iterations;
+        cg.solve(S, x.block(1), schur_rhs, preconditioner);
+        report.converged = true;
       }
+      catch (const dealii::SolverControl::NoConvergence &)
+      {
+        report.stop_reason     = control.reason();
+        report.iteration_limit = control.at_iteration_limit();
+      }
+      catch (const dealii::ExceptionBase &e)
+      {
+        throw_solver_failure("Uzawa's CG", e);
+      }
+      report.outer_iterations = control.last_step();
+
+      Vector f(rhs.block(0));
+      system.matrix.block(0, 1).vmult(f, x.block(1));
+      f.sadd(-1., rhs.block(0));
+      A_inverse.vmult(x.block(0), f);
+      report.inner_iterations = A_inverse.iterations;
+    }
 
     // The true residual of the scaled system.
     BlockVector residual(rhs);
     system.matrix.vmult(residual, x);
     residual.sadd(-1., rhs);
-    report.relative_residual =
-      rhs_norm > 0 ? residual.l2_norm() / rhs_norm : 0.;
+    report.relative_residual = rhs_norm > 0 ? residual.l2_norm() / rhs_norm : 0.;
     if (!std::isfinite(report.relative_residual))
       report.converged = false;
     // The Krylov method tests its own estimate of the residual. At extreme
@@ -438,20 +438,20 @@ namespace strata::Stokes
     constexpr double estimate_slack = 100;
     if (report.converged && residual.l2_norm() > estimate_slack * parameters.tolerance *
                                                    std::max(rhs_norm, initial_residual))
-      {
-        report.converged   = false;
-        report.stop_reason = "its true residual is more than " +
-                             std::to_string(static_cast<int>(estimate_slack)) +
-                             " times the tolerance, although the solver's estimate met it "
-                             "(round-off: the viscosity contrast is too large for double "
-                             "precision at this tolerance)";
-      }
+    {
+      report.converged   = false;
+      report.stop_reason = "its true residual is more than " +
+                           std::to_string(static_cast<int>(estimate_slack)) +
+                           " times the tolerance, although the solver's estimate met it "
+                           "(round-off: the viscosity contrast is too large for double "
+                           "precision at this tolerance)";
+    }
 
     x.block(1) *= s;
     dofs.constraints().distribute(x);
     if (null_space)
       null_space->normalise(x.block(1));
-    solution = x;
+    solution             = x;
     report.solve_seconds = timer.wall_time();
     (void)comm;
     return report;

@@ -1,8 +1,7 @@
-#include <strata/stokes/stokes_system.h>
-
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
+#include <strata/stokes/stokes_system.h>
 
 namespace strata::Stokes
 {
@@ -19,13 +18,15 @@ namespace strata::Stokes
         coupling[c][d] = dealii::DoFTools::always;
 
     dealii::BlockDynamicSparsityPattern dsp(dofs.relevant_partitioning());
-    dealii::DoFTools::make_sparsity_pattern(
-      dofs.dof_handler(), coupling, dsp, dofs.constraints(), false);
-    dealii::SparsityTools::distribute_sparsity_pattern(
-      dsp,
-      dofs.dof_handler().locally_owned_dofs(),
-      comm,
-      dofs.locally_relevant_dofs());
+    dealii::DoFTools::make_sparsity_pattern(dofs.dof_handler(),
+                                            coupling,
+                                            dsp,
+                                            dofs.constraints(),
+                                            false);
+    dealii::SparsityTools::distribute_sparsity_pattern(dsp,
+                                                       dofs.dof_handler().locally_owned_dofs(),
+                                                       comm,
+                                                       dofs.locally_relevant_dofs());
     matrix.reinit(dofs.owned_partitioning(), dsp, comm);
     rhs.reinit(dofs.owned_partitioning(), comm);
     schur_inverse.reinit(dofs.owned_partitioning()[1]);

@@ -1,7 +1,6 @@
-#include <strata/swarm/lagrangian_points.h>
-
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
+#include <strata/swarm/lagrangian_points.h>
 
 namespace strata::Swarm
 {
@@ -15,30 +14,27 @@ namespace strata::Swarm
     std::function<unsigned int(const dealii::Point<dim> &)>  layout,
     std::vector<bool>                                        open_faces,
     PropertyLayout                                           properties,
-    typename Swarm<dim>::Initializer                         initial_history)
-    : layout(layout)
-    , initial_history(std::move(initial_history))
-    , particles(triangulation, mapping, parameters, std::move(properties))
-    , integration_points(std::make_unique<ParticlePoints<dim>>(particles,
-                                                               parameters.weights,
-                                                               n_gauss_1d,
-                                                               layout))
-    , advector(dof_handler, open_faces)
-    , population(layout, open_faces)
-  {}
+    typename ParticleSet<dim>::Initializer                   initial_history)
+      : layout(layout)
+      , initial_history(std::move(initial_history))
+      , particles(triangulation, mapping, parameters, std::move(properties))
+      , integration_points(
+          std::make_unique<ParticlePoints<dim>>(particles, parameters.weights, n_gauss_1d, layout))
+      , advector(dof_handler, open_faces)
+      , population(layout, open_faces)
+  {
+  }
 
   template <int dim>
   Census
-  LagrangianPoints<dim>::generate(const dealii::Point<dim> &lower,
-                                  const dealii::Point<dim> &upper)
+  LagrangianPoints<dim>::generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper)
   {
     particles.generate(layout, initial_history);
     integration_points->particles_changed();
     // A random layout can leave clustered cells that the weights cannot
     // integrate: the population control guarantees them from the start.
-    const auto feasible = [this](const auto &cell) {
-      return integration_points->weights_feasible(cell);
-    };
+    const auto feasible = [this](const auto &cell)
+    { return integration_points->weights_feasible(cell); };
     return population.apply(particles, feasible, lower, upper);
   }
 
@@ -56,17 +52,16 @@ namespace strata::Swarm
     integration_points->particles_changed();
     advector.advect(particles, solution, dt, lower, upper);
     if (move_mesh)
-      {
-        move_mesh();
-        integration_points->geometry_changed();
-      }
+    {
+      move_mesh();
+      integration_points->geometry_changed();
+    }
     particles.sort();
     const double advect = timer.wall_time();
     const double sort   = particles.take_sort_seconds();
     timer.restart();
-    const auto feasible = [this](const auto &cell) {
-      return integration_points->weights_feasible(cell);
-    };
+    const auto feasible = [this](const auto &cell)
+    { return integration_points->weights_feasible(cell); };
     Census census          = population.apply(particles, feasible, lower, upper);
     census.control_seconds = dealii::Utilities::MPI::max(timer.wall_time(), comm);
     census.advect_seconds  = dealii::Utilities::MPI::max(advect - sort, comm);
@@ -83,18 +78,18 @@ namespace strata::Swarm
     const double cost = 1000. * particles.parameters().particle_cost;
     unsigned int n    = 0;
     switch (status)
-      {
-        case dealii::Triangulation<dim>::CELL_PERSIST:
-        case dealii::Triangulation<dim>::CELL_REFINE:
-          n = particles.handler().n_particles_in_cell(cell);
-          break;
-        case dealii::Triangulation<dim>::CELL_COARSEN:
-          for (const auto &child : cell->child_iterators())
-            n += particles.handler().n_particles_in_cell(child);
-          break;
-        default:
-          break;
-      }
+    {
+      case dealii::Triangulation<dim>::CELL_PERSIST:
+      case dealii::Triangulation<dim>::CELL_REFINE:
+        n = particles.handler().n_particles_in_cell(cell);
+        break;
+      case dealii::Triangulation<dim>::CELL_COARSEN:
+        for (const auto &child : cell->child_iterators())
+          n += particles.handler().n_particles_in_cell(child);
+        break;
+      default:
+        break;
+    }
     return 1000 + static_cast<unsigned int>(cost * n);
   }
 
@@ -106,25 +101,26 @@ namespace strata::Swarm
   {
     const MPI_Comm comm  = particles.triangulation().get_communicator();
     const auto    &local = integration_points->fallback_cells();
-    const auto  n     = dealii::Utilities::MPI::sum(local.size(), comm);
+    const auto     n     = dealii::Utilities::MPI::sum(local.size(), comm);
     if (n == 0)
       return;
-    const auto firsts = dealii::Utilities::MPI::all_gather(
-      comm,
-      local.empty() ? std::vector<dealii::Point<dim>>() :
-                      std::vector<dealii::Point<dim>>{local.front()});
+    const auto firsts =
+      dealii::Utilities::MPI::all_gather(comm,
+                                         local.empty() ?
+                                           std::vector<dealii::Point<dim>>() :
+                                           std::vector<dealii::Point<dim>>{local.front()});
     for (const auto &f : firsts)
       if (!f.empty())
-        {
-          if (print)
-            out << "Warning: step " << step << ": " << n
-                << " cell(s) had no particles at assembly (the first centred at " << f.front()
-                << "); they were integrated with Gauss points and the initial material "
-                   "layout. Raise 'Particles/Minimum particles per cell' or lower the "
-                   "Courant number."
-                << std::endl;
-          break;
-        }
+      {
+        if (print)
+          out << "Warning: step " << step << ": " << n
+              << " cell(s) had no particles at assembly (the first centred at " << f.front()
+              << "); they were integrated with Gauss points and the initial material "
+                 "layout. Raise 'Particles/Minimum particles per cell' or lower the "
+                 "Courant number."
+              << std::endl;
+        break;
+      }
   }
 
   template class LagrangianPoints<2>;

@@ -1,8 +1,6 @@
-#include <strata/swarm/particle_points.h>
-
-#include <deal.II/base/timer.h>
-
 #include <algorithm>
+#include <deal.II/base/timer.h>
+#include <strata/swarm/particle_points.h>
 
 namespace strata::Swarm
 {
@@ -31,12 +29,12 @@ namespace strata::Swarm
     {
       unsigned int degree = 0;
       for (const auto &e : exponents)
-        {
-          unsigned int total = 0;
-          for (const unsigned int k : e)
-            total += k;
-          degree = std::max(degree, total);
-        }
+      {
+        unsigned int total = 0;
+        for (const unsigned int k : e)
+          total += k;
+        degree = std::max(degree, total);
+      }
       degree += dim - 1;
       return std::max(2u, (degree + 2) / 2); // 2n - 1 >= degree
     }
@@ -44,16 +42,16 @@ namespace strata::Swarm
 
   template <int dim>
   ParticlePoints<dim>::ParticlePoints(
-    Swarm<dim>                                               &swarm,
-    const WeightScheme                                        scheme,
-    const unsigned int                                        n_gauss_1d,
-    std::function<unsigned int(const dealii::Point<dim> &)>   layout)
-    : swarm(swarm)
-    , scheme(scheme)
-    , exponents(moment_exponents<dim>(scheme))
-    , gauss(swarm.mapping(), n_gauss_1d, std::move(layout))
-    , moment_quadrature(moment_gauss_points<dim>(exponents))
-    , geometry_fe(1)
+    ParticleSet<dim>                                       &swarm,
+    const WeightScheme                                      scheme,
+    const unsigned int                                      n_gauss_1d,
+    std::function<unsigned int(const dealii::Point<dim> &)> layout)
+      : swarm(swarm)
+      , scheme(scheme)
+      , exponents(moment_exponents<dim>(scheme))
+      , gauss(swarm.mapping(), n_gauss_1d, std::move(layout))
+      , moment_quadrature(moment_gauss_points<dim>(exponents))
+      , geometry_fe(1)
   {
     geometry_changed();
   }
@@ -66,9 +64,11 @@ namespace strata::Swarm
     fresh.clear();
     // FEValues reuses the geometry of a translated cell (cell similarity),
     // wrong once vertices moved: rebuild it.
-    geometry = std::make_unique<dealii::FEValues<dim>>(
-      swarm.mapping(), geometry_fe, moment_quadrature,
-      dealii::update_quadrature_points | dealii::update_JxW_values);
+    geometry = std::make_unique<dealii::FEValues<dim>>(swarm.mapping(),
+                                                       geometry_fe,
+                                                       moment_quadrature,
+                                                       dealii::update_quadrature_points |
+                                                         dealii::update_JxW_values);
     gauss.geometry_changed();
   }
 
@@ -104,12 +104,12 @@ namespace strata::Swarm
     m.assign(exponents.size(), 0.);
     double volume = 0;
     for (unsigned int q = 0; q < moment_quadrature.size(); ++q)
-      {
-        const dealii::Point<dim> xi((geometry->quadrature_point(q) - c) / h);
-        volume += geometry->JxW(q);
-        for (unsigned int k = 0; k < exponents.size(); ++k)
-          m[k] += monomial<dim>(xi, exponents[k]) * geometry->JxW(q);
-      }
+    {
+      const dealii::Point<dim> xi((geometry->quadrature_point(q) - c) / h);
+      volume += geometry->JxW(q);
+      for (unsigned int k = 0; k < exponents.size(); ++k)
+        m[k] += monomial<dim>(xi, exponents[k]) * geometry->JxW(q);
+    }
     for (double &v : m)
       v /= volume;
     return m;
@@ -131,31 +131,34 @@ namespace strata::Swarm
     order.clear();
     for (auto p = range.begin(); p != range.end(); ++p)
       order.push_back(p);
-    std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
-      const auto x = a->get_location(), y = b->get_location();
-      for (unsigned int d = 0; d < dim; ++d)
-        if (x[d] != y[d])
-          return x[d] < y[d];
-      return false;
-    });
+    std::sort(order.begin(),
+              order.end(),
+              [](const auto &a, const auto &b)
+              {
+                const auto x = a->get_location(), y = b->get_location();
+                for (unsigned int d = 0; d < dim; ++d)
+                  if (x[d] != y[d])
+                    return x[d] < y[d];
+                return false;
+              });
 
     local.clear();
     w0.clear();
     double sum0 = 0;
     for (unsigned int i = 0; i < order.size(); ++i)
+    {
+      const auto props = order[i]->get_properties();
+      w0.push_back(props[layout.reference_weight.first]);
+      local.emplace_back((order[i]->get_location() - c) / h);
+      sum0 += w0.back();
+      if (points)
       {
-        const auto props = order[i]->get_properties();
-        w0.push_back(props[layout.reference_weight.first]);
-        local.emplace_back((order[i]->get_location() - c) / h);
-        sum0 += w0.back();
-        if (points)
-          {
-            points->reference[i]  = order[i]->get_reference_location();
-            points->position[i]   = order[i]->get_location();
-            points->material[i]   = static_cast<unsigned int>(props[layout.material.first]);
-            points->properties[i] = props.data();
-          }
+        points->reference[i]  = order[i]->get_reference_location();
+        points->position[i]   = order[i]->get_location();
+        points->material[i]   = static_cast<unsigned int>(props[layout.material.first]);
+        points->properties[i] = props.data();
       }
+    }
     return sum0;
   }
 
@@ -174,60 +177,59 @@ namespace strata::Swarm
       v /= sum0;
     const bool feasible = fit_weights<dim>(local, w0, exponents, cell_moments(cell), w, false);
     if (feasible)
-      {
-        // Keep the weights for the assembly that follows.
-        const auto   &layout = swarm.layout();
-        const double  volume = cell->measure();
-        for (unsigned int i = 0; i < order.size(); ++i)
-          order[i]->get_properties()[layout.weight.first] = w[i] * volume;
-        const unsigned int n_cells = cell->get_triangulation().n_active_cells();
-        if (fresh.size() != n_cells)
-          fresh.assign(n_cells, 0);
-        fresh[cell->active_cell_index()] = 1;
-      }
+    {
+      // Keep the weights for the assembly that follows.
+      const auto  &layout = swarm.layout();
+      const double volume = cell->measure();
+      for (unsigned int i = 0; i < order.size(); ++i)
+        order[i]->get_properties()[layout.weight.first] = w[i] * volume;
+      const unsigned int n_cells = cell->get_triangulation().n_active_cells();
+      if (fresh.size() != n_cells)
+        fresh.assign(n_cells, 0);
+      fresh[cell->active_cell_index()] = 1;
+    }
     return feasible;
   }
 
   template <int dim>
   void
-  ParticlePoints<dim>::fill(
-    const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-    FE::CellIntegrationPoints<dim>                                  &points) const
+  ParticlePoints<dim>::fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+                            FE::CellIntegrationPoints<dim> &points) const
   {
-    auto        &handler = swarm.handler();
-    const auto  &layout  = swarm.layout();
-    const auto   range   = handler.particles_in_cell(cell);
-    const auto   n       = static_cast<unsigned int>(std::distance(range.begin(), range.end()));
+    auto       &handler = swarm.handler();
+    const auto &layout  = swarm.layout();
+    const auto  range   = handler.particles_in_cell(cell);
+    const auto  n       = static_cast<unsigned int>(std::distance(range.begin(), range.end()));
 
     if (n == 0)
-      {
-        gauss.fill(cell, points);
-        fallback_centres.push_back(cell->center());
-        return;
-      }
+    {
+      gauss.fill(cell, points);
+      fallback_centres.push_back(cell->center());
+      return;
+    }
 
     if (scheme == WeightScheme::gauss)
+    {
+      // Gauss points, each with the material and history of the nearest
+      // particle of the cell.
+      gauss.fill(cell, points);
+      for (unsigned int q = 0; q < points.size(); ++q)
       {
-        // Gauss points, each with the material and history of the nearest
-        // particle of the cell.
-        gauss.fill(cell, points);
-        for (unsigned int q = 0; q < points.size(); ++q)
+        double best = std::numeric_limits<double>::max();
+        for (const auto &particle : range)
+        {
+          const double d = particle.get_location().distance_square(points.position[q]);
+          if (d < best)
           {
-            double best = std::numeric_limits<double>::max();
-            for (const auto &particle : range)
-              {
-                const double d = particle.get_location().distance_square(points.position[q]);
-                if (d < best)
-                  {
-                    best                 = d;
-                    const auto props     = particle.get_properties();
-                    points.material[q]   = static_cast<unsigned int>(props[layout.material.first]);
-                    points.properties[q] = props.data();
-                  }
-              }
+            best                 = d;
+            const auto props     = particle.get_properties();
+            points.material[q]   = static_cast<unsigned int>(props[layout.material.first]);
+            points.properties[q] = props.data();
           }
-        return;
+        }
       }
+      return;
+    }
 
     dealii::Timer timer;
     points.resize(n);
@@ -235,32 +237,32 @@ namespace strata::Swarm
 
     const double volume = cell->measure();
     switch (scheme)
+    {
+      case WeightScheme::fixed:
+        points.JxW = w0;
+        break;
+      case WeightScheme::constant:
+        for (unsigned int p = 0; p < n; ++p)
+          points.JxW[p] = w0[p] * volume / sum0;
+        break;
+      default:
       {
-        case WeightScheme::fixed:
-          points.JxW = w0;
-          break;
-        case WeightScheme::constant:
+        const unsigned int c = cell->active_cell_index();
+        if (c < fresh.size() && fresh[c])
+        {
+          // Fitted by weights_feasible() since the particles last moved.
           for (unsigned int p = 0; p < n; ++p)
-            points.JxW[p] = w0[p] * volume / sum0;
+            points.JxW[p] = order[p]->get_properties()[layout.weight.first];
           break;
-        default:
-          {
-            const unsigned int c = cell->active_cell_index();
-            if (c < fresh.size() && fresh[c])
-              {
-                // Fitted by weights_feasible() since the particles last moved.
-                for (unsigned int p = 0; p < n; ++p)
-                  points.JxW[p] = order[p]->get_properties()[layout.weight.first];
-                break;
-              }
-            for (double &v : w0)
-              v /= sum0;
-            if (!fit_weights<dim>(local, w0, exponents, cell_moments(cell), w))
-              ++inexact;
-            for (unsigned int p = 0; p < n; ++p)
-              points.JxW[p] = w[p] * volume;
-          }
+        }
+        for (double &v : w0)
+          v /= sum0;
+        if (!fit_weights<dim>(local, w0, exponents, cell_moments(cell), w))
+          ++inexact;
+        for (unsigned int p = 0; p < n; ++p)
+          points.JxW[p] = w[p] * volume;
       }
+    }
 
     // Record the weight on the particle, for output.
     for (unsigned int i = 0; i < n; ++i)

@@ -1,94 +1,88 @@
-#include <strata/swarm/swarm.h>
-
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
-
-#include <cmath>
 #include <functional>
 #include <random>
+#include <strata/swarm/particle_set.h>
 
 namespace strata::Swarm
 {
   template <int dim>
-  Swarm<dim>::Swarm(
+  ParticleSet<dim>::ParticleSet(
     const dealii::parallel::distributed::Triangulation<dim> &triangulation,
     const dealii::Mapping<dim>                              &mapping,
     const SwarmParameters                                   &parameters,
     PropertyLayout                                           layout)
-    : prm(parameters)
-    , tria(triangulation)
-    , geometry(mapping)
-    , property_layout(std::move(layout))
-    , particles(triangulation, mapping, property_layout.n_properties())
+      : prm(parameters)
+      , tria(triangulation)
+      , geometry(mapping)
+      , property_layout(std::move(layout))
+      , particles(triangulation, mapping, property_layout.n_properties())
   {
     rank    = dealii::Utilities::MPI::this_mpi_process(triangulation.get_communicator());
     n_ranks = dealii::Utilities::MPI::n_mpi_processes(triangulation.get_communicator());
-    particles.signals.particle_lost.connect(
-      [this](const auto &, const auto &) { ++lost; });
+    particles.signals.particle_lost.connect([this](const auto &, const auto &) { ++lost; });
   }
 
   template <int dim>
   dealii::types::particle_index
-  Swarm<dim>::new_particle_id()
+  ParticleSet<dim>::new_particle_id()
   {
     return (next_id++) * n_ranks + rank;
   }
 
   template <int dim>
   void
-  Swarm<dim>::generate(
+  ParticleSet<dim>::generate(
     const std::function<unsigned int(const dealii::Point<dim> &)> &material_at,
     const Initializer                                             &initial_history)
   {
-    const unsigned int n = prm.particles_per_cell;
-    const auto         n1 =
-      static_cast<unsigned int>(std::round(std::pow(n, 1. / dim)));
+    const unsigned int  n  = prm.particles_per_cell;
+    const auto          n1 = static_cast<unsigned int>(std::round(std::pow(n, 1. / dim)));
     std::vector<double> properties(property_layout.n_properties(), 0.);
 
     for (const auto &cell : tria.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
-        // A generator per cell, seeded by the cell's rank-independent id.
-        std::mt19937_64 random(
-          std::hash<std::string>()(cell->id().to_string()) ^
-          (0x9e3779b97f4a7c15ull * (prm.seed + 1)));
-        std::uniform_real_distribution<double> uniform(0., 1.);
-        const double                           volume = cell->measure();
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      // A generator per cell, seeded by the cell's rank-independent id.
+      std::mt19937_64 random(std::hash<std::string>()(cell->id().to_string()) ^
+                             (0x9e3779b97f4a7c15ull * (prm.seed + 1)));
+      std::uniform_real_distribution<double> uniform(0., 1.);
+      const double                           volume = cell->measure();
 
-        for (unsigned int k = 0; k < n; ++k)
+      for (unsigned int k = 0; k < n; ++k)
+      {
+        dealii::Point<dim> reference;
+        if (prm.layout == InitialLayout::regular)
+        {
+          unsigned int index = k;
+          for (unsigned int d = 0; d < dim; ++d)
           {
-            dealii::Point<dim> reference;
-            if (prm.layout == InitialLayout::regular)
-              {
-                unsigned int index = k;
-                for (unsigned int d = 0; d < dim; ++d)
-                  {
-                    reference[d] = (index % n1 + 0.5) / n1;
-                    index /= n1;
-                  }
-              }
-            else
-              for (unsigned int d = 0; d < dim; ++d)
-                reference[d] = uniform(random);
-            const dealii::Point<dim> x =
-              geometry.transform_unit_to_real_cell(cell, reference);
-            properties[property_layout.material.first] = material_at(x);
-            properties[property_layout.reference_weight.first] = volume / n;
-            if (property_layout.deformation.present())
-              for (unsigned int d = 0; d < dim; ++d)
-                properties[property_layout.deformation.first + d * dim + d] = 1.;
-            if (initial_history)
-              initial_history(x, dealii::ArrayView<double>(properties));
-            particles.insert_particle(x, reference, new_particle_id(), cell, properties);
+            reference[d] = (index % n1 + 0.5) / n1;
+            index /= n1;
           }
+        }
+        else
+          for (unsigned int d = 0; d < dim; ++d)
+            reference[d] = uniform(random);
+        const dealii::Point<dim> x = geometry.transform_unit_to_real_cell(cell, reference);
+        properties[property_layout.material.first]         = material_at(x);
+        properties[property_layout.reference_weight.first] = volume / n;
+        if (property_layout.deformation.present())
+          for (unsigned int d = 0; d < dim; ++d)
+            properties[property_layout.deformation.first + d * dim + d] = 1.;
+        if (initial_history)
+          initial_history(x, dealii::ArrayView<double>(properties));
+        particles.insert_particle(x, reference, new_particle_id(), cell, properties);
       }
+    }
     particles.update_cached_numbers();
   }
 
   template <int dim>
   void
-  Swarm<dim>::sort()
+  ParticleSet<dim>::sort()
   {
     dealii::Timer timer;
     particles.sort_particles_into_subdomains_and_cells();
@@ -97,7 +91,7 @@ namespace strata::Swarm
 
   template <int dim>
   double
-  Swarm<dim>::take_sort_seconds()
+  ParticleSet<dim>::take_sort_seconds()
   {
     const double s = sort_seconds;
     sort_seconds   = 0;
@@ -106,13 +100,13 @@ namespace strata::Swarm
 
   template <int dim>
   unsigned long
-  Swarm<dim>::take_lost()
+  ParticleSet<dim>::take_lost()
   {
     const unsigned long n = lost;
     lost                  = 0;
     return n;
   }
 
-  template class Swarm<2>;
-  template class Swarm<3>;
+  template class ParticleSet<2>;
+  template class ParticleSet<3>;
 } // namespace strata::Swarm

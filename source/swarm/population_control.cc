@@ -1,13 +1,11 @@
-#include <strata/swarm/population_control.h>
-#include <strata/swarm/weight_fitting.h>
-
+#include <algorithm>
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/grid/grid_tools.h>
-
-#include <algorithm>
-#include <cmath>
 #include <limits>
+#include <strata/swarm/population_control.h>
+#include <strata/swarm/weight_fitting.h>
 
 namespace strata::Swarm
 {
@@ -29,85 +27,87 @@ namespace strata::Swarm
   PopulationControl<dim>::PopulationControl(
     std::function<unsigned int(const dealii::Point<dim> &)> layout,
     std::vector<bool>                                       open_faces)
-    : material_layout(std::move(layout))
-    , open(std::move(open_faces))
-  {}
+      : material_layout(std::move(layout))
+      , open(std::move(open_faces))
+  {
+  }
 
   template <int dim>
   unsigned long
-  PopulationControl<dim>::split(Swarm<dim>               &swarm,
+  PopulationControl<dim>::split(ParticleSet<dim>         &swarm,
                                 const dealii::Point<dim> &lower,
                                 const dealii::Point<dim> &upper)
   {
-    const auto &layout    = swarm.layout();
+    const auto  &layout    = swarm.layout();
     const double threshold = swarm.parameters().split_stretch;
     if (!layout.deformation.present() || threshold <= 0)
       return 0;
 
     struct Child
     {
-      dealii::Point<dim> x;
-      std::vector<double> properties;
+      dealii::Point<dim>                                        x;
+      std::vector<double>                                       properties;
       typename dealii::Triangulation<dim>::active_cell_iterator cell;
     };
     std::vector<Child> children;
-    const auto         inside = [&](dealii::Point<dim> x) {
+    const auto         inside = [&](dealii::Point<dim> x)
+    {
       for (unsigned int d = 0; d < dim; ++d)
-        {
-          const double margin = 1e-10 * (upper[d] - lower[d]);
-          if (!open[2 * d])
-            x[d] = std::max(x[d], lower[d] + margin);
-          if (!open[2 * d + 1])
-            x[d] = std::min(x[d], upper[d] - margin);
-        }
+      {
+        const double margin = 1e-10 * (upper[d] - lower[d]);
+        if (!open[2 * d])
+          x[d] = std::max(x[d], lower[d] + margin);
+        if (!open[2 * d + 1])
+          x[d] = std::min(x[d], upper[d] - margin);
+      }
       return x;
     };
 
     auto &handler = swarm.handler();
     for (auto p = handler.begin(); p != handler.end(); ++p)
-      {
-        auto                   props = p->get_properties();
-        dealii::Tensor<2, dim> F;
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = 0; j < dim; ++j)
-            F[i][j] = props[layout.deformation.first + i * dim + j];
-        const auto eigen   = dealii::eigenvectors(dealii::symmetrize(F * dealii::transpose(F)));
-        const double stretch = std::sqrt(eigen[0].first);
-        if (!(stretch > threshold))
-          continue;
-        const dealii::Tensor<1, dim> e = eigen[0].second;
-        const double w0 = props[layout.reference_weight.first];
-        const double offset = 0.25 * stretch * std::pow(w0, 1. / dim);
+    {
+      auto                   props = p->get_properties();
+      dealii::Tensor<2, dim> F;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          F[i][j] = props[layout.deformation.first + i * dim + j];
+      const auto   eigen   = dealii::eigenvectors(dealii::symmetrize(F * dealii::transpose(F)));
+      const double stretch = std::sqrt(eigen[0].first);
+      if (!(stretch > threshold))
+        continue;
+      const dealii::Tensor<1, dim> e      = eigen[0].second;
+      const double                 w0     = props[layout.reference_weight.first];
+      const double                 offset = 0.25 * stretch * std::pow(w0, 1. / dim);
 
-        // F' = (I - e e^T / 2) F halves the stretch along e.
-        const dealii::Tensor<2, dim> G = F - 0.5 * dealii::outer_product(e, e) * F;
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = 0; j < dim; ++j)
-            props[layout.deformation.first + i * dim + j] = G[i][j];
-        props[layout.reference_weight.first] = 0.5 * w0;
+      // F' = (I - e e^T / 2) F halves the stretch along e.
+      const dealii::Tensor<2, dim> G = F - 0.5 * dealii::outer_product(e, e) * F;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          props[layout.deformation.first + i * dim + j] = G[i][j];
+      props[layout.reference_weight.first] = 0.5 * w0;
 
-        const dealii::Point<dim> x = p->get_location();
-        Child child{inside(x - offset * e),
-                    std::vector<double>(props.begin(), props.end()),
-                    p->get_surrounding_cell()};
-        children.push_back(child);
-        p->set_location(inside(x + offset * e));
-      }
+      const dealii::Point<dim> x = p->get_location();
+      Child                    child{inside(x - offset * e),
+                  std::vector<double>(props.begin(), props.end()),
+                  p->get_surrounding_cell()};
+      children.push_back(child);
+      p->set_location(inside(x + offset * e));
+    }
     for (const auto &c : children)
-      {
-        // The reference location is refreshed by the sort that follows.
-        handler.insert_particle(c.x,
-                                dealii::Point<dim>(),
-                                swarm.new_particle_id(),
-                                c.cell,
-                                dealii::ArrayView<const double>(c.properties));
-      }
+    {
+      // The reference location is refreshed by the sort that follows.
+      handler.insert_particle(c.x,
+                              dealii::Point<dim>(),
+                              swarm.new_particle_id(),
+                              c.cell,
+                              dealii::ArrayView<const double>(c.properties));
+    }
     return children.size();
   }
 
   template <int dim>
   unsigned long
-  PopulationControl<dim>::thin_out(Swarm<dim> &swarm)
+  PopulationControl<dim>::thin_out(ParticleSet<dim> &swarm)
   {
     const auto        &layout  = swarm.layout();
     const unsigned int maximum = swarm.parameters().max_per_cell;
@@ -115,51 +115,52 @@ namespace strata::Swarm
     std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> doomed;
 
     for (const auto &cell : swarm.triangulation().active_cell_iterators())
+    {
+      if (!cell->is_locally_owned() || handler.n_particles_in_cell(cell) <= maximum)
+        continue;
+      std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> p;
+      const auto range = handler.particles_in_cell(cell);
+      for (auto it = range.begin(); it != range.end(); ++it)
+        p.push_back(it);
+      std::sort(p.begin(),
+                p.end(),
+                [](const auto &a, const auto &b)
+                { return before(a->get_location(), b->get_location()); });
+      std::vector<bool> alive(p.size(), true);
+      for (unsigned int n = p.size(); n > maximum; --n)
       {
-        if (!cell->is_locally_owned() || handler.n_particles_in_cell(cell) <= maximum)
-          continue;
-        std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> p;
-        const auto range = handler.particles_in_cell(cell);
-        for (auto it = range.begin(); it != range.end(); ++it)
-          p.push_back(it);
-        std::sort(p.begin(), p.end(), [](const auto &a, const auto &b) {
-          return before(a->get_location(), b->get_location());
-        });
-        std::vector<bool> alive(p.size(), true);
-        for (unsigned int n = p.size(); n > maximum; --n)
-          {
-            double       best = std::numeric_limits<double>::max();
-            unsigned int bi = 0, bj = 0;
-            for (unsigned int i = 0; i < p.size(); ++i)
-              for (unsigned int j = i + 1; alive[i] && j < p.size(); ++j)
-                if (alive[j])
-                  {
-                    const double d = p[i]->get_location().distance_square(p[j]->get_location());
-                    if (d < best)
-                      {
-                        best = d;
-                        bi   = i;
-                        bj   = j;
-                      }
-                  }
-            const auto slot = layout.reference_weight.first;
-            // Remove the lighter one; its weight goes to the survivor.
-            if (p[bj]->get_properties()[slot] < p[bi]->get_properties()[slot])
-              std::swap(bi, bj);
-            p[bj]->get_properties()[slot] += p[bi]->get_properties()[slot];
-            alive[bi] = false;
-            doomed.push_back(p[bi]);
-          }
+        double       best = std::numeric_limits<double>::max();
+        unsigned int bi = 0, bj = 0;
+        for (unsigned int i = 0; i < p.size(); ++i)
+          for (unsigned int j = i + 1; alive[i] && j < p.size(); ++j)
+            if (alive[j])
+            {
+              const double d = p[i]->get_location().distance_square(p[j]->get_location());
+              if (d < best)
+              {
+                best = d;
+                bi   = i;
+                bj   = j;
+              }
+            }
+        const auto slot = layout.reference_weight.first;
+        // Remove the lighter one; its weight goes to the survivor.
+        if (p[bj]->get_properties()[slot] < p[bi]->get_properties()[slot])
+          std::swap(bi, bj);
+        p[bj]->get_properties()[slot] += p[bi]->get_properties()[slot];
+        alive[bi] = false;
+        doomed.push_back(p[bi]);
       }
+    }
     handler.remove_particles(doomed);
     return doomed.size();
   }
 
   template <int dim>
   unsigned long
-  PopulationControl<dim>::fill(Swarm<dim>          &swarm,
-                               const Feasibility   &feasible,
-                               unsigned long       &from_layout)
+  PopulationControl<dim>::fill(ParticleSet<dim>  &swarm,
+                               const Feasibility &feasible,
+                               unsigned long     &from_layout)
   {
     const unsigned int minimum = swarm.parameters().min_per_cell;
     auto              &handler = swarm.handler();
@@ -172,46 +173,45 @@ namespace strata::Swarm
       if (cell->is_locally_owned() && handler.n_particles_in_cell(cell) == 0)
         any_empty = true;
     any_empty = dealii::Utilities::MPI::logical_or(any_empty, comm);
-    std::vector<std::set<typename dealii::Triangulation<dim>::active_cell_iterator>>
-      vertex_cells;
+    std::vector<std::set<typename dealii::Triangulation<dim>::active_cell_iterator>> vertex_cells;
     if (any_empty)
-      {
-        handler.exchange_ghost_particles();
-        vertex_cells = dealii::GridTools::vertex_to_cell_map(tria);
-      }
+    {
+      handler.exchange_ghost_particles();
+      vertex_cells = dealii::GridTools::vertex_to_cell_map(tria);
+    }
 
-    const unsigned int n_candidates_1d = std::max(
-      4u, static_cast<unsigned int>(std::ceil(std::pow(4. * minimum, 1. / dim))));
-    const unsigned int extra = required_particles(swarm.parameters().weights, dim);
+    const unsigned int n_candidates_1d =
+      std::max(4u, static_cast<unsigned int>(std::ceil(std::pow(4. * minimum, 1. / dim))));
+    const unsigned int extra   = required_particles(swarm.parameters().weights, dim);
     unsigned long      n_added = 0;
 
     for (const auto &cell : tria.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      // Up to the minimum, then one at a time while the moments cannot be
+      // met with w >= 0.
+      for (unsigned int round = 0; round < 2 * extra + 1; ++round)
       {
-        if (!cell->is_locally_owned())
-          continue;
-        // Up to the minimum, then one at a time while the moments cannot be
-        // met with w >= 0.
-        for (unsigned int round = 0; round < 2 * extra + 1; ++round)
-          {
-            const unsigned int n = handler.n_particles_in_cell(cell);
-            unsigned int       n_new = 0;
-            if (n < minimum)
-              n_new = minimum - n;
-            else if (!feasible(cell))
-              n_new = 1;
-            if (n_new == 0)
-              break;
-            n_added += n_new;
-            add_particles(swarm, cell, n_new, n_candidates_1d, vertex_cells, from_layout);
-          }
+        const unsigned int n     = handler.n_particles_in_cell(cell);
+        unsigned int       n_new = 0;
+        if (n < minimum)
+          n_new = minimum - n;
+        else if (!feasible(cell))
+          n_new = 1;
+        if (n_new == 0)
+          break;
+        n_added += n_new;
+        add_particles(swarm, cell, n_new, n_candidates_1d, vertex_cells, from_layout);
       }
+    }
     return n_added;
   }
 
   template <int dim>
   void
   PopulationControl<dim>::add_particles(
-    Swarm<dim>                                                      &swarm,
+    ParticleSet<dim>                                                &swarm,
     const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
     const unsigned int                                               n_new,
     const unsigned int                                               n_candidates_1d,
@@ -225,15 +225,14 @@ namespace strata::Swarm
     std::vector<dealii::Point<dim>> reference;
     double                          w0_sum = 0;
     for (const auto &p : handler.particles_in_cell(cell))
-      {
-        reference.push_back(p.get_reference_location());
-        w0_sum += p.get_properties()[layout.reference_weight.first];
-      }
+    {
+      reference.push_back(p.get_reference_location());
+      w0_sum += p.get_properties()[layout.reference_weight.first];
+    }
     const unsigned int n      = reference.size();
     const double       volume = cell->measure();
     // New particles share the volume the cell's particles do not cover.
-    const double new_w0 =
-      w0_sum < volume ? (volume - w0_sum) / n_new : volume / (n + n_new);
+    const double new_w0 = w0_sum < volume ? (volume - w0_sum) / n_new : volume / (n + n_new);
 
     struct NewParticle
     {
@@ -242,67 +241,67 @@ namespace strata::Swarm
     };
     std::vector<NewParticle> added;
     for (unsigned int k = 0; k < n_new; ++k)
+    {
+      // The candidate point farthest from the particles already there.
+      dealii::Point<dim> best_point;
+      double             best         = -1;
+      const auto         n_candidates = static_cast<unsigned int>(std::pow(n_candidates_1d, dim));
+      for (unsigned int c = 0; c < n_candidates; ++c)
       {
-        // The candidate point farthest from the particles already there.
-        dealii::Point<dim> best_point;
-        double             best = -1;
-        const auto n_candidates = static_cast<unsigned int>(std::pow(n_candidates_1d, dim));
-        for (unsigned int c = 0; c < n_candidates; ++c)
-          {
-            dealii::Point<dim> xi;
-            unsigned int       index = c;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                xi[d] = (index % n_candidates_1d + 0.5) / n_candidates_1d;
-                index /= n_candidates_1d;
-              }
-            double nearest = std::numeric_limits<double>::max();
-            for (const auto &r : reference)
-              nearest = std::min(nearest, xi.distance_square(r));
-            if (nearest > best)
-              {
-                best       = nearest;
-                best_point = xi;
-              }
-          }
-        reference.push_back(best_point);
-        const dealii::Point<dim> x =
-          swarm.mapping().transform_unit_to_real_cell(cell, best_point);
-
-        // Properties of the nearest particle of this cell or, if it is
-        // empty, of the cells around it.
-        std::vector<double> properties;
-        double              nearest = std::numeric_limits<double>::max();
-        const auto          search  = [&](const auto &c) {
-          for (const auto &p : handler.particles_in_cell(c))
-            {
-              const double d = p.get_location().distance_square(x);
-              if (d < nearest)
-                {
-                  nearest = d;
-                  properties.assign(p.get_properties().begin(), p.get_properties().end());
-                }
-            }
-        };
-        search(cell);
-        if (properties.empty() && !vertex_cells.empty())
-          for (unsigned int v = 0; v < cell->n_vertices(); ++v)
-            for (const auto &neighbour : vertex_cells[cell->vertex_index(v)])
-              if (!neighbour->is_artificial())
-                search(neighbour);
-        if (properties.empty())
-          {
-            properties.assign(layout.n_properties(), 0.);
-            properties[layout.material.first] = material_layout(x);
-            ++from_layout;
-          }
-        properties[layout.reference_weight.first] = new_w0;
-        if (layout.deformation.present())
-          for (unsigned int i = 0; i < dim; ++i)
-            for (unsigned int j = 0; j < dim; ++j)
-              properties[layout.deformation.first + i * dim + j] = (i == j);
-        added.push_back({x, best_point, properties});
+        dealii::Point<dim> xi;
+        unsigned int       index = c;
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          xi[d] = (index % n_candidates_1d + 0.5) / n_candidates_1d;
+          index /= n_candidates_1d;
+        }
+        double nearest = std::numeric_limits<double>::max();
+        for (const auto &r : reference)
+          nearest = std::min(nearest, xi.distance_square(r));
+        if (nearest > best)
+        {
+          best       = nearest;
+          best_point = xi;
+        }
       }
+      reference.push_back(best_point);
+      const dealii::Point<dim> x = swarm.mapping().transform_unit_to_real_cell(cell, best_point);
+
+      // Properties of the nearest particle of this cell or, if it is
+      // empty, of the cells around it.
+      std::vector<double> properties;
+      double              nearest = std::numeric_limits<double>::max();
+      const auto          search  = [&](const auto &c)
+      {
+        for (const auto &p : handler.particles_in_cell(c))
+        {
+          const double d = p.get_location().distance_square(x);
+          if (d < nearest)
+          {
+            nearest = d;
+            properties.assign(p.get_properties().begin(), p.get_properties().end());
+          }
+        }
+      };
+      search(cell);
+      if (properties.empty() && !vertex_cells.empty())
+        for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+          for (const auto &neighbour : vertex_cells[cell->vertex_index(v)])
+            if (!neighbour->is_artificial())
+              search(neighbour);
+      if (properties.empty())
+      {
+        properties.assign(layout.n_properties(), 0.);
+        properties[layout.material.first] = material_layout(x);
+        ++from_layout;
+      }
+      properties[layout.reference_weight.first] = new_w0;
+      if (layout.deformation.present())
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            properties[layout.deformation.first + i * dim + j] = (i == j);
+      added.push_back({x, best_point, properties});
+    }
     for (const auto &a : added)
       handler.insert_particle(a.x,
                               a.reference,
@@ -313,32 +312,32 @@ namespace strata::Swarm
 
   template <int dim>
   Census
-  PopulationControl<dim>::apply(Swarm<dim>               &swarm,
+  PopulationControl<dim>::apply(ParticleSet<dim>         &swarm,
                                 const Feasibility        &feasible,
                                 const dealii::Point<dim> &lower,
                                 const dealii::Point<dim> &upper)
   {
-    const MPI_Comm comm = swarm.triangulation().get_communicator();
-    unsigned long  from_layout = 0;
-    const unsigned long n_split = split(swarm, lower, upper);
+    const MPI_Comm      comm        = swarm.triangulation().get_communicator();
+    unsigned long       from_layout = 0;
+    const unsigned long n_split     = split(swarm, lower, upper);
     if (dealii::Utilities::MPI::sum(n_split, comm) > 0)
       swarm.sort();
     const unsigned long n_removed = thin_out(swarm);
     const unsigned long n_added   = fill(swarm, feasible, from_layout);
     swarm.handler().update_cached_numbers();
 
-    Census c     = count(swarm);
-    c.split      = dealii::Utilities::MPI::sum(n_split, comm);
-    c.removed    = dealii::Utilities::MPI::sum(n_removed, comm);
-    c.added      = dealii::Utilities::MPI::sum(n_added, comm);
+    Census c      = count(swarm);
+    c.split       = dealii::Utilities::MPI::sum(n_split, comm);
+    c.removed     = dealii::Utilities::MPI::sum(n_removed, comm);
+    c.added       = dealii::Utilities::MPI::sum(n_added, comm);
     c.from_layout = dealii::Utilities::MPI::sum(from_layout, comm);
-    c.lost       = dealii::Utilities::MPI::sum(swarm.take_lost(), comm);
+    c.lost        = dealii::Utilities::MPI::sum(swarm.take_lost(), comm);
     return c;
   }
 
   template <int dim>
   Census
-  PopulationControl<dim>::count(const Swarm<dim> &swarm)
+  PopulationControl<dim>::count(const ParticleSet<dim> &swarm)
   {
     const auto    &handler = swarm.handler();
     const auto    &tria    = swarm.triangulation();
@@ -346,11 +345,11 @@ namespace strata::Swarm
     unsigned int   lo = std::numeric_limits<unsigned int>::max(), hi = 0;
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned())
-        {
-          const unsigned int n = handler.n_particles_in_cell(cell);
-          lo                   = std::min(lo, n);
-          hi                   = std::max(hi, n);
-        }
+      {
+        const unsigned int n = handler.n_particles_in_cell(cell);
+        lo                   = std::min(lo, n);
+        hi                   = std::max(hi, n);
+      }
     Census c;
     c.n_particles   = handler.n_global_particles();
     c.min_per_cell  = dealii::Utilities::MPI::min(lo, comm);

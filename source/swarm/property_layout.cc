@@ -1,7 +1,6 @@
+#include <deal.II/base/exceptions.h>
 #include <strata/core/component_names.h>
 #include <strata/swarm/property_layout.h>
-
-#include <deal.II/base/exceptions.h>
 
 namespace strata::Swarm
 {
@@ -15,7 +14,7 @@ namespace strata::Swarm
     Slot slot{n, size};
     slots.emplace_back(name, slot);
     for (unsigned int i = 0; i < size; ++i)
-      property_names.push_back(size == 1         ? name :
+      property_names.push_back(size == 1          ? name :
                                components.empty() ? name + "_" + std::to_string(i) :
                                                     name + "_" + components[i]);
     n += size;

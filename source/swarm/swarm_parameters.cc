@@ -1,7 +1,6 @@
+#include <cmath>
 #include <strata/core/input_error.h>
 #include <strata/swarm/swarm_parameters.h>
-
-#include <cmath>
 
 namespace strata::Swarm
 {
@@ -10,15 +9,14 @@ namespace strata::Swarm
   {
     using namespace dealii::Patterns;
     prm.enter_subsection("Particles");
-    prm.declare_entry(
-      "Particles per cell",
-      "0",
-      Integer(0, 10000),
-      "Particles generated in each cell at the start. They carry the "
-      "material and its history and are the integration points of the "
-      "viscous block and the body force. 0: no particles; the material is "
-      "evaluated at Gauss points from the layout and does not move. A "
-      "regular layout needs n^dim (4, 9, 16, 25, ... in 2D; 8, 27, 64 in 3D).");
+    prm.declare_entry("Particles per cell",
+                      "0",
+                      Integer(0, 10000),
+                      "Particles generated in each cell at the start. They carry the "
+                      "material and its history and are the integration points of the "
+                      "viscous block and the body force. 0: no particles; the material is "
+                      "evaluated at Gauss points from the layout and does not move. A "
+                      "regular layout needs n^dim (4, 9, 16, 25, ... in 2D; 8, 27, 64 in 3D).");
     prm.declare_entry("Initial layout",
                       "regular",
                       Selection("regular|random"),
@@ -26,20 +24,19 @@ namespace strata::Swarm
                       "in each cell, reproducible from 'Random seed' and "
                       "independent of the number of MPI ranks.");
     prm.declare_entry("Random seed", "1", Integer(0), "Seed of the random layout.");
-    prm.declare_entry(
-      "Weights",
-      "automatic",
-      Selection("automatic|fixed|constant|linear|quadratic|bilinear|bicubic|gauss"),
-      "Integration weights of the particles of a cell, all w >= 0. fixed: "
-      "the initial local volume, kept (mass conserving); constant: rescaled "
-      "to sum to the cell volume; linear: volume and first moments exact "
-      "(the paper's scheme); quadratic: also the second moments; bilinear: "
-      "every monomial of Q1 exact (1, x, y, xy; 8 in 3D); bicubic: every "
-      "monomial of Q3 exact (16 in 2D, 64 in 3D); gauss: Gauss points with "
-      "the material of the nearest particle. automatic: bilinear for Q1-P0 "
-      "and bicubic for Q2-P1disc, the exactness of a k-point Gauss rule per "
-      "direction that Q_k elements need for their optimal rates and for an "
-      "exact hydrostatic balance (doc/particles.md).");
+    prm.declare_entry("Weights",
+                      "automatic",
+                      Selection("automatic|fixed|constant|linear|quadratic|bilinear|bicubic|gauss"),
+                      "Integration weights of the particles of a cell, all w >= 0. fixed: "
+                      "the initial local volume, kept (mass conserving); constant: rescaled "
+                      "to sum to the cell volume; linear: volume and first moments exact "
+                      "(the paper's scheme); quadratic: also the second moments; bilinear: "
+                      "every monomial of Q1 exact (1, x, y, xy; 8 in 3D); bicubic: every "
+                      "monomial of Q3 exact (16 in 2D, 64 in 3D); gauss: Gauss points with "
+                      "the material of the nearest particle. automatic: bilinear for Q1-P0 "
+                      "and bicubic for Q2-P1disc, the exactness of a k-point Gauss rule per "
+                      "direction that Q_k elements need for their optimal rates and for an "
+                      "exact hydrostatic balance (doc/particles.md).");
     prm.declare_entry("Minimum particles per cell",
                       "0",
                       Integer(0),
@@ -55,14 +52,13 @@ namespace strata::Swarm
                       "Cells with more particles lose the most crowded ones "
                       "(their weight goes to the nearest neighbour). 0: "
                       "automatic, four times 'Particles per cell'.");
-    prm.declare_entry(
-      "Split stretch",
-      "0",
-      Double(0),
-      "Split a particle in two along its direction of largest stretch when "
-      "the principal stretch of its local volume exceeds this value "
-      "(e.g. 2), copying its history and sharing its weight. Needs the "
-      "deformation gradient on every particle (dim^2 numbers). 0: off.");
+    prm.declare_entry("Split stretch",
+                      "0",
+                      Double(0),
+                      "Split a particle in two along its direction of largest stretch when "
+                      "the principal stretch of its local volume exceeds this value "
+                      "(e.g. 2), copying its history and sharing its weight. Needs the "
+                      "deformation gradient on every particle (dim^2 numbers). 0: off.");
     prm.declare_entry("Advection scheme",
                       "RK2",
                       Selection("Euler|RK2|RK4"),
@@ -92,9 +88,8 @@ namespace strata::Swarm
   {
     prm.enter_subsection("Particles");
     particles_per_cell = prm.get_integer("Particles per cell");
-    layout = prm.get("Initial layout") == "random" ? InitialLayout::random :
-                                                     InitialLayout::regular;
-    seed                 = prm.get_integer("Random seed");
+    layout = prm.get("Initial layout") == "random" ? InitialLayout::random : InitialLayout::regular;
+    seed   = prm.get_integer("Random seed");
     const std::string w  = prm.get("Weights");
     min_per_cell         = prm.get_integer("Minimum particles per cell");
     max_per_cell         = prm.get_integer("Maximum particles per cell");
@@ -110,59 +105,57 @@ namespace strata::Swarm
     // The moments a k-point Gauss rule per direction integrates exactly
     // (tensor-product Q_{2k-1}), which is what Q_k elements need
     // (doc/particles.md has the measurements).
-    weights = w != "automatic" ? parse_weight_scheme(w) :
+    weights = w != "automatic"                    ? parse_weight_scheme(w) :
               element == FE::StokesElement::q1_p0 ? WeightScheme::bilinear :
                                                     WeightScheme::bicubic;
     if (!enabled())
-      {
-        // Every other parameter of the subsection acts on particles only.
-        std::vector<std::string> unused;
-        for (const auto &path : reader.set_paths_under("Particles/"))
-          if (path != "Particles/Particles per cell")
-            unused.push_back(path);
-        if (unused.empty())
-          return;
-        std::string list;
-        for (const auto &path : unused)
-          list += (list.empty() ? "'" : ", '") + path + "'";
-        // 'Particles per cell = 0' written out (in a file, a resolved
-        // parameters.prm or with --set) switches the particles off on
-        // purpose, e.g. for a Gauss-point run to compare with: say what it
-        // leaves unused. Left out, the options would silently do nothing.
-        if (reader.is_set("Particles/Particles per cell"))
-          reader.warn("Particles/Particles per cell",
-                      "is 0: no particles, so " + list + " " +
-                        (unused.size() == 1 ? "has" : "have") + " no effect");
-        else
-          Core::throw_input_error(reader,
-                                  unused.front(),
-                                  "acts on particles, but 'Particles/Particles per cell' is not "
-                                  "set (0: no particles), so " +
-                                    list +
-                                    " would have no effect; set 'Particles per cell' (e.g. 16) "
-                                    "or remove " +
-                                    (unused.size() == 1 ? "it" : "them"));
+    {
+      // Every other parameter of the subsection acts on particles only.
+      std::vector<std::string> unused;
+      for (const auto &path : reader.set_paths_under("Particles/"))
+        if (path != "Particles/Particles per cell")
+          unused.push_back(path);
+      if (unused.empty())
         return;
-      }
+      std::string list;
+      for (const auto &path : unused)
+        list += (list.empty() ? "'" : ", '") + path + "'";
+      // 'Particles per cell = 0' written out (in a file, a resolved
+      // parameters.prm or with --set) switches the particles off on
+      // purpose, e.g. for a Gauss-point run to compare with: say what it
+      // leaves unused. Left out, the options would silently do nothing.
+      if (reader.is_set("Particles/Particles per cell"))
+        reader.warn("Particles/Particles per cell",
+                    "is 0: no particles, so " + list + " " + (unused.size() == 1 ? "has" : "have") +
+                      " no effect");
+      else
+        Core::throw_input_error(reader,
+                                unused.front(),
+                                "acts on particles, but 'Particles/Particles per cell' is not "
+                                "set (0: no particles), so " +
+                                  list +
+                                  " would have no effect; set 'Particles per cell' (e.g. 16) "
+                                  "or remove " +
+                                  (unused.size() == 1 ? "it" : "them"));
+      return;
+    }
 
     if (layout == InitialLayout::regular)
+    {
+      const auto n = static_cast<unsigned int>(std::round(std::pow(particles_per_cell, 1. / dim)));
+      if (std::pow(n, dim) != particles_per_cell)
       {
-        const auto n = static_cast<unsigned int>(
-          std::round(std::pow(particles_per_cell, 1. / dim)));
-        if (std::pow(n, dim) != particles_per_cell)
-          {
-            const auto lo = static_cast<unsigned int>(std::pow(n, dim));
-            const auto hi = static_cast<unsigned int>(std::pow(n + 1, dim));
-            Core::throw_input_error(
-              reader,
-              "Particles/Particles per cell",
-              "is " + std::to_string(particles_per_cell) +
-                ", but a regular layout in " + std::to_string(dim) +
-                "D needs n^" + std::to_string(dim) + " particles (e.g. " +
-                std::to_string(lo == particles_per_cell ? hi : lo) + " or " +
-                std::to_string(hi) + "); or set 'Initial layout = random'");
-          }
+        const auto lo = static_cast<unsigned int>(std::pow(n, dim));
+        const auto hi = static_cast<unsigned int>(std::pow(n + 1, dim));
+        Core::throw_input_error(reader,
+                                "Particles/Particles per cell",
+                                "is " + std::to_string(particles_per_cell) +
+                                  ", but a regular layout in " + std::to_string(dim) +
+                                  "D needs n^" + std::to_string(dim) + " particles (e.g. " +
+                                  std::to_string(lo == particles_per_cell ? hi : lo) + " or " +
+                                  std::to_string(hi) + "); or set 'Initial layout = random'");
       }
+    }
 
     const unsigned int needed = required_particles(weights, dim);
     if (min_per_cell == 0)
@@ -177,18 +170,15 @@ namespace strata::Swarm
     if (particles_per_cell < needed)
       Core::throw_input_error(reader,
                               "Particles/Particles per cell",
-                              "is " + std::to_string(particles_per_cell) +
-                                ", but '" + to_string(weights) +
-                                "' weights need at least " +
-                                std::to_string(needed) + " in " +
-                                std::to_string(dim) + "D");
+                              "is " + std::to_string(particles_per_cell) + ", but '" +
+                                to_string(weights) + "' weights need at least " +
+                                std::to_string(needed) + " in " + std::to_string(dim) + "D");
     if (max_per_cell == 0)
       max_per_cell = 4 * particles_per_cell;
     if (max_per_cell < min_per_cell + 1)
       Core::throw_input_error(reader,
                               "Particles/Maximum particles per cell",
-                              "must exceed the minimum (" +
-                                std::to_string(min_per_cell) + ")");
+                              "must exceed the minimum (" + std::to_string(min_per_cell) + ")");
     if (split_stretch != 0 && split_stretch <= 1)
       Core::throw_input_error(reader,
                               "Particles/Split stretch",

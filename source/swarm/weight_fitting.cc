@@ -1,10 +1,8 @@
-#include <strata/swarm/weight_fitting.h>
-
-#include <deal.II/base/exceptions.h>
-
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/exceptions.h>
 #include <limits>
+#include <strata/swarm/weight_fitting.h>
 
 namespace strata::Swarm
 {
@@ -21,36 +19,36 @@ namespace strata::Swarm
       for (unsigned int i = 0; i < n; ++i)
         scale = std::max(scale, G[i * n + i]);
       for (unsigned int j = 0; j < n; ++j)
+      {
+        double d = G[j * n + j];
+        for (unsigned int k = 0; k < j; ++k)
+          d -= G[j * n + k] * G[j * n + k];
+        if (!(d > 1e-13 * scale))
+          return false;
+        d            = std::sqrt(d);
+        G[j * n + j] = d;
+        for (unsigned int i = j + 1; i < n; ++i)
         {
-          double d = G[j * n + j];
+          double v = G[i * n + j];
           for (unsigned int k = 0; k < j; ++k)
-            d -= G[j * n + k] * G[j * n + k];
-          if (!(d > 1e-13 * scale))
-            return false;
-          d            = std::sqrt(d);
-          G[j * n + j] = d;
-          for (unsigned int i = j + 1; i < n; ++i)
-            {
-              double v = G[i * n + j];
-              for (unsigned int k = 0; k < j; ++k)
-                v -= G[i * n + k] * G[j * n + k];
-              G[i * n + j] = v / d;
-            }
+            v -= G[i * n + k] * G[j * n + k];
+          G[i * n + j] = v / d;
         }
+      }
       for (unsigned int i = 0; i < n; ++i)
-        {
-          double v = r[i];
-          for (unsigned int k = 0; k < i; ++k)
-            v -= G[i * n + k] * r[k];
-          r[i] = v / G[i * n + i];
-        }
+      {
+        double v = r[i];
+        for (unsigned int k = 0; k < i; ++k)
+          v -= G[i * n + k] * r[k];
+        r[i] = v / G[i * n + i];
+      }
       for (unsigned int i = n; i-- > 0;)
-        {
-          double v = r[i];
-          for (unsigned int k = i + 1; k < n; ++k)
-            v -= G[k * n + i] * r[k];
-          r[i] = v / G[i * n + i];
-        }
+      {
+        double v = r[i];
+        for (unsigned int k = i + 1; k < n; ++k)
+          v -= G[k * n + i] * r[k];
+        r[i] = v / G[i * n + i];
+      }
       return true;
     }
 
@@ -61,10 +59,11 @@ namespace strata::Swarm
     std::vector<double>
     nnls(const std::vector<std::vector<double>> &A, const std::vector<double> &b)
     {
-      const unsigned int N = A.size(), M = b.size();
+      const unsigned int  N = A.size(), M = b.size();
       std::vector<double> w(N, 0.), z(N);
       std::vector<bool>   passive(N, false);
-      const auto residual_gradient = [&](std::vector<double> &g) {
+      const auto          residual_gradient = [&](std::vector<double> &g)
+      {
         std::vector<double> r(b);
         for (unsigned int p = 0; p < N; ++p)
           for (unsigned int k = 0; k < M; ++k)
@@ -75,7 +74,8 @@ namespace strata::Swarm
             g[p] += A[p][k] * r[k];
       };
       // Least squares on the passive set: normal equations (tiny systems).
-      const auto solve_passive = [&](std::vector<double> &out) {
+      const auto solve_passive = [&](std::vector<double> &out)
+      {
         std::vector<unsigned int> P;
         for (unsigned int p = 0; p < N; ++p)
           if (passive[p])
@@ -83,14 +83,14 @@ namespace strata::Swarm
         const unsigned int  n = P.size();
         std::vector<double> G(n * n, 0.), r(n, 0.);
         for (unsigned int i = 0; i < n; ++i)
-          {
-            for (unsigned int j = 0; j < n; ++j)
-              for (unsigned int k = 0; k < M; ++k)
-                G[i * n + j] += A[P[i]][k] * A[P[j]][k];
+        {
+          for (unsigned int j = 0; j < n; ++j)
             for (unsigned int k = 0; k < M; ++k)
-              r[i] += A[P[i]][k] * b[k];
-            G[i * n + i] *= 1 + 1e-12; // rank-deficient sets stay solvable
-          }
+              G[i * n + j] += A[P[i]][k] * A[P[j]][k];
+          for (unsigned int k = 0; k < M; ++k)
+            r[i] += A[P[i]][k] * b[k];
+          G[i * n + i] *= 1 + 1e-12; // rank-deficient sets stay solvable
+        }
         if (!cholesky_solve(G, r, n))
           return false;
         out.assign(N, 0.);
@@ -101,50 +101,50 @@ namespace strata::Swarm
 
       std::vector<double> g;
       for (unsigned int iteration = 0; iteration < 3 * N + 10; ++iteration)
+      {
+        residual_gradient(g);
+        int    best  = -1;
+        double gbest = 1e-14;
+        for (unsigned int p = 0; p < N; ++p)
+          if (!passive[p] && g[p] > gbest)
+          {
+            gbest = g[p];
+            best  = p;
+          }
+        if (best < 0)
+          break;
+        passive[best] = true;
+        while (true)
         {
-          residual_gradient(g);
-          int    best  = -1;
-          double gbest = 1e-14;
+          if (!solve_passive(z))
+          {
+            passive[best] = false;
+            return w;
+          }
+          double alpha = 1;
+          bool   clean = true;
           for (unsigned int p = 0; p < N; ++p)
-            if (!passive[p] && g[p] > gbest)
-              {
-                gbest = g[p];
-                best  = p;
-              }
-          if (best < 0)
-            break;
-          passive[best] = true;
-          while (true)
+            if (passive[p] && z[p] <= 0)
             {
-              if (!solve_passive(z))
-                {
-                  passive[best] = false;
-                  return w;
-                }
-              double alpha = 1;
-              bool   clean = true;
-              for (unsigned int p = 0; p < N; ++p)
-                if (passive[p] && z[p] <= 0)
-                  {
-                    clean = false;
-                    alpha = std::min(alpha, w[p] / (w[p] - z[p]));
-                  }
-              if (clean)
-                {
-                  w = z;
-                  break;
-                }
-              for (unsigned int p = 0; p < N; ++p)
-                {
-                  w[p] += alpha * (z[p] - w[p]);
-                  if (passive[p] && w[p] <= 1e-15)
-                    {
-                      passive[p] = false;
-                      w[p]       = 0;
-                    }
-                }
+              clean = false;
+              alpha = std::min(alpha, w[p] / (w[p] - z[p]));
             }
+          if (clean)
+          {
+            w = z;
+            break;
+          }
+          for (unsigned int p = 0; p < N; ++p)
+          {
+            w[p] += alpha * (z[p] - w[p]);
+            if (passive[p] && w[p] <= 1e-15)
+            {
+              passive[p] = false;
+              w[p]       = 0;
+            }
+          }
         }
+      }
       return w;
     }
   } // namespace
@@ -172,22 +172,22 @@ namespace strata::Swarm
   to_string(const WeightScheme scheme)
   {
     switch (scheme)
-      {
-        case WeightScheme::fixed:
-          return "fixed";
-        case WeightScheme::constant:
-          return "constant";
-        case WeightScheme::linear:
-          return "linear";
-        case WeightScheme::quadratic:
-          return "quadratic";
-        case WeightScheme::gauss:
-          return "gauss";
-        case WeightScheme::bilinear:
-          return "bilinear";
-        case WeightScheme::bicubic:
-          return "bicubic";
-      }
+    {
+      case WeightScheme::fixed:
+        return "fixed";
+      case WeightScheme::constant:
+        return "constant";
+      case WeightScheme::linear:
+        return "linear";
+      case WeightScheme::quadratic:
+        return "quadratic";
+      case WeightScheme::gauss:
+        return "gauss";
+      case WeightScheme::bilinear:
+        return "bilinear";
+      case WeightScheme::bicubic:
+        return "bicubic";
+    }
     return "";
   }
 
@@ -198,46 +198,45 @@ namespace strata::Swarm
     std::vector<std::array<unsigned int, dim>> out;
     std::array<unsigned int, dim>              alpha{};
     if (scheme == WeightScheme::bilinear || scheme == WeightScheme::bicubic)
+    {
+      // Tensor-product space: every exponent up to the degree.
+      const unsigned int n = scheme == WeightScheme::bilinear ? 2 : 4;
+      for (unsigned int i = 0; i < std::pow(n, dim); ++i)
       {
-        // Tensor-product space: every exponent up to the degree.
-        const unsigned int n = scheme == WeightScheme::bilinear ? 2 : 4;
-        for (unsigned int i = 0; i < std::pow(n, dim); ++i)
-          {
-            unsigned int index = i;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                alpha[d] = index % n;
-                index /= n;
-              }
-            out.push_back(alpha);
-          }
-        return out;
+        unsigned int index = i;
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          alpha[d] = index % n;
+          index /= n;
+        }
+        out.push_back(alpha);
       }
+      return out;
+    }
     out.push_back(alpha);
     if (scheme == WeightScheme::linear || scheme == WeightScheme::quadratic)
       for (unsigned int d = 0; d < dim; ++d)
-        {
-          alpha    = {};
-          alpha[d] = 1;
-          out.push_back(alpha);
-        }
+      {
+        alpha    = {};
+        alpha[d] = 1;
+        out.push_back(alpha);
+      }
     if (scheme == WeightScheme::quadratic)
       for (unsigned int d = 0; d < dim; ++d)
         for (unsigned int e = d; e < dim; ++e)
-          {
-            alpha = {};
-            ++alpha[d];
-            ++alpha[e];
-            out.push_back(alpha);
-          }
+        {
+          alpha = {};
+          ++alpha[d];
+          ++alpha[e];
+          out.push_back(alpha);
+        }
     return out;
   }
 
   unsigned int
   required_particles(const WeightScheme scheme, const unsigned int dim)
   {
-    return dim == 2 ? moment_exponents<2>(scheme).size() :
-                      moment_exponents<3>(scheme).size();
+    return dim == 2 ? moment_exponents<2>(scheme).size() : moment_exponents<3>(scheme).size();
   }
 
   template <int dim>
@@ -281,22 +280,23 @@ namespace strata::Swarm
     const auto evaluate = [&](const std::vector<double> &l,
                               std::vector<double>       &w,
                               std::vector<double>       &residual,
-                              double                    &norm) {
+                              double                    &norm)
+    {
       w.resize(N);
-      residual = targets;
+      residual     = targets;
       double theta = 0;
       for (unsigned int k = 0; k < M; ++k)
         theta -= targets[k] * l[k];
       for (unsigned int p = 0; p < N; ++p)
-        {
-          double value = w0[p];
-          for (unsigned int k = 0; k < M; ++k)
-            value += A[p * M + k] * l[k];
-          w[p] = std::max(value, 0.);
-          theta += 0.5 * w[p] * w[p];
-          for (unsigned int k = 0; k < M; ++k)
-            residual[k] -= A[p * M + k] * w[p];
-        }
+      {
+        double value = w0[p];
+        for (unsigned int k = 0; k < M; ++k)
+          value += A[p * M + k] * l[k];
+        w[p] = std::max(value, 0.);
+        theta += 0.5 * w[p] * w[p];
+        for (unsigned int k = 0; k < M; ++k)
+          residual[k] -= A[p * M + k] * w[p];
+      }
       norm = 0;
       for (const double x : residual)
         norm += x * x;
@@ -306,54 +306,54 @@ namespace strata::Swarm
 
     lambda.assign(M, 0.);
     double residual = 0, trial_residual = 0;
-    double theta    = evaluate(lambda, weights, r, residual);
+    double theta = evaluate(lambda, weights, r, residual);
     for (unsigned int iteration = 0; iteration < 50 && N >= M; ++iteration)
+    {
+      if (residual <= 1e-13 * target_norm)
+        return true;
+      // Generalised Hessian A_P A_P^T over the particles with w > 0.
+      G.assign(M * M, 0.);
+      for (unsigned int p = 0; p < N; ++p)
+        if (weights[p] > 0)
+          for (unsigned int k = 0; k < M; ++k)
+            for (unsigned int l = 0; l <= k; ++l)
+              G[k * M + l] += A[p * M + k] * A[p * M + l];
+      for (unsigned int k = 0; k < M; ++k)
+        for (unsigned int l = 0; l < k; ++l)
+          G[l * M + k] = G[k * M + l];
+      delta = r;
+      if (!cholesky_solve(G, delta, M))
+        break; // too few particles with positive weight
+      double slope = 0;
+      for (unsigned int k = 0; k < M; ++k)
+        slope += delta[k] * r[k];
+      double step     = 1;
+      bool   improved = false;
+      for (unsigned int halving = 0; halving < 20; ++halving, step *= 0.5)
       {
-        if (residual <= 1e-13 * target_norm)
-          return true;
-        // Generalised Hessian A_P A_P^T over the particles with w > 0.
-        G.assign(M * M, 0.);
-        for (unsigned int p = 0; p < N; ++p)
-          if (weights[p] > 0)
-            for (unsigned int k = 0; k < M; ++k)
-              for (unsigned int l = 0; l <= k; ++l)
-                G[k * M + l] += A[p * M + k] * A[p * M + l];
+        trial = lambda;
         for (unsigned int k = 0; k < M; ++k)
-          for (unsigned int l = 0; l < k; ++l)
-            G[l * M + k] = G[k * M + l];
-        delta = r;
-        if (!cholesky_solve(G, delta, M))
-          break; // too few particles with positive weight
-        double slope = 0;
-        for (unsigned int k = 0; k < M; ++k)
-          slope += delta[k] * r[k];
-        double step     = 1;
-        bool   improved = false;
-        for (unsigned int halving = 0; halving < 20; ++halving, step *= 0.5)
-          {
-            trial = lambda;
-            for (unsigned int k = 0; k < M; ++k)
-              trial[k] += step * delta[k];
-            std::vector<double> trial_r;
-            const double trial_theta = evaluate(trial, v, trial_r, trial_residual);
-            if (trial_theta <= theta - 1e-4 * step * slope)
-              {
-                lambda   = trial;
-                weights  = v;
-                r        = trial_r;
-                theta    = trial_theta;
-                residual = trial_residual;
-                improved = true;
-                break;
-              }
-          }
-        if (!improved)
+          trial[k] += step * delta[k];
+        std::vector<double> trial_r;
+        const double        trial_theta = evaluate(trial, v, trial_r, trial_residual);
+        if (trial_theta <= theta - 1e-4 * step * slope)
+        {
+          lambda   = trial;
+          weights  = v;
+          r        = trial_r;
+          theta    = trial_theta;
+          residual = trial_residual;
+          improved = true;
           break;
-        // An infeasible primal has an unbounded dual: theta falls without
-        // limit while the residual stays.
-        if (theta < -1e8 * (1 + target_norm))
-          break;
+        }
       }
+      if (!improved)
+        break;
+      // An infeasible primal has an unbounded dual: theta falls without
+      // limit while the residual stays.
+      if (theta < -1e8 * (1 + target_norm))
+        break;
+    }
     if (residual <= 1e-13 * target_norm)
       return true;
     if (!best_effort)
@@ -367,21 +367,21 @@ namespace strata::Swarm
     for (unsigned int p = 0; p < N; ++p)
       for (unsigned int k = 0; k < M; ++k)
         columns[p][k] = A[p * M + k];
-    weights = nnls(columns, targets);
+    weights                = nnls(columns, targets);
     double moment_residual = 0;
     for (unsigned int k = 0; k < M; ++k)
-      {
-        double x = targets[k];
-        for (unsigned int p = 0; p < N; ++p)
-          x -= A[p * M + k] * weights[p];
-        moment_residual += x * x;
-      }
+    {
+      double x = targets[k];
+      for (unsigned int p = 0; p < N; ++p)
+        x -= A[p * M + k] * weights[p];
+      moment_residual += x * x;
+    }
     double sum = 0, sum0 = 0;
     for (unsigned int p = 0; p < N; ++p)
-      {
-        sum += weights[p];
-        sum0 += w0[p];
-      }
+    {
+      sum += weights[p];
+      sum0 += w0[p];
+    }
     for (unsigned int p = 0; p < N; ++p)
       weights[p] = sum > 0 ? weights[p] * targets[0] / sum : w0[p] * targets[0] / sum0;
     // Feasible after all (the Newton iteration had stalled): exact moments,
@@ -389,10 +389,8 @@ namespace strata::Swarm
     return std::sqrt(moment_residual) <= 1e-9 * target_norm;
   }
 
-  template std::vector<std::array<unsigned int, 2>>
-  moment_exponents<2>(WeightScheme);
-  template std::vector<std::array<unsigned int, 3>>
-  moment_exponents<3>(WeightScheme);
+  template std::vector<std::array<unsigned int, 2>> moment_exponents<2>(WeightScheme);
+  template std::vector<std::array<unsigned int, 3>> moment_exponents<3>(WeightScheme);
   template double
   monomial<2>(const dealii::Point<2> &, const std::array<unsigned int, 2> &);
   template double

@@ -71,8 +71,7 @@ main(int argc, char **argv)
   check_true("two slots kept, newest first",
              slots.size() == 2 && mentions(slots[0], "step-000030") &&
                mentions(slots[1], "step-000020"));
-  check_true("committed slot is valid",
-             Checkpoint::CheckpointStore::check(slots[0]).empty());
+  check_true("committed slot is valid", Checkpoint::CheckpointStore::check(slots[0]).empty());
 
   // An unfinished checkpoint is never a slot.
   store.begin(40);
@@ -85,23 +84,18 @@ main(int argc, char **argv)
                       "the file data has 500 bytes, the manifest lists 1030"));
   std::ostringstream log;
   check_true("falls back to the previous slot",
-             store.newest_valid(log) == slots[1] &&
-               mentions(log.str(), "step-000030"));
+             store.newest_valid(log) == slots[1] && mentions(log.str(), "step-000030"));
 
   // A changed file of the same size, a missing file, no manifest.
   write(slots[1] + "/data", std::string(1020, 'y'));
   check_true("changed file: wrong checksum",
-             mentions(Checkpoint::CheckpointStore::check(slots[1]),
-                      "wrong checksum"));
+             mentions(Checkpoint::CheckpointStore::check(slots[1]), "wrong checksum"));
   write(slots[1] + "/data", std::string(1020, 'x'));
   fs::remove(slots[1] + "/state.txt");
   check_true("missing file named",
-             mentions(Checkpoint::CheckpointStore::check(slots[1]),
-                      "state.txt is missing"));
+             mentions(Checkpoint::CheckpointStore::check(slots[1]), "state.txt is missing"));
   fs::remove(slots[1] + "/MANIFEST");
-  check_true("no manifest",
-             mentions(Checkpoint::CheckpointStore::check(slots[1]),
-                      "MANIFEST"));
+  check_true("no manifest", mentions(Checkpoint::CheckpointStore::check(slots[1]), "MANIFEST"));
   bool all_bad = false;
   try
   {
@@ -115,22 +109,19 @@ main(int argc, char **argv)
   check_true("no valid slot: InputError", all_bad);
 
   // Parameters.
-  const std::map<std::string, std::string> saved = {
-    {"Time/End time", "1"},
-    {"Output/Interval", "5"},
-    {"Geometry/Global refinement", "4"}};
-  auto now               = saved;
-  now["Time/End time"]   = "2";
-  now["Output/Interval"] = "1";
+  const std::map<std::string, std::string> saved = {{"Time/End time", "1"},
+                                                    {"Output/Interval", "5"},
+                                                    {"Geometry/Global refinement", "4"}};
+  auto                                     now   = saved;
+  now["Time/End time"]                           = "2";
+  now["Output/Interval"]                         = "1";
   check_true("end time and output may change",
              Checkpoint::check_resume_parameters(saved, now).empty());
   now["Geometry/Global refinement"] = "5";
-  check_true(
-    "refinement may not change, named",
-    mentions(
-      Checkpoint::check_resume_parameters(saved, now),
-      "'Geometry/Global refinement' is '5', but the checkpoint was written "
-      "with '4'"));
+  check_true("refinement may not change, named",
+             mentions(Checkpoint::check_resume_parameters(saved, now),
+                      "'Geometry/Global refinement' is '5', but the checkpoint was written "
+                      "with '4'"));
   check_true("round trip of the flat parameters",
              Checkpoint::from_text(Checkpoint::to_text(saved)) == saved);
 

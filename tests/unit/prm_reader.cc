@@ -1,12 +1,12 @@
 // The prm reader names the file, line and parameter of every mistake and
 // suggests the nearest valid name.
 
+#include "check.h"
+
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/core/nearest_name.h>
 #include <strata/core/prm_reader.h>
-
-#include "check.h"
 
 using namespace strata;
 using namespace strata::test;
@@ -37,15 +37,15 @@ namespace
     declare(prm);
     Core::PrmReader reader(prm);
     try
-      {
-        reader.parse_string(text, "scene.prm");
-        if (!override_text.empty())
-          reader.apply_override(override_text);
-      }
+    {
+      reader.parse_string(text, "scene.prm");
+      if (!override_text.empty())
+        reader.apply_override(override_text);
+    }
     catch (const Core::InputError &e)
-      {
-        return e.what();
-      }
+    {
+      return e.what();
+    }
     return "";
   }
 
@@ -107,13 +107,13 @@ main()
     Core::PrmReader reader(prm);
     std::string     message;
     try
-      {
-        reader.parse_file("/nonexistent/scene.prm");
-      }
+    {
+      reader.parse_file("/nonexistent/scene.prm");
+    }
     catch (const Core::InputError &e)
-      {
-        message = e.what();
-      }
+    {
+      message = e.what();
+    }
     expect("missing file", message, "cannot open the parameter file");
   }
 
@@ -131,28 +131,29 @@ main()
 
     // Named per-material lists.
     const std::vector<std::string> names{"fluid", "block"};
-    const auto v = Core::parse_material_values("block: 3, fluid: 1", names, reader, "Geometry/Box extent");
+    const auto                     v =
+      Core::parse_material_values("block: 3, fluid: 1", names, reader, "Geometry/Box extent");
     check_near("named list fluid", v[0], 1, 0);
     check_near("named list block", v[1], 3, 0);
     std::string message;
     try
-      {
-        Core::parse_material_values("blok: 3", names, reader, "Geometry/Box extent");
-      }
+    {
+      Core::parse_material_values("blok: 3", names, reader, "Geometry/Box extent");
+    }
     catch (const Core::InputError &e)
-      {
-        message = e.what();
-      }
+    {
+      message = e.what();
+    }
     expect("unknown material", message, "did you mean 'block'");
     message.clear();
     try
-      {
-        Core::parse_material_values("1, 2, 3", names, reader, "Geometry/Box extent");
-      }
+    {
+      Core::parse_material_values("1, 2, 3", names, reader, "Geometry/Box extent");
+    }
     catch (const Core::InputError &e)
-      {
-        message = e.what();
-      }
+    {
+      message = e.what();
+    }
     expect("wrong count", message, "3 values for 2 materials");
   }
 

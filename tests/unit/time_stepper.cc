@@ -2,11 +2,10 @@
 // the caps and their count, landing on timed changes and on the end time,
 // the elastic step, and what happens after a solve that did not converge.
 
-#include <strata/core/input_error.h>
-#include <strata/core/time_stepper.h>
-
 #include "check.h"
 
+#include <strata/core/input_error.h>
+#include <strata/core/time_stepper.h>
 #include <string>
 #include <vector>
 
@@ -99,13 +98,13 @@ main()
     u.observe(0, 1e12, 1e-14, false);
     bool threw = false;
     try
-      {
-        u.next(0, 1);
-      }
+    {
+      u.next(0, 1);
+    }
     catch (const Core::RunError &)
-      {
-        threw = true;
-      }
+    {
+      threw = true;
+    }
     check_near("no converged solve: the run stops", threw, 1, 0);
   }
   return summary();

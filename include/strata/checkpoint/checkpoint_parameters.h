@@ -32,7 +32,6 @@ namespace strata::Checkpoint
     declare_parameters(dealii::ParameterHandler &prm);
 
     void
-    parse_parameters(dealii::ParameterHandler &prm,
-                     const Core::PrmReader    &reader);
+    parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader);
   };
 } // namespace strata::Checkpoint

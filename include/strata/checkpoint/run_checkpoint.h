@@ -1,5 +1,11 @@
 #pragma once
 
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <map>
 #include <strata/checkpoint/checkpoint_store.h>
 #include <strata/core/steady_state.h>
 #include <strata/core/time_stepper.h>
@@ -9,16 +15,8 @@
 #include <strata/output/pvd_series.h>
 #include <strata/output/statistics_table.h>
 #include <strata/postprocess/tracers.h>
+#include <strata/swarm/particle_set.h>
 #include <strata/swarm/population_control.h>
-#include <strata/swarm/swarm.h>
-
-#include <deal.II/base/conditional_ostream.h>
-#include <deal.II/base/parameter_handler.h>
-#include <deal.II/distributed/tria.h>
-#include <deal.II/dofs/dof_handler.h>
-#include <deal.II/lac/trilinos_parallel_block_vector.h>
-
-#include <map>
 #include <string>
 
 namespace strata::Checkpoint
@@ -37,20 +35,20 @@ namespace strata::Checkpoint
     dealii::parallel::distributed::Triangulation<dim> *triangulation = nullptr;
     const dealii::DoFHandler<dim>                     *stokes_dofs   = nullptr;
     /** The element's name (FE::to_string), checked on resume. */
-    std::string                                        element;
-    dealii::TrilinosWrappers::MPI::BlockVector        *solution         = nullptr;
-    dealii::TrilinosWrappers::MPI::BlockVector        *ghosted_solution = nullptr;
-    Swarm::Swarm<dim>                                 *swarm            = nullptr;
-    Swarm::Census                                     *census           = nullptr;
-    Energy::TemperatureSolver<dim>                    *temperature      = nullptr;
-    Energy::TemperatureReport                         *temperature_report = nullptr;
-    Core::TimeStepper                                 *time_stepper     = nullptr;
-    Core::SteadyState                                 *steady_state     = nullptr;
-    Mesh::MovingBox<dim>                              *box              = nullptr;
-    Output::StatisticsTable                           *statistics       = nullptr;
-    Output::PvdSeries                                 *pvd              = nullptr;
-    Postprocess::Tracers<dim>                         *tracers          = nullptr;
-    const dealii::ParameterHandler                    *resolved         = nullptr;
+    std::string                                 element;
+    dealii::TrilinosWrappers::MPI::BlockVector *solution           = nullptr;
+    dealii::TrilinosWrappers::MPI::BlockVector *ghosted_solution   = nullptr;
+    Swarm::ParticleSet<dim>                    *swarm              = nullptr;
+    Swarm::Census                              *census             = nullptr;
+    Energy::TemperatureSolver<dim>             *temperature        = nullptr;
+    Energy::TemperatureReport                  *temperature_report = nullptr;
+    Core::TimeStepper                          *time_stepper       = nullptr;
+    Core::SteadyState                          *steady_state       = nullptr;
+    Mesh::MovingBox<dim>                       *box                = nullptr;
+    Output::StatisticsTable                    *statistics         = nullptr;
+    Output::PvdSeries                          *pvd                = nullptr;
+    Postprocess::Tracers<dim>                  *tracers            = nullptr;
+    const dealii::ParameterHandler             *resolved           = nullptr;
   };
 
   /**
@@ -60,13 +58,13 @@ namespace strata::Checkpoint
    */
   template <int dim>
   void
-  write_checkpoint(CheckpointStore                 &store,
-                   const RunState<dim>             &state,
-                   unsigned int                     step,
-                   double                           time,
-                   double                           dt,
-                   double                           wall_seconds,
-                   MPI_Comm                         comm,
+  write_checkpoint(CheckpointStore                  &store,
+                   const RunState<dim>              &state,
+                   unsigned int                      step,
+                   double                            time,
+                   double                            dt,
+                   double                            wall_seconds,
+                   MPI_Comm                          comm,
                    const dealii::ConditionalOStream &out);
 
   /**
@@ -80,10 +78,10 @@ namespace strata::Checkpoint
   class Resume
   {
   public:
-    Resume(const CheckpointStore          &store,
-           const dealii::ParameterHandler &resolved,
-           const std::string              &element,
-           MPI_Comm                        comm,
+    Resume(const CheckpointStore            &store,
+           const dealii::ParameterHandler   &resolved,
+           const std::string                &element,
+           MPI_Comm                          comm,
            const dealii::ConditionalOStream &out);
 
     /** The step, time and step length of the checkpoint, and the wall

@@ -1,9 +1,7 @@
 #pragma once
 
-#include <strata/checkpoint/checkpoint_parameters.h>
-
 #include <deal.II/base/mpi.h>
-
+#include <strata/checkpoint/checkpoint_parameters.h>
 #include <string>
 
 namespace strata::Checkpoint
@@ -18,9 +16,10 @@ namespace strata::Checkpoint
   {
   public:
     Schedule(const CheckpointParameters &parameters, MPI_Comm comm)
-      : parameters(parameters)
-      , comm(comm)
-    {}
+        : parameters(parameters)
+        , comm(comm)
+    {
+    }
 
     /** What is due after the step that brought the run to @p step, at
      * @p wall_seconds of the run (collective). */

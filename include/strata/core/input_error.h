@@ -19,8 +19,9 @@ namespace strata::Core
   {
   public:
     explicit InputError(const std::string &message)
-      : std::runtime_error(message)
-    {}
+        : std::runtime_error(message)
+    {
+    }
   };
 
   /**
@@ -33,7 +34,8 @@ namespace strata::Core
   {
   public:
     explicit RunError(const std::string &message)
-      : std::runtime_error(message)
-    {}
+        : std::runtime_error(message)
+    {
+    }
   };
 } // namespace strata::Core

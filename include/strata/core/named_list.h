@@ -1,7 +1,6 @@
 #pragma once
 
 #include <strata/core/prm_reader.h>
-
 #include <string>
 #include <utility>
 #include <vector>
@@ -93,7 +92,5 @@ namespace strata::Core
 
   /** Parse a number, throwing an InputError naming @p path if it is not one. */
   double
-  parse_number(const std::string &text,
-               const PrmReader   &reader,
-               const std::string &path);
+  parse_number(const std::string &text, const PrmReader &reader, const std::string &path);
 } // namespace strata::Core

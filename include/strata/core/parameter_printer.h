@@ -1,7 +1,6 @@
 #pragma once
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <ostream>
 
 namespace strata::Core
@@ -14,6 +13,5 @@ namespace strata::Core
    * folder.
    */
   void
-  print_documented_parameters(const dealii::ParameterHandler &prm,
-                              std::ostream                   &out);
+  print_documented_parameters(const dealii::ParameterHandler &prm, std::ostream &out);
 } // namespace strata::Core

@@ -3,8 +3,8 @@
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/point.h>
 #include <memory>
-#include <string>
 #include <strata/core/prm_reader.h>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,13 +20,12 @@ namespace strata::Core
    */
   template <int dim>
   std::unique_ptr<dealii::FunctionParser<dim>>
-  make_parsed_function(
-    const std::string                                 &expression,
-    unsigned int                                       n_components,
-    const std::vector<std::pair<std::string, double>> &constants,
-    const PrmReader                             &reader,
-    const std::string                                 &path,
-    const dealii::Point<dim>                          &probe);
+  make_parsed_function(const std::string                                 &expression,
+                       unsigned int                                       n_components,
+                       const std::vector<std::pair<std::string, double>> &constants,
+                       const PrmReader                                   &reader,
+                       const std::string                                 &path,
+                       const dealii::Point<dim>                          &probe);
 
   /**
    * Evaluate component 0 of @p f at t = 0 on a grid of 9 points per
@@ -41,6 +40,6 @@ namespace strata::Core
                         const std::string           &expression,
                         const dealii::Point<dim>    &lower,
                         const dealii::Point<dim>    &upper,
-                        const PrmReader       &reader,
+                        const PrmReader             &reader,
                         const std::string           &path);
 } // namespace strata::Core

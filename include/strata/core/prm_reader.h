@@ -1,7 +1,6 @@
 #pragma once
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <map>
 #include <set>
 #include <string>
@@ -123,19 +122,17 @@ namespace strata::Core
     const Node *
     find_node(const std::vector<std::string> &path) const;
 
-    dealii::ParameterHandler     &prm;
-    Node                          declared;
+    dealii::ParameterHandler          &prm;
+    Node                               declared;
     std::map<std::string, std::string> defaults;
-    std::string                   main_filename;
-    std::map<std::string, Origin> origins;
+    std::string                        main_filename;
+    std::map<std::string, Origin>      origins;
     std::map<std::string, std::string> values; // as set, by path
-    unsigned int                  n_file_sets = 0;
-    mutable std::vector<std::string> recorded_warnings;
+    unsigned int                       n_file_sets = 0;
+    mutable std::vector<std::string>   recorded_warnings;
   };
 
   /** Throw an InputError "<where(path)>: <what>". */
   [[noreturn]] void
-  throw_input_error(const PrmReader &reader,
-                    const std::string &path,
-                    const std::string &what);
+  throw_input_error(const PrmReader &reader, const std::string &path, const std::string &what);
 } // namespace strata::Core

@@ -1,9 +1,7 @@
 #pragma once
 
-#include <strata/core/prm_reader.h>
-
 #include <deal.II/base/parameter_handler.h>
-
+#include <strata/core/prm_reader.h>
 #include <string>
 
 namespace strata::Core

@@ -1,11 +1,9 @@
 #pragma once
 
+#include <deal.II/base/numbers.h>
+#include <functional>
 #include <strata/core/run_parameters.h>
 #include <strata/core/state_visitor.h>
-
-#include <deal.II/base/numbers.h>
-
-#include <functional>
 #include <string>
 #include <vector>
 

@@ -1,9 +1,7 @@
 #pragma once
 
-#include <strata/core/prm_reader.h>
-
 #include <deal.II/base/parameter_handler.h>
-
+#include <strata/core/prm_reader.h>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,27 +22,27 @@ namespace strata::Energy
    */
   struct TemperatureParameters
   {
-    bool         enabled = false;
+    bool enabled = false;
     /** Polynomial degree of the continuous FE_Q temperature; 0: that of
      * the velocity. */
-    unsigned int degree = 0;
+    unsigned int degree              = 0;
     std::string  initial_temperature = "0";
     /** A temperature.csv of an earlier run to start from instead. */
-    std::string  initial_file;
+    std::string initial_file;
     /** Write temperature.csv (nodal values) at the end of the run. */
-    bool         write_final = false;
+    bool                                        write_final = false;
     std::vector<std::pair<std::string, double>> constants;
     /** Fixed temperature per face: (boundary id, expression of x, y, (z,) t);
      * the other faces are insulating. */
     std::vector<std::pair<unsigned int, std::string>> fixed;
-    double        diffusivity      = 1;
-    double        internal_heating = 0;
-    double        thermal_expansion   = 0;
-    double        reference_density   = 1;
-    double        reference_temperature = 0;
-    Stabilization stabilization = Stabilization::supg;
-    double        theta         = 0.5;
-    double        solver_tolerance = 1e-10;
+    double                                            diffusivity           = 1;
+    double                                            internal_heating      = 0;
+    double                                            thermal_expansion     = 0;
+    double                                            reference_density     = 1;
+    double                                            reference_temperature = 0;
+    Stabilization                                     stabilization         = Stabilization::supg;
+    double                                            theta                 = 0.5;
+    double                                            solver_tolerance      = 1e-10;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

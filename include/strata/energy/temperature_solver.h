@@ -1,10 +1,5 @@
 #pragma once
 
-#include <strata/fe/field_at.h>
-
-#include <strata/core/prm_reader.h>
-#include <strata/energy/temperature_parameters.h>
-
 #include <deal.II/base/function_parser.h>
 #include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
@@ -15,9 +10,11 @@
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
-
 #include <map>
 #include <memory>
+#include <strata/core/prm_reader.h>
+#include <strata/energy/temperature_parameters.h>
+#include <strata/fe/field_at.h>
 #include <vector>
 
 namespace strata::Energy
@@ -38,7 +35,7 @@ namespace strata::Energy
     std::map<unsigned int, double> face_flux;
     /** Nusselt number: outward flux at the top over kappa dT L / H with dT
      * the mean bottom minus mean top temperature; 0 unless both are fixed. */
-    double nusselt = 0;
+    double nusselt          = 0;
     double mean_temperature = 0, min_temperature = 0, max_temperature = 0;
     /** 2D: -dT/dy at the corners top-left, top-right, bottom-right,
      * bottom-left (Blankenbach's q1..q4 when y is up). */
@@ -56,11 +53,11 @@ namespace strata::Energy
   class TemperatureSolver
   {
   public:
-    TemperatureSolver(const TemperatureParameters                      &parameters,
+    TemperatureSolver(const TemperatureParameters                             &parameters,
                       const dealii::parallel::distributed::Triangulation<dim> &triangulation,
-                      const dealii::Mapping<dim>                       &mapping,
-                      unsigned int                                      velocity_degree,
-                      const Core::PrmReader                            &reader);
+                      const dealii::Mapping<dim>                              &mapping,
+                      unsigned int                                             velocity_degree,
+                      const Core::PrmReader                                   &reader);
 
     /** Distribute DoFs and build the matrix (after any mesh change). */
     void
@@ -99,12 +96,11 @@ namespace strata::Energy
     FE::FieldAt<dim>
     field_at() const
     {
-      return [this](const auto &cell, const auto &reference, auto &out) {
-        values(cell, reference, out);
-      };
+      return [this](const auto &cell, const auto &reference, auto &out)
+      { values(cell, reference, out); };
     }
 
-        /** Heat fluxes, Nusselt number, corner gradients, mean temperature, with
+    /** Heat fluxes, Nusselt number, corner gradients, mean temperature, with
      * the velocity of @p stokes_solution (for the flux of the last step). */
     HeatFlow
     heat_flow(const dealii::DoFHandler<dim>                    &stokes_dofs,
@@ -113,8 +109,8 @@ namespace strata::Energy
     /** The temperature at unit-cell points of a cell of the mesh. */
     void
     values(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-           const std::vector<dealii::Point<dim>>                          &reference,
-           std::vector<double>                                            &T) const;
+           const std::vector<dealii::Point<dim>>                           &reference,
+           std::vector<double>                                             &T) const;
 
     const dealii::DoFHandler<dim> &
     dof_handler() const
@@ -169,22 +165,22 @@ namespace strata::Energy
     void
     make_constraints(double time);
 
-    const TemperatureParameters                            &parameters;
+    const TemperatureParameters                             &parameters;
     const dealii::parallel::distributed::Triangulation<dim> &triangulation;
-    const dealii::Mapping<dim>                             &mapping;
-    MPI_Comm                                                comm;
-    const dealii::FE_Q<dim>                                 fe;
-    dealii::DoFHandler<dim>                                 dofs;
-    dealii::AffineConstraints<double>                       constraints;
-    dealii::IndexSet                                        owned, relevant;
-    dealii::TrilinosWrappers::SparseMatrix                  matrix;
-    dealii::TrilinosWrappers::MPI::Vector                   rhs, current, ghosted, old_ghosted;
-    double                                                  last_dt = 0;
-    std::unique_ptr<dealii::FunctionParser<dim>>            initial;
-    const Core::PrmReader                                  &reader;
+    const dealii::Mapping<dim>                              &mapping;
+    MPI_Comm                                                 comm;
+    const dealii::FE_Q<dim>                                  fe;
+    dealii::DoFHandler<dim>                                  dofs;
+    dealii::AffineConstraints<double>                        constraints;
+    dealii::IndexSet                                         owned, relevant;
+    dealii::TrilinosWrappers::SparseMatrix                   matrix;
+    dealii::TrilinosWrappers::MPI::Vector                    rhs, current, ghosted, old_ghosted;
+    double                                                   last_dt = 0;
+    std::unique_ptr<dealii::FunctionParser<dim>>             initial;
+    const Core::PrmReader                                   &reader;
     std::map<unsigned int, std::unique_ptr<dealii::FunctionParser<dim>>> fixed;
-    std::unique_ptr<dealii::parallel::distributed::
-                      SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>
+    std::unique_ptr<
+      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>
       transfer;
   };
 } // namespace strata::Energy

@@ -2,7 +2,6 @@
 
 #include <deal.II/base/point.h>
 #include <deal.II/grid/tria.h>
-
 #include <functional>
 #include <vector>
 

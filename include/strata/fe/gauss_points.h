@@ -1,14 +1,12 @@
 #pragma once
 
-#include <strata/fe/integration_points.h>
-
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping.h>
-
 #include <functional>
 #include <memory>
+#include <strata/fe/integration_points.h>
 
 namespace strata::FE
 {
@@ -27,13 +25,13 @@ namespace strata::FE
      * @p n_points_1d Gauss points per direction; @p material_at gives the
      * material index at a physical point.
      */
-    GaussPoints(const dealii::Mapping<dim>                          &mapping,
-                unsigned int                                         n_points_1d,
+    GaussPoints(const dealii::Mapping<dim>                             &mapping,
+                unsigned int                                            n_points_1d,
                 std::function<unsigned int(const dealii::Point<dim> &)> material_at);
 
     void
     fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-         CellIntegrationPoints<dim> &points) const override;
+         CellIntegrationPoints<dim>                                      &points) const override;
 
     /** The mesh moved: rebuild the geometry FEValues (see
      * StokesAssembler::geometry_changed()). */

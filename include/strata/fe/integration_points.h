@@ -3,7 +3,6 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/quadrature.h>
 #include <deal.II/grid/tria.h>
-
 #include <vector>
 
 namespace strata::FE
@@ -66,7 +65,6 @@ namespace strata::FE
     /** Fill @p points for a locally owned active cell. */
     virtual void
     fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-         CellIntegrationPoints<dim> &points) const = 0;
-
+         CellIntegrationPoints<dim>                                      &points) const = 0;
   };
 } // namespace strata::FE

@@ -2,7 +2,6 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/point.h>
-
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,8 +17,8 @@ namespace strata::FE
    */
   template <int dim>
   void
-  write_nodal_csv(const std::string                                                 &filename,
-                  const std::vector<std::string>                                    &value_names,
+  write_nodal_csv(const std::string              &filename,
+                  const std::vector<std::string> &value_names,
                   const std::vector<std::pair<dealii::Point<dim>, std::vector<double>>> &rows,
-                  MPI_Comm                                                           comm);
+                  MPI_Comm                                                               comm);
 } // namespace strata::FE

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <deal.II/base/point.h>
-
 #include <array>
 #include <cmath>
+#include <deal.II/base/point.h>
 
 namespace strata::FE
 {

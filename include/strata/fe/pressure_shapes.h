@@ -2,7 +2,6 @@
 
 #include <deal.II/base/point.h>
 #include <deal.II/fe/fe.h>
-
 #include <utility>
 #include <vector>
 
@@ -27,8 +26,8 @@ namespace strata::FE
     pressure(unsigned int q, const std::vector<double> &cell_values) const;
 
   private:
-    const dealii::FiniteElement<dim>                   &base;
+    const dealii::FiniteElement<dim>                  &base;
     std::vector<std::pair<unsigned int, unsigned int>> dofs; // system, base
-    std::vector<double>                                 values;
+    std::vector<double>                                values;
   };
 } // namespace strata::FE

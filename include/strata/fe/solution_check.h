@@ -2,7 +2,6 @@
 
 #include <deal.II/base/point.h>
 #include <deal.II/dofs/dof_handler.h>
-
 #include <functional>
 #include <string>
 
@@ -12,9 +11,9 @@ namespace strata::FE
   template <int dim>
   struct NonFinite
   {
-    bool               found = false;
+    bool found = false;
     /** The vector component of the bad value. */
-    unsigned int       component = 0;
+    unsigned int component = 0;
     /** Centre of the cell that holds it (lowest rank that has one). */
     dealii::Point<dim> location;
   };

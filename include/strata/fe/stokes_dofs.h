@@ -1,15 +1,13 @@
 #pragma once
 
-#include <strata/fe/stokes_element.h>
-#include <strata/fe/velocity_boundary.h>
-
 #include <deal.II/base/index_set.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
-
 #include <memory>
+#include <strata/fe/stokes_element.h>
+#include <strata/fe/velocity_boundary.h>
 #include <vector>
 
 namespace strata::FE
@@ -24,8 +22,7 @@ namespace strata::FE
   class StokesDofs
   {
   public:
-    StokesDofs(const dealii::Triangulation<dim> &triangulation,
-               StokesElement                     element);
+    StokesDofs(const dealii::Triangulation<dim> &triangulation, StokesElement element);
 
     /** Distribute and renumber the DoFs; call after every mesh change. */
     void

@@ -1,11 +1,9 @@
 #pragma once
 
-#include <strata/core/prm_reader.h>
-
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/fe/fe_system.h>
-
 #include <memory>
+#include <strata/core/prm_reader.h>
 #include <string>
 
 namespace strata::FE

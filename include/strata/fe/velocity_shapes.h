@@ -4,7 +4,6 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/fe/fe.h>
 #include <deal.II/grid/tria.h>
-
 #include <vector>
 
 namespace strata::FE
@@ -37,7 +36,7 @@ namespace strata::FE
     /** Evaluate at @p reference points (unit-cell coordinates) of @p cell. */
     void
     reinit(const typename dealii::Triangulation<dim>::cell_iterator &cell,
-           const std::vector<dealii::Point<dim>>                   &reference);
+           const std::vector<dealii::Point<dim>>                    &reference);
 
     unsigned int
     n_points() const
@@ -104,14 +103,14 @@ namespace strata::FE
     velocity_gradient(unsigned int q, const std::vector<double> &cell_values) const;
 
   private:
-    unsigned int                          degree;
-    unsigned int                          n_s = 0, n_q = 0;
-    std::vector<double>                   nodes;       // 1D support points
-    std::vector<std::array<unsigned int, dim>> index;  // scalar -> 1D indices
-    std::vector<Dof>                      velocity_dofs;
-    std::vector<double>                   values;
-    std::vector<dealii::Tensor<1, dim>>   gradients;
-    std::vector<double>                   det_J;
-    std::vector<dealii::Point<dim>>       positions;
+    unsigned int                               degree;
+    unsigned int                               n_s = 0, n_q = 0;
+    std::vector<double>                        nodes; // 1D support points
+    std::vector<std::array<unsigned int, dim>> index; // scalar -> 1D indices
+    std::vector<Dof>                           velocity_dofs;
+    std::vector<double>                        values;
+    std::vector<dealii::Tensor<1, dim>>        gradients;
+    std::vector<double>                        det_J;
+    std::vector<dealii::Point<dim>>            positions;
   };
 } // namespace strata::FE

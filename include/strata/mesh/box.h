@@ -1,12 +1,10 @@
 #pragma once
 
-#include <strata/core/prm_reader.h>
-
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/distributed/tria.h>
-
 #include <functional>
+#include <strata/core/prm_reader.h>
 #include <string>
 #include <vector>
 
@@ -76,8 +74,8 @@ namespace strata::Mesh
    */
   template <int dim>
   void
-  create_box(const BoxParameters                               &parameters,
-             dealii::parallel::distributed::Triangulation<dim> &triangulation,
+  create_box(const BoxParameters                                           &parameters,
+             dealii::parallel::distributed::Triangulation<dim>             &triangulation,
              const std::function<unsigned int(const dealii::Point<dim> &)> &extra_levels = {});
 
   /**

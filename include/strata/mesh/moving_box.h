@@ -1,11 +1,9 @@
 #pragma once
 
-#include <strata/mesh/box.h>
-
 #include <deal.II/base/point.h>
 #include <deal.II/distributed/tria.h>
-
 #include <functional>
+#include <strata/mesh/box.h>
 #include <vector>
 
 namespace strata::Mesh
@@ -29,8 +27,8 @@ namespace strata::Mesh
      * @p outward_velocity: by boundary id, the outward normal velocity of
      * the face as a function of time, or empty for a face that stays.
      */
-    MovingBox(const BoxParameters                              &box,
-              std::vector<std::function<double(double)>>        outward_velocity);
+    MovingBox(const BoxParameters                       &box,
+              std::vector<std::function<double(double)>> outward_velocity);
 
     /** Whether any face moves. */
     bool
@@ -61,8 +59,10 @@ namespace strata::Mesh
   private:
     static void
     map_vertices(dealii::parallel::distributed::Triangulation<dim> &triangulation,
-                 const dealii::Point<dim> &from_lower, const dealii::Point<dim> &from_upper,
-                 const dealii::Point<dim> &to_lower, const dealii::Point<dim> &to_upper);
+                 const dealii::Point<dim>                          &from_lower,
+                 const dealii::Point<dim>                          &from_upper,
+                 const dealii::Point<dim>                          &to_lower,
+                 const dealii::Point<dim>                          &to_upper);
 
     std::vector<std::function<double(double)>> velocity;
     dealii::Point<dim> original_lower, original_upper, current_lower, current_upper;

@@ -1,12 +1,10 @@
 #pragma once
 
-#include <strata/fe/stokes_dofs.h>
-#include <strata/stokes/stokes_assembler.h>
-
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_vector.h>
-
+#include <strata/fe/stokes_dofs.h>
+#include <strata/stokes/stokes_assembler.h>
 #include <string>
 #include <utility>
 #include <vector>

@@ -1,9 +1,7 @@
 #pragma once
 
-#include <strata/swarm/swarm.h>
-
 #include <mpi.h>
-
+#include <strata/swarm/particle_set.h>
 #include <string>
 #include <vector>
 
@@ -19,7 +17,7 @@ namespace strata::Output
    */
   template <int dim>
   std::string
-  write_particles(const Swarm::Swarm<dim>        &swarm,
+  write_particles(const Swarm::ParticleSet<dim>  &swarm,
                   const std::vector<std::string> &material_names,
                   const std::string              &output_directory,
                   unsigned int                    step,

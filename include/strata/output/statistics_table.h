@@ -1,8 +1,7 @@
 #pragma once
 
-#include <mpi.h>
-
 #include <map>
+#include <mpi.h>
 #include <string>
 #include <vector>
 

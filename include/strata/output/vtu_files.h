@@ -21,11 +21,11 @@ namespace strata::Output
   template <int patch_dim, int spacedim>
   std::string
   write_vtu_files(const dealii::DataOutInterface<patch_dim, spacedim> &data_out,
-                  const std::string &directory,
-                  const std::string &base,
-                  unsigned int       step,
-                  MPI_Comm           comm,
-                  const std::string &field_data = "");
+                  const std::string                                   &directory,
+                  const std::string                                   &base,
+                  unsigned int                                         step,
+                  MPI_Comm                                             comm,
+                  const std::string                                   &field_data = "");
 
   /**
    * A VTK XML field-data array of strings called @p name (ASCII, each string

@@ -1,14 +1,12 @@
 #pragma once
 
-#include <strata/core/prm_reader.h>
-#include <strata/fe/stokes_dofs.h>
-
+#include <array>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
-
-#include <array>
 #include <map>
+#include <strata/core/prm_reader.h>
+#include <strata/fe/stokes_dofs.h>
 #include <string>
 
 namespace strata::Postprocess

@@ -1,9 +1,7 @@
 #pragma once
 
-#include <strata/swarm/swarm.h>
-
 #include <deal.II/base/symmetric_tensor.h>
-
+#include <strata/swarm/particle_set.h>
 #include <utility>
 #include <vector>
 
@@ -27,10 +25,10 @@ namespace strata::Postprocess
    * stay zero. */
   template <int dim>
   ParticleHistoryStatistics<dim>
-  particle_history_statistics(const Swarm::Swarm<dim> &swarm);
+  particle_history_statistics(const Swarm::ParticleSet<dim> &swarm);
   /** Volume and centroid of each material, from the particles' weights
    * (global); @p n_materials entries. */
   template <int dim>
   std::vector<std::pair<double, dealii::Point<dim>>>
-  material_centroids(const Swarm::Swarm<dim> &swarm, unsigned int n_materials);
+  material_centroids(const Swarm::ParticleSet<dim> &swarm, unsigned int n_materials);
 } // namespace strata::Postprocess

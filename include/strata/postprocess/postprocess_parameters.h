@@ -1,9 +1,7 @@
 #pragma once
 
-#include <strata/core/prm_reader.h>
-
 #include <deal.II/base/parameter_handler.h>
-
+#include <strata/core/prm_reader.h>
 #include <string>
 #include <vector>
 
@@ -14,7 +12,7 @@ namespace strata::Postprocess
   {
     /** Write nodal_velocity.csv (the velocity at every velocity node) at
      * the first step, to serve as a reference for other runs. */
-    bool        write_nodal_velocity = false;
+    bool write_nodal_velocity = false;
     /** A nodal_velocity.csv to compare with at every step. */
     std::string reference_nodal_velocity;
     /** Material points followed through the run (tracers.csv): their names

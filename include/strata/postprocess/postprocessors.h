@@ -1,5 +1,8 @@
 #pragma once
 
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+#include <memory>
 #include <strata/core/steady_state.h>
 #include <strata/core/time_stepper.h>
 #include <strata/mesh/moving_box.h>
@@ -10,11 +13,6 @@
 #include <strata/postprocess/tracers.h>
 #include <strata/scenes/scene.h>
 #include <strata/swarm/lagrangian_points.h>
-
-#include <deal.II/base/conditional_ostream.h>
-#include <deal.II/base/timer.h>
-
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,30 +25,30 @@ namespace strata::Postprocess
   template <int dim>
   struct Sources
   {
-    MPI_Comm                            comm;
-    const dealii::ConditionalOStream   *out          = nullptr;
-    const std::string                  *output_directory = nullptr;
-    const Scenes::Scene<dim>           *scene        = nullptr;
-    const Core::TimeStepper            *time_stepper = nullptr;
-    Core::SteadyState                  *steady_state = nullptr;
-    const Mesh::MovingBox<dim>         *box          = nullptr;
-    Swarm::LagrangianPoints<dim>       *lagrangian   = nullptr;
-    Tracers<dim>                       *tracers      = nullptr;
-    const ReferenceVelocity<dim>       *reference    = nullptr;
+    MPI_Comm                          comm;
+    const dealii::ConditionalOStream *out              = nullptr;
+    const std::string                *output_directory = nullptr;
+    const Scenes::Scene<dim>         *scene            = nullptr;
+    const Core::TimeStepper          *time_stepper     = nullptr;
+    Core::SteadyState                *steady_state     = nullptr;
+    const Mesh::MovingBox<dim>       *box              = nullptr;
+    Swarm::LagrangianPoints<dim>     *lagrangian       = nullptr;
+    Tracers<dim>                     *tracers          = nullptr;
+    const ReferenceVelocity<dim>     *reference        = nullptr;
     /** Write nodal_velocity.csv at step 0. */
-    bool                                nodal_velocity = false;
+    bool nodal_velocity = false;
     /** The VTU output (null: no field output). */
-    Output::FieldWriter<dim>           *fields       = nullptr;
-    Output::PvdSeries                  *pvd          = nullptr;
-    const Stokes::CellMaterialFields   *cell_fields  = nullptr;
+    Output::FieldWriter<dim>         *fields      = nullptr;
+    Output::PvdSeries                *pvd         = nullptr;
+    const Stokes::CellMaterialFields *cell_fields = nullptr;
     /** The temperature field (null without one). */
-    const dealii::DoFHandler<dim>      *temperature_dofs = nullptr;
-    const dealii::TrilinosWrappers::MPI::Vector *temperature = nullptr;
+    const dealii::DoFHandler<dim>               *temperature_dofs = nullptr;
+    const dealii::TrilinosWrappers::MPI::Vector *temperature      = nullptr;
     /** Timing: the run's wall clock, the seconds before it (a resumed run)
      * and the set-up seconds. */
-    const dealii::Timer                *wall_clock    = nullptr;
-    const double                       *wall_offset   = nullptr;
-    const double                       *setup_seconds = nullptr;
+    const dealii::Timer *wall_clock    = nullptr;
+    const double        *wall_offset   = nullptr;
+    const double        *setup_seconds = nullptr;
   };
 
   /**

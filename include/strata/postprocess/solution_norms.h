@@ -1,10 +1,9 @@
 #pragma once
 
-#include <strata/fe/stokes_dofs.h>
-
 #include <deal.II/base/function.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <strata/fe/stokes_dofs.h>
 
 namespace strata::Postprocess
 {

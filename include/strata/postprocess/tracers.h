@@ -1,18 +1,16 @@
 #pragma once
 
+#include <deal.II/base/point.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <memory>
 #include <strata/core/prm_reader.h>
 #include <strata/fe/velocity_shapes.h>
 #include <strata/mesh/box.h>
 #include <strata/output/statistics_table.h>
 #include <strata/postprocess/postprocess_parameters.h>
-#include <strata/swarm/swarm.h>
-
-#include <deal.II/base/point.h>
-#include <deal.II/dofs/dof_handler.h>
-#include <deal.II/fe/mapping.h>
-#include <deal.II/lac/trilinos_parallel_block_vector.h>
-
-#include <memory>
+#include <strata/swarm/particle_set.h>
 #include <string>
 #include <vector>
 
@@ -57,7 +55,7 @@ namespace strata::Postprocess
           const dealii::DoFHandler<dim>                    &dof_handler,
           const dealii::Mapping<dim>                       &mapping,
           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-          const Swarm::Swarm<dim>                          *swarm);
+          const Swarm::ParticleSet<dim>                    *swarm);
 
     /** Positions, lost flags and the rows so far (for a checkpoint). */
     std::string

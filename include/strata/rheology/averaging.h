@@ -1,7 +1,6 @@
 #pragma once
 
 #include <deal.II/base/symmetric_tensor.h>
-
 #include <string>
 #include <vector>
 

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <deal.II/base/numbers.h>
 #include <strata/rheology/material_model.h>
 #include <strata/rheology/material_parameters.h>
-
-#include <deal.II/base/numbers.h>
 
 namespace strata::Rheology
 {

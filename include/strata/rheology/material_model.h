@@ -3,7 +3,6 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
-
 #include <string>
 #include <vector>
 
@@ -16,21 +15,21 @@ namespace strata::Rheology
   template <int dim>
   struct MaterialInputs
   {
-    std::vector<dealii::Point<dim>>                  position;
-    std::vector<unsigned int>                        material;
+    std::vector<dealii::Point<dim>> position;
+    std::vector<unsigned int>       material;
     /** Strain rate D = sym grad u (1/s). */
-    std::vector<dealii::SymmetricTensor<2, dim>>     strain_rate;
+    std::vector<dealii::SymmetricTensor<2, dim>> strain_rate;
     /** Spin W = (grad u - grad u^T) / 2 (1/s). */
-    std::vector<dealii::Tensor<2, dim>>              spin;
+    std::vector<dealii::Tensor<2, dim>> spin;
     /** Pressure (Pa), positive in compression. */
-    std::vector<double>                              pressure;
+    std::vector<double> pressure;
     /** Temperature (K or nondimensional). */
-    std::vector<double>                              temperature;
+    std::vector<double> temperature;
     /** Each point's history (a particle's properties) or nullptr. */
-    std::vector<const double *>                      history;
-    double                                           time = 0;
+    std::vector<const double *> history;
+    double                      time = 0;
     /** The elastic time step dte (s) of viscoelastic laws. */
-    double                                           elastic_time_step = 0;
+    double elastic_time_step = 0;
 
     unsigned int
     size() const
@@ -132,7 +131,8 @@ namespace strata::Rheology
                    double,
                    const std::vector<double *> &,
                    const AveragedLaw<dim> * = nullptr) const
-    {}
+    {
+    }
 
     /**
      * Record the yield state of the points (whether each yields) for the
@@ -141,7 +141,8 @@ namespace strata::Rheology
      */
     virtual void
     record_yield_state(const MaterialInputs<dim> &, const std::vector<double *> &) const
-    {}
+    {
+    }
 
     /** Whether record_yield_state() records anything. */
     virtual bool

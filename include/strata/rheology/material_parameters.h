@@ -1,13 +1,11 @@
 #pragma once
 
+#include <deal.II/base/parameter_handler.h>
+#include <map>
 #include <strata/core/prm_reader.h>
 #include <strata/rheology/averaging.h>
 #include <strata/rheology/plasticity.h>
 #include <strata/rheology/viscoelasticity.h>
-
-#include <deal.II/base/parameter_handler.h>
-
-#include <map>
 #include <string>
 #include <vector>
 
@@ -31,7 +29,7 @@ namespace strata::Rheology
     std::vector<std::pair<unsigned int, std::string>> layout;
     /** Constants for the layout expressions: name and value. */
     std::vector<std::pair<std::string, double>> constants;
-    Averaging averaging = Averaging::none;
+    Averaging                                   averaging = Averaging::none;
 
     /** Per material: the parts of the law (viscous always). */
     std::vector<bool> elastic, plastic;
@@ -48,7 +46,7 @@ namespace strata::Rheology
      * 0 for incompressible ones. */
     std::vector<double> bulk_viscosity;
     /** Bounds on every effective viscosity (Pa s); 0: none. */
-    double minimum_viscosity = 0, maximum_viscosity = 0;
+    double       minimum_viscosity = 0, maximum_viscosity = 0;
     StressUpdate stress_update = StressUpdate::exponential;
     /** The elastic time step dte (s); 0: the advection time step. */
     double elastic_time_step = 0;

@@ -1,12 +1,10 @@
 #pragma once
 
-#include <strata/core/prm_reader.h>
-#include <strata/rheology/material_model.h>
-
 #include <deal.II/base/function.h>
 #include <deal.II/base/parameter_handler.h>
-
 #include <memory>
+#include <strata/core/prm_reader.h>
+#include <strata/rheology/material_model.h>
 #include <string>
 #include <vector>
 
@@ -16,11 +14,11 @@ namespace strata::Scenes
   struct BenchmarkParameters
   {
     /** "none", "SolCx", "SolKz" or "Manufactured". */
-    std::string name               = "none";
-    double      solcx_eta_left     = 1;
-    double      solcx_eta_right    = 1e6;
-    double      solcx_jump_position = 0.5;
-    double      solkz_contrast     = 1e6;
+    std::string name                  = "none";
+    double      solcx_eta_left        = 1;
+    double      solcx_eta_right       = 1e6;
+    double      solcx_jump_position   = 0.5;
+    double      solkz_contrast        = 1e6;
     double      manufactured_contrast = 100;
 
     static void
@@ -70,6 +68,5 @@ namespace strata::Scenes
    */
   template <int dim>
   std::unique_ptr<Benchmark<dim>>
-  make_benchmark(const BenchmarkParameters &parameters,
-                 const Core::PrmReader     &reader);
+  make_benchmark(const BenchmarkParameters &parameters, const Core::PrmReader &reader);
 } // namespace strata::Scenes

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <strata/scenes/benchmark.h>
-
 #include <memory>
+#include <strata/scenes/benchmark.h>
 
 namespace strata::Scenes
 {

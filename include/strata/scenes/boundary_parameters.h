@@ -1,10 +1,8 @@
 #pragma once
 
+#include <deal.II/base/parameter_handler.h>
 #include <strata/core/prm_reader.h>
 #include <strata/fe/velocity_boundary.h>
-
-#include <deal.II/base/parameter_handler.h>
-
 #include <string>
 #include <vector>
 
@@ -26,7 +24,7 @@ namespace strata::Scenes
     std::vector<FE::BoundaryKind> kind;
     std::vector<std::string>      expression;
     /** Optional region of a `velocity` face (free slip outside it). */
-    std::vector<std::string>      region;
+    std::vector<std::string> region;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

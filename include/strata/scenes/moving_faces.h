@@ -1,10 +1,9 @@
 #pragma once
 
+#include <functional>
 #include <strata/core/prm_reader.h>
 #include <strata/mesh/box.h>
 #include <strata/scenes/scene.h>
-
-#include <functional>
 #include <vector>
 
 namespace strata::Scenes

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <deal.II/base/function.h>
+#include <deal.II/base/tensor.h>
+#include <functional>
+#include <memory>
 #include <strata/core/prm_reader.h>
 #include <strata/fe/velocity_boundary.h>
 #include <strata/mesh/box.h>
@@ -9,14 +13,8 @@
 #include <strata/scenes/boundary_parameters.h>
 #include <strata/scenes/material_layout.h>
 #include <strata/scenes/timed_changes.h>
+#include <strata/swarm/particle_set.h>
 #include <strata/swarm/property_layout.h>
-#include <strata/swarm/swarm.h>
-
-#include <deal.II/base/function.h>
-#include <deal.II/base/tensor.h>
-
-#include <functional>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,12 +29,12 @@ namespace strata::Scenes
   template <int dim>
   struct Scene
   {
-    std::string                                   benchmark_name = "none";
-    std::vector<std::string>                      material_names;
-    std::unique_ptr<Rheology::MaterialModel<dim>> material_model;
+    std::string                                             benchmark_name = "none";
+    std::vector<std::string>                                material_names;
+    std::unique_ptr<Rheology::MaterialModel<dim>>           material_model;
     std::function<unsigned int(const dealii::Point<dim> &)> material_at;
-    FE::VelocityBoundary<dim>                     boundary;
-    dealii::Tensor<1, dim>                        gravity;
+    FE::VelocityBoundary<dim>                               boundary;
+    dealii::Tensor<1, dim>                                  gravity;
     /** Exact (u, p) of a benchmark, nullptr otherwise. */
     const dealii::Function<dim> *exact_solution = nullptr;
     /** A representative viscosity (Pa s), for scaling. */
@@ -45,11 +43,11 @@ namespace strata::Scenes
      * "Geometry/Refinement regions"; empty without regions). */
     std::function<unsigned int(const dealii::Point<dim> &)> refinement_levels;
     /** Sets the history (initial stress) of a new particle. */
-    typename Swarm::Swarm<dim>::Initializer initial_history;
+    typename Swarm::ParticleSet<dim>::Initializer initial_history;
 
     // Owners of what the members above refer to.
-    std::unique_ptr<Benchmark<dim>>      benchmark;
-    std::unique_ptr<MaterialLayout<dim>> layout;
+    std::unique_ptr<Benchmark<dim>>                           benchmark;
+    std::unique_ptr<MaterialLayout<dim>>                      layout;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> initial_stress;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> refinement_conditions;
   };
@@ -89,7 +87,7 @@ namespace strata::Scenes
    */
   template <int dim>
   Scene<dim>
-  make_scene(const SceneParameters        &parameters,
-             const Core::PrmReader        &reader,
-             const Swarm::PropertyLayout  *properties);
+  make_scene(const SceneParameters       &parameters,
+             const Core::PrmReader       &reader,
+             const Swarm::PropertyLayout *properties);
 } // namespace strata::Scenes

@@ -23,10 +23,10 @@ namespace strata::Scenes
   class SolKzSolution
   {
   public:
-    explicit SolKzSolution(double viscosity_contrast = 1e6,
-                           double k_m                = 2.,
-                           unsigned int n            = 3,
-                           double sigma              = 1.);
+    explicit SolKzSolution(double       viscosity_contrast = 1e6,
+                           double       k_m                = 2.,
+                           unsigned int n                  = 3,
+                           double       sigma              = 1.);
 
     std::array<double, 2>
     velocity(double x, double z) const;
@@ -45,9 +45,9 @@ namespace strata::Scenes
     Phi(double z, unsigned int n) const;
 
   private:
-    double               B, k_m, k, sigma;
-    std::complex<double> mu[2];     // e^{mu_0 (z - 1)}, e^{mu_1 z}
-    std::complex<double> lambda, A; // particular: Im(A e^{lambda z})
-    std::array<double, 4> c;        // Re/Im e^{mu_0 (z-1)}, Re/Im e^{mu_1 z}
+    double                B, k_m, k, sigma;
+    std::complex<double>  mu[2];     // e^{mu_0 (z - 1)}, e^{mu_1 z}
+    std::complex<double>  lambda, A; // particular: Im(A e^{lambda z})
+    std::array<double, 4> c;         // Re/Im e^{mu_0 (z-1)}, Re/Im e^{mu_1 z}
   };
 } // namespace strata::Scenes

@@ -1,10 +1,8 @@
 #pragma once
 
+#include <deal.II/base/parameter_handler.h>
 #include <strata/core/prm_reader.h>
 #include <strata/rheology/material_parameters.h>
-
-#include <deal.II/base/parameter_handler.h>
-
 #include <string>
 #include <vector>
 
@@ -13,7 +11,7 @@ namespace strata::Scenes
   /** One change of the materials at a given time. */
   struct TimedChange
   {
-    double      time = 0;
+    double time = 0;
     /** As written, e.g. "Materials/Density = fluid: 0, crystal: -0.5". */
     std::string text;
     /** The materials from this time on (all earlier changes applied). */

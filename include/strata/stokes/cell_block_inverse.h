@@ -4,7 +4,6 @@
 #include <deal.II/base/types.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
-
 #include <vector>
 
 namespace strata::Stokes
@@ -26,7 +25,7 @@ namespace strata::Stokes
     /** Add the inverse of @p block for the global DoFs @p dofs. */
     void
     add_inverse_of(const std::vector<dealii::types::global_dof_index> &dofs,
-                   dealii::FullMatrix<double>                           block);
+                   dealii::FullMatrix<double>                          block);
 
     /** dst = blockdiag^{-1} src (owned entries). */
     void

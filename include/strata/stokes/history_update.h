@@ -1,13 +1,12 @@
 #pragma once
 
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <strata/fe/field_at.h>
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/rheology/averaging.h>
 #include <strata/rheology/material_model.h>
-#include <strata/swarm/swarm.h>
-
-#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <strata/swarm/particle_set.h>
 
 namespace strata::Stokes
 {
@@ -17,9 +16,9 @@ namespace strata::Stokes
   {
     /** The integration points of the solve: with averaging, the cell law
      * is averaged over them with the weights of the assembly. */
-    const FE::IntegrationPointSource<dim> *points    = nullptr;
-    Rheology::Averaging                    averaging = Rheology::Averaging::none;
-    double                                 time      = 0;
+    const FE::IntegrationPointSource<dim> *points            = nullptr;
+    Rheology::Averaging                    averaging         = Rheology::Averaging::none;
+    double                                 time              = 0;
     double                                 elastic_time_step = 0;
     FE::FieldAt<dim>                       temperature;
   };
@@ -37,7 +36,7 @@ namespace strata::Stokes
   void
   update_particle_history(const FE::StokesDofs<dim>                        &dofs,
                           const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
-                          Swarm::Swarm<dim>                                &swarm,
+                          Swarm::ParticleSet<dim>                          &swarm,
                           const Rheology::MaterialModel<dim>               &model,
                           const HistoryInputs<dim>                         &inputs,
                           double                                            dt);
@@ -52,7 +51,7 @@ namespace strata::Stokes
   void
   record_particle_yield_state(const FE::StokesDofs<dim>                        &dofs,
                               const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
-                              Swarm::Swarm<dim>                                &swarm,
+                              Swarm::ParticleSet<dim>                          &swarm,
                               const Rheology::MaterialModel<dim>               &model,
                               const HistoryInputs<dim>                         &inputs);
 } // namespace strata::Stokes

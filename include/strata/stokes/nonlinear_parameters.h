@@ -9,8 +9,8 @@ namespace strata::Stokes
   struct NonlinearParameters
   {
     /** Stop when |u_k - u_{k-1}| / |u_k| falls below this. */
-    double       tolerance      = 1e-4;
-    unsigned int max_iterations = 30;
+    double       tolerance       = 1e-4;
+    unsigned int max_iterations  = 30;
     bool         stop_on_failure = true;
 
     static void

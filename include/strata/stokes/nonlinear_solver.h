@@ -1,15 +1,13 @@
 #pragma once
 
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <functional>
+#include <ostream>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/stokes/nonlinear_parameters.h>
 #include <strata/stokes/stokes_assembler.h>
 #include <strata/stokes/stokes_solver.h>
 #include <strata/stokes/stokes_system.h>
-
-#include <deal.II/lac/trilinos_parallel_block_vector.h>
-
-#include <functional>
-#include <ostream>
 #include <string>
 
 namespace strata::Stokes
@@ -23,11 +21,11 @@ namespace strata::Stokes
     unsigned int inner_total          = 0;
     unsigned int nonlinear_iterations = 1;
     /** |u_k - u_{k-1}| / |u_k| of the last iteration. */
-    double       nonlinear_change     = 0;
+    double nonlinear_change = 0;
     /** The changes of all iterations, ';'-separated. */
-    std::string  nonlinear_history;
-    bool         nonlinear_converged  = true;
-    double       assembly_seconds     = 0;
+    std::string nonlinear_history;
+    bool        nonlinear_converged = true;
+    double      assembly_seconds    = 0;
 
     /** Whether the linear and the nonlinear iterations converged. */
     bool
@@ -94,20 +92,20 @@ namespace strata::Stokes
    * What the report of a step's solve asks for. A warning on @p out (where
    * @p print) if the solver had to remove an inconsistency of the prescribed
    * boundary velocities (a net flux through a closed box). And after a step
-   * whose linear solve or nonlinear iterations did not converge: a message that says how far they got, why they stopped and
-   * what to change (the advice depends on @p averaging_is_harmonic and
+   * whose linear solve or nonlinear iterations did not converge: a message that says how far they
+   * got, why they stopped and what to change (the advice depends on @p averaging_is_harmonic and
    * @p any_plastic), thrown as a Core::RunError where 'On nonconvergence =
    * stop' (the step's output is written by then), else a warning on @p out
    * (where @p print). Nothing for a converged step.
    */
   void
   act_on_report(const NonlinearReport     &report,
-                        unsigned int               step,
-                        double                     time,
-                        const SolverParameters    &solver,
-                        const NonlinearParameters &nonlinear,
-                        bool                       averaging_is_harmonic,
-                        bool                       any_plastic,
-                        std::ostream              &out,
-                        bool                       print);
+                unsigned int               step,
+                double                     time,
+                const SolverParameters    &solver,
+                const NonlinearParameters &nonlinear,
+                bool                       averaging_is_harmonic,
+                bool                       any_plastic,
+                std::ostream              &out,
+                bool                       print);
 } // namespace strata::Stokes

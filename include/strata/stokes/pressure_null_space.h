@@ -1,9 +1,8 @@
 #pragma once
 
-#include <strata/fe/stokes_dofs.h>
-
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_vector.h>
+#include <strata/fe/stokes_dofs.h>
 
 namespace strata::Stokes
 {
@@ -20,8 +19,7 @@ namespace strata::Stokes
   class PressureNullSpace
   {
   public:
-    PressureNullSpace(const FE::StokesDofs<dim> &dofs,
-                      const dealii::Mapping<dim> &mapping);
+    PressureNullSpace(const FE::StokesDofs<dim> &dofs, const dealii::Mapping<dim> &mapping);
 
     /**
      * Remove the component of @p v along c (Euclidean projection). Returns

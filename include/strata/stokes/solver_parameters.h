@@ -1,11 +1,9 @@
 #pragma once
 
+#include <deal.II/base/parameter_handler.h>
 #include <strata/core/prm_reader.h>
 #include <strata/fe/stokes_element.h>
-
 #include <string>
-
-#include <deal.II/base/parameter_handler.h>
 
 namespace strata::Stokes
 {
@@ -23,18 +21,18 @@ namespace strata::Stokes
       uzawa
     };
 
-    Method       method             = Method::fgmres;
-    double       tolerance          = 1e-8;
-    unsigned int max_iterations     = 1000;
+    Method       method         = Method::fgmres;
+    double       tolerance      = 1e-8;
+    unsigned int max_iterations = 1000;
     /** Inner velocity solves in the preconditioner: a single AMG V-cycle
      * (false) or CG preconditioned by AMG to inner_tolerance (true). */
-    bool         inner_cg           = true;
-    double       inner_tolerance    = 1e-2;
-    bool         stop_on_failure    = true;
+    bool         inner_cg            = true;
+    double       inner_tolerance     = 1e-2;
+    bool         stop_on_failure     = true;
     unsigned int amg_smoother_sweeps = 2;
-    double       amg_threshold      = 0.001;
-    double       augmentation       = 0;
-    std::string  augmentation_text  = "automatic";
+    double       amg_threshold       = 0.001;
+    double       augmentation        = 0;
+    std::string  augmentation_text   = "automatic";
     /** Inner iterations (V-cycles or CG steps) allowed in one solve, summed
      * over all applications of the velocity block inverse. */
     unsigned int max_inner_iterations = 20000;

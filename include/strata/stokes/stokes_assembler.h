@@ -1,23 +1,21 @@
 #pragma once
 
-#include <strata/fe/field_at.h>
-#include <strata/fe/integration_points.h>
-#include <strata/fe/stokes_dofs.h>
-#include <strata/fe/pressure_shapes.h>
-#include <strata/fe/velocity_shapes.h>
-#include <strata/rheology/averaging.h>
-#include <strata/rheology/material_model.h>
-#include <strata/stokes/stokes_system.h>
-
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/fe/fe_values.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/vector.h>
-
 #include <memory>
+#include <strata/fe/field_at.h>
+#include <strata/fe/integration_points.h>
+#include <strata/fe/pressure_shapes.h>
+#include <strata/fe/stokes_dofs.h>
+#include <strata/fe/velocity_shapes.h>
+#include <strata/rheology/averaging.h>
+#include <strata/rheology/material_model.h>
+#include <strata/stokes/stokes_system.h>
 
 namespace strata::Stokes
 {
@@ -74,8 +72,7 @@ namespace strata::Stokes
   class StokesAssembler
   {
   public:
-    StokesAssembler(const FE::StokesDofs<dim> &dofs,
-                    const dealii::Mapping<dim> &mapping);
+    StokesAssembler(const FE::StokesDofs<dim> &dofs, const dealii::Mapping<dim> &mapping);
 
     /**
      * Assemble into @p system (matrix, rhs and Schur inverse), with the
@@ -101,15 +98,15 @@ namespace strata::Stokes
     {
       CellData(unsigned int n_dofs, unsigned int n_pressure_dofs);
 
-      FE::CellIntegrationPoints<dim>               points;
-      Rheology::MaterialInputs<dim>                material_in;
-      Rheology::MaterialOutputs<dim>               material_out;
+      FE::CellIntegrationPoints<dim> points;
+      Rheology::MaterialInputs<dim>  material_in;
+      Rheology::MaterialOutputs<dim> material_out;
       /** The harmonic mean of the points' viscosities (Schur complement). */
-      double                                       eta_cell     = 0;
+      double eta_cell = 0;
       /** 1 / bulk viscosity of the cell, 0 where incompressible. */
-      double                                       inverse_bulk = 0;
-      dealii::FullMatrix<double>                   matrix;
-      dealii::Vector<double>                       rhs;
+      double                     inverse_bulk = 0;
+      dealii::FullMatrix<double> matrix;
+      dealii::Vector<double>     rhs;
       /** The scaled 1/eta pressure mass matrix, and the compressibility. */
       dealii::FullMatrix<double>                   mass, compressibility;
       std::vector<dealii::types::global_dof_index> dof_indices, pressure_indices;
@@ -119,8 +116,8 @@ namespace strata::Stokes
     /** The material law at the cell's points, averaged if asked. */
     void
     evaluate_material(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-                      const AssemblyInputs<dim>                                  &in,
-                      CellData                                                   &data);
+                      const AssemblyInputs<dim>                                    &in,
+                      CellData                                                     &data);
 
     /** The viscous block and the body force (and stress memory) at the
      * integration points. */
@@ -131,8 +128,8 @@ namespace strata::Stokes
      * compressibility on Gauss points. */
     void
     geometric_blocks(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-                     double                                                      pressure_scaling,
-                     CellData                                                   &data);
+                     double                                                        pressure_scaling,
+                     CellData                                                     &data);
 
     /** A += gamma B_K^T W_K^{-1} B_K (incompressible cells). */
     void
@@ -146,17 +143,17 @@ namespace strata::Stokes
     /** Cell summaries for output. */
     void
     record_fields(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-                  const CellData                                             &data,
-                  CellMaterialFields                                         &fields) const;
+                  const CellData                                               &data,
+                  CellMaterialFields                                           &fields) const;
 
-    const FE::StokesDofs<dim>  &dofs;
-    const dealii::Mapping<dim> &mapping;
+    const FE::StokesDofs<dim>             &dofs;
+    const dealii::Mapping<dim>            &mapping;
     const dealii::QGauss<dim>              gauss;
     std::unique_ptr<dealii::FEValues<dim>> gauss_values_storage;
     /** Velocity and pressure shape functions at the integration points. */
-    FE::VelocityShapes<dim>     shapes;
-    FE::PressureShapes<dim>     pressure_shapes;
+    FE::VelocityShapes<dim> shapes;
+    FE::PressureShapes<dim> pressure_shapes;
     /** Local DoFs of the velocity and of the pressure. */
-    std::vector<unsigned int>   u_dofs, p_dofs;
+    std::vector<unsigned int> u_dofs, p_dofs;
   };
 } // namespace strata::Stokes

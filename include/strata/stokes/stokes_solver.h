@@ -1,13 +1,11 @@
 #pragma once
 
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <functional>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/stokes/solver_parameters.h>
 #include <strata/stokes/stokes_system.h>
-
-#include <deal.II/fe/mapping.h>
-#include <deal.II/lac/trilinos_parallel_block_vector.h>
-
-#include <functional>
 #include <string>
 
 namespace strata::Stokes
@@ -20,17 +18,17 @@ namespace strata::Stokes
     /** AMG V-cycles or inner CG iterations, summed over the solve. */
     unsigned int inner_iterations = 0;
     /** ||b - K x|| / ||b|| of the scaled system after the solve. */
-    double       relative_residual = 0;
+    double relative_residual = 0;
     /** Part of the continuity right-hand side along the constant pressure
      * mode (removed; large values mean inconsistent boundary fluxes). */
-    double       removed_inconsistency = 0;
+    double removed_inconsistency = 0;
     /** Why a solve that did not converge stopped (empty if it did). */
-    std::string  stop_reason;
+    std::string stop_reason;
     /** Whether it stopped at 'Maximum iterations' while still converging
      * (so that more iterations may help). */
-    bool         iteration_limit = false;
-    double       setup_seconds = 0;
-    double       solve_seconds = 0;
+    bool   iteration_limit = false;
+    double setup_seconds   = 0;
+    double solve_seconds   = 0;
   };
 
   /**

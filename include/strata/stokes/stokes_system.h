@@ -1,12 +1,10 @@
 #pragma once
 
+#include <deal.II/lac/trilinos_block_sparse_matrix.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <mpi.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/stokes/cell_block_inverse.h>
-
-#include <deal.II/lac/trilinos_parallel_block_vector.h>
-#include <deal.II/lac/trilinos_block_sparse_matrix.h>
-
-#include <mpi.h>
 
 namespace strata::Stokes
 {

@@ -1,12 +1,10 @@
 #pragma once
 
-#include <strata/fe/velocity_shapes.h>
-#include <strata/swarm/swarm.h>
-
 #include <deal.II/base/point.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
-
+#include <strata/fe/velocity_shapes.h>
+#include <strata/swarm/particle_set.h>
 #include <vector>
 
 namespace strata::Swarm
@@ -23,7 +21,7 @@ namespace strata::Swarm
    *
    * Particles that a step would carry through a closed face (by the
    * curvature of the flow) are put back just inside; only faces marked open
-   * let particles leave, and those are counted as lost by the Swarm.
+   * let particles leave, and those are counted as lost by the ParticleSet.
    * With splitting, the deformation gradient is advanced as well,
    * F <- (I + dt L) F with L = grad u at the last stage point.
    */
@@ -32,12 +30,11 @@ namespace strata::Swarm
   {
   public:
     /** @p open_faces: by boundary id, whether particles may leave there. */
-    Advector(const dealii::DoFHandler<dim> &dof_handler,
-             std::vector<bool>              open_faces);
+    Advector(const dealii::DoFHandler<dim> &dof_handler, std::vector<bool> open_faces);
 
     /** Advance every particle by @p dt within the box [@p lower, @p upper]. */
     void
-    advect(Swarm<dim>                                       &swarm,
+    advect(ParticleSet<dim>                                 &swarm,
            const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
            double                                            dt,
            const dealii::Point<dim>                         &lower,

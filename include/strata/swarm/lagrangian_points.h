@@ -1,15 +1,13 @@
 #pragma once
 
+#include <deal.II/dofs/dof_handler.h>
+#include <functional>
+#include <memory>
+#include <ostream>
 #include <strata/swarm/advection.h>
 #include <strata/swarm/particle_points.h>
+#include <strata/swarm/particle_set.h>
 #include <strata/swarm/population_control.h>
-#include <strata/swarm/swarm.h>
-
-#include <deal.II/dofs/dof_handler.h>
-
-#include <functional>
-#include <ostream>
-#include <memory>
 #include <vector>
 
 namespace strata::Swarm
@@ -36,7 +34,7 @@ namespace strata::Swarm
                      std::function<unsigned int(const dealii::Point<dim> &)>  layout,
                      std::vector<bool>                                        open_faces,
                      PropertyLayout                                           properties,
-                     typename Swarm<dim>::Initializer                         initial_history);
+                     typename ParticleSet<dim>::Initializer                   initial_history);
 
     /** Create the initial particles (and fill cells that the weights
      * cannot integrate); returns their census. */
@@ -62,7 +60,7 @@ namespace strata::Swarm
       return *integration_points;
     }
 
-    Swarm<dim> &
+    ParticleSet<dim> &
     swarm()
     {
       return particles;
@@ -80,8 +78,8 @@ namespace strata::Swarm
 
   private:
     std::function<unsigned int(const dealii::Point<dim> &)> layout;
-    typename Swarm<dim>::Initializer                        initial_history;
-    Swarm<dim>                                              particles;
+    typename ParticleSet<dim>::Initializer                  initial_history;
+    ParticleSet<dim>                                        particles;
     std::unique_ptr<ParticlePoints<dim>>                    integration_points;
     Advector<dim>                                           advector;
     PopulationControl<dim>                                  population;

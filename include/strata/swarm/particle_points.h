@@ -1,15 +1,13 @@
 #pragma once
 
-#include <strata/fe/gauss_points.h>
-#include <strata/fe/integration_points.h>
-#include <strata/swarm/swarm.h>
-#include <strata/swarm/weight_fitting.h>
-
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
-
 #include <functional>
+#include <strata/fe/gauss_points.h>
+#include <strata/fe/integration_points.h>
+#include <strata/swarm/particle_set.h>
+#include <strata/swarm/weight_fitting.h>
 #include <vector>
 
 namespace strata::Swarm
@@ -28,14 +26,14 @@ namespace strata::Swarm
   class ParticlePoints : public FE::IntegrationPointSource<dim>
   {
   public:
-    ParticlePoints(Swarm<dim>                                               &swarm,
-                   WeightScheme                                              scheme,
-                   unsigned int                                              n_gauss_1d,
+    ParticlePoints(ParticleSet<dim>                                       &swarm,
+                   WeightScheme                                            scheme,
+                   unsigned int                                            n_gauss_1d,
                    std::function<unsigned int(const dealii::Point<dim> &)> layout);
 
     void
     fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-         FE::CellIntegrationPoints<dim> &points) const override;
+         FE::CellIntegrationPoints<dim>                                  &points) const override;
 
     /**
      * Whether the particles now in @p cell meet the scheme's moment
@@ -84,29 +82,28 @@ namespace strata::Swarm
      * w0 and local; returns the sum of the reference weights. */
     double
     collect(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-            FE::CellIntegrationPoints<dim> *points) const;
+            FE::CellIntegrationPoints<dim>                                  *points) const;
 
     /** int_K m_k((x - c)/h) dx / |K| for the scheme's monomials. */
     const std::vector<double> &
     cell_moments(const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const;
 
-    Swarm<dim>                                       &swarm;
-    const WeightScheme                                scheme;
-    const std::vector<std::array<unsigned int, dim>>  exponents;
-    FE::GaussPoints<dim>                              gauss;
-    const dealii::QGauss<dim>                         moment_quadrature;
-    const dealii::FE_Q<dim>                           geometry_fe;
-    mutable std::unique_ptr<dealii::FEValues<dim>>    geometry;
-    mutable std::vector<std::vector<double>>          moments;
+    ParticleSet<dim>                                &swarm;
+    const WeightScheme                               scheme;
+    const std::vector<std::array<unsigned int, dim>> exponents;
+    FE::GaussPoints<dim>                             gauss;
+    const dealii::QGauss<dim>                        moment_quadrature;
+    const dealii::FE_Q<dim>                          geometry_fe;
+    mutable std::unique_ptr<dealii::FEValues<dim>>   geometry;
+    mutable std::vector<std::vector<double>>         moments;
     /** Per active cell: the particles' weight slots hold valid weights. */
-    mutable std::vector<unsigned char>                fresh;
-    mutable unsigned long                             inexact = 0;
-    mutable double                                    fitting_time = 0;
-    mutable std::vector<dealii::Point<dim>>           fallback_centres;
+    mutable std::vector<unsigned char>      fresh;
+    mutable unsigned long                   inexact      = 0;
+    mutable double                          fitting_time = 0;
+    mutable std::vector<dealii::Point<dim>> fallback_centres;
     // Scratch.
-    mutable std::vector<dealii::Point<dim>> local;
-    mutable std::vector<double>             w0, w;
-    mutable std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator>
-      order;
+    mutable std::vector<dealii::Point<dim>>                                                  local;
+    mutable std::vector<double>                                                              w0, w;
+    mutable std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> order;
   };
 } // namespace strata::Swarm

@@ -1,14 +1,12 @@
 #pragma once
 
-#include <strata/swarm/property_layout.h>
-#include <strata/swarm/swarm_parameters.h>
-
 #include <deal.II/base/point.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/particles/particle_handler.h>
-
 #include <functional>
+#include <strata/swarm/property_layout.h>
+#include <strata/swarm/swarm_parameters.h>
 
 namespace strata::Swarm
 {
@@ -16,20 +14,19 @@ namespace strata::Swarm
    * The Lagrangian particles: their handler on the Stokes triangulation, the
    * layout of their properties, and their creation. Knows nothing of Stokes:
    * advection, population control and integration weights are separate
-   * classes that work on a Swarm.
+   * classes that work on a ParticleSet.
    */
   template <int dim>
-  class Swarm
+  class ParticleSet
   {
   public:
-    Swarm(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
-          const dealii::Mapping<dim>                              &mapping,
-          const SwarmParameters                                   &parameters,
-          PropertyLayout                                           layout);
+    ParticleSet(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+                const dealii::Mapping<dim>                              &mapping,
+                const SwarmParameters                                   &parameters,
+                PropertyLayout                                           layout);
 
     /** Sets the history properties of a new particle at a position. */
-    using Initializer =
-      std::function<void(const dealii::Point<dim> &, dealii::ArrayView<double>)>;
+    using Initializer = std::function<void(const dealii::Point<dim> &, dealii::ArrayView<double>)>;
 
     /**
      * Create the initial particles of every locally owned cell, with the
@@ -38,7 +35,7 @@ namespace strata::Swarm
      */
     void
     generate(const std::function<unsigned int(const dealii::Point<dim> &)> &material_at,
-             const Initializer &initial_history = {});
+             const Initializer                                             &initial_history = {});
 
     /** Put particles into the cells (and onto the ranks) where they are now. */
     void
@@ -111,14 +108,14 @@ namespace strata::Swarm
     }
 
   private:
-    const SwarmParameters                   &prm;
+    const SwarmParameters                                   &prm;
     const dealii::parallel::distributed::Triangulation<dim> &tria;
-    const dealii::Mapping<dim>              &geometry;
-    PropertyLayout                           property_layout;
-    dealii::Particles::ParticleHandler<dim>  particles;
-    unsigned long                            lost = 0;
-    double                                   sort_seconds = 0;
-    dealii::types::particle_index            next_id = 0;
-    unsigned int                             rank = 0, n_ranks = 1;
+    const dealii::Mapping<dim>                              &geometry;
+    PropertyLayout                                           property_layout;
+    dealii::Particles::ParticleHandler<dim>                  particles;
+    unsigned long                                            lost         = 0;
+    double                                                   sort_seconds = 0;
+    dealii::types::particle_index                            next_id      = 0;
+    unsigned int                                             rank = 0, n_ranks = 1;
   };
 } // namespace strata::Swarm

@@ -1,11 +1,9 @@
 #pragma once
 
-#include <strata/swarm/swarm.h>
-
 #include <deal.II/base/point.h>
-
 #include <functional>
 #include <set>
+#include <strata/swarm/particle_set.h>
 #include <vector>
 
 namespace strata::Swarm
@@ -13,18 +11,18 @@ namespace strata::Swarm
   /** The particle census of a step (global numbers). */
   struct Census
   {
-    unsigned long long n_particles  = 0;
-    unsigned int       min_per_cell = 0;
-    unsigned int       max_per_cell = 0;
+    unsigned long long n_particles   = 0;
+    unsigned int       min_per_cell  = 0;
+    unsigned int       max_per_cell  = 0;
     double             mean_per_cell = 0;
-    unsigned long long added        = 0;
-    unsigned long long split        = 0;
-    unsigned long long removed      = 0;
+    unsigned long long added         = 0;
+    unsigned long long split         = 0;
+    unsigned long long removed       = 0;
     /** Left the domain through open faces. */
-    unsigned long long lost         = 0;
+    unsigned long long lost = 0;
     /** Filled particles that took the initial layout's material because no
      * particle was near (should stay 0). */
-    unsigned long long from_layout  = 0;
+    unsigned long long from_layout = 0;
     /** Wall seconds (largest over the ranks) of the last move: advection
      * (velocity evaluation and position updates), sorting into cells and
      * ranks, and population control. */
@@ -65,29 +63,31 @@ namespace strata::Swarm
      * cannot integrate, per @p feasible); returns the census after it.
      */
     Census
-    apply(Swarm<dim>               &swarm,
+    apply(ParticleSet<dim>         &swarm,
           const Feasibility        &feasible,
           const dealii::Point<dim> &lower,
           const dealii::Point<dim> &upper);
 
     /** The census without changing anything. */
     static Census
-    count(const Swarm<dim> &swarm);
+    count(const ParticleSet<dim> &swarm);
 
   private:
     unsigned long
-    split(Swarm<dim> &swarm, const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
+    split(ParticleSet<dim>         &swarm,
+          const dealii::Point<dim> &lower,
+          const dealii::Point<dim> &upper);
 
     unsigned long
-    thin_out(Swarm<dim> &swarm);
+    thin_out(ParticleSet<dim> &swarm);
 
     unsigned long
-    fill(Swarm<dim> &swarm, const Feasibility &feasible, unsigned long &from_layout);
+    fill(ParticleSet<dim> &swarm, const Feasibility &feasible, unsigned long &from_layout);
 
     /** Add @p n_new particles to @p cell where it is emptiest. */
     void
     add_particles(
-      Swarm<dim>                                                      &swarm,
+      ParticleSet<dim>                                                &swarm,
       const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
       unsigned int                                                     n_new,
       unsigned int                                                     n_candidates_1d,

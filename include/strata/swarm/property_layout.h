@@ -1,9 +1,7 @@
 #pragma once
 
-#include <strata/swarm/swarm_parameters.h>
-
 #include <deal.II/base/numbers.h>
-
+#include <strata/swarm/swarm_parameters.h>
 #include <string>
 #include <vector>
 
@@ -25,9 +23,8 @@ namespace strata::Swarm
   /**
    * Which properties a particle carries, assembled from what the scene's
    * physics needs: always its material, reference weight and last
-   * integration weight; its deformation gradient when particles may split. Later physics (stress history,
-   * plastic strain) adds its own slots. Nothing is stored that the scene
-   * does not use.
+   * integration weight; its deformation gradient when particles may split. Later physics (stress
+   * history, plastic strain) adds its own slots. Nothing is stored that the scene does not use.
    */
   struct PropertyLayout
   {
@@ -66,16 +63,16 @@ namespace strata::Swarm
     }
 
   private:
-    unsigned int                                n = 0;
-    std::vector<std::string>                    property_names;
-    std::vector<std::pair<std::string, Slot>>   slots;
+    unsigned int                              n = 0;
+    std::vector<std::string>                  property_names;
+    std::vector<std::pair<std::string, Slot>> slots;
   };
 
   /** A field the physics carries on each particle. */
   struct PropertyField
   {
-    std::string              name;
-    unsigned int             size = 1;
+    std::string  name;
+    unsigned int size = 1;
     /** Names of the components (empty: numbered). */
     std::vector<std::string> components = {};
   };

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <deal.II/base/parameter_handler.h>
 #include <strata/core/prm_reader.h>
 #include <strata/fe/stokes_element.h>
 #include <strata/swarm/weight_fitting.h>
-
-#include <deal.II/base/parameter_handler.h>
 
 namespace strata::Swarm
 {
@@ -28,20 +27,20 @@ namespace strata::Swarm
   {
     /** 0: no particles; the material is taken at Gauss points from the
      * layout. */
-    unsigned int    particles_per_cell = 0;
-    InitialLayout   layout             = InitialLayout::regular;
-    unsigned int    seed               = 1;
-    WeightScheme    weights            = WeightScheme::linear;
-    unsigned int    min_per_cell       = 0;
-    unsigned int    max_per_cell       = 0;
+    unsigned int  particles_per_cell = 0;
+    InitialLayout layout             = InitialLayout::regular;
+    unsigned int  seed               = 1;
+    WeightScheme  weights            = WeightScheme::linear;
+    unsigned int  min_per_cell       = 0;
+    unsigned int  max_per_cell       = 0;
     /** Principal stretch of a particle's local volume beyond which it is
      * split in two; 0: no splitting (and no deformation stored). */
-    double          split_stretch      = 0;
-    AdvectionScheme advection          = AdvectionScheme::rk2;
+    double          split_stretch = 0;
+    AdvectionScheme advection     = AdvectionScheme::rk2;
     /** Steps between repartitionings that balance particles (0: never). */
-    unsigned int    repartition_interval = 10;
+    unsigned int repartition_interval = 10;
     /** Cost of one particle relative to one cell, for load balancing. */
-    double          particle_cost      = 0.05;
+    double particle_cost = 0.05;
 
     bool
     enabled() const

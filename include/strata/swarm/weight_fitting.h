@@ -1,8 +1,7 @@
 #pragma once
 
-#include <deal.II/base/point.h>
-
 #include <array>
+#include <deal.II/base/point.h>
 #include <string>
 #include <vector>
 
