@@ -1,0 +1,31 @@
+"""Published and analytic answers that the tests and the studies compare
+Strata with (doc/energy.md, doc/extension.md).
+
+  BLANKENBACH                 Nu, Vrms, q1, q2 of Blankenbach et al. (1989), 1a and 1b
+  extension_prediction(...)   the extension scene's elastic loading tau(t)
+"""
+
+import math
+
+# Blankenbach et al. (1989), cases 1a and 1b at steady state (references.md).
+BLANKENBACH = {
+    "1a": {"nusselt": 4.884409, "vrms": 42.864947, "q1": 8.059384, "q2": 0.588810},
+    "1b": {"nusselt": 10.534095, "vrms": 193.21454, "q1": 19.079440, "q2": 0.722751},
+}
+
+
+def extension_prediction(t_end, mu, eta, v, length0, n=200000):
+    """The stress invariant of the extension scene before yield as a
+    function of time: the layer stretches uniformly at v / L(t), L(t) =
+    length0 + v t, and d tau / dt = 2 mu v / L(t) - (mu / eta) tau,
+    tau(0) = 0, integrated on n steps up to @p t_end (midpoint rule of the
+    ODE's exact propagator)."""
+    h = t_end / n
+    taus, tau = [0.0], 0.0
+    decay = math.exp(-mu / eta * h)
+    for i in range(n):
+        tm = (i + 0.5) * h
+        rate = 2 * mu * v / (length0 + v * tm)
+        tau = tau * decay + rate * h * math.exp(-mu / eta * 0.5 * h)
+        taus.append(tau)
+    return lambda t: taus[min(n, int(round(t / h)))]
