@@ -14,37 +14,30 @@ energy-cost.csv and energy-cost-table.md. One rank; wall-clock seconds on
 this machine, to compare within the table only.
 """
 
-import argparse
-import csv
 import os
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-import strata_run  # noqa: E402
+from strata_tools import ROOT, options, run, statistics
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
+    ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None)
     ap.add_argument("--refinements", type=int, nargs="+", default=[4, 5])
     ap.add_argument("--steps", type=int, default=40)
     ap.add_argument("--temperature",
                     default=os.path.join(ROOT, "output", "blankenbach-1b", "temperature.csv"))
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     a = ap.parse_args()
-    prm = os.path.join(ROOT, "prm", "crystals.prm")
+    strata = run.Strata.from_args(a, prm=os.path.join(ROOT, "prm", "crystals.prm"))
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for r in a.refinements:
-            out = os.path.join(tmp, "r%d" % r)
-            strata_run.run(a.strata, prm, 1, sets=[
+            stats = strata.statistics(os.path.join(tmp, "r%d" % r), [
                 "Geometry/Global refinement=%d" % r,
                 "Temperature/Initial temperature file=" + os.path.abspath(a.temperature),
-                "Time/End time=0", "Time/Maximum number of steps=%d" % a.steps,
-                "Output/Write fields=false", "Output directory=" + out])
-            stats = strata_run.read_statistics(out)[1:]
+                "Time/End time=0", "Time/Maximum number of steps=%d" % a.steps],
+                fields=False)[1:]
             n = len(stats)
             mean = lambda f: sum(f(s) for s in stats) / n  # noqa: E731
             stokes = mean(lambda s: s["assembly_seconds"] + s["preconditioner_seconds"] +
@@ -61,20 +54,18 @@ def main():
             rows.append(row)
             print(row, flush=True)
     os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, "energy-cost.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    with open(os.path.join(a.out, "energy-cost-table.md"), "w") as f:
-        f.write("| cells | Stokes DoFs | particles | Stokes s/step | temperature s/step | "
-                "particles s/step | whole step s | Stokes : temperature : particles | "
-                "FGMRES it. | GMRES it. (T) |\n|" + "---|" * 10 + "\n")
-        for x in rows:
-            f.write("| %s | %d | %d | %.4f | %.4f | %.4f | %.4f | %.0f%% : %.0f%% : %.0f%% | %.1f | %.1f |\n" % (
-                x["cells"], x["dofs"], x["particles"], x["stokes_s"], x["temperature_s"],
-                x["particles_s"], x["step_s"], 100 * x["stokes_s"] / x["step_s"],
-                100 * x["temperature_s"] / x["step_s"], 100 * x["particles_s"] / x["step_s"],
-                x["outer_iterations"], x["temperature_iterations"]))
+    statistics.write_csv(os.path.join(a.out, "energy-cost.csv"), rows)
+    statistics.write_markdown(
+        os.path.join(a.out, "energy-cost-table.md"),
+        ["cells", "Stokes DoFs", "particles", "Stokes s/step", "temperature s/step",
+         "particles s/step", "whole step s", "Stokes : temperature : particles", "FGMRES it.",
+         "GMRES it. (T)"],
+        [[x["cells"], "%d" % x["dofs"], "%d" % x["particles"], "%.4f" % x["stokes_s"],
+          "%.4f" % x["temperature_s"], "%.4f" % x["particles_s"], "%.4f" % x["step_s"],
+          "%.0f%% : %.0f%% : %.0f%%" % (100 * x["stokes_s"] / x["step_s"],
+                                        100 * x["temperature_s"] / x["step_s"],
+                                        100 * x["particles_s"] / x["step_s"]),
+          "%.1f" % x["outer_iterations"], "%.1f" % x["temperature_iterations"]] for x in rows])
     print("wrote", os.path.join(a.out, "energy-cost-table.md"))
 
 

@@ -14,15 +14,11 @@ extension-cost-table.md into --out. Timings are wall-clock seconds of one
 run on this machine; compare them within the table only.
 """
 
-import argparse
-import csv
 import os
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-import strata_run  # noqa: E402
+from strata_tools import ROOT, options, run, statistics
 
 
 def phases(rows):
@@ -33,23 +29,18 @@ def phases(rows):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
-    ap.add_argument("--np", type=int, default=2)
-    ap.add_argument("--mpiexec", default="mpiexec")
+    ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None, np=2)
     ap.add_argument("--refinements", type=int, nargs="+", default=[4, 5])
     ap.add_argument("--end-time", type=float, default=0.25)
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     a = ap.parse_args()
-    prm = os.path.join(ROOT, "prm", "extension.prm")
+    strata = run.Strata.from_args(a, prm=os.path.join(ROOT, "prm", "extension.prm"))
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         for r in a.refinements:
-            out = os.path.join(tmp, "r%d" % r)
-            strata_run.run(a.strata, prm, a.np, a.mpiexec,
-                           ["Geometry/Global refinement=%d" % r, "Time/End time=%g" % a.end_time,
-                            "Output/Write fields=false", "Output directory=" + out])
-            rows = strata_run.read_statistics(out)
+            rows = strata.statistics(os.path.join(tmp, "r%d" % r),
+                                     ["Geometry/Global refinement=%d" % r,
+                                      "Time/End time=%g" % a.end_time], fields=False)
             cells = "%d x %d" % (3 * 2 ** r, 2 ** r)
             for name, part in phases(rows):
                 if not part:
@@ -66,19 +57,16 @@ def main():
                     "unconverged_steps": sum(1 for p in part if p["converged"] == 0)})
                 print(results[-1])
     os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, "extension-cost.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(results[0]))
-        w.writeheader()
-        w.writerows(results)
-    with open(os.path.join(a.out, "extension-cost-table.md"), "w") as f:
-        f.write("| cells | particles | phase | steps | t | nonlinear it./step (max) | "
-                "FGMRES it./nonlinear it. | s/step | unconverged steps |\n")
-        f.write("|---|---|---|---|---|---|---|---|---|\n")
-        for x in results:
-            f.write("| %s | %d | %s | %d | %.3f-%.3f | %.1f (%d) | %.1f | %.2f | %d |\n" % (
-                x["cells"], x["particles"], x["phase"], x["steps"], x["t_from"], x["t_to"],
-                x["nonlinear_per_step"], x["max_nonlinear"], x["outer_per_nonlinear"],
-                x["seconds_per_step"], x["unconverged_steps"]))
+    statistics.write_csv(os.path.join(a.out, "extension-cost.csv"), results)
+    statistics.write_markdown(
+        os.path.join(a.out, "extension-cost-table.md"),
+        ["cells", "particles", "phase", "steps", "t", "nonlinear it./step (max)",
+         "FGMRES it./nonlinear it.", "s/step", "unconverged steps"],
+        [[x["cells"], "%d" % x["particles"], x["phase"], "%d" % x["steps"],
+          "%.3f-%.3f" % (x["t_from"], x["t_to"]),
+          "%.1f (%d)" % (x["nonlinear_per_step"], x["max_nonlinear"]),
+          "%.1f" % x["outer_per_nonlinear"], "%.2f" % x["seconds_per_step"],
+          "%d" % x["unconverged_steps"]] for x in results])
     print("wrote", os.path.join(a.out, "extension-cost-table.md"))
 
 

@@ -15,39 +15,31 @@ step.
 writes particles.csv and particles-table.md into --out.
 """
 
-import argparse
-import csv
 import os
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-import strata_run  # noqa: E402
+from strata_tools import ROOT, options, run, statistics
 
 SIZES = [64, 110, 200]  # cells per direction: 25 n^2 ~ 1e5, 3e5, 1e6
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
-    ap.add_argument("--np", type=int, default=1)
+    ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None)
     ap.add_argument("--steps", type=int, default=6)
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     a = ap.parse_args()
-    prm = os.path.join(ROOT, "prm", "sinking-block.prm")
+    strata = run.Strata.from_args(a, prm=os.path.join(ROOT, "prm", "sinking-block.prm"))
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for element in ["Q1-P0", "Q2-P1disc"]:
             for n in SIZES:
-                out = os.path.join(tmp, "run")
-                strata_run.run(a.strata, prm, a.np, sets=[
+                s = strata.statistics(os.path.join(tmp, "run"), [
                     "Discretization/Stokes element=" + element,
                     "Geometry/Cells per direction=%d" % n, "Geometry/Global refinement=0",
                     "Particles/Particles per cell=25", "Particles/Initial layout=random",
-                    "Time/Maximum number of steps=%d" % a.steps, "Time/End time=0",
-                    "Output/Write fields=false", "Output directory=" + out])
-                s = strata_run.read_statistics(out)
+                    "Time/Maximum number of steps=%d" % a.steps, "Time/End time=0"],
+                    fields=False)
                 steps = s[2:]
                 mean = lambda key: sum(r[key] for r in steps) / len(steps)  # noqa: E731
                 step_seconds = (s[-1]["wall_seconds"] - s[1]["wall_seconds"]) / (len(s) - 2)
@@ -73,20 +65,18 @@ def main():
                 print(", ".join("%s %s" % (k, ("%.4g" % v) if isinstance(v, float) else v)
                                 for k, v in row.items()), flush=True)
     os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, "particles.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-    with open(os.path.join(a.out, "particles-table.md"), "w") as f:
-        f.write("| element | cells | particles | advection ns/particle | sorting ns/particle "
-                "| population control ns/particle | weights us/cell | assembly s | AMG s "
-                "| solve s | step s | particle share | peak MB |\n" + "|---" * 13 + "|\n")
-        for r in rows:
-            f.write("| %s | %d | %.0f | %.0f | %.0f | %.0f | %.1f | %.3f | %.3f | %.3f | %.3f | %.0f%% | %.0f |\n"
-                    % (r["element"], r["cells"], r["particles"], r["advect_ns_per_particle"],
-                       r["sort_ns_per_particle"], r["control_ns_per_particle"],
-                       r["weights_us_per_cell"], r["assembly_s"], r["amg_s"], r["solve_s"],
-                       r["step_s"], 100 * r["particle_share"], r["peak_MB"]))
+    statistics.write_csv(os.path.join(a.out, "particles.csv"), rows)
+    statistics.write_markdown(
+        os.path.join(a.out, "particles-table.md"),
+        ["element", "cells", "particles", "advection ns/particle", "sorting ns/particle",
+         "population control ns/particle", "weights us/cell", "assembly s", "AMG s", "solve s",
+         "step s", "particle share", "peak MB"],
+        [[r["element"], "%d" % r["cells"], "%.0f" % r["particles"],
+          "%.0f" % r["advect_ns_per_particle"], "%.0f" % r["sort_ns_per_particle"],
+          "%.0f" % r["control_ns_per_particle"], "%.1f" % r["weights_us_per_cell"],
+          "%.3f" % r["assembly_s"], "%.3f" % r["amg_s"], "%.3f" % r["solve_s"],
+          "%.3f" % r["step_s"], "%.0f%%" % (100 * r["particle_share"]), "%.0f" % r["peak_MB"]]
+         for r in rows])
     print("wrote", os.path.join(a.out, "particles.csv"))
 
 

@@ -16,17 +16,12 @@ smallest meshes only. Timings are wall-clock seconds of one run; compare
 them only within one table.
 """
 
-import argparse
-import csv
 import itertools
 import os
-import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-import strata_run  # noqa: E402
+from strata_tools import ROOT, options, run, statistics
 
 # element: refinements (2^r cells per direction); the jump is on a cell face
 # at x = 1/2 and inside cells at x = 1/3.
@@ -39,13 +34,9 @@ COLUMNS = ["dofs", "setup_seconds", "assembly_seconds", "preconditioner_seconds"
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
-    ap.add_argument("--np", type=int, default=1)
+    ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
-    ap.add_argument("--set", action="append", default=[],
-                    help="extra --set for every run, e.g. 'Stokes solver/Augmented Lagrangian=10'")
     ap.add_argument("--name", default="stokes-solver")
     ap.add_argument("--elements", nargs="+", default=list(MESHES), choices=list(MESHES))
     ap.add_argument("--max-refinement", type=int, default=99,
@@ -53,7 +44,7 @@ def main():
     ap.add_argument("--jumps", type=float, nargs="+", default=JUMPS,
                     help="viscosity jumps (default %s)" % JUMPS)
     a = ap.parse_args()
-    prm = os.path.join(ROOT, "prm", "benchmarks", "solcx.prm")
+    strata = run.Strata.from_args(a, prm=os.path.join(ROOT, "prm", "benchmarks", "solcx.prm"))
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -64,18 +55,14 @@ def main():
                     refinements = refinements[:3]
                 averagings = ["none"] if position == "face" else ["none", "harmonic"]
                 for jump, averaging, r in itertools.product(a.jumps, averagings, refinements):
-                    out = os.path.join(tmp, "run")
-                    sets = a.set + [
+                    sets = [
                         "Discretization/Stokes element=" + element,
                         "Benchmark/SolCx/Jump position=%.17g" % x_jump,
                         "Geometry/Global refinement=%d" % r,
                         "Benchmark/SolCx/Viscosity right=%g" % jump,
                         "Materials/Viscosity averaging=" + averaging,
-                        "Stokes solver/On nonconvergence=warn",
-                        "Output/Write fields=false",
-                        "Output directory=" + out]
-                    strata_run.run(a.strata, prm, a.np, sets=sets)
-                    s = strata_run.read_statistics(out)[-1]
+                        "Stokes solver/On nonconvergence=warn"]
+                    s = strata.statistics(os.path.join(tmp, "run"), sets, fields=False)[-1]
                     row = {"element": element, "jump_position": position, "jump": jump,
                            "averaging": averaging, "cells": 2 ** r}
                     row.update({c: s[c] for c in COLUMNS})
@@ -88,22 +75,17 @@ def main():
 
     os.makedirs(a.out, exist_ok=True)
     fields = ["element", "jump_position", "jump", "averaging", "cells"] + COLUMNS
-    with open(os.path.join(a.out, a.name + ".csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        w.writerows(rows)
-    with open(os.path.join(a.out, a.name + "-table.md"), "w") as f:
-        f.write("| element | jump at | jump | averaging | cells | DoFs | setup s | assembly s "
-                "| AMG s | solve s | outer | inner | peak MB | u_L2 | p_L2 |\n")
-        f.write("|" + "---|" * 15 + "\n")
-        for r in rows:
-            f.write("| %s | %s | %g | %s | %d | %d | %.2f | %.2f | %.2f | %.2f | %d%s | %d | %.0f "
-                    "| %.3e | %.3e |\n" % (
-                        r["element"], r["jump_position"], r["jump"], r["averaging"], r["cells"],
-                        r["dofs"], r["setup_seconds"], r["assembly_seconds"],
-                        r["preconditioner_seconds"], r["solve_seconds"], r["outer_iterations"],
-                        "" if r["converged"] else " (not converged)", r["inner_iterations"],
-                        r["peak_memory_MB"], r["u_L2"], r["p_L2"]))
+    statistics.write_csv(os.path.join(a.out, a.name + ".csv"), rows, fields)
+    statistics.write_markdown(
+        os.path.join(a.out, a.name + "-table.md"),
+        ["element", "jump at", "jump", "averaging", "cells", "DoFs", "setup s", "assembly s",
+         "AMG s", "solve s", "outer", "inner", "peak MB", "u_L2", "p_L2"],
+        [[r["element"], r["jump_position"], "%g" % r["jump"], r["averaging"], "%d" % r["cells"],
+          "%d" % r["dofs"], "%.2f" % r["setup_seconds"], "%.2f" % r["assembly_seconds"],
+          "%.2f" % r["preconditioner_seconds"], "%.2f" % r["solve_seconds"],
+          "%d%s" % (r["outer_iterations"], "" if r["converged"] else " (not converged)"),
+          "%d" % r["inner_iterations"], "%.0f" % r["peak_memory_MB"], "%.3e" % r["u_L2"],
+          "%.3e" % r["p_L2"]] for r in rows])
     print("wrote", os.path.join(a.out, a.name + ".csv"), "and", a.name + "-table.md")
 
 

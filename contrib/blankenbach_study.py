@@ -13,16 +13,11 @@ blankenbach-table.md into --out. One run at a time on one core; timings are
 wall-clock seconds on this machine, to compare within the table only.
 """
 
-import argparse
-import csv
 import os
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-import blankenbach  # noqa: E402
-import strata_run  # noqa: E402
+from strata_tools import ROOT, analytic, options, run, statistics
 
 RUNS = [("1a", "Q2-P1disc", r) for r in (3, 4, 5, 6)] + \
        [("1a", "Q1-P0", r) for r in (4, 5, 6)] + \
@@ -31,29 +26,25 @@ RA = {"1a": 1e4, "1b": 1e5}
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
+    ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None)
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     ap.add_argument("--quick", action="store_true", help="only the two coarsest of each")
     ap.add_argument("--max-refinement", type=int, default=6,
                     help="leave out meshes finer than 2^R cells per direction")
     a = ap.parse_args()
-    prm = os.path.join(ROOT, "prm", "blankenbach-1a.prm")
+    strata = run.Strata.from_args(a, prm=os.path.join(ROOT, "prm", "blankenbach-1a.prm"))
     rows = []
     runs = [r for r in RUNS if r[2] <= a.max_refinement]
     if a.quick:
         runs = [r for r in runs if r[2] <= (4 if r[1] == "Q2-P1disc" else 5)]
     with tempfile.TemporaryDirectory() as tmp:
         for case, element, r in runs:
-            out = os.path.join(tmp, "%s-%s-%d" % (case, element, r))
-            strata_run.run(a.strata, prm, 1, sets=[
+            stats = strata.statistics(os.path.join(tmp, "%s-%s-%d" % (case, element, r)), [
                 "Gravity/Magnitude=%g" % RA[case], "Discretization/Stokes element=" + element,
                 "Geometry/Global refinement=%d" % r, "Time/End time=2",
-                "Time/Steady state tolerance=1e-5", "Output/Write fields=false",
-                "Output directory=" + out])
-            stats = strata_run.read_statistics(out)
+                "Time/Steady state tolerance=1e-5"], fields=False)
             last = stats[-1]
-            ref = blankenbach.REFERENCE[case]
+            ref = analytic.BLANKENBACH[case]
             steps = stats[1:]
             stokes = sum(s["assembly_seconds"] + s["preconditioner_seconds"] + s["solve_seconds"]
                          for s in steps) / len(steps)
@@ -68,21 +59,16 @@ def main():
             rows.append(row)
             print(row, flush=True)
     os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, "blankenbach.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    with open(os.path.join(a.out, "blankenbach-table.md"), "w") as f:
-        f.write("| case | element | cells | Nu (error) | Vrms (error) | q1 (error) | q2 (error) "
-                "| steps to steady | t | wall s | Stokes s/step | temperature s/step |\n")
-        f.write("|" + "---|" * 12 + "\n")
-        for x in rows:
-            f.write("| %s | %s | %s | %.5f (%+.2e) | %.4f (%+.2e) | %.4f (%+.2e) | %.4f (%+.2e) "
-                    "| %d | %.3f | %.1f | %.4f | %.4f |\n" % (
-                        x["case"], x["element"], x["cells"], x["nusselt"], x["nusselt_error"],
-                        x["vrms"], x["vrms_error"], x["q1"], x["q1_error"], x["q2"], x["q2_error"],
-                        x["steps"], x["t_steady"], x["wall_seconds"], x["stokes_s_per_step"],
-                        x["temperature_s_per_step"]))
+    statistics.write_csv(os.path.join(a.out, "blankenbach.csv"), rows)
+    statistics.write_markdown(
+        os.path.join(a.out, "blankenbach-table.md"),
+        ["case", "element", "cells", "Nu (error)", "Vrms (error)", "q1 (error)", "q2 (error)",
+         "steps to steady", "t", "wall s", "Stokes s/step", "temperature s/step"],
+        [[x["case"], x["element"], x["cells"], "%.5f (%+.2e)" % (x["nusselt"], x["nusselt_error"]),
+          "%.4f (%+.2e)" % (x["vrms"], x["vrms_error"]), "%.4f (%+.2e)" % (x["q1"], x["q1_error"]),
+          "%.4f (%+.2e)" % (x["q2"], x["q2_error"]), "%d" % x["steps"], "%.3f" % x["t_steady"],
+          "%.1f" % x["wall_seconds"], "%.4f" % x["stokes_s_per_step"],
+          "%.4f" % x["temperature_s_per_step"]] for x in rows])
     print("wrote", os.path.join(a.out, "blankenbach-table.md"))
 
 

@@ -18,27 +18,17 @@ most F times the Gauss error and below the fixed-weight error, for every
 particle count: the shortened form used in ctest.
 """
 
-import argparse
 import concurrent.futures
 import csv
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-import strata_run  # noqa: E402
-
-
-def run(strata, prm, out, sets, np=1, mpiexec="mpiexec"):
-    strata_run.run(strata, prm, np, mpiexec,
-                   sets + ["Output directory=" + out, "Output/Write fields=false"])
-    return strata_run.read_statistics(out)
+from strata_tools import ROOT, options, run
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
-    ap.add_argument("--prm", default=os.path.join(ROOT, "prm", "driven-cavity.prm"))
+    ap = options.parser(__doc__, strata=options.DEFAULT_STRATA,
+                        prm=os.path.join(ROOT, "prm", "driven-cavity.prm"))
     ap.add_argument("--cells", type=int, default=48)
     ap.add_argument("--refine", type=int, default=4)
     ap.add_argument("--steps", type=int, default=500)
@@ -48,20 +38,19 @@ def main():
     ap.add_argument("--work", default=os.path.join(ROOT, "output", "driven-cavity-study"),
                     help="folder for the runs' own output")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--check", type=float,
                     help="assert mean linear Err <= F * mean Gauss Err and < mean fixed Err")
     ap.add_argument("--no-plots", action="store_true")
     a = ap.parse_args()
+    strata = run.Strata.from_args(a)
     os.makedirs(a.out, exist_ok=True)
     work = a.work
 
     reference_dir = os.path.join(work, "reference")
-    run(a.strata, a.prm, reference_dir,
-        ["Geometry/Cells per direction=%d" % (a.cells * a.refine),
-         "Particles/Particles per cell=0", "Time/Maximum number of steps=0",
-         "Postprocess/Write nodal velocity=true"], a.np, a.mpiexec)
+    strata.statistics(reference_dir, ["Geometry/Cells per direction=%d" % (a.cells * a.refine),
+                                      "Particles/Particles per cell=0",
+                                      "Time/Maximum number of steps=0",
+                                      "Postprocess/Write nodal velocity=true"], fields=False)
     reference = os.path.abspath(os.path.join(reference_dir, "nodal_velocity.csv"))
 
     cases = [("gauss", 0, "linear")] + [("%s-%d" % (w, n), n, w)
@@ -71,9 +60,9 @@ def main():
               "Postprocess/Reference nodal velocity=" + reference]
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        futures = {pool.submit(run, a.strata, a.prm, os.path.join(work, name),
+        futures = {pool.submit(strata.statistics, os.path.join(work, name),
                                common + ["Particles/Particles per cell=%d" % n,
-                                         "Particles/Weights=" + w], a.np, a.mpiexec): name
+                                         "Particles/Weights=" + w], fields=False): name
                    for name, n, w in cases}
         for f in concurrent.futures.as_completed(futures):
             results[futures[f]] = f.result()

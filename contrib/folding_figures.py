@@ -18,7 +18,7 @@ layer's centre line, and from it
     averaged over the layer's particles: the viscoelastic layer's
     viscosity ratio against the matrix;
   - Biot's dominant wavelength for that ratio and the initial thickness,
-    thick plate with the initial box's walls (tests/scripts/folding_theory.py)
+    thick plate with the initial box's walls (strata_tools/folding_theory.py)
     and thin plate, against the folds' wavelength in the initial frame
     2 L0 / n: the homogeneous shortening since the folds were seeded
     shortens the fold train with the box and thickens the layer, and keeps
@@ -31,32 +31,14 @@ first exceeds a tenth of the thickness (folds visible, still nearly
 linear)."""
 
 import argparse
-import csv
-import glob
-import math
 import os
-import re
-import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "tests", "scripts"))
-import folding_theory  # noqa: E402
-import plot_particles as reader  # noqa: E402
-
-
-def statistics(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    out = {}
-    for r in rows:
-        out[int(float(r["step"]))] = r
-    return out
+from strata_tools import ROOT, folding_theory, statistics, vtu  # noqa: E402
 
 
 def centre_line(x, y, length, n_bins):
@@ -83,7 +65,7 @@ def cosine_spectrum(line):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("output")
-    ap.add_argument("--out", default=os.path.join(HERE, "..", "doc", "figures", "folding"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "doc", "figures", "folding"))
     ap.add_argument("--frames", type=float, nargs="+", default=[0, 1.0, 1.5, 2.0])
     ap.add_argument("--matrix-viscosity", type=float, default=1.0)
     ap.add_argument("--bin", type=float, default=0.02, help="bin width of the centre line")
@@ -92,11 +74,10 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
 
-    stats = statistics(os.path.join(a.output, "statistics.csv"))
-    files = sorted(glob.glob(os.path.join(a.output, "fields", "particles_*.pvtu")))
-    if not files:
+    stats = statistics.by_step(statistics.read(a.output))
+    steps = vtu.outputs(a.output, "particles")
+    if not steps:
         raise SystemExit("no particle output in %s/fields" % a.output)
-    steps = {int(re.findall(r"(\d+)\.pvtu$", f)[0]): f for f in files}
     L0 = float(stats[0]["box_upper_x"]) - float(stats[0]["box_lower_x"])
 
     rows, spectra = [], {}
@@ -105,7 +86,7 @@ def main():
         L = float(st["box_upper_x"]) - float(st["box_lower_x"])
         H = float(st["box_upper_y"]) - float(st["box_lower_y"])
         t = float(st["time"])
-        p, f = reader.read(steps[s])
+        p, f = vtu.read(steps[s])
         layer = f["material"] > 0.5
         xl, yl = p[layer, 0], p[layer, 1]
         thickness = float(st["layer_volume"]) / L
@@ -142,13 +123,7 @@ def main():
                         "biot_modes_thick": 2 * L0 / lam_thick})
         rows.append(row)
 
-    keys = []
-    for r in rows:
-        keys += [k for k in r if k not in keys]
-    with open(os.path.join(a.out, "folding.csv"), "w", newline="") as fcsv:
-        w = csv.DictWriter(fcsv, fieldnames=keys)
-        w.writeheader()
-        w.writerows(rows)
+    statistics.write_csv(os.path.join(a.out, "folding.csv"), rows)
 
     # The comparison: the first step with amplitude above h/10.
     pick = next((r for r in rows if r["amplitude_over_thickness"] > 0.1), rows[-1])
@@ -191,7 +166,7 @@ def main():
     for ax, want in zip(np.atleast_1d(axes), a.frames):
         s = min(steps, key=lambda k: abs(float(stats[k]["time"]) - want))
         st = stats[s]
-        p, f = reader.read(steps[s])
+        p, f = vtu.read(steps[s])
         layer = f["material"] > 0.5
         yl = f["yielding"][layer] > 0.5 if "yielding" in f else np.zeros(layer.sum(), bool)
         ax.scatter(p[layer, 0][~yl], p[layer, 1][~yl], s=0.25, c="0.6", linewidths=0)

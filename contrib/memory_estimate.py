@@ -8,16 +8,13 @@ for doc/memory.md.
   /usr/bin/python3 contrib/memory_estimate.py [--strata build/strata] [--quick | --validation]
 """
 
-import argparse
 import os
 import re
 import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-import strata_run  # noqa: E402
+from strata_tools import ROOT, options, run, statistics
 
 ONE_STEP = ["Time/Maximum number of steps=1", "Time/End time=0", "Output/Write fields=false"]
 
@@ -60,12 +57,14 @@ QUICK = {0, 3, 4, 8}
 
 
 def measure(strata, prm, np, sets):
+    """Run one step of @p prm on @p np ranks (a run.Strata); the estimate
+    of its start-up line and the measured peak."""
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.time()
-        p = strata_run.run(strata, os.path.join(ROOT, prm), np, "mpiexec",
-                           sets + ONE_STEP + ["Output directory=" + tmp])
-        rows = strata_run.read_statistics(tmp)
-    setup = next(l for l in p.stdout.splitlines() if l.startswith("Strata:"))
+        p = strata.run(sets + ONE_STEP + ["Output directory=" + tmp],
+                       prm=os.path.join(ROOT, prm), np=np)
+        rows = statistics.read(tmp)
+    setup = run.setup_line(p.stdout)
     m = re.search(r"estimated memory ([0-9.e+]+) GB of ([0-9.e+]+) GB", setup)
     cells = re.search(r"(\d+) cells, (\d+) DoFs", setup)
     particles = re.search(r"(\d+) particles", setup)
@@ -79,19 +78,19 @@ def measure(strata, prm, np, sets):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
+    ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None, np=None)
     ap.add_argument("--quick", action="store_true", help="four scenes only")
     ap.add_argument("--validation", action="store_true",
                     help="the scenes not used to fit the factors")
     a = ap.parse_args()
+    strata = run.Strata.from_args(a)
     print("| scene | ranks | cells | Stokes DoFs | temperature DoFs | particles "
           "| estimated MB per rank | measured peak MB | estimate / peak |")
     print("|---|---|---|---|---|---|---|---|---|")
     for i, (label, prm, np, sets) in enumerate(VALIDATION if a.validation else SCENES):
         if a.quick and i not in QUICK:
             continue
-        r = measure(a.strata, prm, np, sets)
+        r = measure(strata, prm, np, sets)
         print("| %s | %d | %d | %d | %d | %d | %.0f | %.0f | %.2f |" % (
             label, np, r["cells"], r["dofs"], r["temperature_dofs"], r["particles"],
             r["estimate_MB"], r["peak_MB"], r["estimate_MB"] / r["peak_MB"]))

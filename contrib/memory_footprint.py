@@ -14,15 +14,12 @@ preconditioner, vectors, mesh). Also printed: the properties each particle
 stores (the log's setup line), and what the scene does not store.
 """
 
-import argparse
 import os
 import re
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-import strata_run  # noqa: E402
+from strata_tools import ROOT, options, run, statistics
 
 # name, prm, refinement, particles per cell, extra settings, description
 SCENES = [
@@ -36,12 +33,13 @@ SCENES = [
 
 
 def measure(strata, prm, sets):
+    """Run one step of @p prm (a run.Strata); the peak memory, DoFs,
+    particles and what the start-up line says is stored."""
     with tempfile.TemporaryDirectory() as tmp:
-        p = strata_run.run(strata, prm, 1, "mpiexec",
-                           sets + ["Time/Maximum number of steps=1", "Time/End time=0",
-                                   "Output/Write fields=false", "Output directory=" + tmp])
-        rows = strata_run.read_statistics(tmp)
-    setup = next(l for l in p.stdout.splitlines() if l.startswith("Strata:"))
+        p = strata.run(sets + ["Time/Maximum number of steps=1", "Time/End time=0",
+                               "Output/Write fields=false", "Output directory=" + tmp], prm=prm)
+        rows = statistics.read(tmp)
+    setup = run.setup_line(p.stdout)
     properties = re.search(r"properties:([^)]*)\)", setup)
     temperature = re.search(r"temperature Q\d \((\d+) DoFs\)", setup)
     return {"memory": max(r["peak_memory_MB"] for r in rows), "dofs": rows[-1]["dofs"],
@@ -52,19 +50,19 @@ def measure(strata, prm, sets):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
+    ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None)
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "memory-table.md"))
     a = ap.parse_args()
+    strata = run.Strata.from_args(a)
     lines = ["| scene | Stokes DoFs | temperature DoFs | particles | properties per particle | "
              "bytes per particle | bytes per DoF | peak MB |", "|---|---|---|---|---|---|---|---|"]
     notes = []
     for name, prm, r, p, extra, description in SCENES:
         path = os.path.join(ROOT, "prm", prm)
-        def run(refinement, ppc):
-            return measure(a.strata, path, extra + ["Geometry/Global refinement=%d" % refinement,
-                                                    "Particles/Particles per cell=%d" % ppc])
-        base, more_particles, finer = run(r, p), run(r, 4 * p), run(r + 1, p)
+        def one(refinement, ppc):
+            return measure(strata, path, extra + ["Geometry/Global refinement=%d" % refinement,
+                                                  "Particles/Particles per cell=%d" % ppc])
+        base, more_particles, finer = one(r, p), one(r, 4 * p), one(r + 1, p)
         per_particle = (more_particles["memory"] - base["memory"]) * 2**20 / \
             (more_particles["particles"] - base["particles"])
         rest = (finer["memory"] - base["memory"]) * 2**20 - \

@@ -8,27 +8,13 @@ Reads OUTPUT_DIR/fields/particles_NNNNN.pvtu with VTK's reader (python3-vtk9)
 and draws a 2D scatter plot with matplotlib."""
 
 import argparse
-import glob
 import os
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import vtk  # noqa: E402
-from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
 
-
-def read(pvtu):
-    reader = vtk.vtkXMLPUnstructuredGridReader()
-    reader.SetFileName(pvtu)
-    reader.Update()
-    grid = reader.GetOutput()
-    points = vtk_to_numpy(grid.GetPoints().GetData())
-    data = grid.GetPointData()
-    fields = {data.GetArrayName(i): vtk_to_numpy(data.GetArray(i))
-              for i in range(data.GetNumberOfArrays())}
-    return points, fields
+from strata_tools import vtu  # noqa: E402
 
 
 def main():
@@ -40,17 +26,18 @@ def main():
     ap.add_argument("--title", default="")
     ap.add_argument("--size", type=float, default=0.3, help="marker size")
     a = ap.parse_args()
-    files = sorted(glob.glob(os.path.join(a.output, "fields", "particles_*.pvtu")))
+    steps = vtu.outputs(a.output, "particles")
     if a.step is not None:
-        files = [f for f in files if f.endswith("_%05d.pvtu" % a.step)]
-    if not files:
+        steps = {s: f for s, f in steps.items() if s == a.step}
+    if not steps:
         raise SystemExit("no particle output found in %s/fields" % a.output)
-    points, fields = read(files[-1])
+    file = steps[max(steps)]
+    points, fields = vtu.read(file)
     fig, ax = plt.subplots(figsize=(6, 6))
     sc = ax.scatter(points[:, 0], points[:, 1], c=fields[a.property], s=a.size,
                     cmap="coolwarm", linewidths=0)
     ax.set_aspect("equal")
-    ax.set_title(a.title or "%s, %s" % (os.path.basename(files[-1]), a.property))
+    ax.set_title(a.title or "%s, %s" % (os.path.basename(file), a.property))
     fig.colorbar(sc, ax=ax, shrink=0.7, label=a.property)
     out = a.png or os.path.join(a.output, "particles.png")
     fig.savefig(out, dpi=120, bbox_inches="tight")

@@ -13,14 +13,14 @@ EXPR keeps only those for which the Python expression is true, with the
 combination's values as `s["Subsection/Name"]`, numbers where they parse)
 runs once in WORK/<values>/ (default WORK: DIR/runs). The error of a run is
 the Python expression --error, evaluated over its statistics.csv with these
-names (tests/scripts/strata_run.py, evaluate):
+names (contrib/strata_tools/statistics.py, evaluate):
 
   rows   every row as a dict (floats; text stays text; empty cells None)
   first, last   the first and the last row
   col(name)     one column as a list (rows without it left out)
   s      the run's settings (as in --where)
   math   and the modules given with --import (looked up in contrib/studies/
-         and tests/scripts/)
+         and contrib/)
 
 A finished run leaves WORK/<values>/result.json; run the same command again
 and finished runs are read, not repeated (resume after an interrupt, or add
@@ -60,10 +60,9 @@ import subprocess
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
+from strata_tools import ROOT, options, run, statistics
+
 sys.path.insert(0, os.path.join(ROOT, "contrib", "studies"))
-import strata_run  # noqa: E402
 
 
 def parse_sweep(text):
@@ -84,12 +83,6 @@ def run_name(settings):
     return name or "base"
 
 
-def stop_message(text):
-    """The line in which Strata says why it stopped (else the last line)."""
-    lines = [l for l in text.splitlines() if l.strip()]
-    return next((l for l in lines if l.startswith("strata:")), lines[-1] if lines else "")
-
-
 def one_run(a, settings, modules):
     name = run_name(settings)
     directory = os.path.join(a.work, name)
@@ -100,7 +93,7 @@ def one_run(a, settings, modules):
         result["resumed"] = True
         if result["status"] != "ok" and os.path.exists(os.path.join(directory, "log.txt")):
             with open(os.path.join(directory, "log.txt")) as f:
-                result["message"] = stop_message(f.read())
+                result["message"] = run.message(f.read())
         return result
     os.makedirs(directory, exist_ok=True)
     # An unfinished run starts afresh: Strata refuses to start next to the
@@ -113,8 +106,8 @@ def one_run(a, settings, modules):
     start = time.time()
     log = os.path.join(directory, "log.txt")
     with open(log, "w") as out:
-        p = subprocess.Popen(strata_run.command(a.strata, a.prm, a.np, a.mpiexec, sets),
-                             stdout=out, stderr=subprocess.STDOUT, env=strata_run.environment())
+        p = run.start(a.strata, a.prm, a.np, a.mpiexec, sets, stdout=out,
+                      stderr=subprocess.STDOUT)
         # The child's own CPU time (all ranks under mpiexec): unlike the wall
         # time it does not grow when other work shares the cores.
         _, status, usage = os.wait4(p.pid, 0)
@@ -127,10 +120,10 @@ def one_run(a, settings, modules):
               "exit": p.returncode, "status": "ok", "message": ""}
     rows = []
     if os.path.exists(os.path.join(directory, "statistics.csv")):
-        rows = strata_run.read_statistics(directory)
+        rows = statistics.read(directory)
     if p.returncode != 0:
         result["status"] = "failed"
-        result["message"] = stop_message(text)
+        result["message"] = run.message(text)
     if rows:
         last = rows[-1]
         outer = [r.get("outer_iterations") or 0 for r in rows]
@@ -144,7 +137,7 @@ def one_run(a, settings, modules):
             dofs=int(last.get("dofs") or 0), particles=int(last.get("particles") or 0))
         if result["status"] == "ok":
             try:
-                result["error"] = strata_run.evaluate(a.error, rows, settings, modules)
+                result["error"] = statistics.evaluate(a.error, rows, settings, modules)
             except Exception as e:  # a bad expression is the user's: say which
                 raise SystemExit("--error '%s' on %s: %s: %s"
                                  % (a.error, directory, type(e).__name__, e))
@@ -277,20 +270,16 @@ def plot(a, results, front, swept):
 def parser():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--strata", default=os.path.join(ROOT, "build", "strata"))
+    options.add_run_options(ap, strata=options.DEFAULT_STRATA)
     ap.add_argument("--preset", help="a committed study: " + ", ".join(PRESETS))
-    ap.add_argument("--prm", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--work", help="folder for the runs (default OUT/runs)")
     ap.add_argument("--sweep", action="append", default=[], help='"Subsection/Name=v1,v2"')
-    ap.add_argument("--set", action="append", default=[], help="fixed overrides")
     ap.add_argument("--where", help="keep combinations for which this is true")
     ap.add_argument("--error", default="last['u_L2']")
     ap.add_argument("--error-label", help="y axis label")
     ap.add_argument("--import", dest="modules", action="append", default=[])
     ap.add_argument("--jobs", type=int, default=1)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--cost", choices=["cpu", "wall"], default="cpu",
                     help="cpu: the run's CPU seconds (all ranks; default); wall: Strata's "
                          "own wall seconds")
@@ -329,7 +318,7 @@ def main(argv=None):
     combos = []
     for values in itertools.product(*[v for _, v in sweeps]):
         settings = dict(zip(swept, values))
-        if a.where and not strata_run.evaluate(a.where, [{}], settings):
+        if a.where and not statistics.evaluate(a.where, [{}], settings):
             continue
         combos.append(settings)
     a.work = a.work or os.path.join(a.out, "runs")

@@ -12,10 +12,12 @@
   checks      print and count the checks of a test, its exit status
   analytic    published and analytic answers (Blankenbach, the extension's
               elastic loading)
+  folding_theory  the thick- and thin-plate folding theory
 
-Standard library only, except vtu (python3-vtk9, numpy). The scripts in
-contrib/ import the package directly (contrib/ is the folder of the script); those in tests/scripts/
-put contrib/ on sys.path first.
+Standard library only, except vtu (python3-vtk9, numpy) and numpy where
+folding_theory finds it. The scripts in contrib/ import the package
+directly (contrib/ is their own folder); those in tests/scripts/ put
+contrib/ on sys.path first, from the path of their own file.
 """
 
 import os

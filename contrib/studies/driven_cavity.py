@@ -10,7 +10,6 @@ does not decrease monotonically (doc/studies/README.md). Results in
 doc/studies/driven-cavity/."""
 
 import os
-import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 OUT = os.path.join(ROOT, "doc", "studies", "driven-cavity")
@@ -46,10 +45,9 @@ def prepare(a):
     """The reference: Gauss points on 320 x 320 cells, first step only."""
     if os.path.exists(os.path.join(REFERENCE, "nodal_velocity.csv")):
         return
-    sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
-    import strata_run
-    strata_run.run(a.strata, a.prm, a.np, a.mpiexec,
-                   ["Geometry/Cells per direction=320", "Particles/Particles per cell=0",
-                    "Time/Maximum number of steps=0", "Time/End time=0",
-                    "Postprocess/Write nodal velocity=true", "Output/Write fields=false",
-                    "Output directory=" + REFERENCE])
+    from strata_tools import run  # contrib/ is on the path of contrib/study.py
+    run.run(a.strata, a.prm, a.np, a.mpiexec,
+            ["Geometry/Cells per direction=320", "Particles/Particles per cell=0",
+             "Time/Maximum number of steps=0", "Time/End time=0",
+             "Postprocess/Write nodal velocity=true", "Output/Write fields=false",
+             "Output directory=" + REFERENCE])

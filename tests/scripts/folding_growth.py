@@ -19,15 +19,12 @@ rate 1/L. Checks:
     within --tolerance of the theory's lambda_d.
 Prints a table (and writes it to --csv); exit status 1 if a check fails."""
 
-import argparse
-import csv
 import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import folding_theory  # noqa: E402
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import folding_theory, options, run, statistics  # noqa: E402
 
 AMPLITUDE = 0.05   # of the layer's centre line, in layer thicknesses
 N_SAMPLES = 32     # tracer intervals along each interface
@@ -41,7 +38,7 @@ def box(lam):
     return length, height, max(1, round(length / 2)), max(1, round(height / 2))
 
 
-def run_one(args, lam, ratio):
+def run_one(strata, output, lam, ratio):
     length, height, nx, ny = box(lam)
     yc = height / 2
     names, points = [], []
@@ -49,18 +46,16 @@ def run_one(args, lam, ratio):
         for j in range(N_SAMPLES + 1):
             names.append("%s%d" % (side, j))
             points.append("%.12g, %.12g" % (j * length / N_SAMPLES, y))
-    out = os.path.join(args.output, "R%g-lambda%.4g" % (ratio, lam))
-    sets = ["Output directory=" + out,
-            "Geometry/Box extent=%.12g, %.12g" % (length, height),
+    out = os.path.join(output, "R%g-lambda%.4g" % (ratio, lam))
+    sets = ["Geometry/Box extent=%.12g, %.12g" % (length, height),
             "Geometry/Cells per direction=%d, %d" % (nx, ny),
             "Materials/Constants=lambda = %.12g, A = %g, yc = %.12g" % (lam, AMPLITUDE, yc),
             "Materials/Viscosity=matrix: 1, layer: %g" % ratio,
             "Boundary conditions/Top velocity=%.12g" % (height / length),
             "Postprocess/Tracer names=" + ", ".join(names),
             "Postprocess/Tracer points=" + "; ".join(points)]
-    strata_run.run(args.strata, args.prm, np=args.np, mpiexec=args.mpiexec, sets=sets)
-    row = strata_run.read_statistics(out, "tracers.csv")[0]
-    stats = strata_run.read_statistics(out)[0]
+    stats = strata.statistics(out, sets)[0]
+    row = statistics.read(out, "tracers.csv")[0]
     k, rate = 2 * math.pi / lam, 1 / length
     q = []
     for side in ("top", "bottom"):
@@ -85,14 +80,10 @@ def parabola_vertex(x, y):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
+    ap = options.parser(__doc__, sets=False)
     ap.add_argument("--ratio", type=float, required=True)
     ap.add_argument("--multiples", type=float, nargs="+", default=[0.75, 0.87, 1, 1.15, 1.33])
     ap.add_argument("--tolerance", type=float, default=0.05)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--output", default="output/folding-growth")
     ap.add_argument("--csv")
     a = ap.parse_args()
@@ -108,7 +99,7 @@ def main():
     failed, rows = False, []
     for m in a.multiples:
         lam = m * lam_d
-        q, spread, stats = run_one(a, lam, R)
+        q, spread, stats = run_one(run.Strata.from_args(a), a.output, lam, R)
         q_thick = folding_theory.thick_plate_growth_rate(2 * math.pi / lam, R, lam / 2)
         q_thin = folding_theory.thin_plate_growth_rate(2 * math.pi / lam, R)
         error = q / q_thick - 1
@@ -138,10 +129,7 @@ def main():
           "vertices through Strata's and the theory's values: %.3f and %.3f)%s"
           % (lam_max, lam_d, 100 * error, lam_fit, lam_fit_theory, "  FAIL" if bad else ""))
     if a.csv:
-        with open(a.csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0]))
-            w.writeheader()
-            w.writerows(rows)
+        statistics.write_csv(a.csv, rows)
     if failed:
         print("FAILED: tolerance %g" % a.tolerance)
         return 1
