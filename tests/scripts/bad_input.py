@@ -3,14 +3,12 @@
 line or parameter named, the expected form or nearest valid name, no
 backtrace and no MPI abort noise, on 1 and on 2 MPI ranks."""
 
-import argparse
 import os
-import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, options, run  # noqa: E402
 
 # Stands for the prm text of a case whose parameter file is a directory
 # (scenes/, holding one.prm).
@@ -192,11 +190,29 @@ FORBIDDEN = ["Stacktrace", "stacktrace", "terminate called", "MPI_ABORT", "Abort
              "An error occurred in line", "internal error"]
 
 
+def run_case(a, tmp, name, prm, extra, expected, status, kind):
+    """Run one case in @p tmp (so that any output lands there): the exit
+    @p status, one 'strata: KIND:' message (rank 0 only) with every
+    @p expected substring. Returns the problems."""
+    p = run.run(a.strata, prm, a.np, a.mpiexec, args=extra, check=False, cwd=tmp)
+    err = p.stderr
+    tag = "strata: %s:" % kind
+    problems = checks.stop_problems(p, status, expected, FORBIDDEN if kind == "error" else (),
+                                    tag, "message" if kind == "error" else kind)
+    if kind == "error":
+        if len(err) > 4000:
+            problems.append("the message has %d characters" % len(err))
+        shown = err.strip().splitlines()[0] if err.strip() else "(no message)"
+    else:
+        shown = next((line for line in err.splitlines() if tag in line), "(no warning)")
+    print("%s %-48s %s" % ("ok  " if not problems else "FAIL", name, shown))
+    for pr in problems:
+        print("       " + pr)
+    return problems
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
+    ap = options.parser(__doc__, prm=None, sets=False)
     a = ap.parse_args()
 
     failures = 0
@@ -213,56 +229,13 @@ def main():
                     f.write(text)
             with open(os.path.join(tmp, "base.prm"), "w") as f:
                 f.write("subsection Geometry\n  set Global refinemnt = 2\nend\n")
-            cmd = [a.strata] + extra + [prm]
-            if a.np > 1:
-                cmd = [a.mpiexec, "-n", str(a.np)] + cmd
-            # Run inside the temporary folder, so that any output lands there.
-            p = subprocess.run(cmd, capture_output=True, text=True, encoding="utf-8",
-                               errors="replace", env=strata_run.environment(), cwd=tmp)
-            err = p.stderr
-            problems = []
-            if p.returncode != 2:
-                problems.append("exit status %d instead of 2" % p.returncode)
-            for part in expected:
-                if part not in err:
-                    problems.append("message lacks %r" % part)
-            for bad in FORBIDDEN:
-                if bad in err or bad in p.stdout:
-                    problems.append("output contains %r" % bad)
-            if err.count("strata: error:") != 1:
-                problems.append("the message appears %d times" % err.count("strata: error:"))
-            if len(err) > 4000:
-                problems.append("the message has %d characters" % len(err))
-            status = "ok  " if not problems else "FAIL"
-            print("%s %-48s %s" % (status, name, err.strip().splitlines()[0] if err.strip() else "(no message)"))
-            for pr in problems:
-                print("       " + pr)
-            failures += bool(problems)
+            failures += bool(run_case(a, tmp, name, prm, extra, expected, 2, "error"))
 
         for name, text, extra, expected in WARNING_CASES:
             prm = os.path.join(tmp, "bad.prm")
             with open(prm, "w") as f:
                 f.write(text)
-            cmd = [a.strata] + extra + [prm]
-            if a.np > 1:
-                cmd = [a.mpiexec, "-n", str(a.np)] + cmd
-            p = subprocess.run(cmd, capture_output=True, text=True, encoding="utf-8",
-                               errors="replace", env=strata_run.environment(), cwd=tmp)
-            err = p.stderr
-            problems = []
-            if p.returncode != 0:
-                problems.append("exit status %d instead of 0" % p.returncode)
-            for part in expected:
-                if part not in err:
-                    problems.append("warning lacks %r" % part)
-            if err.count("strata: warning:") != 1:
-                problems.append("the warning appears %d times" % err.count("strata: warning:"))
-            warning = [line for line in err.splitlines() if "strata: warning:" in line]
-            status = "ok  " if not problems else "FAIL"
-            print("%s %-48s %s" % (status, name, warning[0] if warning else "(no warning)"))
-            for pr in problems:
-                print("       " + pr)
-            failures += bool(problems)
+            failures += bool(run_case(a, tmp, name, prm, extra, expected, 0, "warning"))
     print("%d failure(s) on %d rank(s)" % (failures, a.np))
     return 1 if failures else 0
 

@@ -13,42 +13,28 @@ that a run that has not reached steady state fails); --compare-np runs the
 same prm on that many ranks too and asserts that the values agree to 1e-6.
 """
 
-import argparse
 import os
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import analytic, checks, options, run  # noqa: E402
 
-REFERENCE = {
-    "1a": {"nusselt": 4.884409, "vrms": 42.864947, "q1": 8.059384, "q2": 0.588810},
-    "1b": {"nusselt": 10.534095, "vrms": 193.21454, "q1": 19.079440, "q2": 0.722751},
-}
-
-
-def run(a, np_, tmp, name):
-    out = os.path.join(tmp, name)
-    strata_run.run(a.strata, a.prm, np_, a.mpiexec, a.set + ["Output directory=" + out])
-    return strata_run.read_statistics(out)
+REFERENCE = analytic.BLANKENBACH
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
+    ap = options.parser(__doc__)
     ap.add_argument("--case", choices=sorted(REFERENCE), required=True)
-    ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--tolerance", nargs="+", default=[], help="quantity=relative error")
     ap.add_argument("--steady", type=float, default=1e-5)
     ap.add_argument("--compare-np", type=int)
     a = ap.parse_args()
+    strata = run.Strata.from_args(a)
     ref = REFERENCE[a.case]
-    failures = []
+    c = checks.Checks()
     with tempfile.TemporaryDirectory() as tmp:
-        rows = run(a, a.np, tmp, "a")
+        rows = strata.statistics(os.path.join(tmp, "a"))
         last = rows[-1]
         for k, v in ref.items():
             print("%-8s %.6f  (Blankenbach %s: %.6f, relative error %.2e)"
@@ -57,24 +43,22 @@ def main():
             k, tol = item.split("=")
             e = abs(last[k] / ref[k] - 1)
             if e > float(tol):
-                failures.append("%s off by %.2e (tolerance %s)" % (k, e, tol))
+                c.fail("%s off by %.2e (tolerance %s)" % (k, e, tol))
         tail = [r for r in rows if r["time"] >= 0.9 * last["time"]]
         for k in ("nusselt", "vrms"):
             change = abs(tail[-1][k] - tail[0][k]) / abs(tail[-1][k])
             print("%s changed by %.2e over the last 10%% of the run" % (k, change))
             if change > a.steady:
-                failures.append("%s not steady: changed by %.2e (tolerance %g)" % (k, change, a.steady))
+                c.fail("%s not steady: changed by %.2e (tolerance %g)" % (k, change, a.steady))
         print("steps %d, wall %.1f s" % (last["step"], last["wall_seconds"]))
         if a.compare_np:
-            other = run(a, a.compare_np, tmp, "b")[-1]
+            other = strata.statistics(os.path.join(tmp, "b"), np=a.compare_np)[-1]
             for k in ref:
                 d = abs(other[k] / last[k] - 1)
                 print("%s on %d vs %d ranks: relative difference %.2e" % (k, a.compare_np, a.np, d))
                 if d > 1e-6:
-                    failures.append("%s differs between %d and %d ranks by %.2e" % (k, a.np, a.compare_np, d))
-    for f in failures:
-        print("FAIL: " + f)
-    return 1 if failures else 0
+                    c.fail("%s differs between %d and %d ranks by %.2e" % (k, a.np, a.compare_np, d))
+    return c.finish(count=False)
 
 
 if __name__ == "__main__":

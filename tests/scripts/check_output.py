@@ -4,47 +4,29 @@
 known to open in ParaView; check statistics.csv and that the resolved
 parameters.prm runs again to the same result."""
 
-import argparse
+import importlib.util
 import os
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, options, run, vtu  # noqa: E402
 
-failures = 0
-
-
-def check(ok, message):
-    global failures
-    print(("ok   " if ok else "FAIL ") + message)
-    failures += not ok
-
-
-def material_names(dataset):
-    """The field data 'material_names' of a VTK dataset, as a list."""
-    array = dataset.GetFieldData().GetAbstractArray("material_names")
-    if array is None:
-        return None
-    return [array.GetValue(i) for i in range(array.GetNumberOfValues())]
+CHECKS = checks.Checks()
+check = CHECKS.check
 
 
 def check_stress_names(a, tmp):
     """Particle stress components carry the names of statistics.csv
     (stress_xx, not stress_0), and their values agree with its means."""
-    import vtk
     out = os.path.join(tmp, "viscoelastic")
-    strata_run.run(a.strata, a.viscoelastic_prm, a.np, a.mpiexec,
-                   ["Output directory=" + out, "Time/Maximum number of steps=2",
-                    "Time/End time=0", "Output/Write fields=true", "Output/Interval=1"])
-    rows = strata_run.read_statistics(out)
+    rows = run.Strata.from_args(a).statistics(
+        out, ["Time/Maximum number of steps=2", "Time/End time=0", "Output/Interval=1"],
+        prm=a.viscoelastic_prm, fields=True)
     datasets = ET.parse(os.path.join(out, "solution.pvd")).getroot().findall(".//DataSet")
     last = [d.get("file") for d in datasets if d.get("part") == "1"][-1]
-    reader = vtk.vtkXMLPUnstructuredGridReader()
-    reader.SetFileName(os.path.join(out, last))
-    reader.Update()
-    particles = reader.GetOutput()
+    particles = vtu.read_grid(os.path.join(out, last))
     pdata = particles.GetPointData()
     names = [pdata.GetArrayName(i) for i in range(pdata.GetNumberOfArrays())]
     check(not any(n.startswith("stress_") and n[7:].isdigit() for n in names),
@@ -63,30 +45,27 @@ def check_stress_names(a, tmp):
         check(abs(mean - expected) <= 1e-5 * scale and scale > 0,
               "particle stress_%s (mean %.6e) is statistics.csv's stress_%s_mean (%.6e)"
               % (c, mean, c, expected))
-    check(material_names(particles) == ["rock"],
-          "the particles' field data names the material: %s" % material_names(particles))
+    check(vtu.material_names(particles) == ["rock"],
+          "the particles' field data names the material: %s" % vtu.material_names(particles))
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=2)
-    ap.add_argument("--mpiexec", default="mpiexec")
+    ap = options.parser(__doc__, np=2, sets=False)
     ap.add_argument("--viscoelastic-prm",
                     help="a scene with stress on the particles: check its component names")
     a = ap.parse_args()
-    import vtk  # python3-vtk9; run with /usr/bin/python3
+    if importlib.util.find_spec("vtk") is None:
+        raise SystemExit("check_output.py reads the output with python3-vtk9: run it with "
+                         "/usr/bin/python3")
+    strata = run.Strata.from_args(a)
 
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "run")
         refinement = 4
         steps = 2
-        strata_run.run(a.strata, a.prm, a.np, a.mpiexec,
-                       ["Output directory=" + out,
-                        "Geometry/Global refinement=%d" % refinement,
-                        "Time/Maximum number of steps=%d" % steps,
-                        "Output/Interval=1"])
+        rows = strata.statistics(out, ["Geometry/Global refinement=%d" % refinement,
+                                       "Time/Maximum number of steps=%d" % steps,
+                                       "Output/Interval=1"])
 
         pvd = os.path.join(out, "solution.pvd")
         check(os.path.exists(pvd), "solution.pvd written")
@@ -103,10 +82,7 @@ def main():
                   "the PVD points at an existing %s" % d.get("file"))
         pvtu = os.path.join(out, datasets[0].get("file"))
 
-        reader = vtk.vtkXMLPUnstructuredGridReader()
-        reader.SetFileName(pvtu)
-        reader.Update()
-        grid = reader.GetOutput()
+        grid = vtu.read_grid(pvtu)
         n_cells = 4 ** refinement * 4  # Q2 patches: 2 x 2 sub-cells per cell
         check(grid.GetNumberOfCells() == n_cells,
               "VTK reads %d cells (expected %d)" % (grid.GetNumberOfCells(), n_cells))
@@ -136,16 +112,12 @@ def main():
               "the block hold means)" % (min(density), max(density)))
         speed = data.GetArray("velocity").GetMaxNorm()
         check(speed > 0, "the block moves (max |u| = %.3e)" % speed)
-        check(material_names(grid) == ["fluid", "block"],
-              "the fields' field data names the materials 0, 1: %s" % material_names(grid))
+        check(vtu.material_names(grid) == ["fluid", "block"],
+              "the fields' field data names the materials 0, 1: %s" % vtu.material_names(grid))
 
         # The particles of the last step.
         particle_file = [d.get("file") for d in datasets if d.get("part") == "1"][-1]
-        reader = vtk.vtkXMLPUnstructuredGridReader()
-        reader.SetFileName(os.path.join(out, particle_file))
-        reader.Update()
-        particles = reader.GetOutput()
-        rows = strata_run.read_statistics(out)
+        particles = vtu.read_grid(os.path.join(out, particle_file))
         check(particles.GetNumberOfPoints() == int(rows[-1]["particles"]),
               "VTK reads %d particles, as statistics.csv counts"
               % particles.GetNumberOfPoints())
@@ -154,8 +126,8 @@ def main():
             array = pdata.GetArray(name)
             check(array is not None and array.GetNumberOfTuples() == particles.GetNumberOfPoints(),
                   "particle property %s on every particle" % name)
-        check(material_names(particles) == ["fluid", "block"],
-              "the particles' field data names the materials: %s" % material_names(particles))
+        check(vtu.material_names(particles) == ["fluid", "block"],
+              "the particles' field data names the materials: %s" % vtu.material_names(particles))
         weights = pdata.GetArray("weight")
         total = sum(weights.GetValue(i) for i in range(weights.GetNumberOfTuples()))
         check(abs(total - 1.0) < 1e-6,  # VTU stores 32-bit floats
@@ -168,17 +140,14 @@ def main():
             check(column in rows[0], "statistics.csv has column %s" % column)
 
         # The resolved parameters reproduce the run.
-        again = os.path.join(tmp, "again")
-        strata_run.run(a.strata, os.path.join(out, "parameters.prm"), 1, a.mpiexec,
-                       ["Output directory=" + again])
-        vrms = strata_run.read_statistics(again)[-1]["vrms"]
+        vrms = strata.statistics(os.path.join(tmp, "again"), prm=os.path.join(out, "parameters.prm"),
+                                 np=1)[-1]["vrms"]
         check(abs(vrms - rows[-1]["vrms"]) <= 1e-6 * rows[-1]["vrms"],
               "parameters.prm runs again to the same vrms (%.8e vs %.8e)" % (vrms, rows[-1]["vrms"]))
 
         if a.viscoelastic_prm:
             check_stress_names(a, tmp)
-    print("%d failure(s)" % failures)
-    return 1 if failures else 0
+    return CHECKS.finish()
 
 
 if __name__ == "__main__":

@@ -9,22 +9,19 @@ expectations. Exit status 0 only if every check passes.
                  [--reference-tolerance 1e-3] [--np 2] [--set A/B=v ...]
 """
 
-import argparse
 import csv
 import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, options, run  # noqa: E402
 
 NORMS = ["u_L1", "u_L2", "p_L1", "p_L2"]
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
+    ap = options.parser(__doc__)
     ap.add_argument("--refinements", type=int, nargs="+", required=True)
     ap.add_argument("--rate", action="append", default=[],
                     help="NAME=R: every successive rate within tolerance of R")
@@ -35,25 +32,20 @@ def main():
     ap.add_argument("--rate-tolerance", type=float, default=0.15)
     ap.add_argument("--reference", help="CSV: refinement and norm columns")
     ap.add_argument("--reference-tolerance", type=float, default=1e-3)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
-    ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--workdir", default="convergence-output")
     ap.add_argument("--write-reference",
                     help="write the computed norms to this CSV (to create a reference)")
     a = ap.parse_args()
 
+    strata = run.Strata.from_args(a)
     errors = {}
     for r in a.refinements:
-        out = os.path.join(a.workdir, "refinement-%d" % r)
-        sets = a.set + ["Geometry/Global refinement=%d" % r,
-                        "Output directory=" + out,
-                        "Output/Write fields=false"]
-        strata_run.run(a.strata, a.prm, a.np, a.mpiexec, sets)
-        row = strata_run.read_statistics(out)[-1]
+        row = strata.statistics(os.path.join(a.workdir, "refinement-%d" % r),
+                                ["Geometry/Global refinement=%d" % r], fields=False)[-1]
         errors[r] = {n: row[n] for n in NORMS}
 
-    failures = 0
+    c = checks.Checks()
+    check = c.check
     print("%-10s" % "refinement" + "".join("%14s %6s" % (n, "rate") for n in NORMS))
     rates = {n: [] for n in NORMS}
     for i, r in enumerate(a.refinements):
@@ -68,12 +60,6 @@ def main():
                 rate = "%.3f" % value
             line += "%14.6e %6s" % (errors[r][n], rate)
         print(line)
-
-    def check(ok, message):
-        nonlocal failures
-        print(("ok   " if ok else "FAIL ") + message)
-        if not ok:
-            failures += 1
 
     for spec in a.rate:
         name, expected = spec.split("=")
@@ -120,8 +106,7 @@ def main():
                 check(rel <= a.reference_tolerance,
                       "refinement %d %s = %.6e, reference %.6e (relative difference %.1e, tolerance %.0e)"
                       % (r, n, errors[r][n], ref, rel, a.reference_tolerance))
-    print("%d failure(s)" % failures)
-    return 1 if failures else 0
+    return c.finish()
 
 
 if __name__ == "__main__":

@@ -7,38 +7,30 @@ viscous one does; averaging must not change that. The test compares the
 ratio of the largest velocities (elastic / viscous) with harmonic averaging
 against the same ratio without averaging: within --ratio of each other."""
 
-import argparse
 import os
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import options, run  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
+    ap = options.parser(__doc__)
     ap.add_argument("--ratio", type=float, default=1.3)
     ap.add_argument("--steps", type=int, default=10)
-    ap.add_argument("--set", action="append", default=[])
     a = ap.parse_args()
-    base = a.set + ["Geometry/Global refinement=4", "Output/Write fields=false",
-                    "Time/Maximum number of steps=%d" % a.steps]
+    strata = run.Strata.from_args(a)
+    base = ["Geometry/Global refinement=4", "Output/Write fields=false",
+            "Time/Maximum number of steps=%d" % a.steps]
     elastic = ["Materials/Rheology=fluid: viscous, block: viscous+elastic",
                "Materials/Shear modulus=block: 0.5", "Materials/Elastic time step=200"]
     speeds = {}
     with tempfile.TemporaryDirectory() as tmp:
         for averaging in ["harmonic", "none"]:
             for law, extra in [("viscous", []), ("elastic", elastic)]:
-                out = os.path.join(tmp, averaging + "-" + law)
-                strata_run.run(a.strata, a.prm, a.np, a.mpiexec,
-                               base + extra + ["Materials/Viscosity averaging=" + averaging,
-                                               "Output directory=" + out])
-                rows = strata_run.read_statistics(out)
+                rows = strata.statistics(os.path.join(tmp, averaging + "-" + law),
+                                         base + extra + ["Materials/Viscosity averaging=" + averaging])
                 speeds[averaging, law] = max(r["max_velocity"] for r in rows)
                 print("%-8s %-7s largest velocity %.4e" % (averaging, law, speeds[averaging, law]))
     ratio = {av: speeds[av, "elastic"] / speeds[av, "viscous"] for av in ["harmonic", "none"]}

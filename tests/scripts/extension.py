@@ -20,36 +20,16 @@ Prints the predicted and measured yield times.
       [--set ...] [--out DIR]
 """
 
-import argparse
-import math
 import os
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
-
-
-def prediction(t_end, mu, eta, v, length0, n=200000):
-    """tau(t) on a fine grid (midpoint rule of the ODE's exact propagator)."""
-    h = t_end / n
-    taus, tau = [0.0], 0.0
-    decay = math.exp(-mu / eta * h)
-    for i in range(n):
-        tm = (i + 0.5) * h
-        rate = 2 * mu * v / (length0 + v * tm)
-        tau = tau * decay + rate * h * math.exp(-mu / eta * 0.5 * h)
-        taus.append(tau)
-    return lambda t: taus[min(n, int(round(t / h)))]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import analytic, checks, options, run, statistics  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
-    ap.add_argument("--set", action="append", default=[])
+    ap = options.parser(__doc__)
     ap.add_argument("--out", help="keep the run here (default: a temporary folder)")
     ap.add_argument("--mu", type=float, default=1e6)
     ap.add_argument("--eta", type=float, default=1e8)
@@ -62,13 +42,12 @@ def main():
 
     with tempfile.TemporaryDirectory() as tmp:
         out = a.out or tmp
-        strata_run.run(a.strata, a.prm, a.np, a.mpiexec, a.set + ["Output directory=" + out])
-        rows = strata_run.read_statistics(out, "tracers.csv")
-        stats = strata_run.read_statistics(out)
+        stats = run.Strata.from_args(a).statistics(out)
+        rows = statistics.read(out, "tracers.csv")
 
     tau_y = a.yield_stress
     t_end = rows[-1]["time"]
-    tau = prediction(max(t_end, 1e-9), a.mu, a.eta, a.velocity, a.length)
+    tau = analytic.extension_prediction(max(t_end, 1e-9), a.mu, a.eta, a.velocity, a.length)
     # Predicted yield time: first t with tau(t) >= tau_y.
     t_yield, t = None, 0.0
     while t <= t_end:
@@ -77,7 +56,7 @@ def main():
             break
         t += t_end / 20000
     names = sorted({k[:-len("_stress_II")] for k in rows[0] if k.endswith("_stress_II")})
-    failures = []
+    c = checks.Checks()
     worst = 0.0
     for r in rows:
         if r["time"] <= 0 or tau(r["time"]) > 0.9 * tau_y:
@@ -88,35 +67,33 @@ def main():
     print("loading: largest relative deviation from the prediction %.2e (tolerance %.1e)"
           % (worst, a.slope_tolerance))
     if worst > a.slope_tolerance:
-        failures.append("elastic loading off the prediction by %.2e" % worst)
+        c.fail("elastic loading off the prediction by %.2e" % worst)
 
     print("predicted yield time %s" % ("%.4f" % t_yield if t_yield else "beyond the run"))
     for n in names:
         over = max(r[n + "_stress_II"] for r in rows) / tau_y - 1
         if over > 1e-6:
-            failures.append("tracer %s exceeds the yield stress by %.2e (relative)" % (n, over))
+            c.fail("tracer %s exceeds the yield stress by %.2e (relative)" % (n, over))
         # A row's yield flag belongs to the solve of that row; the stress
         # that solve produces is stored by the step, so it is the stress of
         # the next row (a row's stress is the state at its time).
         after = [(r, nxt) for r, nxt in zip(rows, rows[1:]) if r.get(n + "_yielding") == 1]
         on = [abs(nxt[n + "_stress_II"] / tau_y - 1) for r, nxt in after]
         if on and max(on) > 1e-6:
-            failures.append("tracer %s yields %.2e off the yield surface" % (n, max(on)))
+            c.fail("tracer %s yields %.2e off the yield surface" % (n, max(on)))
         first = after[0][1]["time"] if after else None
         print("tracer %s: first at yield at t = %s, largest tau_II %.6g"
               % (n, first, max(r[n + "_stress_II"] for r in rows)))
         if t_yield is not None:
             if first is None:
-                failures.append("tracer %s never yields (predicted at t = %.4f)" % (n, t_yield))
+                c.fail("tracer %s never yields (predicted at t = %.4f)" % (n, t_yield))
             elif abs(first - t_yield) > a.yield_time_tolerance * t_yield:
-                failures.append("tracer %s yields at t = %.4f, predicted %.4f" % (n, first, t_yield))
+                c.fail("tracer %s yields at t = %.4f, predicted %.4f" % (n, first, t_yield))
     lost = sum(s.get("particles_lost", 0) for s in stats)
     print("particles lost: %d" % lost)
     if lost:
-        failures.append("%d particles lost" % lost)
-    for f in failures:
-        print("FAIL: " + f)
-    return 1 if failures else 0
+        c.fail("%d particles lost" % lost)
+    return c.finish(count=False)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ message naming the cause -- no NaN or Inf in its output, no hang, no crash.
              [--check EXPR ...] [--stop TEXT ...] [--timeout 300]
 
 --check EXPR: the run must finish (exit 0) and every expression be true
-  over its statistics (names as in strata_run.evaluate: rows, first, last,
+  over its statistics (names as in strata_tools.statistics.evaluate: rows, first, last,
   col(name), math; e.g. "last['u_L2'] / last['vrms'] < 1e-3").
 --expect-output TEXT: with --check, text the output must contain (e.g. a
   note that the time step was capped).
@@ -21,15 +21,13 @@ an uncaught exception or a signal), no NaN or Inf in statistics.csv or the
 other tables the run wrote, and the run ends within --timeout seconds.
 """
 
-import argparse
 import glob
 import os
-import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, options, run, statistics  # noqa: E402
 
 NOISE = ("Traceback", "backtrace", "MPI_ABORT", "Stacktrace", "An error occurred in line",
          "Segmentation fault", "terminate called")
@@ -48,12 +46,7 @@ def non_finite_cells(path):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
-    ap.add_argument("--set", action="append", default=[])
+    ap = options.parser(__doc__)
     ap.add_argument("--check", action="extend", nargs="+", default=[])
     ap.add_argument("--stop", nargs="+", default=[])
     ap.add_argument("--expect-output", nargs="+", default=[],
@@ -62,17 +55,13 @@ def main():
     a = ap.parse_args()
     if not a.check and not a.stop:
         ap.error("give --check (must converge), --stop (must stop), or both (either)")
-    failures = []
+    c = checks.Checks()
     with tempfile.TemporaryDirectory() as tmp:
-        cmd = strata_run.command(a.strata, a.prm, a.np, a.mpiexec,
-                                 a.set + ["Output directory=" + tmp])
         try:
-            r = subprocess.run(cmd, capture_output=True, text=True,
-                               env=strata_run.environment(), timeout=a.timeout)
-        except subprocess.TimeoutExpired as e:
-            out = (e.stdout or b"").decode(errors="replace") if isinstance(e.stdout, bytes) \
-                else (e.stdout or "")
-            print(out[-2000:])
+            r = run.Strata.from_args(a).run(["Output directory=" + tmp], check=False,
+                                            timeout=a.timeout)
+        except run.StrataTimeout as e:
+            print(e.stdout[-2000:])
             print("FAIL: no result after %.0f s (a hang, or a case too slow for the test)"
                   % a.timeout)
             return 1
@@ -80,45 +69,43 @@ def main():
         print(text[-2500:])
         for noise in NOISE:
             if noise in text:
-                failures.append("output has '%s'" % noise)
+                c.fail("output has '%s'" % noise)
         for table in glob.glob(os.path.join(tmp, "*.csv")):
             bad = non_finite_cells(table)
             if bad:
-                failures.append("NaN or Inf in the output: " + "; ".join(bad[:5]))
+                c.fail("NaN or Inf in the output: " + "; ".join(bad[:5]))
         outcome = None
         if r.returncode == 0 and a.check:
-            rows = strata_run.read_statistics(tmp)
+            rows = statistics.read(tmp)
             for expr in a.check:
                 try:
-                    value = strata_run.evaluate(expr, rows)
+                    value = statistics.evaluate(expr, rows)
                 except Exception as e:
-                    failures.append("check '%s' could not be evaluated: %s" % (expr, e))
+                    c.fail("check '%s' could not be evaluated: %s" % (expr, e))
                     continue
                 print("%s %s" % ("ok  " if value else "FAIL", expr))
                 if not value:
-                    failures.append("check '%s' is false" % expr)
+                    c.fail("check '%s' is false" % expr)
             for t in a.expect_output:
                 ok = t in text
                 print("%s output says '%s'" % ("ok  " if ok else "FAIL", t))
                 if not ok:
-                    failures.append("the output lacks '%s'" % t)
+                    c.fail("the output lacks '%s'" % t)
             outcome = "converged"
         elif r.returncode in (2, 3) and a.stop:
-            message = next((l for l in text.splitlines() if l.startswith("strata:")), "")
+            message = run.message(text)
             for t in a.stop:
                 if t not in text:
-                    failures.append("the message lacks '%s'" % t)
+                    c.fail("the message lacks '%s'" % t)
             outcome = "stopped: " + message
         else:
-            failures.append("exit status %d: expected %s" % (
+            c.fail("exit status %d: expected %s" % (
                 r.returncode, " or ".join(x for x in ["0 (converged)" if a.check else "",
                                                       "2 or 3 (stopped with a message)"
                                                       if a.stop else ""] if x)))
         if outcome:
             print("outcome: " + outcome)
-    for f in failures:
-        print("FAIL: " + f)
-    return 1 if failures else 0
+    return c.finish(count=False)
 
 
 if __name__ == "__main__":

@@ -7,51 +7,41 @@ temperature field exists with what is expected.
                --properties material reference_weight weight [--temperature]
 """
 
-import argparse
 import os
 import re
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, options, run, statistics  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
-    ap.add_argument("--set", action="append", default=[])
+    ap = options.parser(__doc__)
     ap.add_argument("--properties", nargs="+", required=True)
     ap.add_argument("--temperature", action="store_true", help="the scene has a temperature field")
     a = ap.parse_args()
-    failures = []
+    c = checks.Checks()
     with tempfile.TemporaryDirectory() as tmp:
-        p = strata_run.run(a.strata, a.prm, a.np, a.mpiexec,
-                           a.set + ["Time/Maximum number of steps=1", "Time/End time=0",
-                                    "Output/Write fields=false", "Output directory=" + tmp])
-        columns = set(strata_run.read_statistics(tmp)[-1].keys())
-    setup = next(l for l in p.stdout.splitlines() if l.startswith("Strata:"))
+        p = run.Strata.from_args(a).run(["Time/Maximum number of steps=1", "Time/End time=0",
+                                         "Output/Write fields=false", "Output directory=" + tmp])
+        columns = set(statistics.read(tmp)[-1].keys())
+    setup = run.setup_line(p.stdout)
     print(setup)
     m = re.search(r"(\d+) properties:([^)]*)\)", setup)
     found = m.group(2).split() if m else []
     if found != a.properties or (m and int(m.group(1)) != len(found)):
-        failures.append("particles carry %s, expected %s" % (found, a.properties))
+        c.fail("particles carry %s, expected %s" % (found, a.properties))
     has_temperature = "temperature Q" in setup
     if has_temperature != a.temperature:
-        failures.append("temperature field %s, expected %s" % (
+        c.fail("temperature field %s, expected %s" % (
             "present" if has_temperature else "absent", "one" if a.temperature else "none"))
-    stress_columns = sorted(c for c in columns if c.startswith("stress_"))
+    stress_columns = sorted(k for k in columns if k.startswith("stress_"))
     if bool(stress_columns) != any(x.startswith("stress") for x in a.properties):
-        failures.append("stress statistics %s do not match the properties" % stress_columns)
-    if any(c.startswith("temperature_") for c in columns) != a.temperature:
-        failures.append("temperature statistics do not match")
-    for f in failures:
-        print("FAIL: " + f)
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
+        c.fail("stress statistics %s do not match the properties" % stress_columns)
+    if any(k.startswith("temperature_") for k in columns) != a.temperature:
+        c.fail("temperature statistics do not match")
+    return c.finish()
 
 
 if __name__ == "__main__":

@@ -18,22 +18,17 @@ For each time step in --dt the largest relative error over the curve
 (t > 0) is printed; --max-error asserts a bound for every dt, --order
 asserts the observed order between the first two dt values."""
 
-import argparse
 import math
 import os
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, options, run  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
+    ap = options.parser(__doc__)
     ap.add_argument("--mode", choices=["buildup", "relax", "rotation", "layered"],
                     default="buildup")
     ap.add_argument("--layers", type=float, nargs=3, metavar=("Y0", "ETA1", "ETA2"),
@@ -47,18 +42,14 @@ def main():
     ap.add_argument("--max-error", type=float)
     ap.add_argument("--order", type=float)
     ap.add_argument("--order-tolerance", type=float, default=0.15)
-    ap.add_argument("--set", action="append", default=[])
     a = ap.parse_args()
+    strata = run.Strata.from_args(a)
     e, tau0 = a.strain_rate, 1.0
-    failures = 0
+    c = checks.Checks()
     errors = []
     with tempfile.TemporaryDirectory() as tmp:
         for dt in a.dt:
-            sets = a.set + ["Materials/Stress update=" + a.scheme,
-                            "Time/Fixed time step=%.17g" % dt, "Output directory=" + tmp]
-            if a.mode == "rotation":
-                sets = a.set + ["Materials/Stress update=" + a.scheme,
-                                "Time/Fixed time step=%.17g" % dt, "Output directory=" + tmp]
+            sets = ["Materials/Stress update=" + a.scheme, "Time/Fixed time step=%.17g" % dt]
             if a.mode == "relax":
                 sets += ["Materials/Initial stress=1; -1; 0"]
                 for face in ["Left", "Right", "Bottom", "Top"]:
@@ -67,9 +58,8 @@ def main():
             if a.yield_stress > 0:
                 sets += ["Materials/Rheology=viscous+elastic+plastic",
                          "Materials/Yield stress=%g" % a.yield_stress]
-            strata_run.run(a.strata, a.prm, a.np, a.mpiexec, sets)
             worst, at = 0.0, 0.0
-            for r in strata_run.read_statistics(tmp):
+            for r in strata.statistics(tmp, sets):
                 t = r["time"]
                 if t <= 0:
                     continue
@@ -101,17 +91,13 @@ def main():
             errors.append(worst)
             print("dt = %.4g: largest relative error %.3e (at t = %.4g)" % (dt, worst, at))
             if a.max_error is not None:
-                ok = worst <= a.max_error
-                failures += not ok
-                print("%s at most %.1e" % ("ok  " if ok else "FAIL", a.max_error))
+                c.check(worst <= a.max_error, "at most %.1e" % a.max_error)
     if a.order is not None and len(errors) >= 2:
         order = math.log(errors[0] / errors[1]) / math.log(a.dt[0] / a.dt[1])
-        ok = abs(order - a.order) <= a.order_tolerance * a.order
-        failures += not ok
-        print("%s observed order %.3f, expected %g within %.0f%%"
-              % ("ok  " if ok else "FAIL", order, a.order, 100 * a.order_tolerance))
-    print("%d failure(s)" % failures)
-    return 1 if failures else 0
+        c.check(abs(order - a.order) <= a.order_tolerance * a.order,
+                "observed order %.3f, expected %g within %.0f%%"
+                % (order, a.order, 100 * a.order_tolerance))
+    return c.finish()
 
 
 if __name__ == "__main__":

@@ -19,38 +19,29 @@ expects to use.
   memory_limit.py --strata build/strata --prm P [--np 2] --limit-gb 3 --set ...
 """
 
-import argparse
 import os
 import re
-import shutil
-import subprocess
 import sys
-import tempfile
 import time
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, folders, options, run, statistics  # noqa: E402
 
 NOISE = ("Abort", "malloc", "Stacktrace", "backtrace", "bad_alloc", "internal error",
          "MPI_ABORT", "terminate called")
 
 
-def run_limited(a, sets, limit_bytes, extra=()):
-    cmd = strata_run.command(a.strata, a.prm, a.np, a.mpiexec, sets) + list(extra)
-    if limit_bytes:
-        cmd = ["prlimit", "--as=%d" % limit_bytes] + cmd
+def run_limited(strata, sets, limit_bytes, extra=()):
+    """Run under an address-space limit (prlimit --as); the process and the
+    seconds it took."""
     t0 = time.time()
-    p = subprocess.run(cmd, capture_output=True, text=True, env=strata_run.environment())
+    p = strata.run(sets, args=extra, check=False,
+                   prefix=["prlimit", "--as=%d" % limit_bytes] if limit_bytes else [])
     return p, time.time() - t0
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
-    ap.add_argument("--set", action="append", default=[])
+    ap = options.parser(__doc__)
     ap.add_argument("--limit-gb", type=float, default=3)
     ap.add_argument("--max-seconds", type=float, default=5)
     ap.add_argument("--factor", type=float, default=1.5)
@@ -59,10 +50,10 @@ def main():
                          "of memory in an allocation: exit status 3 with 'out of memory'")
     ap.add_argument("--oom-limit-gb", type=float, default=0.6)
     a = ap.parse_args()
+    strata = run.Strata.from_args(a)
     limit = int(a.limit_gb * 2**30)
-    failures = []
-    tmp = tempfile.mkdtemp()
-    try:
+    c = checks.Checks()
+    with folders.work() as tmp:
         cases = [
             ("Global refinement = 12 under %g GB" % a.limit_gb,
              ["Geometry/Global refinement=12"], limit,
@@ -76,29 +67,18 @@ def main():
         ]
         for name, sets, lim, expected in cases:
             out = os.path.join(tmp, "refused")
-            p, elapsed = run_limited(a, a.set + sets + ["Output directory=" + out], lim)
-            text = p.stdout + p.stderr
-            problems = []
-            if p.returncode != 2:
-                problems.append("exit status %d, expected 2" % p.returncode)
+            p, elapsed = run_limited(strata, sets + ["Output directory=" + out], lim)
+            problems = checks.stop_problems(p, 2, expected, NOISE)
             if elapsed > a.max_seconds:
                 problems.append("took %.1f s, more than %g s" % (elapsed, a.max_seconds))
-            for e in expected:
-                if e not in p.stderr:
-                    problems.append("message lacks %r" % e)
-            if p.stderr.count("strata: error:") != 1:
-                problems.append("%d messages, expected 1" % p.stderr.count("strata: error:"))
-            for noise in NOISE:
-                if noise in text:
-                    problems.append("output has %r" % noise)
             print("%s %s: exit %d in %.1f s: %s" % ("ok  " if not problems else "FAIL", name,
                   p.returncode, elapsed, (p.stderr.strip().splitlines() or [""])[-1][:400]))
-            failures += ["%s: %s" % (name, x) for x in problems]
+            c.extend("%s: %s" % (name, x) for x in problems)
 
         if a.oom_set:
             # Past the check (--no-memory-check): an allocation fails.
             out = os.path.join(tmp, "oom")
-            p, elapsed = run_limited(a, a.set + a.oom_set + ["Output directory=" + out],
+            p, elapsed = run_limited(strata, a.oom_set + ["Output directory=" + out],
                                      int(a.oom_limit_gb * 2**30), ["--no-memory-check"])
             text = p.stdout + p.stderr
             problems = []
@@ -112,11 +92,11 @@ def main():
             print("%s out of memory past the check: exit %d in %.1f s: %s" % (
                 "ok  " if not problems else "FAIL", p.returncode, elapsed,
                 (p.stderr.strip().splitlines() or [""])[-1][:200]))
-            failures += ["out of memory: " + x for x in problems]
+            c.extend("out of memory: " + x for x in problems)
 
         # The scene as given fits, under the same limit, and says so.
         out = os.path.join(tmp, "fits")
-        p, elapsed = run_limited(a, a.set + ["Output directory=" + out], limit)
+        p, elapsed = run_limited(strata, ["Output directory=" + out], limit)
         problems = []
         m = re.search(r"estimated memory ([0-9.e+]+) GB of ([0-9.e+]+) GB available", p.stdout)
         if p.returncode != 0:
@@ -126,7 +106,7 @@ def main():
         else:
             estimate = float(m.group(1)) * 1e3
             available = float(m.group(2)) * 1e3
-            peak = max(r["peak_memory_MB"] for r in strata_run.read_statistics(out)) * 1.048576
+            peak = max(r["peak_memory_MB"] for r in statistics.read(out)) * 1.048576
             ratio = estimate / peak
             print("     estimated %.0f MB per rank, measured peak %.0f MB (ratio %.2f), "
                   "%.0f MB available" % (estimate, peak, ratio, available))
@@ -138,13 +118,8 @@ def main():
                                 % (available, limit / 1e6))
         print("%s the scene under %g GB: exit %d in %.1f s" % (
             "ok  " if not problems else "FAIL", a.limit_gb, p.returncode, elapsed))
-        failures += ["fits: " + x for x in problems]
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    for f in failures:
-        print("FAIL: " + f)
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
+        c.extend("fits: " + x for x in problems)
+    return c.finish()
 
 
 if __name__ == "__main__":

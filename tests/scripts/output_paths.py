@@ -15,46 +15,25 @@ the first step.
   output_paths.py --strata build/strata --prm P [--np 2] --set ...
 """
 
-import argparse
-import hashlib
 import os
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, folders, options, run  # noqa: E402
 
 NOISE = ("internal error", "Traceback", "Stacktrace", "MPI_ABORT", "terminate called",
          "filesystem error")
 
 
-def checksums(folder):
-    result = {}
-    for root, dirs, files in os.walk(folder):
-        for name in dirs + files:
-            path = os.path.join(root, name)
-            if os.path.isfile(path):
-                with open(path, "rb") as f:
-                    result[os.path.relpath(path, folder)] = hashlib.sha1(f.read()).hexdigest()
-            else:
-                result[os.path.relpath(path, folder)] = "folder"
-    return result
-
-
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
-    ap.add_argument("--set", action="append", default=[])
+    ap = options.parser(__doc__)
     a = ap.parse_args()
-    failures = []
-    tmp = tempfile.mkdtemp()
-    try:
+    strata = run.Strata.from_args(a)
+    c = checks.Checks()
+    with folders.work() as tmp:
         cases = [
             ("fields is a regular file", "fields", "file",
              ["'Output directory'", "fields' is a regular file, expected a folder"]),
@@ -72,41 +51,25 @@ def main():
                     f.write("not a folder\n")
             else:
                 os.makedirs(target)
-            before = checksums(out)
+            before = folders.checksums(out)
             t0 = time.time()
-            r = strata_run.run(a.strata, a.prm, a.np, a.mpiexec,
-                               a.set + ["Output directory=" + out], check=False)
+            r = strata.run(["Output directory=" + out], check=False)
             elapsed = time.time() - t0
-            text = r.stdout + r.stderr
-            problems = []
-            if r.returncode != 2:
-                problems.append("exit status %d, expected 2" % r.returncode)
-            for e in expected:
-                if e not in r.stderr:
-                    problems.append("message lacks %r" % e)
-            if r.stderr.count("strata: error:") != 1:
-                problems.append("%d messages, expected 1" % r.stderr.count("strata: error:"))
-            for noise in NOISE:
-                if noise in text:
-                    problems.append("output has %r" % noise)
+            problems = checks.stop_problems(r, 2, expected, NOISE)
             if "step    0" in r.stdout:
                 problems.append("a step was computed before the check")
-            after = checksums(out)
-            if after != before:
-                changed = sorted(k for k in set(before) | set(after)
-                                 if before.get(k) != after.get(k))
+            changed = folders.changed(before, folders.checksums(out))
+            if changed:
                 problems.append("the output directory changed: %s%s"
                                 % (", ".join(changed[:5]), ", ..." if len(changed) > 5 else ""))
             print("%s %s: exit %d in %.1f s: %s" % ("ok  " if not problems else "FAIL", name,
                   r.returncode, elapsed, (r.stderr.strip().splitlines() or [""])[-1][:300]))
-            failures += ["%s: %s" % (name, p) for p in problems]
+            c.extend("%s: %s" % (name, p) for p in problems)
 
         # A folder that becomes a file during the run.
         out = os.path.join(tmp, "later")
-        cmd = strata_run.command(a.strata, a.prm, a.np, a.mpiexec,
-                                 a.set + ["Output directory=" + out])
-        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                             env=strata_run.environment())
+        p = strata.start(["Output directory=" + out], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
         fields = os.path.join(out, "fields")
         t0 = time.time()
         while not os.path.exists(os.path.join(out, "solution.pvd")):
@@ -132,13 +95,8 @@ def main():
         print("%s fields replaced by a file during the run: exit %d: %s"
               % ("ok  " if not problems else "FAIL", p.returncode,
                  (stderr.strip().splitlines() or [""])[-1][:300]))
-        failures += ["during the run: " + x for x in problems]
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    for f in failures:
-        print("FAIL: " + f)
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
+        c.extend("during the run: " + x for x in problems)
+    return c.finish()
 
 
 if __name__ == "__main__":

@@ -28,9 +28,7 @@ checkpoint was written on, to --tolerance on another number of ranks.
              --every N --stop-at S --set ...
 """
 
-import argparse
 import glob
-import hashlib
 import os
 import shutil
 import signal
@@ -40,8 +38,8 @@ import tempfile
 import threading
 import time
 
-sys.path.insert(0, os.path.dirname(__file__))
-import strata_run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, folders, options, run as runner, statistics, vtu  # noqa: E402
 
 TIMING = ("_seconds", "peak_memory_MB")
 # Solver-dependent on another number of ranks (the preconditioner depends on
@@ -52,13 +50,6 @@ SOLVER = ("outer_iterations", "inner_iterations", "nonlinear_iterations", "nonli
 CENSUS = ("step", "particles", "particles_min_per_cell", "particles_max_per_cell",
           "particles_added", "particles_split", "particles_removed", "particles_lost",
           "converged")
-
-
-def read_rows(directory, name="statistics.csv"):
-    with open(os.path.join(directory, name)) as f:
-        lines = f.read().splitlines()
-    header = lines[0].split(",")
-    return [dict(zip(header, line.split(","))) for line in lines[1:]]
 
 
 def compare_tables(reference, resumed, exact, tolerance, name, close=()):
@@ -112,15 +103,11 @@ def compare_tables(reference, resumed, exact, tolerance, name, close=()):
 def last_output(directory, kind):
     """Points and data of the last PVTU of a kind, rows sorted."""
     import numpy
-    import vtk
     from vtk.util.numpy_support import vtk_to_numpy
     files = sorted(glob.glob(os.path.join(directory, "fields", kind + "_*.pvtu")))
     if not files:
         return None, None
-    reader = vtk.vtkXMLPUnstructuredGridReader()
-    reader.SetFileName(files[-1])
-    reader.Update()
-    grid = reader.GetOutput()
+    grid = vtu.read_grid(files[-1])
     columns = [vtk_to_numpy(grid.GetPoints().GetData()).reshape(grid.GetNumberOfPoints(), -1)]
     data = grid.GetPointData()
     for k in range(data.GetNumberOfArrays()):
@@ -160,11 +147,9 @@ def compare_output(reference, resumed, exact, tolerance):
 
 
 def start(a, np, sets, resume=False):
-    cmd = strata_run.command(a.strata, a.prm, np, a.mpiexec, sets)
-    if resume:
-        cmd.append("--resume")
-    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            env=strata_run.environment(), start_new_session=True)
+    return runner.start(a.strata, a.prm, np, a.mpiexec, sets, args=["--resume"] if resume else [],
+                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                        start_new_session=True)
 
 
 def run(a, np, sets, resume=False, expect=0):
@@ -210,13 +195,8 @@ def kill_group(p, sig):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--prm", required=True)
-    ap.add_argument("--np", type=int, default=1, help="ranks of the interrupted run")
+    ap = options.parser(__doc__)  # --np: the ranks of the interrupted run
     ap.add_argument("--resume-np", type=int, default=0, help="ranks of the resume (default --np)")
-    ap.add_argument("--mpiexec", default="mpiexec")
-    ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--mode", required=True,
                     choices=("stop", "kill", "corrupt", "signal", "errors", "interrupt",
                              "ownership"))
@@ -305,39 +285,19 @@ def main():
             if "Resumed from" in line or "skipping" in line:
                 print("  " + line)
 
-        failures += compare_tables(read_rows(reference), read_rows(resumed), exact,
+        failures += compare_tables(statistics.read(reference, raw=True),
+                                   statistics.read(resumed, raw=True), exact,
                                    a.tolerance, "statistics.csv", a.close)
         if os.path.exists(os.path.join(reference, "tracers.csv")):
-            failures += compare_tables(read_rows(reference, "tracers.csv"),
-                                       read_rows(resumed, "tracers.csv"), exact, a.tolerance,
-                                       "tracers.csv", a.close)
+            failures += compare_tables(statistics.read(reference, "tracers.csv", raw=True),
+                                       statistics.read(resumed, "tracers.csv", raw=True), exact,
+                                       a.tolerance, "tracers.csv", a.close)
         if os.path.exists(os.path.join(reference, "solution.pvd")):
             failures += compare_output(reference, resumed, exact, a.tolerance)
     finally:
         if not a.keep:
             shutil.rmtree(tmp, ignore_errors=True)
-    for f in failures:
-        print("FAIL: " + f)
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
-
-
-def checksums(folder):
-    """Every file and folder under @p folder with the SHA-1 of its bytes."""
-    result = {}
-    for root, dirs, files in os.walk(folder):
-        for name in dirs + files:
-            path = os.path.join(root, name)
-            if os.path.isfile(path):
-                with open(path, "rb") as f:
-                    result[os.path.relpath(path, folder)] = hashlib.sha1(f.read()).hexdigest()
-            else:
-                result[os.path.relpath(path, folder)] = "folder"
-    return result
-
-
-def changed_files(before, after):
-    return sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+    return checks.report(failures)
 
 
 def errors(a, common, folder):
@@ -346,12 +306,12 @@ def errors(a, common, folder):
     failures = []
 
     def check(sets, expect, what, unchanged=False):
-        before = checksums(folder)
+        before = folders.checksums(folder)
         p = start(a, a.np, sets, resume=True)
         out, _ = p.communicate()
         ok = p.returncode == 2 and all(e in out for e in expect) and \
             out.count("strata: error") == 1
-        changed = changed_files(before, checksums(folder)) if unchanged else []
+        changed = folders.changed(before, folders.checksums(folder)) if unchanged else []
         print("%s %s: exit %d: %s" % ("ok  " if ok and not changed else "FAIL", what,
                                       p.returncode,
                                       out.strip().splitlines()[-1] if out.strip() else ""))
@@ -385,10 +345,7 @@ def errors(a, common, folder):
                     unchanged=True)
         if "see the warnings above" in out:
             failures.append("every checkpoint damaged: refers to warnings")
-    for f in failures:
-        print("FAIL: " + f)
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
+    return checks.report(failures)
 
 
 def rank_pids(p, np):
@@ -496,10 +453,7 @@ def interrupt(a, common, folder):
         failures.append("a checkpoint was written: %s" % slots(folder))
     if failures:
         print(out[-3000:])
-    for f in failures:
-        print("FAIL: " + f)
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
+    return checks.report(failures)
 
 
 def ownership(a, common, folder):
@@ -513,10 +467,10 @@ def ownership(a, common, folder):
                          "Checkpoints/Number of checkpoints kept=3"])
     for what, extra in (("other parameters", ["Particles/Particles per cell=25"]),
                         ("the same parameters", [])):
-        before = checksums(folder)
+        before = folders.checksums(folder)
         p = start(a, a.np, sets + extra)
         out, _ = p.communicate()
-        changed = changed_files(before, checksums(folder))
+        changed = folders.changed(before, folders.checksums(folder))
         ok = p.returncode == 2 and out.count("strata: error") == 1 and \
             os.path.join(folder, "checkpoints") in out and "--resume" in out and not changed
         print("%s a new run with %s next to another run's checkpoints: exit %d: %s"
@@ -542,10 +496,7 @@ def ownership(a, common, folder):
           % ("ok  " if ok else "FAIL", names[0], names[1:], mine, after))
     if not ok:
         failures.append("slots after the resume %s, expected %s" % (after, [names[0], mine]))
-    for f in failures:
-        print("FAIL: " + f)
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
+    return checks.report(failures)
 
 
 if __name__ == "__main__":

@@ -4,24 +4,19 @@
 that clone's sources): exit status non-zero, a message naming both source
 folders, and nothing built there."""
 
-import argparse
 import os
 import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import ROOT, checks, options  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser()
     # The arguments every script test gets; unused here.
-    ap.add_argument("--strata")
-    ap.add_argument("--np")
-    ap.add_argument("--mpiexec")
-    ap.parse_args()
-
-    failures = 0
+    options.parser(__doc__, strata=None, prm=None, sets=False).parse_args()
+    c = checks.Checks()
     with tempfile.TemporaryDirectory() as tmp:
         other = os.path.join(tmp, "other-checkout")
         build = os.path.join(tmp, "build")
@@ -35,7 +30,7 @@ def main():
         p = subprocess.run(["bash", os.path.join(ROOT, "contrib", "setup.sh")],
                            capture_output=True, text=True, env=env, timeout=300)
         print(p.stdout + p.stderr)
-        checks = [
+        conditions = [
             (p.returncode != 0, "exit status %d (non-zero)" % p.returncode),
             (other in p.stderr, "the message names the other checkout %s" % other),
             (os.path.realpath(ROOT) in p.stderr,
@@ -43,11 +38,9 @@ def main():
             ("STRATA_BUILD_DIR" in p.stderr, "the message says what to change"),
             (sorted(os.listdir(build)) == ["CMakeCache.txt"], "nothing was built there"),
         ]
-        for ok, what in checks:
-            print(("ok   " if ok else "FAIL ") + what)
-            failures += not ok
-    print("%d failure(s)" % failures)
-    return 1 if failures else 0
+        for ok, what in conditions:
+            c.check(ok, what)
+    return c.finish()
 
 
 if __name__ == "__main__":

@@ -8,29 +8,21 @@ resumes instead of running again.
   study_runner.py --strata build/strata
 """
 
-import argparse
 import csv
 import os
 import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import ROOT, checks, options  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--strata", required=True)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--mpiexec", default="mpiexec")
+    ap = options.parser(__doc__, prm=None, sets=False)
     a = ap.parse_args()
-    failures = []
-
-    def check(ok, text):
-        print(("ok   " if ok else "FAIL ") + text)
-        if not ok:
-            failures.append(text)
+    c = checks.Checks()
+    check = c.check
 
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [sys.executable, os.path.join(ROOT, "contrib", "study.py"), "--strata", a.strata,
@@ -80,8 +72,7 @@ def main():
         check(second.returncode == 0 and "\nran " not in second.stdout
               and second.stdout.count("\n     ") == 7,
               "the second call resumes all 7 runs and runs none")
-    print("%d failure(s)" % len(failures))
-    return 1 if failures else 0
+    return c.finish()
 
 
 if __name__ == "__main__":
