@@ -7,7 +7,8 @@ Strata with (doc/energy.md, doc/extension.md).
 
 import math
 
-# Blankenbach et al. (1989), cases 1a and 1b at steady state (references.md).
+# Blankenbach et al. (1989, Geophys. J. Int. 98), cases 1a and 1b at steady state:
+# the published benchmark values.
 BLANKENBACH = {
     "1a": {"nusselt": 4.884409, "vrms": 42.864947, "q1": 8.059384, "q2": 0.588810},
     "1b": {"nusselt": 10.534095, "vrms": 193.21454, "q1": 19.079440, "q2": 0.722751},

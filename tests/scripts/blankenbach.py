@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Blankenbach et al. (1989) steady convection: run a prm to its end time
 and compare Nu, Vrms, q1, q2 of the last step with the published values
-(references.md).
+(Blankenbach et al. 1989, Geophys. J. Int. 98).
 
   blankenbach.py --strata build/strata --prm prm/blankenbach-1a.prm
       --case 1a [--np 2] [--set ...] [--tolerance nusselt=0.01 vrms=0.01 ...]

@@ -33,7 +33,9 @@ TEXT_SUFFIXES = {".h", ".cc", ".cpp", ".py", ".md", ".txt", ".prm", ".csv",
                  ".cmake", ".sh", ".in", ""}
 
 METHOD = "method" + ".md"
-OUTSIDE = [".." + "/shared", "/work" + "/shared"]
+# The notes folder beside the repository, and the names of its files (the
+# repository has no file of either name, so a citation of one points there).
+OUTSIDE = [".." + "/shared", "/work" + "/shared", "references" + ".md", "conventions" + ".md"]
 METHOD_RE = re.compile(re.escape(METHOD))
 SECTION_RE = re.compile(
     r"^\)?\s*,?\s*sections?\s+((?:\d+(?:\.\d+)?)(?:(?:\s*,\s*|\s+and\s+|-)\d+(?:\.\d+)?)*)")
@@ -133,6 +135,7 @@ def self_test():
         "source/b.cc": "// see %s\n" % (".." + "/shared/" + METHOD),
         "tests/b.py": "# %s/seed\n" % ("/work" + "/shared"),
         "doc/b.md": "(doc/%s section 7)\n" % METHOD,
+        "prm/b.prm": "# Reference (%s): Nu = 4.88\n" % ("references" + ".md"),
     }
     with tempfile.TemporaryDirectory() as root:
         for name, text in list(good.items()) + list(bad.items()):
@@ -141,7 +144,8 @@ def self_test():
             with open(path, "w", encoding="utf-8") as f:
                 f.write(text)
         found = {(p.replace(os.sep, "/"), line) for p, line, _ in check(root)}
-    expected = {("include/b.h", 1), ("source/b.cc", 1), ("tests/b.py", 1), ("doc/b.md", 1)}
+    expected = {("include/b.h", 1), ("source/b.cc", 1), ("tests/b.py", 1), ("doc/b.md", 1),
+                ("prm/b.prm", 1)}
     # source/b.cc has two problems on one line (outside folder, no doc/).
     ok = found == expected
     print("self test:", "passed" if ok else "FAILED: found %s, expected %s"
