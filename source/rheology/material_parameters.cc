@@ -237,8 +237,11 @@ namespace strata::Rheology
                       "How the elastic stress is advanced over the elastic "
                       "time step: 'paper' is eq. (24)-(27) of Moresi et al. "
                       "(first order in dte); 'exponential' integrates the "
-                      "Maxwell equation exactly for a constant strain rate, "
-                      "with the stress rotated by exp(dte W).");
+                      "Maxwell equation over dte with the stress rotated by "
+                      "exp(dte W): exact when the strain rate D and the spin "
+                      "W are constant and commute (relaxation, pure shear, "
+                      "rigid rotation), first order in dte otherwise, e.g. "
+                      "in simple shear (doc/method.md section 5.1).");
     prm.declare_entry("Elastic time step",
                       "0",
                       Double(0),
