@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
 #include <cctype>
 #include <deal.II/base/exceptions.h>
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <strata/core/input_error.h>
 #include <strata/core/nearest_name.h>
 #include <strata/core/prm_reader.h>
+#include <tuple>
 
 namespace strata::Core
 {
@@ -70,17 +73,6 @@ namespace strata::Core
       return options;
     }
 
-    /** The pattern description inside a deal.II pattern-mismatch message. */
-    std::string
-    pattern_from_message(const std::string &message)
-    {
-      const std::string key = "the given pattern <";
-      const auto        at  = message.find(key);
-      if (at == std::string::npos)
-        return trim(message);
-      const auto end = message.rfind('>');
-      return message.substr(at + key.size(), end - at - key.size());
-    }
     /**
      * Top-level subsections of other geodynamics codes (mostly ASPECT's
      * names) and where their content lives in Strata; asked only when the
@@ -159,31 +151,39 @@ namespace strata::Core
   PrmReader::PrmReader(dealii::ParameterHandler &prm)
       : prm(prm)
   {
-    // The declared tree, read back from the handler's own short output.
-    std::stringstream ss;
-    prm.print_parameters(ss, dealii::ParameterHandler::ShortPRM);
-    std::vector<Node *>      stack{&declared};
-    std::vector<std::string> path;
-    for (std::string line; std::getline(ss, line);)
+    // The declared tree from the handler's JSON export, the
+    // machine-readable form that ParameterHandler reads back itself
+    // (parse_input_from_json): names unmangled, and with each entry its
+    // default and its pattern's description.
+    std::stringstream json;
+    prm.print_parameters(json, dealii::ParameterHandler::JSON);
+    boost::property_tree::ptree tree;
+    boost::property_tree::read_json(json, tree);
+    const auto is_entry = [](const boost::property_tree::ptree &node)
     {
-      const std::string t = trim(line);
-      if (t.rfind("subsection ", 0) == 0)
-      {
-        path.push_back(trim(t.substr(11)));
-        stack.push_back(&stack.back()->subsections[path.back()]);
-      }
-      else if (t == "end")
-      {
-        stack.pop_back();
-        path.pop_back();
-      }
-      else if (t.rfind("set ", 0) == 0)
-      {
-        const auto        eq   = t.find('=');
-        const std::string name = trim(t.substr(4, eq - 4));
-        stack.back()->entries.insert(name);
-        defaults[join(path, name)] = trim(t.substr(eq + 1));
-      }
+      const auto d = node.find("default_value");
+      const auto p = node.find("pattern_description");
+      return d != node.not_found() && d->second.empty() && p != node.not_found() &&
+             p->second.empty();
+    };
+    std::vector<std::tuple<const boost::property_tree::ptree *, Node *, std::string>> todo{
+      {&tree, &declared, ""}};
+    while (!todo.empty())
+    {
+      const auto [node, into, path] = todo.back();
+      todo.pop_back();
+      for (const auto &[name, child] : *node)
+        if (is_entry(child))
+        {
+          const std::string full = path.empty() ? name : path + "/" + name;
+          into->entries.insert(name);
+          defaults[full] = child.get<std::string>("default_value");
+          patterns[full] = child.get<std::string>("pattern_description");
+        }
+        else
+          todo.emplace_back(&child,
+                            &into->subsections[name],
+                            path.empty() ? name : path + "/" + name);
     }
   }
 
@@ -383,26 +383,23 @@ namespace strata::Core
         hint);
     }
 
-    for (const auto &s : subsections)
-      prm.enter_subsection(s);
-    try
+    // The value is checked against the entry's own pattern (rebuilt from
+    // its description by deal.II's pattern factory) before it is set, so
+    // that the message comes from the declaration, not from an exception.
+    const std::string &description = patterns.at(full);
+    const auto         pattern     = dealii::Patterns::pattern_factory(description);
+    if (pattern && !pattern->match(value))
     {
-      prm.set(name, value);
-    }
-    catch (const dealii::ExceptionBase &e)
-    {
-      for (unsigned int i = 0; i < subsections.size(); ++i)
-        prm.leave_subsection();
-      std::ostringstream info;
-      e.print_info(info);
-      const std::string pattern = pattern_from_message(info.str());
-      std::string       hint;
-      const auto        options = selection_options(pattern);
+      std::string hint;
+      const auto  options = selection_options(description);
       if (!options.empty())
         hint = did_you_mean(value, options);
       throw InputError(location + "invalid value '" + value + "' for '" + full + "': expected " +
-                       pattern + hint);
+                       description + hint);
     }
+    for (const auto &s : subsections)
+      prm.enter_subsection(s);
+    prm.set(name, value);
     for (unsigned int i = 0; i < subsections.size(); ++i)
       prm.leave_subsection();
     origins[full] = origin;

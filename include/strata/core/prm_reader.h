@@ -125,6 +125,8 @@ namespace strata::Core
     dealii::ParameterHandler          &prm;
     Node                               declared;
     std::map<std::string, std::string> defaults;
+    /** The description of each entry's pattern, by path. */
+    std::map<std::string, std::string> patterns;
     std::string                        main_filename;
     std::map<std::string, Origin>      origins;
     std::map<std::string, std::string> values; // as set, by path
