@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <boost/container/small_vector.hpp>
 #include <deal.II/base/timer.h>
+#include <limits>
 #include <strata/swarm/particle_points.h>
 
 namespace strata::Swarm
@@ -61,7 +63,7 @@ namespace strata::Swarm
   ParticlePoints<dim>::geometry_changed()
   {
     moments.clear();
-    fresh.clear();
+    fits.clear();
     // FEValues reuses the geometry of a translated cell (cell similarity),
     // wrong once vertices moved: rebuild it.
     geometry = std::make_unique<dealii::FEValues<dim>>(swarm.mapping(),
@@ -76,22 +78,20 @@ namespace strata::Swarm
   void
   ParticlePoints<dim>::particles_changed()
   {
-    fresh.clear();
+    fits.clear();
   }
 
   template <int dim>
   void
   ParticlePoints<dim>::reset_counters()
   {
-    inexact      = 0;
     fitting_time = 0;
-    fallback_centres.clear();
   }
 
   template <int dim>
   const std::vector<double> &
   ParticlePoints<dim>::cell_moments(
-    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
   {
     const unsigned int n_cells = cell->get_triangulation().n_active_cells();
     if (moments.size() != n_cells)
@@ -115,11 +115,26 @@ namespace strata::Swarm
     return m;
   }
 
+  namespace
+  {
+    /** Whether particle @p a lies before @p b in the lexicographic order
+     * of their positions. */
+    template <typename Iterator>
+    bool
+    before(const Iterator &a, const Iterator &b)
+    {
+      const auto x = a->get_location(), y = b->get_location();
+      for (unsigned int d = 0; d < x.dimension; ++d)
+        if (x[d] != y[d])
+          return x[d] < y[d];
+      return false;
+    }
+  } // namespace
+
   template <int dim>
   double
   ParticlePoints<dim>::collect(
-    const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-    FE::CellIntegrationPoints<dim>                                  *points) const
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
   {
     const auto &layout = swarm.layout();
     const auto  range  = swarm.handler().particles_in_cell(cell);
@@ -131,64 +146,107 @@ namespace strata::Swarm
     order.clear();
     for (auto p = range.begin(); p != range.end(); ++p)
       order.push_back(p);
-    std::sort(order.begin(),
-              order.end(),
-              [](const auto &a, const auto &b)
-              {
-                const auto x = a->get_location(), y = b->get_location();
-                for (unsigned int d = 0; d < dim; ++d)
-                  if (x[d] != y[d])
-                    return x[d] < y[d];
-                return false;
-              });
+    using Iterator = typename dealii::Particles::ParticleHandler<dim>::particle_iterator;
+    std::sort(order.begin(), order.end(), before<Iterator>);
 
     local.clear();
     w0.clear();
     double sum0 = 0;
-    for (unsigned int i = 0; i < order.size(); ++i)
+    for (const auto &particle : order)
     {
-      const auto props = order[i]->get_properties();
-      w0.push_back(props[layout.reference_weight.first]);
-      local.emplace_back((order[i]->get_location() - c) / h);
+      w0.push_back(particle->get_properties()[layout.reference_weight.first]);
+      local.emplace_back((particle->get_location() - c) / h);
       sum0 += w0.back();
-      if (points)
-      {
-        points->reference[i]  = order[i]->get_reference_location();
-        points->position[i]   = order[i]->get_location();
-        points->material[i]   = static_cast<unsigned int>(props[layout.material.first]);
-        points->properties[i] = props.data();
-      }
     }
     return sum0;
   }
 
   template <int dim>
+  void
+  ParticlePoints<dim>::store_weights(const std::vector<double> &weights, const double scale)
+  {
+    const unsigned int slot = swarm.layout().weight.first;
+    for (unsigned int i = 0; i < order.size(); ++i)
+      order[i]->get_properties()[slot] = weights[i] * scale;
+  }
+
+  template <int dim>
   bool
   ParticlePoints<dim>::weights_feasible(
-    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
   {
     if (swarm.handler().n_particles_in_cell(cell) == 0)
       return false;
     if (scheme == WeightScheme::fixed || scheme == WeightScheme::constant ||
         scheme == WeightScheme::gauss)
       return true;
-    const double sum0 = collect(cell, nullptr);
+    const double sum0 = collect(cell);
     for (double &v : w0)
       v /= sum0;
     const bool feasible = fit_weights<dim>(local, w0, exponents, cell_moments(cell), w, false);
     if (feasible)
     {
       // Keep the weights for the assembly that follows.
-      const auto  &layout = swarm.layout();
-      const double volume = cell->measure();
-      for (unsigned int i = 0; i < order.size(); ++i)
-        order[i]->get_properties()[layout.weight.first] = w[i] * volume;
+      store_weights(w, cell->measure());
       const unsigned int n_cells = cell->get_triangulation().n_active_cells();
-      if (fresh.size() != n_cells)
-        fresh.assign(n_cells, 0);
-      fresh[cell->active_cell_index()] = 1;
+      if (fits.size() != n_cells)
+        fits.assign(n_cells, Fit::stale);
+      fits[cell->active_cell_index()] = Fit::exact;
     }
     return feasible;
+  }
+
+  template <int dim>
+  void
+  ParticlePoints<dim>::fit_all()
+  {
+    dealii::Timer      timer;
+    const auto        &triangulation = swarm.triangulation();
+    const unsigned int n_cells       = triangulation.n_active_cells();
+    if (fits.size() != n_cells)
+      fits.assign(n_cells, Fit::stale);
+    inexact = 0;
+    fallback_centres.clear();
+    for (const auto &cell : triangulation.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      Fit &fit = fits[cell->active_cell_index()];
+      if (swarm.handler().n_particles_in_cell(cell) == 0)
+      {
+        fallback_centres.push_back(cell->center());
+        fit = Fit::stale;
+        continue;
+      }
+      if (fit == Fit::stale && scheme != WeightScheme::gauss)
+      {
+        const double sum0   = collect(cell);
+        const double volume = cell->measure();
+        switch (scheme)
+        {
+          case WeightScheme::fixed:
+            store_weights(w0, 1.);
+            fit = Fit::exact;
+            break;
+          case WeightScheme::constant:
+            w.resize(w0.size());
+            for (unsigned int i = 0; i < w0.size(); ++i)
+              w[i] = w0[i] * volume / sum0;
+            store_weights(w, 1.);
+            fit = Fit::exact;
+            break;
+          default:
+            for (double &v : w0)
+              v /= sum0;
+            fit = fit_weights<dim>(local, w0, exponents, cell_moments(cell), w) ? Fit::exact :
+                                                                                  Fit::inexact;
+            store_weights(w, volume);
+        }
+      }
+      if (fit == Fit::inexact)
+        ++inexact;
+    }
+    fitting_time += timer.wall_time();
   }
 
   template <int dim>
@@ -196,15 +254,15 @@ namespace strata::Swarm
   ParticlePoints<dim>::fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
                             FE::CellIntegrationPoints<dim> &points) const
   {
-    auto       &handler = swarm.handler();
+    const auto &handler = swarm.handler();
     const auto &layout  = swarm.layout();
     const auto  range   = handler.particles_in_cell(cell);
     const auto  n       = static_cast<unsigned int>(std::distance(range.begin(), range.end()));
 
     if (n == 0)
     {
+      // Recorded by fit_all() (fallback_cells()).
       gauss.fill(cell, points);
-      fallback_centres.push_back(cell->center());
       return;
     }
 
@@ -231,43 +289,27 @@ namespace strata::Swarm
       return;
     }
 
-    dealii::Timer timer;
+    const unsigned int c = cell->active_cell_index();
+    AssertThrow(c < fits.size() && fits[c] != Fit::stale,
+                dealii::ExcMessage("ParticlePoints::fill() on a cell whose weights were not "
+                                   "fitted: call fit_all() after the particles or the mesh "
+                                   "change"));
+    // The sorted order, without allocation for the usual counts.
+    using Iterator = typename dealii::Particles::ParticleHandler<dim>::particle_iterator;
+    boost::container::small_vector<Iterator, 128> sorted;
+    for (auto p = range.begin(); p != range.end(); ++p)
+      sorted.push_back(p);
+    std::sort(sorted.begin(), sorted.end(), before<Iterator>);
     points.resize(n);
-    const double sum0 = collect(cell, &points);
-
-    const double volume = cell->measure();
-    switch (scheme)
-    {
-      case WeightScheme::fixed:
-        points.JxW = w0;
-        break;
-      case WeightScheme::constant:
-        for (unsigned int p = 0; p < n; ++p)
-          points.JxW[p] = w0[p] * volume / sum0;
-        break;
-      default:
-      {
-        const unsigned int c = cell->active_cell_index();
-        if (c < fresh.size() && fresh[c])
-        {
-          // Fitted by weights_feasible() since the particles last moved.
-          for (unsigned int p = 0; p < n; ++p)
-            points.JxW[p] = order[p]->get_properties()[layout.weight.first];
-          break;
-        }
-        for (double &v : w0)
-          v /= sum0;
-        if (!fit_weights<dim>(local, w0, exponents, cell_moments(cell), w))
-          ++inexact;
-        for (unsigned int p = 0; p < n; ++p)
-          points.JxW[p] = w[p] * volume;
-      }
-    }
-
-    // Record the weight on the particle, for output.
     for (unsigned int i = 0; i < n; ++i)
-      order[i]->get_properties()[layout.weight.first] = points.JxW[i];
-    fitting_time += timer.wall_time();
+    {
+      const auto props     = sorted[i]->get_properties();
+      points.reference[i]  = sorted[i]->get_reference_location();
+      points.position[i]   = sorted[i]->get_location();
+      points.material[i]   = static_cast<unsigned int>(props[layout.material.first]);
+      points.properties[i] = props.data();
+      points.JxW[i]        = props[layout.weight.first];
+    }
   }
 
   template class ParticlePoints<2>;

@@ -83,6 +83,18 @@ main(int argc, char **argv)
 
     Swarm::ParticlePoints<2>     points(swarm, scheme, 2, [](const auto &) { return 0u; });
     FE::CellIntegrationPoints<2> cell_points;
+    // Reading before fitting is refused (fitting and reading are separate).
+    bool refused = false;
+    try
+    {
+      points.fill(cell, cell_points);
+    }
+    catch (const dealii::ExceptionBase &)
+    {
+      refused = true;
+    }
+    check_true("fill() before fit_all() is refused" + tag, refused);
+    points.fit_all();
     points.fill(cell, cell_points);
 
     const auto sum = [&](const auto &f)
@@ -141,6 +153,7 @@ main(int argc, char **argv)
                                     2,
                                     [](const auto &) { return 0u; });
     FE::CellIntegrationPoints<2> cell_points;
+    points.fit_all();
     points.fill(cell, cell_points);
     double sum = 0;
     for (const double w : cell_points.JxW)

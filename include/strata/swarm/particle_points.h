@@ -31,19 +31,37 @@ namespace strata::Swarm
                    unsigned int                                            n_gauss_1d,
                    std::function<unsigned int(const dealii::Point<dim> &)> layout);
 
+    /**
+     * The particles of @p cell in the order of their positions (so that
+     * the sums of the assembly do not depend on how the particles are
+     * stored, which differs with the number of ranks), with the weights
+     * that fit_all() stored on them. Reads only: a cell that has particles
+     * but no current weights is an internal error.
+     */
     void
     fill(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
          FE::CellIntegrationPoints<dim>                                  &points) const override;
 
     /**
+     * Fit the weights of every locally owned cell whose particles or
+     * geometry changed since its last fit, and store them on the particles
+     * (for fill() and for output); with fixed and constant weights, store
+     * those. Counts the cells whose moments could not be met with w >= 0 and
+     * records the cells without particles (these are integrated with Gauss
+     * points). Call it before an assembly; it is cheap when nothing changed.
+     */
+    void
+    fit_all();
+
+    /**
      * Whether the particles now in @p cell meet the scheme's moment
      * constraints with w >= 0 (always true for fixed, constant and gauss
      * weights when the cell has particles). When they do, the weights are
-     * kept on the particles and reused by fill() until
-     * particles_changed().
+     * kept on the particles and fit_all() does not fit the cell again
+     * until particles_changed().
      */
     bool
-    weights_feasible(const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const;
+    weights_feasible(const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
 
     /** Forget the kept weights (after particles moved). */
     void
@@ -53,40 +71,55 @@ namespace strata::Swarm
     void
     geometry_changed();
 
-    /** Cells whose moments could not be met with w >= 0 since reset(). */
+    /** Cells of this rank whose moments could not be met with w >= 0, at
+     * the last fit_all(). */
     unsigned long
     n_inexact_cells() const
     {
       return inexact;
     }
 
-    /** Wall seconds spent fitting weights since reset(), this rank. */
+    /** Wall seconds spent fitting weights since reset_counters(), this rank. */
     double
     fit_seconds() const
     {
       return fitting_time;
     }
 
-    /** Centres of cells that had no particles since reset(). */
+    /** Centres of the cells of this rank without particles, at the last
+     * fit_all(). */
     const std::vector<dealii::Point<dim>> &
     fallback_cells() const
     {
       return fallback_centres;
     }
 
+    /** Restart the fitting time. */
     void
     reset_counters();
 
   private:
-    /** Reference weights and local coordinates of the cell's particles into
-     * w0 and local; returns the sum of the reference weights. */
+    /** The particles of @p cell sorted by position into order, with their
+     * local coordinates (x - c) / h into local and reference weights into
+     * w0; returns the sum of the reference weights. */
     double
-    collect(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-            FE::CellIntegrationPoints<dim>                                  *points) const;
+    collect(const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
 
     /** int_K m_k((x - c)/h) dx / |K| for the scheme's monomials. */
     const std::vector<double> &
-    cell_moments(const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const;
+    cell_moments(const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
+
+    /** Store @p weights (physical) on the particles of order. */
+    void
+    store_weights(const std::vector<double> &weights, double scale);
+
+    /** What fit_all() knows of a cell's weights. */
+    enum class Fit : unsigned char
+    {
+      stale,
+      exact,
+      inexact
+    };
 
     ParticleSet<dim>                                &swarm;
     const WeightScheme                               scheme;
@@ -94,16 +127,17 @@ namespace strata::Swarm
     FE::GaussPoints<dim>                             gauss;
     const dealii::QGauss<dim>                        moment_quadrature;
     const dealii::FE_Q<dim>                          geometry_fe;
-    mutable std::unique_ptr<dealii::FEValues<dim>>   geometry;
-    mutable std::vector<std::vector<double>>         moments;
-    /** Per active cell: the particles' weight slots hold valid weights. */
-    mutable std::vector<unsigned char>      fresh;
-    mutable unsigned long                   inexact      = 0;
-    mutable double                          fitting_time = 0;
-    mutable std::vector<dealii::Point<dim>> fallback_centres;
-    // Scratch.
-    mutable std::vector<dealii::Point<dim>>                                                  local;
-    mutable std::vector<double>                                                              w0, w;
-    mutable std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> order;
+    std::unique_ptr<dealii::FEValues<dim>>           geometry;
+    std::vector<std::vector<double>>                 moments;
+    /** Per active cell: whether the particles' weight slots hold current
+     * weights, and whether they meet the moments. */
+    std::vector<Fit>                fits;
+    unsigned long                   inexact      = 0;
+    double                          fitting_time = 0;
+    std::vector<dealii::Point<dim>> fallback_centres;
+    // Scratch of the fitting.
+    std::vector<dealii::Point<dim>>                                                  local;
+    std::vector<double>                                                              w0, w;
+    std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> order;
   };
 } // namespace strata::Swarm
