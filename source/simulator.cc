@@ -1,14 +1,9 @@
-#include <cstdio>
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/solution_transfer.h>
 #include <limits>
-#include <sstream>
 #include <strata/checkpoint/stop_signal.h>
 #include <strata/core/input_error.h>
-#include <strata/core/named_list.h>
-#include <strata/core/parameter_printer.h>
 #include <strata/fe/gauss_points.h>
-#include <strata/fe/solution_check.h>
 #include <strata/run_output.h>
 #include <strata/scenes/moving_faces.h>
 #include <strata/simulator.h>
@@ -253,7 +248,10 @@ namespace strata
     std::function<void()> before_assembly, after_assembly;
     if (lagrangian)
     {
-      before_assembly = [this]() { lagrangian->points().reset_counters(); };
+      // The weights are fitted before each assembly (only where the
+      // particles or the mesh changed); the assembly only reads them.
+      lagrangian->points().reset_counters();
+      before_assembly = [this]() { lagrangian->points().fit_all(); };
       after_assembly  = [this, step]()
       { lagrangian->warn_about_fallback_cells(step, pcout.get_stream(), pcout.is_active()); };
     }
@@ -332,21 +330,29 @@ namespace strata
   void
   Simulator<dim>::repartition(const double time)
   {
-    if (dealii::Utilities::MPI::n_mpi_processes(comm) == 1)
-      return;
+    if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+      // The coarse-mesh vertices moved with the rest, so the cells p4est
+      // rebuilds are already in the moved geometry.
+      change_mesh([this]() { triangulation.repartition(); }, time);
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::change_mesh(const std::function<void()> &change, const double time)
+  {
     // What lives on the cells goes with them: particles, the temperature
     // and the Stokes solution (the next solve's initial guess).
-    auto &handler = lagrangian->swarm().handler();
-    handler.prepare_for_coarsening_and_refinement();
+    auto *handler = lagrangian ? &lagrangian->swarm().handler() : nullptr;
+    if (handler)
+      handler->prepare_for_coarsening_and_refinement();
     if (temperature)
       temperature->prepare_for_repartition();
     dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
       stokes(dofs.dof_handler());
     stokes.prepare_for_coarsening_and_refinement(ghosted_solution);
-    // The coarse-mesh vertices moved with the rest, so the cells p4est
-    // rebuilds are already in the moved geometry.
-    triangulation.repartition();
-    handler.unpack_after_coarsening_and_refinement();
+    change();
+    if (handler)
+      handler->unpack_after_coarsening_and_refinement();
     if (temperature)
       temperature->finish_repartition();
 
@@ -357,96 +363,9 @@ namespace strata
     stokes.interpolate(solution);
     ghosted_solution.reinit(dofs.owned_partitioning(), dofs.relevant_partitioning(), comm);
     ghosted_solution = solution;
-    lagrangian->points().geometry_changed();
+    if (lagrangian)
+      lagrangian->points().geometry_changed();
     triangulation.signals.mesh_movement();
-  }
-
-  template <int dim>
-  Checkpoint::RunState<dim>
-  Simulator<dim>::run_state()
-  {
-    Checkpoint::RunState<dim> state;
-    state.triangulation      = &triangulation;
-    state.stokes_dofs        = &dofs.dof_handler();
-    state.element            = FE::to_string(dofs.element());
-    state.solution           = &solution;
-    state.ghosted_solution   = &ghosted_solution;
-    state.swarm              = lagrangian ? &lagrangian->swarm() : nullptr;
-    state.census             = &census;
-    state.temperature        = temperature.get();
-    state.temperature_report = &temperature_report;
-    state.time_stepper       = &time_stepper;
-    state.steady_state       = &steady_state;
-    state.box                = box.get();
-    state.statistics         = &statistics;
-    state.pvd                = &pvd;
-    state.tracers            = tracers.get();
-    state.resolved           = &resolved;
-    return state;
-  }
-
-  template <int dim>
-  void
-  Simulator<dim>::write_checkpoint(const unsigned int step, const double time, const double dt)
-  {
-    Checkpoint::write_checkpoint<dim>(checkpoints,
-                                      run_state(),
-                                      step,
-                                      time,
-                                      dt,
-                                      wall_clock.wall_time() + wall_offset,
-                                      comm,
-                                      pcout);
-  }
-
-  template <int dim>
-  void
-  Simulator<dim>::resume(unsigned int &step, double &time, double &dt)
-  {
-    dealii::Timer                 timer;
-    const Checkpoint::Resume<dim> from(checkpoints,
-                                       resolved,
-                                       FE::to_string(dofs.element()),
-                                       comm,
-                                       pcout);
-    // Accepted: only now is anything written into the output directory.
-    prepare_output(parameters, reader, resolved, checkpoints, tracers != nullptr, true, comm);
-    step        = from.step;
-    time        = from.time;
-    dt          = from.dt;
-    wall_offset = from.wall_seconds;
-    from.restore_time_state(run_state());
-    if (const unsigned int applied = time_stepper.n_applied_changes(); applied > 0)
-      scene.material_model =
-        Scenes::make_material_model<dim>(parameters.scene.timed.changes[applied - 1].materials,
-                                         parameters.swarm.enabled() ? &properties : nullptr);
-    from.restore_mesh(parameters.scene.box, run_state());
-    setup_modules(false);
-    from.restore_fields(run_state(), parameters.output.write_fields);
-    pcout << from.summary(timer.wall_time()) << std::endl;
-  }
-
-  template <int dim>
-  StepReport
-  Simulator<dim>::solve_or_checkpoint(const unsigned int step, const double time, const double dt)
-  {
-    if (!parameters.checkpoint.on_signal)
-      return solve(step, time);
-    // The step's initial guess, for a checkpoint of the state before the
-    // step if a signal interrupts the solve (Checkpoint::StopSignal).
-    const dealii::TrilinosWrappers::MPI::BlockVector initial_guess = solution;
-    try
-    {
-      return solve(step, time);
-    }
-    catch (const Checkpoint::Interrupted &e)
-    {
-      solution         = initial_guess;
-      ghosted_solution = solution;
-      pcout << "The " << e.what() << " of step " << step << " was interrupted" << std::endl;
-      write_checkpoint(step, time, dt);
-      throw Checkpoint::Stopped(Checkpoint::Schedule::interrupted_message(step, time, e.what()));
-    }
   }
 
   template <int dim>

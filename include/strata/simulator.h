@@ -5,6 +5,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/fe/mapping_q1.h>
+#include <functional>
 #include <memory>
 #include <strata/checkpoint/checkpoint_store.h>
 #include <strata/checkpoint/run_checkpoint.h>
@@ -113,6 +114,16 @@ namespace strata
     /** Rebalance cells and particles over the ranks; rebuild the DoFs. */
     void
     repartition(double time);
+
+    /**
+     * The adaptivity hook: change the mesh with @p change (repartitioning
+     * now; refinement and coarsening later) and carry what lives on the
+     * cells across it (particles, temperature, Stokes solution), then
+     * rebuild the DoFs, constraints, matrices and geometry caches for
+     * @p time.
+     */
+    void
+    change_mesh(const std::function<void()> &change, double time);
 
     /** Switch to the materials of the timed changes due at @p time. */
     void
