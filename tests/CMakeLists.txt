@@ -52,26 +52,60 @@ foreach(_np 1 2)
     --refinements 4 5 6 7
     --rate u_L1=3 --rate u_L2=3 --rate p_L1=2 --rate p_L2=2 --rate-tolerance 0.15
     --reference ${STRATA_REFERENCE}/solcx-q2-p1disc.csv --reference-tolerance 1e-3)
+  # Q1-P0 and the 3D manufactured solution have no published values: the
+  # independent reference is the error of the exact solution's own
+  # interpolant (velocity) and cellwise L2 projection (pressure) in the same
+  # space, from the formula (columns u_L2_interpolant, p_L2_projection). The
+  # FE error stays within a measured factor of it (ratios below; bounds
+  # about 1.2 times the largest measured ratio), with the rates. The
+  # pressure error can never be below its projection's (the best
+  # approximation in L2): asserted as a ratio of at least 0.999.
+  # Measured (SolCx Q1-P0, refinements 4-7): u_L2 / interpolant 1.037-1.042,
+  # p_L2 / projection 1.000-1.001.
   strata_script_test(stokes/solcx_q1_p0_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
     --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
     --refinements 4 5 6 7
     --rate u_L1=2 --rate u_L2=2 --rate p_L1=1 --rate p_L2=1 --rate-tolerance 0.15
-    --reference ${STRATA_REFERENCE}/solcx-q1-p0.csv --reference-tolerance 1e-5)
+    --max-ratio u_L2/u_L2_interpolant=1.25 --max-ratio p_L2/p_L2_projection=1.2
+    --min-ratio p_L2/p_L2_projection=0.999)
+  # Measured (manufactured 3D Q2-P1disc, refinements 1-3): u_L2 /
+  # interpolant 0.86-0.99, p_L2 / projection 3.8-6.8.
   strata_script_test(stokes/manufactured_3d_q2_p1disc_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
     --set "Stokes solver/Relative tolerance=1e-12"
     --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
-    --reference ${STRATA_REFERENCE}/manufactured-3d-q2-p1disc.csv --reference-tolerance 1e-5)
+    --max-ratio u_L2/u_L2_interpolant=1.2 --max-ratio p_L2/p_L2_projection=8.2
+    --min-ratio p_L2/p_L2_projection=0.999)
   strata_script_test(input/bad_input_np${_np} NP ${_np} LABELS "input;fast"
     SCRIPT bad_input.py)
 endforeach()
+# Measured (manufactured 3D Q1-P0, refinements 2-4): u_L2 / interpolant
+# 0.44-0.48, p_L2 / projection 1.95-6.98.
 strata_script_test(stokes/manufactured_3d_q1_p0_np1 LABELS "stokes;fast"
   SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
   --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
   --refinements 2 3 4
   --min-rate u_L2=2 --min-rate p_L2=1 --rate-tolerance 0.15
-  --reference ${STRATA_REFERENCE}/manufactured-3d-q1-p0.csv --reference-tolerance 1e-5)
+  --max-ratio u_L2/u_L2_interpolant=0.57 --max-ratio p_L2/p_L2_projection=8.4
+  --min-ratio p_L2/p_L2_projection=0.999)
+# Regression baselines (tests/baseline/README.md): Strata's own earlier
+# values of the three runs above, compared at 1e-5 to notice a change; they
+# verify nothing. One rank each.
+set(STRATA_BASELINE ${CMAKE_CURRENT_SOURCE_DIR}/baseline)
+strata_script_test(baseline/solcx_q1_p0 LABELS "baseline;stokes;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
+  --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
+  --refinements 4 5 6 7 --reference ${STRATA_BASELINE}/solcx-q1-p0.csv --reference-tolerance 1e-5)
+strata_script_test(baseline/manufactured_3d_q2_p1disc LABELS "baseline;stokes;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Stokes solver/Relative tolerance=1e-12" --refinements 1 2 3
+  --reference ${STRATA_BASELINE}/manufactured-3d-q2-p1disc.csv --reference-tolerance 1e-5)
+strata_script_test(baseline/manufactured_3d_q1_p0 LABELS "baseline;stokes;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
+  --refinements 2 3 4 --reference ${STRATA_BASELINE}/manufactured-3d-q1-p0.csv
+  --reference-tolerance 1e-5)
 strata_script_test(stokes/solkz_q2_p1disc_np1 LABELS "stokes;fast"
   SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/solkz.prm
   --refinements 5 6 --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15

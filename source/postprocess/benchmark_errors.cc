@@ -1,5 +1,6 @@
 // Postprocessor: the L1 and L2 errors of velocity and pressure against the
-// analytic solution of a benchmark (statistics.csv).
+// analytic solution of a benchmark (statistics.csv), and the errors of the
+// analytic solution's own interpolant and projection in the same space.
 
 #include <strata/postprocess/postprocessors.h>
 
@@ -24,6 +25,12 @@ namespace strata::Postprocess
         s.set("u_L2", e.u_L2);
         s.set("p_L1", e.p_L1);
         s.set("p_L2", e.p_L2);
+        // The same norms for the exact solution's interpolant (velocity)
+        // and cellwise L2 projection (pressure): computed from the formula,
+        // not from the solve, the independent scale of the FE errors.
+        const auto best = approximation_errors(*state.dofs, *state.mapping, exact);
+        s.set("u_L2_interpolant", best.u_L2);
+        s.set("p_L2_projection", best.p_L2);
       }
 
     private:

@@ -7,6 +7,13 @@ expectations. Exit status 0 only if every check passes.
                  --rate u_L2=3 --rate p_L2=2 [--min-rate p_L2=2]
                  [--rate-tolerance 0.15] [--reference FILE.csv]
                  [--reference-tolerance 1e-3] [--np 2] [--set A/B=v ...]
+                 [--max-error u_L2=1e-4@6] [--max-ratio u_L2/u_L2_interpolant=2]
+
+--max-ratio compares an FE error with the error of the exact solution's own
+interpolant (velocity) or cellwise L2 projection (pressure) in the same
+space, which Strata computes from the analytic formula, not from the solve
+(columns u_L2_interpolant and p_L2_projection of a benchmark): an
+independent reference, unlike a file of Strata's earlier output.
 """
 
 import csv
@@ -18,6 +25,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from strata_tools import checks, options, run  # noqa: E402
 
 NORMS = ["u_L1", "u_L2", "p_L1", "p_L2"]
+BEST = ["u_L2_interpolant", "p_L2_projection"]
 
 
 def main():
@@ -32,6 +40,13 @@ def main():
     ap.add_argument("--rate-tolerance", type=float, default=0.15)
     ap.add_argument("--reference", help="CSV: refinement and norm columns")
     ap.add_argument("--reference-tolerance", type=float, default=1e-3)
+    ap.add_argument("--max-error", action="append", default=[],
+                    help="NAME=VALUE@REFINEMENT: the error at that refinement at most VALUE")
+    ap.add_argument("--max-ratio", action="append", default=[],
+                    help="NAME/BEST=F: NAME at most F times BEST at every refinement "
+                         "(BEST: u_L2_interpolant or p_L2_projection)")
+    ap.add_argument("--min-ratio", action="append", default=[],
+                    help="NAME/BEST=F: NAME at least F times BEST at every refinement")
     ap.add_argument("--workdir", default="convergence-output")
     ap.add_argument("--write-reference",
                     help="write the computed norms to this CSV (to create a reference)")
@@ -42,7 +57,7 @@ def main():
     for r in a.refinements:
         row = strata.statistics(os.path.join(a.workdir, "refinement-%d" % r),
                                 ["Geometry/Global refinement=%d" % r], fields=False)[-1]
-        errors[r] = {n: row[n] for n in NORMS}
+        errors[r] = {n: row[n] for n in NORMS + BEST if n in row}
 
     c = checks.Checks()
     check = c.check
@@ -60,6 +75,37 @@ def main():
                 rate = "%.3f" % value
             line += "%14.6e %6s" % (errors[r][n], rate)
         print(line)
+
+    if all(b in errors[r] for b in BEST for r in a.refinements):
+        print("%-10s" % "" + "".join("%17s %6s" % (n, "rate") for n in BEST)
+              + "  u_L2/interpolant p_L2/projection")
+        for i, r in enumerate(a.refinements):
+            line = "%-10d" % r
+            for n in BEST:
+                rate = ""
+                if i > 0:
+                    prev = a.refinements[i - 1]
+                    rate = "%.3f" % (math.log(errors[prev][n] / errors[r][n]) / math.log(2 ** (r - prev)))
+                line += "%17.6e %6s" % (errors[r][n], rate)
+            line += "  %16.3f %15.3f" % (errors[r]["u_L2"] / errors[r]["u_L2_interpolant"],
+                                          errors[r]["p_L2"] / errors[r]["p_L2_projection"])
+            print(line)
+
+    for spec in a.max_error:
+        name, rest = spec.split("=")
+        bound, r = rest.split("@")
+        bound, r = float(bound), int(r)
+        check(errors[r][name] <= bound,
+              "refinement %d %s = %.4e at most %.3g" % (r, name, errors[r][name], bound))
+    for spec, sense in [(s_, "max") for s_ in a.max_ratio] + [(s_, "min") for s_ in a.min_ratio]:
+        names, factor = spec.split("=")
+        name, best = names.split("/")
+        factor = float(factor)
+        for r in a.refinements:
+            ratio = errors[r][name] / errors[r][best]
+            ok = ratio <= factor if sense == "max" else ratio >= factor
+            check(ok, "refinement %d %s / %s = %.3f %s %g"
+                  % (r, name, best, ratio, "at most" if sense == "max" else "at least", factor))
 
     for spec in a.rate:
         name, expected = spec.split("=")

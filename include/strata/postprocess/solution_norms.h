@@ -43,4 +43,20 @@ namespace strata::Postprocess
               const dealii::Mapping<dim>                       &mapping,
               const dealii::TrilinosWrappers::MPI::BlockVector &solution,
               const dealii::Function<dim>                      &exact);
+
+  /**
+   * Errors of the exact solution's own approximations in the Stokes space,
+   * computed from @p exact alone (no solve): the velocity's nodal
+   * interpolant in the velocity space, the pressure's L2 projection on
+   * each cell (the best approximation in the discontinuous pressure space).
+   * The FE solution cannot do better than these in order, and a stable
+   * element stays within a constant factor of them (the independent
+   * references of the convergence tests, doc/benchmarks/manufactured.md).
+   * Same norms and quadrature as error_norms().
+   */
+  template <int dim>
+  ErrorNorms
+  approximation_errors(const FE::StokesDofs<dim>   &dofs,
+                       const dealii::Mapping<dim>  &mapping,
+                       const dealii::Function<dim> &exact);
 } // namespace strata::Postprocess
