@@ -134,6 +134,27 @@ foreach(_w linear bilinear)
     --set "Particles/Particles per cell=16" --set "Particles/Weights=${_w}" --set ${_random}
     --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15)
 endforeach()
+# 3D Q2-P1disc with particles: the manufactured solution (smooth viscosity)
+# with 27 particles per cell in the regular layout and quadratic weights
+# (10 moments in 3D), refinements 1-3 (8 to 512 cells, 4 s of CPU).
+# Measured: last rates 2.76 (u_L2) and 2.72 (p_L2); at refinement 3 u_L2
+# 6.29e-4, p_L2 5.82e-2 (Gauss points: 5.18e-4, 3.28e-2); u_L2 / the
+# interpolant's error 0.91, 1.01, 1.20. Bounds: 1.5 times the errors at
+# refinement 3, 1.2 times the largest ratio.
+strata_script_test(particles/manufactured_3d_q2_quadratic LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=27"
+  --set "Particles/Weights=quadratic"
+  --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=9.4e-4@3 --max-error p_L2=8.7e-2@3 --max-ratio u_L2/u_L2_interpolant=1.45)
+# The same with the default bicubic weights (64 monomials in 3D, so 64 per
+# cell; 50 s of CPU, hence validation): the errors of Gauss points to 0.1%
+# (measured at refinement 3: u_L2 5.186e-4, p_L2 4.01e-2; rates 2.97, 2.71).
+strata_script_test(particles/manufactured_3d_q2_bicubic LABELS "particles;validation"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=64"
+  --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=7.8e-4@3 --max-error p_L2=6.0e-2@3)
 # SolCx from particles: on cell faces (x = 1/2) the material of every cell
 # is pure, so the full rates stay; inside cells (x = 1/3, harmonic
 # averaging) the rates drop to about 1 (velocity) and 1/2 (pressure).
@@ -196,6 +217,16 @@ strata_script_test(particles/ranks_agree NP 2 LABELS "particles;fast"
   --exact particles particles_added particles_removed particles_split
           particles_min_per_cell particles_max_per_cell
   --close vrms time --tolerance 1e-6)
+# The order of the advection schemes: particles in a rigid rotation
+# (prm/rigid-rotation.prm, the FE velocity exact) after one revolution in
+# N = 64 and 128 steps; the distance from their start is the time
+# integration's error alone. Measured: largest distance 1.24e-1 / 5.75e-2 (Euler, order
+# 1.11), 3.48e-3 / 8.71e-4 (RK2, 2.00), 1.68e-6 / 1.08e-7 (RK4, 3.97);
+# the bounds on the errors at N = 128 are 1.5 times those.
+strata_script_test(particles/advection_order_rotation LABELS "particles;fast"
+  SCRIPT advection_order.py ARGS --prm ${STRATA_PRM}/rigid-rotation.prm --steps 64 128
+  --order Euler=1 RK2=2 RK4=4 --order-tolerance 0.15
+  --max-error Euler=8.6e-2 RK2=1.3e-3 RK4=1.6e-7)
 
 # Viscoelasticity with the stress on particles (issue: rheology).
 set(_mx ${STRATA_PRM}/maxwell-buildup.prm)
@@ -212,6 +243,22 @@ strata_script_test(rheology/maxwell_relaxation_paper_order LABELS "rheology;fast
 strata_script_test(rheology/maxwell_buildup_np2 NP 2 LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --max-error 1e-8
   --set "Geometry/Global refinement=3")
+# dt < dte (doc/method.md section 5.3, eq. 30; every test above runs
+# dt = dte): dte = 0.2 alpha, dt = dte / 4. Each step moves the stored
+# stress a quarter of the way to the stress of an elastic step, so the
+# build-up follows the scheme's own curve tau_inf (1 - q^n),
+# q = 1 - (dt/dte)(1 - exp(-dte/alpha)), in closed form (maxwell.py):
+# asserted at every step to 1e-8 (measured 3.1e-10; paper update 4.3e-10), and with it the
+# error against the analytic curve, which is the scheme's (measured and
+# predicted 7.08e-2 exponential, 1.46e-1 paper, largest at the first
+# step). Without eq. 30 (the whole elastic step stored every dt) the
+# particles are 3.0 times the stress off that curve (tried: the test fails).
+strata_script_test(rheology/maxwell_buildup_dt_quarter_dte LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --dte 0.2
+  --scheme-tolerance 1e-8)
+strata_script_test(rheology/maxwell_buildup_dt_quarter_dte_paper LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme paper --dt 0.05 --dte 0.2
+  --scheme-tolerance 1e-8)
 # Viscosity averaging with elastic stress (issue 14): two layers in series
 # sheared, the interface inside a row of cells, harmonic averaging: the
 # stress of every particle is the analytic one (exact for the exponential
@@ -237,6 +284,18 @@ foreach(_np 1 2)
     --set "Materials/Yield stress=layer: 1e3" --set "Output/Write fields=false"
     --check "abs(last['yielding_fraction'] - 0.5) < 1e-12")
 endforeach()
+# A heterogeneous plastic case for the nonlinear solver
+# (prm/plastic-inclusion.prm): a von Mises matrix compressed around a weak
+# inclusion yields in bands from it. The Picard iterations converge to the
+# tolerance (1e-4) in several iterations, and the yielding part of the box
+# and the stress there are as measured: 6 iterations
+# (history 1, 2.8e-3, 1.0e-3, 4.2e-4, 1.9e-4, 9.3e-5), 3.76% of the box
+# yielding. With at most 4 iterations the run stops (exit 3), so the
+# test fails.
+strata_script_test(rheology/plastic_inclusion LABELS "rheology;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120
+  --check "last['converged'] == 1" "4 <= last['nonlinear_iterations'] <= 10" "last['nonlinear_change'] < 1e-4"
+          "0.030 < last['yielding_fraction'] < 0.045")
 # Solves that cannot converge stop early and say why (issue 14): a
 # viscosity contrast of 1e20 inside cells used to run 5 million inner
 # iterations (13 minutes on 770 DoFs) before stopping; with harmonic
@@ -524,16 +583,25 @@ strata_script_test(tools/study_runner LABELS "tools;fast" SCRIPT study_runner.py
 # carry material and weights only and no temperature field exists; a
 # Maxwell layer with yield adds the stress and plastic strain; a thermal
 # scene adds a temperature field but nothing on the particles.
+# And the memory: the peak resident memory of one-step runs with 16 and 64
+# particles per cell gives the cost of a particle, at least its stored data
+# (8 (2 dim + K) + 8 bytes) and at most 1.5 times the measured (viscous,
+# refinement 5: 189 bytes; viscoelastic-plastic, refinement 4: 308; thermal,
+# refinement 4: 243); the start-up line's estimate within 15% of the peak
+# (measured 1-2%).
 strata_script_test(footprint/viscous LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${_sb} --set "Geometry/Global refinement=3"
-  --properties material reference_weight weight)
+  --properties material reference_weight weight
+  --memory-refinement 5 --memory-ppc 16 64 --max-bytes-per-particle 285 --estimate-factor 1.15)
 strata_script_test(footprint/viscoelastic_plastic LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
-  --properties material reference_weight weight stress_xx stress_yy stress_xy plastic_strain yielding)
+  --properties material reference_weight weight stress_xx stress_yy stress_xy plastic_strain yielding
+  --memory-refinement 4 --memory-ppc 16 64 --max-bytes-per-particle 460 --estimate-factor 1.15)
 strata_script_test(footprint/thermal LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/crystals.prm --set "Geometry/Global refinement=3"
   --set "Temperature/Initial temperature file=" --set "Temperature/Initial temperature=1 - y"
-  --properties material reference_weight weight --temperature)
+  --properties material reference_weight weight --temperature
+  --memory-refinement 4 --memory-ppc 16 64 --max-bytes-per-particle 365 --estimate-factor 1.15)
 
 # Checkpoint and restart (tests/scripts/restart.py, doc/restart.md): the
 # extension scene shortened to 24 x 8 cells and 30 steps (viscoelastic-

@@ -16,7 +16,17 @@ Modes:
            (stress_II_max, which is |tau_xy| when tau_xy is the only component).
 For each time step in --dt the largest relative error over the curve
 (t > 0) is printed; --max-error asserts a bound for every dt, --order
-asserts the observed order between the first two dt values."""
+asserts the observed order between the first two dt values.
+
+--dte sets an elastic time step longer than dt (buildup mode): each step
+moves the stored stress dt/dte of the way to the stress of an elastic step
+(doc/method.md section 5.3, eq. 30). Under constant pure shear the update
+of one elastic step is tau_new - tau_inf = E (tau_t - tau_inf), with
+tau_inf = 2 eta e and E = exp(-dte/alpha) (exponential) or 1/(1 + dte/alpha)
+(paper), so after n steps tau = tau_inf (1 - q^n), q = 1 - (dt/dte)(1 - E):
+the scheme's own curve, in closed form. --scheme-tolerance asserts the
+particle stress on it (relative, every step); the error against the
+analytic curve is then the scheme's, printed with its predicted value."""
 
 import math
 import os
@@ -39,6 +49,9 @@ def main():
     ap.add_argument("--dt", type=float, nargs="+", required=True, help="in units of alpha")
     ap.add_argument("--strain-rate", type=float, default=1e-3)
     ap.add_argument("--yield-stress", type=float, default=0)
+    ap.add_argument("--dte", type=float, help="elastic time step (> dt), buildup mode")
+    ap.add_argument("--scheme-tolerance", type=float,
+                    help="with --dte: largest relative distance from the scheme's own curve")
     ap.add_argument("--max-error", type=float)
     ap.add_argument("--order", type=float)
     ap.add_argument("--order-tolerance", type=float, default=0.15)
@@ -50,6 +63,11 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for dt in a.dt:
             sets = ["Materials/Stress update=" + a.scheme, "Time/Fixed time step=%.17g" % dt]
+            if a.dte:
+                sets += ["Materials/Elastic time step=%.17g" % a.dte]
+                E = math.exp(-a.dte) if a.scheme == "exponential" else 1 / (1 + a.dte)
+                q = 1 - (dt / a.dte) * (1 - E)
+            off_scheme, predicted = 0.0, 0.0
             if a.mode == "relax":
                 sets += ["Materials/Initial stress=1; -1; 0"]
                 for face in ["Left", "Right", "Bottom", "Top"]:
@@ -88,8 +106,21 @@ def main():
                 err = abs(r["stress_xx_mean"] - exact) / abs(exact)
                 if err > worst:
                     worst, at = err, t
+                if a.dte and a.mode == "buildup":
+                    scheme = 2 * e * (1 - q ** round(t / dt))
+                    off_scheme = max(off_scheme, abs(r["stress_xx_mean"] - scheme) / abs(scheme))
+                    predicted = max(predicted, abs(scheme - exact) / abs(exact))
             errors.append(worst)
             print("dt = %.4g: largest relative error %.3e (at t = %.4g)" % (dt, worst, at))
+            if a.dte and a.mode == "buildup":
+                print("  dte = %.4g (dt/dte = %.4g, q = %.8f): the scheme's own curve predicts "
+                      "the error %.3e; largest distance of the particles from that curve %.3e"
+                      % (a.dte, dt / a.dte, q, predicted, off_scheme))
+                if a.scheme_tolerance is not None:
+                    c.check(off_scheme <= a.scheme_tolerance,
+                            "on the scheme's curve within %.1e" % a.scheme_tolerance)
+                    c.check(abs(worst - predicted) <= a.scheme_tolerance * max(1.0, predicted)
+                            + 1e-12, "error %.3e as predicted %.3e" % (worst, predicted))
             if a.max_error is not None:
                 c.check(worst <= a.max_error, "at most %.1e" % a.max_error)
     if a.order is not None and len(errors) >= 2:
