@@ -119,20 +119,31 @@ set(_kz ${STRATA_PRM}/benchmarks/solkz.prm)
 set(_cx ${STRATA_PRM}/benchmarks/solcx.prm)
 set(_random "Particles/Initial layout=random")
 # SolKz: smooth coefficients, so only the particle quadrature limits the rates.
+# The errors at the finest refinement are asserted at 1.5 times the
+# measured (Q2 at refinement 6: bicubic random u_L2 4.54e-9, p_L2 8.69e-5;
+# quadratic regular 4.54e-9, 8.67e-5; Q1 at 7: linear 3.31e-8, 1.39e-3;
+# bilinear 3.30e-8, 1.26e-3).
 strata_script_test(particles/solkz_q2_bicubic_random LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
   --set "Particles/Particles per cell=16" --set "Particles/Weights=bicubic" --set ${_random}
-  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15)
+  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
 strata_script_test(particles/solkz_q2_quadratic_regular LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
   --set "Particles/Particles per cell=16" --set "Particles/Weights=quadratic"
-  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15)
+  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
 foreach(_w linear bilinear)
+  if(_w STREQUAL "linear")
+    set(_max --max-error u_L2=5.0e-8@7 --max-error p_L2=2.1e-3@7)
+  else()
+    set(_max --max-error u_L2=4.9e-8@7 --max-error p_L2=1.9e-3@7)
+  endif()
   strata_script_test(particles/solkz_q1_${_w}_random LABELS "particles;fast"
     SCRIPT convergence.py ARGS --prm ${_kz} --refinements 4 5 6 7
     --set "Discretization/Stokes element=Q1-P0"
     --set "Particles/Particles per cell=16" --set "Particles/Weights=${_w}" --set ${_random}
-    --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15)
+    --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15 ${_max})
 endforeach()
 # 3D Q2-P1disc with particles: the manufactured solution (smooth viscosity)
 # with 27 particles per cell in the regular layout and quadratic weights
@@ -162,14 +173,37 @@ strata_script_test(particles/solcx_face_q1_bilinear LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_cx} --refinements 4 5 6 7
   --set "Discretization/Stokes element=Q1-P0"
   --set "Particles/Particles per cell=16" --set ${_random}
-  --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15)
+  --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15
+  --max-error u_L2=1.35e-6@7 --max-error p_L2=1.66e-3@7)
+# Measured 9.01e-7 and 1.10e-3 at refinement 7 (bounds 1.5 times).
 # Fixed and constant weights (random layout): the velocity converges, the
 # pressure does not (measured: p_L2 stays near 2e-2; doc/particles.md).
+# The slopes: a pressure jump inside cells limits any discontinuous
+# pressure to O(h^1/2) in L2 (the cut cells, a band of area O(h), keep an
+# O(1) error), so 0.5 (asserted at least 0.85 times it) is the asymptotic
+# rate; at refinements 4-7 the smooth part still dominates and the fitted
+# slopes are higher (measured p_L2: linear 0.90, bilinear 0.90, quadratic
+# 0.90, gauss 0.86, Q2 bicubic 0.62; u_L2 1.28-1.54 against 1). What pins the
+# result is the error at the finest refinement, asserted at 1.5 times the
+# measured (refinement 7, u_L2 / p_L2: fixed and constant 1.98e-6 / 2.61e-2,
+# linear 1.63e-6 / 1.64e-3, bilinear 1.93e-6 / 1.63e-3, quadratic
+# 1.34e-6 / 1.62e-3, gauss 3.10e-6 / 1.62e-3; Q2 bicubic at 6: 4.55e-6 /
+# 1.54e-3).
 foreach(_w fixed constant linear bilinear quadratic gauss)
   if(_w STREQUAL "fixed" OR _w STREQUAL "constant")
-    set(_rates --fit-rate u_L2=1)
+    set(_rates --fit-rate u_L2=1 --max-error u_L2=3.0e-6@7 --max-error p_L2=3.9e-2@7)
+  elseif(_w STREQUAL "linear")
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5 --max-error u_L2=2.45e-6@7
+      --max-error p_L2=2.45e-3@7)
+  elseif(_w STREQUAL "bilinear")
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5 --max-error u_L2=2.9e-6@7
+      --max-error p_L2=2.45e-3@7)
+  elseif(_w STREQUAL "quadratic")
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5 --max-error u_L2=2.0e-6@7
+      --max-error p_L2=2.43e-3@7)
   else()
-    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5)
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5 --max-error u_L2=4.65e-6@7
+      --max-error p_L2=2.43e-3@7)
   endif()
   strata_script_test(particles/solcx_inside_q1_${_w} LABELS "particles;fast"
     SCRIPT convergence.py ARGS --prm ${_cx} --refinements 4 5 6 7
@@ -183,7 +217,8 @@ strata_script_test(particles/solcx_inside_q2_bicubic LABELS "particles;fast"
   --set "Benchmark/SolCx/Jump position=0.3333333333333333"
   --set "Materials/Viscosity averaging=harmonic"
   --set "Particles/Particles per cell=16" --set ${_random}
-  --fit-rate u_L2=1 --fit-rate p_L2=0.5 --rate-tolerance 0.15)
+  --fit-rate u_L2=1 --fit-rate p_L2=0.5 --rate-tolerance 0.15
+  --max-error u_L2=6.8e-6@6 --max-error p_L2=2.3e-3@6)
 # Hydrostatic balance: round-off velocity when the weights integrate the
 # element's shape functions exactly (Q1: bilinear; Q2: bicubic).
 strata_script_test(particles/hydrostatic_q1 LABELS "particles;fast"
@@ -421,16 +456,26 @@ endfunction()
 # face): the iterative solver converges and the relative velocity error
 # stays at its discretisation value (measured 7.7e-6 at 1, 1.42e-4 at 1e2,
 # 1.65e-4 from 1e4 on).
+# Bounds: 1.5 times the measured value at contrast 1 (u 7.70e-6, p_L2
+# 7.56e-5); from 1e2 on 2e-4 and 1.2e-4, 1.2-1.4 times the measured
+# (u 1.42e-4 at 1e2, 1.65e-4 from 1e4; p_L2 9.15e-5, 9.22e-5).
 foreach(_c 1 1e2 1e4 1e6 1e8 1e10)
   if(_c STREQUAL "1" OR _c STREQUAL "1e10")
     set(_fast FAST)
   else()
     set(_fast)
   endif()
+  if(_c STREQUAL "1")
+    set(_u_max 1.15e-5)
+    set(_p_max 1.15e-4)
+  else()
+    set(_u_max 2e-4)
+    set(_p_max 1.2e-4)
+  endif()
   strata_extreme(solcx_contrast_${_c} ${_fast} ARGS --prm ${_cx}
     --set "Benchmark/SolCx/Viscosity right=${_c}"
-    --check "last['converged'] == 1" "last['u_L2'] / last['vrms'] < 2e-4"
-            "last['p_L2'] < 1.2e-4")
+    --check "last['converged'] == 1" "last['u_L2'] / last['vrms'] < ${_u_max}"
+            "last['p_L2'] < ${_p_max}")
 endforeach()
 # The same with the viscosity from particles (Q1-P0, 16 random per cell,
 # bilinear weights) at 1e10: error as at 1e6 (measured 1.15e-2).
