@@ -52,26 +52,60 @@ foreach(_np 1 2)
     --refinements 4 5 6 7
     --rate u_L1=3 --rate u_L2=3 --rate p_L1=2 --rate p_L2=2 --rate-tolerance 0.15
     --reference ${STRATA_REFERENCE}/solcx-q2-p1disc.csv --reference-tolerance 1e-3)
+  # Q1-P0 and the 3D manufactured solution have no published values: the
+  # independent reference is the error of the exact solution's own
+  # interpolant (velocity) and cellwise L2 projection (pressure) in the same
+  # space, from the formula (columns u_L2_interpolant, p_L2_projection). The
+  # FE error stays within a measured factor of it (ratios below; bounds
+  # about 1.2 times the largest measured ratio), with the rates. The
+  # pressure error can never be below its projection's (the best
+  # approximation in L2): asserted as a ratio of at least 0.999.
+  # Measured (SolCx Q1-P0, refinements 4-7): u_L2 / interpolant 1.037-1.042,
+  # p_L2 / projection 1.000-1.001.
   strata_script_test(stokes/solcx_q1_p0_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
     --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
     --refinements 4 5 6 7
     --rate u_L1=2 --rate u_L2=2 --rate p_L1=1 --rate p_L2=1 --rate-tolerance 0.15
-    --reference ${STRATA_REFERENCE}/solcx-q1-p0.csv --reference-tolerance 1e-5)
+    --max-ratio u_L2/u_L2_interpolant=1.25 --max-ratio p_L2/p_L2_projection=1.2
+    --min-ratio p_L2/p_L2_projection=0.999)
+  # Measured (manufactured 3D Q2-P1disc, refinements 1-3): u_L2 /
+  # interpolant 0.86-0.99, p_L2 / projection 3.8-6.8.
   strata_script_test(stokes/manufactured_3d_q2_p1disc_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
     --set "Stokes solver/Relative tolerance=1e-12"
     --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
-    --reference ${STRATA_REFERENCE}/manufactured-3d-q2-p1disc.csv --reference-tolerance 1e-5)
+    --max-ratio u_L2/u_L2_interpolant=1.2 --max-ratio p_L2/p_L2_projection=8.2
+    --min-ratio p_L2/p_L2_projection=0.999)
   strata_script_test(input/bad_input_np${_np} NP ${_np} LABELS "input;fast"
     SCRIPT bad_input.py)
 endforeach()
+# Measured (manufactured 3D Q1-P0, refinements 2-4): u_L2 / interpolant
+# 0.44-0.48, p_L2 / projection 1.95-6.98.
 strata_script_test(stokes/manufactured_3d_q1_p0_np1 LABELS "stokes;fast"
   SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
   --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
   --refinements 2 3 4
   --min-rate u_L2=2 --min-rate p_L2=1 --rate-tolerance 0.15
-  --reference ${STRATA_REFERENCE}/manufactured-3d-q1-p0.csv --reference-tolerance 1e-5)
+  --max-ratio u_L2/u_L2_interpolant=0.57 --max-ratio p_L2/p_L2_projection=8.4
+  --min-ratio p_L2/p_L2_projection=0.999)
+# Regression baselines (tests/baseline/README.md): Strata's own earlier
+# values of the three runs above, compared at 1e-5 to notice a change; they
+# verify nothing. One rank each.
+set(STRATA_BASELINE ${CMAKE_CURRENT_SOURCE_DIR}/baseline)
+strata_script_test(baseline/solcx_q1_p0 LABELS "baseline;stokes;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
+  --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
+  --refinements 4 5 6 7 --reference ${STRATA_BASELINE}/solcx-q1-p0.csv --reference-tolerance 1e-5)
+strata_script_test(baseline/manufactured_3d_q2_p1disc LABELS "baseline;stokes;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Stokes solver/Relative tolerance=1e-12" --refinements 1 2 3
+  --reference ${STRATA_BASELINE}/manufactured-3d-q2-p1disc.csv --reference-tolerance 1e-5)
+strata_script_test(baseline/manufactured_3d_q1_p0 LABELS "baseline;stokes;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Discretization/Stokes element=Q1-P0" --set "Stokes solver/Relative tolerance=1e-12"
+  --refinements 2 3 4 --reference ${STRATA_BASELINE}/manufactured-3d-q1-p0.csv
+  --reference-tolerance 1e-5)
 strata_script_test(stokes/solkz_q2_p1disc_np1 LABELS "stokes;fast"
   SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/solkz.prm
   --refinements 5 6 --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
@@ -85,21 +119,53 @@ set(_kz ${STRATA_PRM}/benchmarks/solkz.prm)
 set(_cx ${STRATA_PRM}/benchmarks/solcx.prm)
 set(_random "Particles/Initial layout=random")
 # SolKz: smooth coefficients, so only the particle quadrature limits the rates.
+# The errors at the finest refinement are asserted at 1.5 times the
+# measured (Q2 at refinement 6: bicubic random u_L2 4.54e-9, p_L2 8.69e-5;
+# quadratic regular 4.54e-9, 8.67e-5; Q1 at 7: linear 3.31e-8, 1.39e-3;
+# bilinear 3.30e-8, 1.26e-3).
 strata_script_test(particles/solkz_q2_bicubic_random LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
   --set "Particles/Particles per cell=16" --set "Particles/Weights=bicubic" --set ${_random}
-  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15)
+  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
 strata_script_test(particles/solkz_q2_quadratic_regular LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
   --set "Particles/Particles per cell=16" --set "Particles/Weights=quadratic"
-  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15)
+  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
 foreach(_w linear bilinear)
+  if(_w STREQUAL "linear")
+    set(_max --max-error u_L2=5.0e-8@7 --max-error p_L2=2.1e-3@7)
+  else()
+    set(_max --max-error u_L2=4.9e-8@7 --max-error p_L2=1.9e-3@7)
+  endif()
   strata_script_test(particles/solkz_q1_${_w}_random LABELS "particles;fast"
     SCRIPT convergence.py ARGS --prm ${_kz} --refinements 4 5 6 7
     --set "Discretization/Stokes element=Q1-P0"
     --set "Particles/Particles per cell=16" --set "Particles/Weights=${_w}" --set ${_random}
-    --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15)
+    --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15 ${_max})
 endforeach()
+# 3D Q2-P1disc with particles: the manufactured solution (smooth viscosity)
+# with 27 particles per cell in the regular layout and quadratic weights
+# (10 moments in 3D), refinements 1-3 (8 to 512 cells, 4 s of CPU).
+# Measured: last rates 2.76 (u_L2) and 2.72 (p_L2); at refinement 3 u_L2
+# 6.29e-4, p_L2 5.82e-2 (Gauss points: 5.18e-4, 3.28e-2); u_L2 / the
+# interpolant's error 0.91, 1.01, 1.20. Bounds: 1.5 times the errors at
+# refinement 3, 1.2 times the largest ratio.
+strata_script_test(particles/manufactured_3d_q2_quadratic LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=27"
+  --set "Particles/Weights=quadratic"
+  --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=9.4e-4@3 --max-error p_L2=8.7e-2@3 --max-ratio u_L2/u_L2_interpolant=1.45)
+# The same with the default bicubic weights (64 monomials in 3D, so 64 per
+# cell; 50 s of CPU, hence validation): the errors of Gauss points to 0.1%
+# (measured at refinement 3: u_L2 5.186e-4, p_L2 4.01e-2; rates 2.97, 2.71).
+strata_script_test(particles/manufactured_3d_q2_bicubic LABELS "particles;validation"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=64"
+  --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=7.8e-4@3 --max-error p_L2=6.0e-2@3)
 # SolCx from particles: on cell faces (x = 1/2) the material of every cell
 # is pure, so the full rates stay; inside cells (x = 1/3, harmonic
 # averaging) the rates drop to about 1 (velocity) and 1/2 (pressure).
@@ -107,14 +173,37 @@ strata_script_test(particles/solcx_face_q1_bilinear LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_cx} --refinements 4 5 6 7
   --set "Discretization/Stokes element=Q1-P0"
   --set "Particles/Particles per cell=16" --set ${_random}
-  --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15)
+  --rate u_L2=2 --rate p_L2=1 --rate-tolerance 0.15
+  --max-error u_L2=1.35e-6@7 --max-error p_L2=1.66e-3@7)
+# Measured 9.01e-7 and 1.10e-3 at refinement 7 (bounds 1.5 times).
 # Fixed and constant weights (random layout): the velocity converges, the
 # pressure does not (measured: p_L2 stays near 2e-2; doc/particles.md).
+# The slopes: a pressure jump inside cells limits any discontinuous
+# pressure to O(h^1/2) in L2 (the cut cells, a band of area O(h), keep an
+# O(1) error), so 0.5 (asserted at least 0.85 times it) is the asymptotic
+# rate; at refinements 4-7 the smooth part still dominates and the fitted
+# slopes are higher (measured p_L2: linear 0.90, bilinear 0.90, quadratic
+# 0.90, gauss 0.86, Q2 bicubic 0.62; u_L2 1.28-1.54 against 1). What pins the
+# result is the error at the finest refinement, asserted at 1.5 times the
+# measured (refinement 7, u_L2 / p_L2: fixed and constant 1.98e-6 / 2.61e-2,
+# linear 1.63e-6 / 1.64e-3, bilinear 1.93e-6 / 1.63e-3, quadratic
+# 1.34e-6 / 1.62e-3, gauss 3.10e-6 / 1.62e-3; Q2 bicubic at 6: 4.55e-6 /
+# 1.54e-3).
 foreach(_w fixed constant linear bilinear quadratic gauss)
   if(_w STREQUAL "fixed" OR _w STREQUAL "constant")
-    set(_rates --fit-rate u_L2=1)
+    set(_rates --fit-rate u_L2=1 --max-error u_L2=3.0e-6@7 --max-error p_L2=3.9e-2@7)
+  elseif(_w STREQUAL "linear")
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5 --max-error u_L2=2.45e-6@7
+      --max-error p_L2=2.45e-3@7)
+  elseif(_w STREQUAL "bilinear")
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5 --max-error u_L2=2.9e-6@7
+      --max-error p_L2=2.45e-3@7)
+  elseif(_w STREQUAL "quadratic")
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5 --max-error u_L2=2.0e-6@7
+      --max-error p_L2=2.43e-3@7)
   else()
-    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5)
+    set(_rates --fit-rate u_L2=1 --fit-rate p_L2=0.5 --max-error u_L2=4.65e-6@7
+      --max-error p_L2=2.43e-3@7)
   endif()
   strata_script_test(particles/solcx_inside_q1_${_w} LABELS "particles;fast"
     SCRIPT convergence.py ARGS --prm ${_cx} --refinements 4 5 6 7
@@ -128,7 +217,8 @@ strata_script_test(particles/solcx_inside_q2_bicubic LABELS "particles;fast"
   --set "Benchmark/SolCx/Jump position=0.3333333333333333"
   --set "Materials/Viscosity averaging=harmonic"
   --set "Particles/Particles per cell=16" --set ${_random}
-  --fit-rate u_L2=1 --fit-rate p_L2=0.5 --rate-tolerance 0.15)
+  --fit-rate u_L2=1 --fit-rate p_L2=0.5 --rate-tolerance 0.15
+  --max-error u_L2=6.8e-6@6 --max-error p_L2=2.3e-3@6)
 # Hydrostatic balance: round-off velocity when the weights integrate the
 # element's shape functions exactly (Q1: bilinear; Q2: bicubic).
 strata_script_test(particles/hydrostatic_q1 LABELS "particles;fast"
@@ -162,6 +252,16 @@ strata_script_test(particles/ranks_agree NP 2 LABELS "particles;fast"
   --exact particles particles_added particles_removed particles_split
           particles_min_per_cell particles_max_per_cell
   --close vrms time --tolerance 1e-6)
+# The order of the advection schemes: particles in a rigid rotation
+# (prm/rigid-rotation.prm, the FE velocity exact) after one revolution in
+# N = 64 and 128 steps; the distance from their start is the time
+# integration's error alone. Measured: largest distance 1.24e-1 / 5.75e-2 (Euler, order
+# 1.11), 3.48e-3 / 8.71e-4 (RK2, 2.00), 1.68e-6 / 1.08e-7 (RK4, 3.97);
+# the bounds on the errors at N = 128 are 1.5 times those.
+strata_script_test(particles/advection_order_rotation LABELS "particles;fast"
+  SCRIPT advection_order.py ARGS --prm ${STRATA_PRM}/rigid-rotation.prm --steps 64 128
+  --order Euler=1 RK2=2 RK4=4 --order-tolerance 0.15
+  --max-error Euler=8.6e-2 RK2=1.3e-3 RK4=1.6e-7)
 
 # Viscoelasticity with the stress on particles (issue: rheology).
 set(_mx ${STRATA_PRM}/maxwell-buildup.prm)
@@ -178,6 +278,22 @@ strata_script_test(rheology/maxwell_relaxation_paper_order LABELS "rheology;fast
 strata_script_test(rheology/maxwell_buildup_np2 NP 2 LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --max-error 1e-8
   --set "Geometry/Global refinement=3")
+# dt < dte (doc/method.md section 5.3, eq. 30; every test above runs
+# dt = dte): dte = 0.2 alpha, dt = dte / 4. Each step moves the stored
+# stress a quarter of the way to the stress of an elastic step, so the
+# build-up follows the scheme's own curve tau_inf (1 - q^n),
+# q = 1 - (dt/dte)(1 - exp(-dte/alpha)), in closed form (maxwell.py):
+# asserted at every step to 1e-8 (measured 3.1e-10; paper update 4.3e-10), and with it the
+# error against the analytic curve, which is the scheme's (measured and
+# predicted 7.08e-2 exponential, 1.46e-1 paper, largest at the first
+# step). Without eq. 30 (the whole elastic step stored every dt) the
+# particles are 3.0 times the stress off that curve (tried: the test fails).
+strata_script_test(rheology/maxwell_buildup_dt_quarter_dte LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --dte 0.2
+  --scheme-tolerance 1e-8)
+strata_script_test(rheology/maxwell_buildup_dt_quarter_dte_paper LABELS "rheology;fast"
+  SCRIPT maxwell.py ARGS --prm ${_mx} --scheme paper --dt 0.05 --dte 0.2
+  --scheme-tolerance 1e-8)
 # Viscosity averaging with elastic stress (issue 14): two layers in series
 # sheared, the interface inside a row of cells, harmonic averaging: the
 # stress of every particle is the analytic one (exact for the exponential
@@ -203,6 +319,18 @@ foreach(_np 1 2)
     --set "Materials/Yield stress=layer: 1e3" --set "Output/Write fields=false"
     --check "abs(last['yielding_fraction'] - 0.5) < 1e-12")
 endforeach()
+# A heterogeneous plastic case for the nonlinear solver
+# (prm/plastic-inclusion.prm): a von Mises matrix compressed around a weak
+# inclusion yields in bands from it. The Picard iterations converge to the
+# tolerance (1e-4) in several iterations, and the yielding part of the box
+# and the stress there are as measured: 6 iterations
+# (history 1, 2.8e-3, 1.0e-3, 4.2e-4, 1.9e-4, 9.3e-5), 3.76% of the box
+# yielding. With at most 4 iterations the run stops (exit 3), so the
+# test fails.
+strata_script_test(rheology/plastic_inclusion LABELS "rheology;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120
+  --check "last['converged'] == 1" "4 <= last['nonlinear_iterations'] <= 10" "last['nonlinear_change'] < 1e-4"
+          "0.030 < last['yielding_fraction'] < 0.045")
 # Solves that cannot converge stop early and say why (issue 14): a
 # viscosity contrast of 1e20 inside cells used to run 5 million inner
 # iterations (13 minutes on 770 DoFs) before stopping; with harmonic
@@ -328,16 +456,26 @@ endfunction()
 # face): the iterative solver converges and the relative velocity error
 # stays at its discretisation value (measured 7.7e-6 at 1, 1.42e-4 at 1e2,
 # 1.65e-4 from 1e4 on).
+# Bounds: 1.5 times the measured value at contrast 1 (u 7.70e-6, p_L2
+# 7.56e-5); from 1e2 on 2e-4 and 1.2e-4, 1.2-1.4 times the measured
+# (u 1.42e-4 at 1e2, 1.65e-4 from 1e4; p_L2 9.15e-5, 9.22e-5).
 foreach(_c 1 1e2 1e4 1e6 1e8 1e10)
   if(_c STREQUAL "1" OR _c STREQUAL "1e10")
     set(_fast FAST)
   else()
     set(_fast)
   endif()
+  if(_c STREQUAL "1")
+    set(_u_max 1.15e-5)
+    set(_p_max 1.15e-4)
+  else()
+    set(_u_max 2e-4)
+    set(_p_max 1.2e-4)
+  endif()
   strata_extreme(solcx_contrast_${_c} ${_fast} ARGS --prm ${_cx}
     --set "Benchmark/SolCx/Viscosity right=${_c}"
-    --check "last['converged'] == 1" "last['u_L2'] / last['vrms'] < 2e-4"
-            "last['p_L2'] < 1.2e-4")
+    --check "last['converged'] == 1" "last['u_L2'] / last['vrms'] < ${_u_max}"
+            "last['p_L2'] < ${_p_max}")
 endforeach()
 # The same with the viscosity from particles (Q1-P0, 16 random per cell,
 # bilinear weights) at 1e10: error as at 1e6 (measured 1.15e-2).
@@ -490,16 +628,25 @@ strata_script_test(tools/study_runner LABELS "tools;fast" SCRIPT study_runner.py
 # carry material and weights only and no temperature field exists; a
 # Maxwell layer with yield adds the stress and plastic strain; a thermal
 # scene adds a temperature field but nothing on the particles.
+# And the memory: the peak resident memory of one-step runs with 16 and 64
+# particles per cell gives the cost of a particle, at least its stored data
+# (8 (2 dim + K) + 8 bytes) and at most 1.5 times the measured (viscous,
+# refinement 5: 189 bytes; viscoelastic-plastic, refinement 4: 308; thermal,
+# refinement 4: 243); the start-up line's estimate within 15% of the peak
+# (measured 1-2%).
 strata_script_test(footprint/viscous LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${_sb} --set "Geometry/Global refinement=3"
-  --properties material reference_weight weight)
+  --properties material reference_weight weight
+  --memory-refinement 5 --memory-ppc 16 64 --max-bytes-per-particle 285 --estimate-factor 1.15)
 strata_script_test(footprint/viscoelastic_plastic LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
-  --properties material reference_weight weight stress_xx stress_yy stress_xy plastic_strain yielding)
+  --properties material reference_weight weight stress_xx stress_yy stress_xy plastic_strain yielding
+  --memory-refinement 4 --memory-ppc 16 64 --max-bytes-per-particle 460 --estimate-factor 1.15)
 strata_script_test(footprint/thermal LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/crystals.prm --set "Geometry/Global refinement=3"
   --set "Temperature/Initial temperature file=" --set "Temperature/Initial temperature=1 - y"
-  --properties material reference_weight weight --temperature)
+  --properties material reference_weight weight --temperature
+  --memory-refinement 4 --memory-ppc 16 64 --max-bytes-per-particle 365 --estimate-factor 1.15)
 
 # Checkpoint and restart (tests/scripts/restart.py, doc/restart.md): the
 # extension scene shortened to 24 x 8 cells and 30 steps (viscoelastic-
