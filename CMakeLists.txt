@@ -44,3 +44,10 @@ deal_ii_setup_target(strata)
 
 enable_testing()
 add_subdirectory(tests)
+
+# Benchmarks of our code against deal.II's (contrib/bench, doc/architecture.md
+# "Choices and why"): not built unless asked for, and then only by name.
+option(STRATA_BENCHMARKS "Add the contrib/bench targets (built by name only)" OFF)
+if(STRATA_BENCHMARKS)
+  add_subdirectory(contrib/bench)
+endif()

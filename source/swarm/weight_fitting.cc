@@ -2,56 +2,13 @@
 #include <cmath>
 #include <deal.II/base/exceptions.h>
 #include <limits>
+#include <strata/core/dense_solve.h>
 #include <strata/swarm/weight_fitting.h>
 
 namespace strata::Swarm
 {
   namespace
   {
-    /**
-     * Solve the symmetric positive semi-definite system G y = r (n x n,
-     * row-major) by Cholesky; false if G is singular to working precision.
-     */
-    bool
-    cholesky_solve(std::vector<double> &G, std::vector<double> &r, const unsigned int n)
-    {
-      double scale = 0;
-      for (unsigned int i = 0; i < n; ++i)
-        scale = std::max(scale, G[i * n + i]);
-      for (unsigned int j = 0; j < n; ++j)
-      {
-        double d = G[j * n + j];
-        for (unsigned int k = 0; k < j; ++k)
-          d -= G[j * n + k] * G[j * n + k];
-        if (!(d > 1e-13 * scale))
-          return false;
-        d            = std::sqrt(d);
-        G[j * n + j] = d;
-        for (unsigned int i = j + 1; i < n; ++i)
-        {
-          double v = G[i * n + j];
-          for (unsigned int k = 0; k < j; ++k)
-            v -= G[i * n + k] * G[j * n + k];
-          G[i * n + j] = v / d;
-        }
-      }
-      for (unsigned int i = 0; i < n; ++i)
-      {
-        double v = r[i];
-        for (unsigned int k = 0; k < i; ++k)
-          v -= G[i * n + k] * r[k];
-        r[i] = v / G[i * n + i];
-      }
-      for (unsigned int i = n; i-- > 0;)
-      {
-        double v = r[i];
-        for (unsigned int k = i + 1; k < n; ++k)
-          v -= G[k * n + i] * r[k];
-        r[i] = v / G[i * n + i];
-      }
-      return true;
-    }
-
     /**
      * Lawson-Hanson non-negative least squares: min |A w - b|, w >= 0, with
      * A given column by column (A[p] is the column of particle p).
@@ -91,7 +48,7 @@ namespace strata::Swarm
             r[i] += A[P[i]][k] * b[k];
           G[i * n + i] *= 1 + 1e-12; // rank-deficient sets stay solvable
         }
-        if (!cholesky_solve(G, r, n))
+        if (!Core::cholesky_solve(G, r, n))
           return false;
         out.assign(N, 0.);
         for (unsigned int i = 0; i < n; ++i)
@@ -322,7 +279,7 @@ namespace strata::Swarm
         for (unsigned int l = 0; l < k; ++l)
           G[l * M + k] = G[k * M + l];
       delta = r;
-      if (!cholesky_solve(G, delta, M))
+      if (!Core::cholesky_solve(G, delta, M))
         break; // too few particles with positive weight
       double slope = 0;
       for (unsigned int k = 0; k < M; ++k)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
@@ -46,5 +47,49 @@ namespace strata::Core
       x[k] = sum / A[k][k];
     }
     return x;
+  }
+
+  /**
+   * Solve the symmetric positive semi-definite system G y = r (n x n,
+   * row-major) by Cholesky; false if G is singular to working precision.
+   */
+  inline bool
+  cholesky_solve(std::vector<double> &G, std::vector<double> &r, const unsigned int n)
+  {
+    double scale = 0;
+    for (unsigned int i = 0; i < n; ++i)
+      scale = std::max(scale, G[i * n + i]);
+    for (unsigned int j = 0; j < n; ++j)
+    {
+      double d = G[j * n + j];
+      for (unsigned int k = 0; k < j; ++k)
+        d -= G[j * n + k] * G[j * n + k];
+      if (!(d > 1e-13 * scale))
+        return false;
+      d            = std::sqrt(d);
+      G[j * n + j] = d;
+      for (unsigned int i = j + 1; i < n; ++i)
+      {
+        double v = G[i * n + j];
+        for (unsigned int k = 0; k < j; ++k)
+          v -= G[i * n + k] * G[j * n + k];
+        G[i * n + j] = v / d;
+      }
+    }
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      double v = r[i];
+      for (unsigned int k = 0; k < i; ++k)
+        v -= G[i * n + k] * r[k];
+      r[i] = v / G[i * n + i];
+    }
+    for (unsigned int i = n; i-- > 0;)
+    {
+      double v = r[i];
+      for (unsigned int k = i + 1; k < n; ++k)
+        v -= G[k * n + i] * r[k];
+      r[i] = v / G[i * n + i];
+    }
+    return true;
   }
 } // namespace strata::Core
