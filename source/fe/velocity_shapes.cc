@@ -215,14 +215,17 @@ namespace strata::FE
     for (unsigned int d = 0; d < dim; ++d)
       xi[d] = 0.5;
     // For a parallelogram (parallelepiped) the map is affine: one Newton
-    // step is exact.
-    bool affine = (cell->vertex(0) + cell->vertex(3)).distance(cell->vertex(1) + cell->vertex(2)) <
-                  1e-12 * cell->diameter();
+    // step is exact. In 3D the three faces at vertex 0 and the face opposite
+    // the first must be parallelograms: the three faces alone leave the
+    // xi eta zeta term (a cell of which only vertex 7 moved).
+    const auto parallelogram = [&](unsigned int a, unsigned int b, unsigned int c, unsigned int d)
+    {
+      return (cell->vertex(a) + cell->vertex(d)).distance(cell->vertex(b) + cell->vertex(c)) <
+             1e-12 * cell->diameter();
+    };
+    bool affine = parallelogram(0, 1, 2, 3);
     if (dim == 3 && affine)
-      affine = (cell->vertex(0) + cell->vertex(5)).distance(cell->vertex(1) + cell->vertex(4)) <
-                 1e-12 * cell->diameter() &&
-               (cell->vertex(0) + cell->vertex(6)).distance(cell->vertex(2) + cell->vertex(4)) <
-                 1e-12 * cell->diameter();
+      affine = parallelogram(0, 1, 4, 5) && parallelogram(0, 2, 4, 6) && parallelogram(4, 5, 6, 7);
     std::array<dealii::Point<dim>, n_vertices> X;
     for (unsigned int v = 0; v < n_vertices; ++v)
       X[v] = cell->vertex(v);
