@@ -154,29 +154,7 @@ namespace strata::Energy
     {
       const std::string  path = "Temperature/Initial temperature file";
       const std::string &file = parameters.initial_file;
-      std::ifstream      in(file);
-      if (!in)
-        Core::throw_input_error(reader, path, "cannot open '" + file + "'");
-      std::map<std::array<long long, dim>, double> nodes;
-      std::string                                  line;
-      std::getline(in, line);
-      while (std::getline(in, line))
-      {
-        std::istringstream  s(line);
-        std::vector<double> v;
-        for (std::string item; std::getline(s, item, ',');)
-          v.push_back(std::atof(item.c_str()));
-        if (v.size() != dim + 1)
-          Core::throw_input_error(reader,
-                                  path,
-                                  "'" + file + "' does not have " + std::to_string(dim + 1) +
-                                    " columns per line (a temperature.csv of a " +
-                                    std::to_string(dim) + "D run)");
-        dealii::Point<dim> x;
-        for (unsigned int d = 0; d < dim; ++d)
-          x[d] = v[d];
-        nodes[FE::node_key(x)] = v[dim];
-      }
+      const auto nodes        = FE::read_nodal_csv<dim>(file, 1, "a temperature.csv", reader, path);
       std::map<dealii::types::global_dof_index, dealii::Point<dim>> support;
       dealii::DoFTools::map_dofs_to_support_points(mapping, dofs, support);
       unsigned int missing = 0;
@@ -187,7 +165,7 @@ namespace strata::Energy
           if (it == nodes.end())
             ++missing;
           else
-            current(i) = it->second;
+            current(i) = it->second[0];
         }
       current.compress(dealii::VectorOperation::insert);
       missing = dealii::Utilities::MPI::sum(missing, comm);

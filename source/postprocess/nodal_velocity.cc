@@ -76,33 +76,10 @@ namespace strata::Postprocess
                                             const std::string     &path)
       : filename(filename)
   {
-    std::ifstream in(filename);
-    if (!in)
-      Core::throw_input_error(reader, path, "cannot open '" + filename + "'");
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line))
-    {
-      std::istringstream  s(line);
-      std::vector<double> v;
-      for (std::string item; std::getline(s, item, ',');)
-        v.push_back(std::stod(item));
-      if (v.size() != 2 * dim)
-        Core::throw_input_error(reader,
-                                path,
-                                "'" + filename + "' does not have " + std::to_string(2 * dim) +
-                                  " columns per line "
-                                  "(a nodal_velocity.csv of a " +
-                                  std::to_string(dim) + "D run)");
-      dealii::Point<dim>      x;
-      std::array<double, dim> u;
+    for (const auto &[key, u] :
+         FE::read_nodal_csv<dim>(filename, dim, "a nodal_velocity.csv", reader, path))
       for (unsigned int d = 0; d < dim; ++d)
-      {
-        x[d] = v[d];
-        u[d] = v[dim + d];
-      }
-      velocity[FE::node_key(x)] = u;
-    }
+        velocity[key][d] = u[d];
   }
 
   template <int dim>
