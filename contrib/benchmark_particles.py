@@ -10,7 +10,7 @@ the Stokes assembly, AMG set-up and solve, with the particle share of the
 step.
 
   /usr/bin/python3 contrib/benchmark_particles.py [--steps 6] [--np 1]
-        [--out doc/benchmarks]
+        [--sizes 64 110 200] [--elements Q1-P0 Q2-P1disc] [--out doc/benchmarks]
 
 writes particles.csv and particles-table.md into --out.
 """
@@ -27,13 +27,16 @@ SIZES = [64, 110, 200]  # cells per direction: 25 n^2 ~ 1e5, 3e5, 1e6
 def main():
     ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None)
     ap.add_argument("--steps", type=int, default=6)
+    ap.add_argument("--sizes", type=int, nargs="+", default=SIZES,
+                    help="cells per direction of the meshes")
+    ap.add_argument("--elements", nargs="+", default=["Q1-P0", "Q2-P1disc"])
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     a = ap.parse_args()
     strata = run.Strata.from_args(a, prm=os.path.join(ROOT, "prm", "sinking-block.prm"))
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for element in ["Q1-P0", "Q2-P1disc"]:
-            for n in SIZES:
+        for element in a.elements:
+            for n in a.sizes:
                 s = strata.statistics(os.path.join(tmp, "run"), [
                     "Discretization/Stokes element=" + element,
                     "Geometry/Cells per direction=%d" % n, "Geometry/Global refinement=0",

@@ -348,11 +348,14 @@ strata_script_test(rheology/contrast_1e20_harmonic_no_false_convergence
 # not choose the next time step from its velocity (the contrast rises to
 # 1e20 at t = 1000): the step after it is no longer than the converged
 # steps before (it used to jump to the end time); without any converged
-# solve the run stops, saying why.
+# solve the run stops, saying why. The run ends at t = 1700, three
+# unconverged steps after the change: what the solver makes of the 1e20 block
+# after that depends on round-off (the unconverged solutions are not
+# reproducible), up to a NaN that stops the run.
 strata_script_test(rheology/warn_keeps_time_step LABELS "rheology;extremes;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/sinking-block.prm --timeout 120
   --set "Geometry/Global refinement=3" --set "Materials/Viscosity averaging=none"
-  --set "Time/End time=3000" --set "Stokes solver/On nonconvergence=warn"
+  --set "Time/End time=1700" --set "Stokes solver/On nonconvergence=warn"
   --set "Timed changes/Changes=1000: Materials/Viscosity = fluid: 1, block: 1e20"
   --set "Output/Write fields=false"
   --check "min(col('converged')) == 0"
@@ -400,7 +403,7 @@ strata_script_test(energy/blankenbach_1a_short NP 2 LABELS "energy;fast"
 strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --max-error 1e-8
   --set "Dimension=3" --set "Geometry/Box origin=-0.5" --set "Geometry/Box extent=1"
-  --set "Geometry/Global refinement=1" --set "Particles/Particles per cell=8")
+  --set "Geometry/Global refinement=2" --set "Particles/Particles per cell=8")
 strata_script_test(rheology/jaumann_rotation_3d LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/jaumann-rotation-3d.prm --mode rotation --alpha 1e6
   --scheme exponential --dt 0.06283185307179587 --max-error 1e-5)

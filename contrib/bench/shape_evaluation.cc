@@ -1,15 +1,17 @@
-// Shape functions at particles: Strata's FE::VelocityShapes, FE::PressureShapes and
-// VelocityShapes::reference_point against deal.II's FEPointEvaluation,
-// Mapping::transform_points_real_to_unit_cell and FEValues (doc/architecture.md,
-// "Choices and why", has the numbers and the decision).
+// Shape functions at particles: Strata's FE::VelocityShapes and FE::PressureShapes
+// against deal.II's FEPointEvaluation and FEValues, and the cost of
+// Mapping::transform_points_real_to_unit_cell (doc/architecture.md, "Choices and
+// why", has the numbers and the decision; Strata's own inverse map,
+// VelocityShapes::reference_point, was measured here until the particle path moved
+// to the library and it was removed).
 //
 // For 2D and 3D, Q1-P0 and Q2-P1disc, on a mesh of boxes and on the same mesh with
 // its interior vertices moved at random (MappingQ1, as the Simulator uses), with
 // random points in every cell, it measures
 //   unit    the unit-cell coordinates of the particles' positions:
-//           reference_point per point / transform_points_real_to_unit_cell per cell;
+//           transform_points_real_to_unit_cell per cell (library only);
 //   eval    from the unit points, u and grad u at every point (particle advection,
-//           tracers): VelocityShapes::reinit + velocity + velocity_gradient /
+//           tracers): VelocityShapes::reinit + sums over its shape functions /
 //           FEPointEvaluation<dim, dim>::reinit + evaluate + get_value + get_gradient;
 //   shapes  what StokesAssembler needs for a cell matrix at the points: every velocity
 //           shape value and physical gradient, det J, and the pressure shape values:
@@ -112,20 +114,6 @@ namespace
 
   template <int dim, int degree, bool distorted>
   __attribute__((noinline)) double
-  kernel_unit_ours(const Case<dim> &c, Points<dim> &out)
-  {
-    double sum = 0;
-    for (unsigned int k = 0; k < c.cells.size(); ++k)
-      for (unsigned int q = 0; q < c.real[k].size(); ++q)
-      {
-        out[k][q] = strata::FE::VelocityShapes<dim>::reference_point(c.cells[k], c.real[k][q]);
-        sum += out[k][q][0];
-      }
-    return sum;
-  }
-
-  template <int dim, int degree, bool distorted>
-  __attribute__((noinline)) double
   kernel_unit_library(const Case<dim> &c, Points<dim> &out)
   {
     double sum = 0;
@@ -152,7 +140,9 @@ namespace
       shapes.reinit(c.cells[k], c.unit[k]);
       for (unsigned int q = 0; q < c.unit[k].size(); ++q)
       {
-        const auto v = shapes.velocity(q, c.dof_values[k]);
+        Tensor<1, dim> v;
+        for (const auto &dof : shapes.dofs())
+          v[dof.component] += c.dof_values[k][dof.system_index] * shapes.value(dof.scalar, q);
         const auto g = shapes.velocity_gradient(q, c.dof_values[k]);
         sum += v[0] + g[0][dim - 1];
         if (u)
@@ -359,18 +349,15 @@ namespace
         pressure_dofs.push_back(i);
 
     // Same numbers?
-    Points<dim> xi_ours = c.unit, xi_library = c.unit;
-    kernel_unit_ours<dim, degree, distorted>(c, xi_ours);
+    Points<dim> xi_library = c.unit;
     kernel_unit_library<dim, degree, distorted>(c, xi_library);
-    std::vector<Point<dim>> a, b, exact;
+    std::vector<Point<dim>> b, exact;
     for (unsigned int k = 0; k < c.cells.size(); ++k)
       for (unsigned int q = 0; q < n_points; ++q)
       {
-        a.push_back(xi_ours[k][q]);
         b.push_back(xi_library[k][q]);
         exact.push_back(c.unit[k][q]);
       }
-    check("unit points: ours - exact", max_difference(a, exact), 1);
     check("unit points: library - exact", max_difference(b, exact), 1);
     {
       std::vector<Tensor<1, dim>> u0, u1;
@@ -401,8 +388,6 @@ namespace
       }
       return best_ns(pass, repetitions, inner, c.total_points);
     };
-    const double unit_ours =
-      time("unit-ours", [&] { return kernel_unit_ours<dim, degree, distorted>(c, xi_ours); });
     const double unit_library =
       time("unit-library",
            [&] { return kernel_unit_library<dim, degree, distorted>(c, xi_library); });
@@ -429,13 +414,7 @@ namespace
     if (once)
       return;
     const char *mesh = distorted ? "distorted" : "box";
-    std::printf("%dD Q%d %-9s unit    %8.1f %8.1f %6.2f\n",
-                dim,
-                degree,
-                mesh,
-                unit_ours,
-                unit_library,
-                unit_library / unit_ours);
+    std::printf("%dD Q%d %-9s unit         - %8.1f      -\n", dim, degree, mesh, unit_library);
     std::printf("%dD Q%d %-9s eval    %8.1f %8.1f %6.2f\n",
                 dim,
                 degree,

@@ -198,61 +198,6 @@ namespace strata::FE
   }
 
   template <int dim>
-  dealii::Point<dim>
-  VelocityShapes<dim>::reference_point(
-    const typename dealii::Triangulation<dim>::cell_iterator &cell,
-    const dealii::Point<dim>                                 &x)
-  {
-    constexpr unsigned int n_vertices = 1u << dim;
-    dealii::Point<dim>     xi;
-    if (is_axis_aligned_box<dim>(cell))
-    {
-      const auto &a = cell->vertex(0), &b = cell->vertex(n_vertices - 1);
-      for (unsigned int d = 0; d < dim; ++d)
-        xi[d] = (x[d] - a[d]) / (b[d] - a[d]);
-      return xi;
-    }
-    for (unsigned int d = 0; d < dim; ++d)
-      xi[d] = 0.5;
-    // For a parallelogram (parallelepiped) the map is affine: one Newton
-    // step is exact. In 3D the three faces at vertex 0 and the face opposite
-    // the first must be parallelograms: the three faces alone leave the
-    // xi eta zeta term (a cell of which only vertex 7 moved).
-    const auto parallelogram = [&](unsigned int a, unsigned int b, unsigned int c, unsigned int d)
-    {
-      return (cell->vertex(a) + cell->vertex(d)).distance(cell->vertex(b) + cell->vertex(c)) <
-             1e-12 * cell->diameter();
-    };
-    bool affine = parallelogram(0, 1, 2, 3);
-    if (dim == 3 && affine)
-      affine = parallelogram(0, 1, 4, 5) && parallelogram(0, 2, 4, 6) && parallelogram(4, 5, 6, 7);
-    std::array<dealii::Point<dim>, n_vertices> X;
-    for (unsigned int v = 0; v < n_vertices; ++v)
-      X[v] = cell->vertex(v);
-    for (unsigned int iteration = 0; iteration < 20; ++iteration)
-    {
-      dealii::Tensor<2, dim> J;
-      dealii::Point<dim>     y;
-      multilinear_map<dim>(X, xi, y, J);
-      const dealii::Tensor<1, dim> step = dealii::invert(J) * (x - y);
-      xi += step;
-      if (affine || step.norm() < 1e-13)
-        break;
-    }
-    return xi;
-  }
-
-  template <int dim>
-  dealii::Tensor<1, dim>
-  VelocityShapes<dim>::velocity(const unsigned int q, const std::vector<double> &cell_values) const
-  {
-    dealii::Tensor<1, dim> u;
-    for (const auto &dof : velocity_dofs)
-      u[dof.component] += cell_values[dof.system_index] * value(dof.scalar, q);
-    return u;
-  }
-
-  template <int dim>
   dealii::Tensor<2, dim>
   VelocityShapes<dim>::velocity_gradient(const unsigned int         q,
                                          const std::vector<double> &cell_values) const

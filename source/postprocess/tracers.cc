@@ -9,6 +9,7 @@
 #include <sstream>
 #include <strata/core/component_names.h>
 #include <strata/core/input_error.h>
+#include <strata/fe/point_velocity.h>
 #include <strata/postprocess/tracers.h>
 
 namespace strata::Postprocess
@@ -17,16 +18,30 @@ namespace strata::Postprocess
   {
     constexpr double inside_tolerance = 1e-10;
 
+    /** The unit-cell coordinates of @p x in @p cell (not finite where the
+     * mapping cannot invert). */
+    template <int dim>
+    dealii::Point<dim>
+    unit_point(const dealii::Mapping<dim>                               &mapping,
+               const typename dealii::Triangulation<dim>::cell_iterator &cell,
+               const dealii::Point<dim>                                 &x)
+    {
+      dealii::Point<dim> xi;
+      mapping.transform_points_real_to_unit_cell(cell,
+                                                 dealii::ArrayView<const dealii::Point<dim>>(&x, 1),
+                                                 dealii::ArrayView<dealii::Point<dim>>(&xi, 1));
+      return xi;
+    }
+
     template <int dim>
     bool
-    contains(const typename dealii::Triangulation<dim>::cell_iterator &cell,
+    contains(const dealii::Mapping<dim>                               &mapping,
+             const typename dealii::Triangulation<dim>::cell_iterator &cell,
              const dealii::Point<dim>                                 &x)
     {
-      const auto xi = FE::VelocityShapes<dim>::reference_point(cell, x);
-      for (unsigned int d = 0; d < dim; ++d)
-        if (!(xi[d] >= -inside_tolerance && xi[d] <= 1 + inside_tolerance))
-          return false;
-      return true;
+      const auto xi = unit_point(mapping, cell, x);
+      return std::isfinite(xi[0]) &&
+             dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, inside_tolerance);
     }
   } // namespace
 
@@ -77,7 +92,8 @@ namespace strata::Postprocess
         cell_iterator found;
         for (const unsigned int f : cell->face_indices())
           if (!cell->at_boundary(f) && cell->neighbor(f)->is_active() &&
-              cell->neighbor(f)->is_locally_owned() && contains<dim>(cell->neighbor(f), x[i]))
+              cell->neighbor(f)->is_locally_owned() &&
+              contains<dim>(mapping, cell->neighbor(f), x[i]))
             found = cell->neighbor(f);
         if (found.state() != dealii::IteratorState::valid)
           continue;
@@ -96,19 +112,23 @@ namespace strata::Postprocess
   template <int dim>
   std::vector<dealii::Tensor<1, dim>>
   Tracers<dim>::velocity(const dealii::DoFHandler<dim>                    &dof_handler,
+                         const dealii::Mapping<dim>                       &mapping,
                          const std::vector<cell_iterator>                 &cells,
                          const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                          const std::vector<dealii::Point<dim>>            &x)
   {
-    std::vector<double>     u(dim * x.size() + x.size(), 0.);
-    FE::VelocityShapes<dim> shapes(dof_handler.get_fe());
-    std::vector<double>     values(dof_handler.get_fe().n_dofs_per_cell());
+    std::vector<double>    u(dim * x.size() + x.size(), 0.);
+    FE::PointVelocity<dim> velocity(mapping, dof_handler.get_fe());
     for (unsigned int i = 0; i < x.size(); ++i)
       if (cells[i].state() == dealii::IteratorState::valid)
       {
-        shapes.reinit(cells[i], {FE::VelocityShapes<dim>::reference_point(cells[i], x[i])});
-        cells[i]->get_dof_values(solution, values.begin(), values.end());
-        const auto v = shapes.velocity(0, values);
+        // locate() found the cell, so the mapping inverts there.
+        const auto xi = unit_point(mapping, cells[i], x[i]);
+        velocity.evaluate(cells[i],
+                          dealii::ArrayView<const dealii::Point<dim>>(&xi, 1),
+                          solution,
+                          false);
+        const auto v = velocity.value(0);
         for (unsigned int d = 0; d < dim; ++d)
           u[dim * i + d] = v[d];
         u[dim * x.size() + i] = 1;
@@ -141,11 +161,12 @@ namespace strata::Postprocess
       return;
     // The midpoint rule, as for the particles.
     const auto u0 =
-      velocity(dof_handler, locate(dof_handler, mapping, position), solution, position);
+      velocity(dof_handler, mapping, locate(dof_handler, mapping, position), solution, position);
     auto mid = position;
     for (unsigned int i = 0; i < mid.size(); ++i)
       mid[i] += 0.5 * dt * u0[i];
-    const auto u1 = velocity(dof_handler, locate(dof_handler, mapping, mid), solution, mid);
+    const auto u1 =
+      velocity(dof_handler, mapping, locate(dof_handler, mapping, mid), solution, mid);
     for (unsigned int i = 0; i < position.size(); ++i)
       if (!lost[i])
         position[i] += dt * u1[i];
@@ -163,7 +184,7 @@ namespace strata::Postprocess
     if (names.empty())
       return;
     const auto             cells    = locate(dof_handler, mapping, position);
-    const auto             u        = velocity(dof_handler, cells, solution, position);
+    const auto             u        = velocity(dof_handler, mapping, cells, solution, position);
     constexpr unsigned int n_stress = dealii::SymmetricTensor<2, dim>::n_independent_components;
     Swarm::Slot            stress, plastic, yielding;
     if (swarm)

@@ -1,5 +1,5 @@
+#include <strata/fe/point_velocity.h>
 #include <strata/fe/pressure_shapes.h>
-#include <strata/fe/velocity_shapes.h>
 #include <strata/stokes/history_update.h>
 
 namespace strata::Stokes
@@ -16,11 +16,12 @@ namespace strata::Stokes
     {
     public:
       CellInputs(const FE::StokesDofs<dim>                        &dofs,
+                 const dealii::Mapping<dim>                       &mapping,
                  const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                  const HistoryInputs<dim>                         &inputs)
           : solution(solution)
           , inputs(inputs)
-          , shapes(dofs.fe())
+          , velocity(mapping, dofs.fe())
           , pressure_shapes(dofs.fe())
           , values(dofs.fe().n_dofs_per_cell())
       {
@@ -92,7 +93,7 @@ namespace strata::Stokes
         const unsigned int n = at.size();
         in.time              = inputs.time;
         in.elastic_time_step = inputs.elastic_time_step;
-        shapes.reinit(cell, at);
+        velocity.evaluate(cell, dealii::make_array_view(at), solution, true);
         pressure_shapes.reinit(at);
         cell->get_dof_values(solution, values.begin(), values.end());
         in.strain_rate.resize(n);
@@ -100,7 +101,7 @@ namespace strata::Stokes
         in.pressure.resize(n);
         for (unsigned int q = 0; q < n; ++q)
         {
-          const auto G      = shapes.velocity_gradient(q, values);
+          const auto G      = velocity.gradient(q);
           in.strain_rate[q] = dealii::symmetrize(G);
           in.spin[q]        = 0.5 * (G - dealii::transpose(G));
           in.pressure[q]    = pressure_shapes.pressure(q, values);
@@ -111,7 +112,7 @@ namespace strata::Stokes
 
       const dealii::TrilinosWrappers::MPI::BlockVector &solution;
       const HistoryInputs<dim>                         &inputs;
-      FE::VelocityShapes<dim>                           shapes;
+      FE::PointVelocity<dim>                            velocity;
       FE::PressureShapes<dim>                           pressure_shapes;
       std::vector<double>                               values;
       std::vector<dealii::Point<dim>>                   reference;
@@ -132,7 +133,7 @@ namespace strata::Stokes
     if (!model.has_history())
       return;
     const bool      averaged = inputs.averaging != Rheology::Averaging::none && inputs.points;
-    CellInputs<dim> cell_inputs(dofs, solution, inputs);
+    CellInputs<dim> cell_inputs(dofs, swarm.mapping(), solution, inputs);
     Rheology::MaterialInputs<dim> in;
     std::vector<double *>         history;
     for (const auto &cell : dofs.dof_handler().active_cell_iterators())
@@ -159,7 +160,7 @@ namespace strata::Stokes
   {
     if (!model.has_yield_state())
       return;
-    CellInputs<dim>               cell_inputs(dofs, solution, inputs);
+    CellInputs<dim>               cell_inputs(dofs, swarm.mapping(), solution, inputs);
     Rheology::MaterialInputs<dim> in;
     std::vector<double *>         history;
     for (const auto &cell : dofs.dof_handler().active_cell_iterators())

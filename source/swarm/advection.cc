@@ -1,14 +1,93 @@
+#include <algorithm>
+#include <cmath>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/grid_tools_cache.h>
 #include <strata/swarm/advection.h>
 
 namespace strata::Swarm
 {
   template <int dim>
-  Advector<dim>::Advector(const dealii::DoFHandler<dim> &dof_handler, std::vector<bool> open_faces)
-      : dof_handler(dof_handler)
-      , shapes(dof_handler.get_fe())
+  Advector<dim>::Advector(const dealii::Mapping<dim>    &mapping,
+                          const dealii::DoFHandler<dim> &dof_handler,
+                          std::vector<bool>              open_faces)
+      : mapping(mapping)
+      , dof_handler(dof_handler)
+      , velocity(mapping, dof_handler.get_fe())
+      , cache(std::make_unique<dealii::GridTools::Cache<dim, dim>>(dof_handler.get_triangulation(),
+                                                                   mapping))
       , open(std::move(open_faces))
-      , values(dof_handler.get_fe().n_dofs_per_cell())
   {
+    // The cache follows refinement by itself, but not moved vertices.
+    mesh_moved = dof_handler.get_triangulation().signals.mesh_movement.connect(
+      [this] { cache->mark_for_update(); });
+  }
+
+  template <int dim>
+  Advector<dim>::~Advector() = default;
+
+  template <int dim>
+  std::pair<typename Advector<dim>::cell_iterator, dealii::Point<dim>>
+  Advector<dim>::locate(const cell_iterator      &cell,
+                        const dealii::Point<dim> &x,
+                        dealii::Point<dim>        unit) const
+  {
+    const auto search =
+      [&](const dealii::Point<dim> &y, std::pair<cell_iterator, dealii::Point<dim>> &result)
+    {
+      try
+      {
+        const auto found = dealii::GridTools::find_active_cell_around_point(*cache, y, cell);
+        if (found.first.state() != dealii::IteratorState::valid || found.first->is_artificial())
+          return false;
+        result = {cell_iterator(&dof_handler.get_triangulation(),
+                                found.first->level(),
+                                found.first->index(),
+                                &dof_handler),
+                  found.second};
+        return true;
+      }
+      catch (const std::exception &)
+      {
+        return false; // not found
+      }
+    };
+    // Most stage points that leave the cell are in the face neighbour
+    // across the face they crossed: try it before the general search.
+    if (std::isfinite(unit[0]))
+    {
+      unsigned int direction = 0;
+      for (unsigned int d = 1; d < dim; ++d)
+        if (std::max(-unit[d], unit[d] - 1) > std::max(-unit[direction], unit[direction] - 1))
+          direction = d;
+      const unsigned int face = 2 * direction + (unit[direction] > 1 ? 1 : 0);
+      if (!cell->at_boundary(face) && cell->neighbor(face)->is_active() &&
+          !cell->neighbor(face)->is_artificial())
+      {
+        const cell_iterator neighbour = cell->neighbor(face);
+        dealii::Point<dim>  xi;
+        mapping.transform_points_real_to_unit_cell(neighbour,
+                                                   dealii::ArrayView<const dealii::Point<dim>>(&x,
+                                                                                               1),
+                                                   dealii::ArrayView<dealii::Point<dim>>(&xi, 1));
+        if (std::isfinite(xi[0]) && dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
+          return {neighbour, xi};
+      }
+    }
+    std::pair<cell_iterator, dealii::Point<dim>> result;
+    if (search(x, result))
+      return result;
+    // Outside the box (a stage point beyond a face): the nearest point of
+    // the box, if this rank sees the cell there.
+    dealii::Point<dim> y = x;
+    for (unsigned int d = 0; d < dim; ++d)
+      y[d] = std::clamp(y[d], box_lower[d], box_upper[d]);
+    if (y != x && search(y, result))
+      return result;
+    // Beyond the ghost layer: the nearest point of the particle's own cell.
+    const bool inverted = std::isfinite(unit[0]);
+    for (unsigned int d = 0; d < dim; ++d)
+      unit[d] = inverted ? std::clamp(unit[d], 0., 1.) : 0.5;
+    return {cell, unit};
   }
 
   template <int dim>
@@ -17,18 +96,29 @@ namespace strata::Swarm
                           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                           const unsigned int                                first,
                           const unsigned int                                last,
-                          const std::vector<dealii::Point<dim>>            *known)
+                          const std::vector<dealii::Point<dim>>            *known,
+                          const bool                                        gradients)
   {
-    // Points inside the cell are evaluated together; the others one by one
-    // in the cell that holds them.
-    std::vector<dealii::Point<dim>> reference;
-    std::vector<unsigned int>       inside, outside;
+    // Unit-cell coordinates in the particle's cell (not finite where the
+    // mapping cannot invert); the points inside are evaluated together, the
+    // others one by one in the cell that holds them.
+    unit.resize(last - first);
+    if (known)
+      std::copy(known->begin() + first, known->begin() + last, unit.begin());
+    else
+      mapping.transform_points_real_to_unit_cell(
+        cell,
+        dealii::ArrayView<const dealii::Point<dim>>(x.data() + first, last - first),
+        dealii::make_array_view(unit));
+    inside_unit.clear();
+    inside.clear();
+    outside.clear();
     for (unsigned int i = first; i < last; ++i)
     {
-      const auto xi = known ? (*known)[i] : FE::VelocityShapes<dim>::reference_point(cell, x[i]);
-      if (dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
+      const auto &xi = unit[i - first];
+      if (std::isfinite(xi[0]) && dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
       {
-        reference.push_back(xi);
+        inside_unit.push_back(xi);
         inside.push_back(i);
       }
       else
@@ -36,51 +126,24 @@ namespace strata::Swarm
     }
     if (!inside.empty())
     {
-      shapes.reinit(cell, reference);
-      cell->get_dof_values(solution, values.begin(), values.end());
+      velocity.evaluate(cell, dealii::make_array_view(inside_unit), solution, gradients);
       for (unsigned int q = 0; q < inside.size(); ++q)
       {
-        u[inside[q]]      = shapes.velocity(q, values);
-        grad_u[inside[q]] = shapes.velocity_gradient(q, values);
+        u[inside[q]] = velocity.value(q);
+        if (gradients)
+          grad_u[inside[q]] = velocity.gradient(q);
       }
     }
     for (const unsigned int i : outside)
     {
-      // Walk across faces towards the point (it is at most a cell away
-      // for Courant numbers below 1); at the boundary, clamp.
-      cell_iterator      c  = cell;
-      dealii::Point<dim> xi = FE::VelocityShapes<dim>::reference_point(c, x[i]);
-      for (unsigned int hop = 0; hop < 4; ++hop)
-      {
-        if (dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
-          break;
-        unsigned int direction = 0;
-        double       worst     = 0;
-        for (unsigned int d = 0; d < dim; ++d)
-        {
-          const double violation = std::max(-xi[d], xi[d] - 1);
-          if (violation > worst)
-          {
-            worst     = violation;
-            direction = d;
-          }
-        }
-        const unsigned int face = 2 * direction + (xi[direction] > 1 ? 1 : 0);
-        if (c->at_boundary(face) || c->neighbor(face)->is_artificial() ||
-            c->neighbor(face)->has_children())
-        {
-          xi[direction] = std::clamp(xi[direction], 0., 1.);
-          continue;
-        }
-        c  = c->neighbor(face);
-        xi = FE::VelocityShapes<dim>::reference_point(c, x[i]);
-      }
-      for (unsigned int d = 0; d < dim; ++d)
-        xi[d] = std::clamp(xi[d], 0., 1.);
-      shapes.reinit(c, {xi});
-      c->get_dof_values(solution, values.begin(), values.end());
-      u[i]      = shapes.velocity(0, values);
-      grad_u[i] = shapes.velocity_gradient(0, values);
+      const auto [c, xi] = locate(cell, x[i], unit[i - first]);
+      velocity.evaluate(c,
+                        dealii::ArrayView<const dealii::Point<dim>>(&xi, 1),
+                        solution,
+                        gradients);
+      u[i] = velocity.value(0);
+      if (gradients)
+        grad_u[i] = velocity.gradient(0);
     }
   }
 
@@ -94,6 +157,8 @@ namespace strata::Swarm
   {
     auto       &handler = swarm.handler();
     const auto &layout  = swarm.layout();
+    box_lower           = lower;
+    box_upper           = upper;
 
     // The particles of this rank in cell order, with their cells.
     std::vector<cell_iterator>                                                       cells;
@@ -115,9 +180,10 @@ namespace strata::Swarm
         cells.push_back(cell);
         start.push_back(particles.size());
       }
-    const unsigned int n = particles.size();
+    const unsigned int n         = particles.size();
+    const bool         gradients = layout.deformation.present();
     u.resize(n);
-    grad_u.resize(n);
+    grad_u.resize(gradients ? n : 0);
 
     const auto stage = [&](const double h, const std::vector<dealii::Tensor<1, dim>> *k)
     {
@@ -125,7 +191,7 @@ namespace strata::Swarm
       for (unsigned int i = 0; i < n; ++i)
         x[i] = k ? x0[i] + h * (*k)[i] : x0[i];
       for (unsigned int c = 0; c < cells.size(); ++c)
-        evaluate(cells[c], solution, start[c], start[c + 1], k ? nullptr : &xi0);
+        evaluate(cells[c], solution, start[c], start[c + 1], k ? nullptr : &xi0, gradients);
     };
 
     std::vector<dealii::Tensor<1, dim>> step(n), k;
@@ -172,7 +238,7 @@ namespace strata::Swarm
           y[d] = upper[d] - margin;
       }
       particles[i]->set_location(y);
-      if (layout.deformation.present())
+      if (gradients)
       {
         auto                   props = particles[i]->get_properties();
         dealii::Tensor<2, dim> F;

@@ -20,7 +20,7 @@ namespace strata::Swarm
       , particles(triangulation, mapping, parameters, std::move(properties))
       , integration_points(
           std::make_unique<ParticlePoints<dim>>(particles, parameters.weights, n_gauss_1d, layout))
-      , advector(dof_handler, open_faces)
+      , advector(mapping, dof_handler, open_faces)
       , population(layout, open_faces)
   {
   }

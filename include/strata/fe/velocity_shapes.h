@@ -84,20 +84,6 @@ namespace strata::FE
       return positions[q];
     }
 
-    /**
-     * Unit-cell coordinates of the physical point @p x in @p cell (the
-     * inverse of the multilinear map, by Newton's method; exact after one
-     * step for parallelograms). Points outside the cell get coordinates
-     * outside [0, 1].
-     */
-    static dealii::Point<dim>
-    reference_point(const typename dealii::Triangulation<dim>::cell_iterator &cell,
-                    const dealii::Point<dim>                                 &x);
-
-    /** u(x_q) from the cell's DoF values (all system DoFs of the cell). */
-    dealii::Tensor<1, dim>
-    velocity(unsigned int q, const std::vector<double> &cell_values) const;
-
     /** grad u (x_q): entry [i][j] = d u_i / d x_j. */
     dealii::Tensor<2, dim>
     velocity_gradient(unsigned int q, const std::vector<double> &cell_values) const;

@@ -6,7 +6,6 @@
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <memory>
 #include <strata/core/prm_reader.h>
-#include <strata/fe/velocity_shapes.h>
 #include <strata/mesh/box.h>
 #include <strata/output/statistics_table.h>
 #include <strata/postprocess/postprocess_parameters.h>
@@ -79,6 +78,7 @@ namespace strata::Postprocess
      * (zero for lost tracers), the same on all ranks. */
     std::vector<dealii::Tensor<1, dim>>
     velocity(const dealii::DoFHandler<dim>                    &dof_handler,
+             const dealii::Mapping<dim>                       &mapping,
              const std::vector<cell_iterator>                 &cells,
              const dealii::TrilinosWrappers::MPI::BlockVector &solution,
              const std::vector<dealii::Point<dim>>            &x);

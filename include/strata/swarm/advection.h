@@ -1,11 +1,20 @@
 #pragma once
 
+#include <boost/signals2/connection.hpp>
 #include <deal.II/base/point.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
-#include <strata/fe/velocity_shapes.h>
+#include <memory>
+#include <strata/fe/point_velocity.h>
 #include <strata/swarm/particle_set.h>
 #include <vector>
+
+namespace dealii::GridTools
+{
+  template <int dim, int spacedim>
+  class Cache;
+}
 
 namespace strata::Swarm
 {
@@ -14,23 +23,29 @@ namespace strata::Swarm
    * section 4; the paper's eq. 2): forward Euler, the RK2 midpoint rule or
    * classical RK4. The velocity of every stage is evaluated where the stage
    * point lies: in the particle's cell, or in the neighbouring cell (owned
-   * or ghost) that contains the stage point, found by walking across faces.
-   * The particles themselves move once, at the end of the step; the caller
-   * then sorts them into their new cells and ranks (after moving the mesh,
+   * or ghost) that contains the stage point, found by deal.II's cell search
+   * from the particle's cell; a stage point outside the box (beyond a
+   * face) takes the velocity at the nearest point of the box. Values and gradients come from
+   * FE::PointVelocity, with the particles' mapping. The particles themselves move once, at the end
+   * of the step; the caller then sorts them into their new cells and ranks (after moving the mesh,
    * if its faces move).
    *
    * Particles that a step would carry through a closed face (by the
    * curvature of the flow) are put back just inside; only faces marked open
    * let particles leave, and those are counted as lost by the ParticleSet.
    * With splitting, the deformation gradient is advanced as well,
-   * F <- (I + dt L) F with L = grad u at the last stage point.
+   * F <- (I + dt L) F with L = grad u at the last stage point; without
+   * splitting, grad u is not evaluated.
    */
   template <int dim>
   class Advector
   {
   public:
     /** @p open_faces: by boundary id, whether particles may leave there. */
-    Advector(const dealii::DoFHandler<dim> &dof_handler, std::vector<bool> open_faces);
+    Advector(const dealii::Mapping<dim>    &mapping,
+             const dealii::DoFHandler<dim> &dof_handler,
+             std::vector<bool>              open_faces);
+    ~Advector();
 
     /** Advance every particle by @p dt within the box [@p lower, @p upper]. */
     void
@@ -46,23 +61,40 @@ namespace strata::Swarm
     /**
      * u and grad u at the points x[first..last), which start in @p cell;
      * @p known: their unit-cell coordinates there (the particles' own), or
-     * nullptr to compute them.
+     * nullptr to compute them; grad u only if @p gradients.
      */
     void
     evaluate(const cell_iterator                              &cell,
              const dealii::TrilinosWrappers::MPI::BlockVector &solution,
              unsigned int                                      first,
              unsigned int                                      last,
-             const std::vector<dealii::Point<dim>>            *known);
+             const std::vector<dealii::Point<dim>>            *known,
+             bool                                              gradients);
 
-    const dealii::DoFHandler<dim> &dof_handler;
-    FE::VelocityShapes<dim>        shapes;
-    std::vector<bool>              open;
+    /**
+     * The cell (owned or ghost) that holds @p x and the unit-cell point
+     * there; for a point outside the box, the cell that holds the nearest
+     * point of the box; if none does, @p cell and the point of it nearest to @p unit
+     * (x's unit-cell coordinates in @p cell, possibly outside [0, 1]; the
+     * cell's centre if they are not finite, where the mapping could not
+     * invert).
+     */
+    std::pair<cell_iterator, dealii::Point<dim>>
+    locate(const cell_iterator &cell, const dealii::Point<dim> &x, dealii::Point<dim> unit) const;
+
+    const dealii::Mapping<dim>                         &mapping;
+    const dealii::DoFHandler<dim>                      &dof_handler;
+    FE::PointVelocity<dim>                              velocity;
+    std::unique_ptr<dealii::GridTools::Cache<dim, dim>> cache;
+    boost::signals2::scoped_connection                  mesh_moved;
+    std::vector<bool>                                   open;
+    dealii::Point<dim>                                  box_lower, box_upper;
 
     // Per particle of this rank, in cell order.
     std::vector<dealii::Point<dim>>     x;
     std::vector<dealii::Tensor<1, dim>> u;
     std::vector<dealii::Tensor<2, dim>> grad_u;
-    std::vector<double>                 values;
+    std::vector<dealii::Point<dim>>     unit, inside_unit;
+    std::vector<unsigned int>           inside, outside;
   };
 } // namespace strata::Swarm
