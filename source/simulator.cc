@@ -1,5 +1,4 @@
 #include <deal.II/base/mpi.h>
-#include <deal.II/distributed/solution_transfer.h>
 #include <limits>
 #include <strata/checkpoint/stop_signal.h>
 #include <strata/core/input_error.h>
@@ -208,16 +207,10 @@ namespace strata
     {
       // A signal during a long solve abandons the step (a checkpoint of
       // the state before it is written): Checkpoint::StopSignal.
-      const auto check = [this](const std::string &where)
-      {
-        return [this, where]()
-        {
-          if (Checkpoint::StopSignal::stop_now_requested(comm))
-            throw Checkpoint::Interrupted(where);
-        };
-      };
-      solver->set_interruption_check(check("Stokes solve"));
-      nonlinear_solver->set_interruption_check(check("nonlinear iterations"));
+      using Checkpoint::StopSignal;
+      solver->set_interruption_check(StopSignal::interruption_check(comm, "Stokes solve"));
+      nonlinear_solver->set_interruption_check(
+        StopSignal::interruption_check(comm, "nonlinear iterations"));
     }
 
     make_postprocessors();
@@ -328,48 +321,6 @@ namespace strata
 
   template <int dim>
   void
-  Simulator<dim>::repartition(const double time)
-  {
-    if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
-      // The coarse-mesh vertices moved with the rest, so the cells p4est
-      // rebuilds are already in the moved geometry.
-      change_mesh([this]() { triangulation.repartition(); }, time);
-  }
-
-  template <int dim>
-  void
-  Simulator<dim>::change_mesh(const std::function<void()> &change, const double time)
-  {
-    // What lives on the cells goes with them: particles, the temperature
-    // and the Stokes solution (the next solve's initial guess).
-    auto *handler = lagrangian ? &lagrangian->swarm().handler() : nullptr;
-    if (handler)
-      handler->prepare_for_coarsening_and_refinement();
-    if (temperature)
-      temperature->prepare_for_repartition();
-    dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
-      stokes(dofs.dof_handler());
-    stokes.prepare_for_coarsening_and_refinement(ghosted_solution);
-    change();
-    if (handler)
-      handler->unpack_after_coarsening_and_refinement();
-    if (temperature)
-      temperature->finish_repartition();
-
-    dofs.distribute();
-    dofs.make_constraints(scene.boundary, mapping, time);
-    system.reinit(dofs, comm);
-    solution.reinit(dofs.owned_partitioning(), comm);
-    stokes.interpolate(solution);
-    ghosted_solution.reinit(dofs.owned_partitioning(), dofs.relevant_partitioning(), comm);
-    ghosted_solution = solution;
-    if (lagrangian)
-      lagrangian->points().geometry_changed();
-    triangulation.signals.mesh_movement();
-  }
-
-  template <int dim>
-  void
   Simulator<dim>::run()
   {
     wall_clock.restart();
@@ -421,10 +372,6 @@ namespace strata
 
       // The step size needs this step's velocity (set by postprocess).
       dt = time_step(time);
-      if (dt <= 0 && run.end_time > 0)
-        throw Core::RunError("the time step at step " + std::to_string(step) +
-                             " is zero (nothing moves and no 'Fixed time step' is set), "
-                             "so 'End time' cannot be reached");
       advance(step, time, dt);
       time += dt;
       ++step;

@@ -131,6 +131,16 @@ namespace strata::Checkpoint
     return any != 0;
   }
 
+  std::function<void()>
+  StopSignal::interruption_check(MPI_Comm comm, const std::string &where)
+  {
+    return [comm, where]()
+    {
+      if (stop_now_requested(comm))
+        throw Interrupted(where);
+    };
+  }
+
   int
   StopSignal::received()
   {

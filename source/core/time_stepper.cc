@@ -28,7 +28,8 @@ namespace strata::Core
   {
     // A solve that did not converge ('On nonconvergence = warn') may have a
     // velocity of about zero, which would allow any step.
-    last_failed = !converged;
+    last_failed   = !converged;
+    observed_step = step;
     if (!converged)
       return;
     last_crossing_time = crossing_time;
@@ -109,6 +110,9 @@ namespace strata::Core
       dt = run.end_time - time;
     if (!std::isfinite(dt))
       dt = 0;
+    if (dt <= 0 && run.end_time > 0)
+      throw RunError("the time step at step " + std::to_string(observed_step) +
+                     " is zero, so 'End time' cannot be reached");
     return dt;
   }
 

@@ -4,6 +4,7 @@
 
 #include "check.h"
 
+#include <limits>
 #include <strata/core/input_error.h>
 #include <strata/core/time_stepper.h>
 #include <string>
@@ -106,6 +107,33 @@ main()
       threw = true;
     }
     check_near("no converged solve: the run stops", threw, 1, 0);
+  }
+  {
+    // A step of zero (here a Courant number of 0, which the parameter
+    // file cannot give) before the end time stops the run, naming the step;
+    // a flow at rest (an infinite crossing time) steps to the end time.
+    Core::TimeStepper t(run(0, 0, 10), false, 0, {}, note);
+    t.observe(3, 2.0, 0.5, true);
+    std::string message;
+    try
+    {
+      t.next(0, 1);
+    }
+    catch (const Core::RunError &e)
+    {
+      message = e.what();
+    }
+    check_near("a zero step before the end time stops the run",
+               message.find("time step at step 3 is zero") != std::string::npos,
+               1,
+               0);
+    Core::TimeStepper rest(run(0.5, 0, 10), false, 0, {}, note);
+    rest.observe(0, std::numeric_limits<double>::infinity(), 0, true);
+    check_near("a flow at rest steps to the end time", rest.next(2, 1), 8, 0);
+    // Without an end time (one solve), a zero step is no error.
+    Core::TimeStepper u(run(0.5, 0, 0), false, 0, {}, note);
+    u.observe(0, std::numeric_limits<double>::infinity(), 0, true);
+    check_near("zero step without an end time", u.next(0, 1), 0, 0);
   }
   return summary();
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <mpi.h>
 #include <stdexcept>
 #include <string>
@@ -96,6 +97,14 @@ namespace strata::Checkpoint
      */
     static bool
     stop_now_requested(MPI_Comm comm);
+
+    /**
+     * The check of the contract above for the loop named @p where: a
+     * callback that throws Interrupted(where) on every rank once
+     * stop_now_requested(comm) is true (collective).
+     */
+    static std::function<void()>
+    interruption_check(MPI_Comm comm, const std::string &where);
 
     /** The signal received on this rank, 0 if none. */
     static int

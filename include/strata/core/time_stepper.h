@@ -51,7 +51,8 @@ namespace strata::Core
     /**
      * The step from @p time, for a box whose shortest side is
      * @p shortest_side. Throws a RunError if the last solve did not
-     * converge and no earlier one did, without a fixed step.
+     * converge and no earlier one did, without a fixed step, and if the
+     * step is zero before 'End time'.
      */
     double
     next(double time, double shortest_side);
@@ -96,6 +97,7 @@ namespace strata::Core
     double       last_crossing_time = 0;
     double       last_max_speed     = 0;
     unsigned int last_speed_step    = dealii::numbers::invalid_unsigned_int;
+    unsigned int observed_step      = 0;
     /** Whether the last solve did not converge. */
     bool         last_failed  = false;
     unsigned int capped_steps = 0;
