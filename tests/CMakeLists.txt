@@ -389,15 +389,16 @@ strata_script_test(rheology/extension_short LABELS "rheology;fast"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})
 strata_script_test(rheology/extension_short_np2 NP 2 LABELS "rheology;fast"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})
-# Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (12 s): Nu and Vrms
-# within 0.7% (measured -0.54% and -0.46%; the documented resolution for
-# 0.5% is 32 x 32, doc/energy.md), steady to 1e-4 over the last 10% of the
-# run, and the same values on 2 ranks.
+# Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (15 s): Nu within
+# 6e-4 and Vrms within 3e-4 (measured 4.1e-4 and 1.4e-4 with the consistent
+# SUPG; -5.4e-3 and -4.6e-3 when the SUPG residual lacked the diffusion),
+# steady to 1e-4 over the last 10% of the run, and the same values on 2
+# ranks.
 strata_script_test(energy/blankenbach_1a_short NP 2 LABELS "energy;fast"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
   --set "Geometry/Global refinement=4" --set "Time/End time=1"
   --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
-  --tolerance nusselt=0.007 vrms=0.007 --steady 1e-4 --compare-np 1)
+  --tolerance nusselt=6e-4 vrms=3e-4 --steady 1e-4 --compare-np 1)
 # The same in 3D (six stored stress components): build-up under pure shear
 # in x-y with the z faces fixed, and the rigid rotation about z.
 strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"

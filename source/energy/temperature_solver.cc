@@ -207,21 +207,25 @@ namespace strata::Energy
     const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
     const double                                      dt)
   {
-    const unsigned int                           k = fe.degree;
-    const dealii::QGauss<dim>                    quadrature(k + 1);
+    const unsigned int        k    = fe.degree;
+    const bool                supg = parameters.stabilization == Stabilization::supg;
+    const dealii::QGauss<dim> quadrature(k + 1);
+    // SUPG tests the whole residual of the equation, the diffusion -kappa
+    // Laplacian(T) included (doc/method.md, section 7): shape Hessians.
     dealii::FEValues<dim>                        values(mapping,
                                  fe,
                                  quadrature,
                                  dealii::update_values | dealii::update_gradients |
-                                   dealii::update_JxW_values);
+                                   dealii::update_JxW_values |
+                                   (supg ? dealii::update_hessians : dealii::update_default));
     CellVelocity<dim>                            flow(mapping, stokes_dofs, quadrature);
     const unsigned int                           n = fe.n_dofs_per_cell(), n_q = quadrature.size();
     dealii::FullMatrix<double>                   local_matrix(n, n);
     dealii::Vector<double>                       local_rhs(n);
     std::vector<dealii::types::global_dof_index> local_dofs(n);
     std::vector<dealii::Tensor<1, dim>>          grad_old(n_q);
-    std::vector<double>                          T_old(n_q), phi(n), u_grad_phi(n);
-    const double theta = parameters.theta, kappa = parameters.diffusivity,
+    std::vector<double> T_old(n_q), laplacian_old(n_q), phi(n), u_grad_phi(n), laplacian_phi(n);
+    const double        theta = parameters.theta, kappa = parameters.diffusivity,
                  H = parameters.internal_heating;
 
     matrix = 0;
@@ -234,13 +238,13 @@ namespace strata::Energy
       const auto &u = flow.at(cell, stokes_solution);
       values.get_function_values(old_ghosted, T_old);
       values.get_function_gradients(old_ghosted, grad_old);
+      if (supg)
+        values.get_function_laplacians(old_ghosted, laplacian_old);
 
       double speed = 0;
       for (const auto &v : u)
         speed = std::max(speed, v.norm());
-      const double tau = parameters.stabilization == Stabilization::supg ?
-                           supg_tau(cell->diameter(), speed, kappa, k) :
-                           0.;
+      const double tau = supg ? supg_tau(cell->diameter(), speed, kappa, k) : 0.;
       local_matrix     = 0;
       local_rhs        = 0;
       for (unsigned int q = 0; q < n_q; ++q)
@@ -248,18 +252,25 @@ namespace strata::Energy
         const double w = values.JxW(q);
         for (unsigned int i = 0; i < n; ++i)
         {
-          phi[i]        = values.shape_value(i, q);
-          u_grad_phi[i] = u[q] * values.shape_grad(i, q);
+          phi[i]           = values.shape_value(i, q);
+          u_grad_phi[i]    = u[q] * values.shape_grad(i, q);
+          laplacian_phi[i] = supg ? dealii::trace(values.shape_hessian(i, q)) : 0.;
         }
-        const double old_residual = -(1 - theta) * (u[q] * grad_old[q]) + H;
+        const double old_residual  = -(1 - theta) * (u[q] * grad_old[q]) + H;
+        const double old_diffusion = supg ? (1 - theta) * kappa * laplacian_old[q] : 0.;
         for (unsigned int i = 0; i < n; ++i)
         {
-          const double test = phi[i] + tau * u_grad_phi[i];
+          // Galerkin: the diffusion integrated by parts; SUPG: the strong
+          // residual (T - T_old)/dt + u.grad T - kappa Lap T - H, tested
+          // with tau u.grad phi_i.
+          const double test   = phi[i] + tau * u_grad_phi[i];
+          const double upwind = tau * u_grad_phi[i];
           for (unsigned int j = 0; j < n; ++j)
             local_matrix(i, j) +=
               w * (test * (phi[j] / dt + theta * u_grad_phi[j]) +
-                   theta * kappa * (values.shape_grad(i, q) * values.shape_grad(j, q)));
-          local_rhs(i) += w * (test * (T_old[q] / dt + old_residual) -
+                   theta * kappa * (values.shape_grad(i, q) * values.shape_grad(j, q)) -
+                   upwind * theta * kappa * laplacian_phi[j]);
+          local_rhs(i) += w * (test * (T_old[q] / dt + old_residual) + upwind * old_diffusion -
                                (1 - theta) * kappa * (values.shape_grad(i, q) * grad_old[q]));
         }
       }
@@ -380,13 +391,17 @@ namespace strata::Energy
     const dealii::DoFHandler<dim>                    &stokes_dofs,
     const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution) const
   {
-    const unsigned int                           k = fe.degree;
-    const dealii::QGauss<dim>                    quadrature(k + 1);
+    const unsigned int        k    = fe.degree;
+    const bool                supg = parameters.stabilization == Stabilization::supg;
+    const dealii::QGauss<dim> quadrature(k + 1);
+    // SUPG tests the whole residual of the equation, the diffusion -kappa
+    // Laplacian(T) included (doc/method.md, section 7): shape Hessians.
     dealii::FEValues<dim>                        values(mapping,
                                  fe,
                                  quadrature,
                                  dealii::update_values | dealii::update_gradients |
-                                   dealii::update_JxW_values);
+                                   dealii::update_JxW_values |
+                                   (supg ? dealii::update_hessians : dealii::update_default));
     CellVelocity<dim>                            flow(mapping, stokes_dofs, quadrature);
     const dealii::QGauss<dim - 1>                face_quadrature(k + 1);
     dealii::FEFaceValues<dim>                    face_values(mapping,
