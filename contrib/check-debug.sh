@@ -2,8 +2,9 @@
 # A Debug build of Strata against deal.II's debug library (libdeal.ii.g.so,
 # part of Debian's libdeal.ii-dev), so that deal.II's internal assertions
 # (index ranges, matching sizes, valid iterators, ...) run on our code: the
-# unit tests and three small scenes (2D particles with plasticity and
-# elasticity on 2 ranks, 2D temperature, 3D Q2 with particles).
+# unit tests and four small scenes (2D particles with plasticity and
+# elasticity on 2 ranks, 2D temperature, 3D Q2 with particles, 3D moving
+# particles with elastic stress on 2 ranks).
 #
 # Run before landing changes that touch the numerics (it is not in CI: a
 # debug build costs about as much as the Release build and the suite
@@ -58,9 +59,14 @@ scene extension 2 prm/extension.prm --set "Geometry/Global refinement=3" \
 # Temperature with SUPG and the heat flux.
 scene blankenbach 1 prm/blankenbach-1a.prm --set "Geometry/Global refinement=3" \
   --set "Time/Maximum number of steps=3"
-# 3D, Q2-P1disc, particles with their weights (the scene's default scheme).
+# 3D, Q2-P1disc, particles with fitted weights (quadratic moments: 27
+# particles per cell suffice; the default bicubic needs 64 in 3D).
 scene manufactured-3d 1 prm/benchmarks/manufactured-3d.prm \
-  --set "Geometry/Global refinement=1" --set "Particles/Particles per cell=27"
+  --set "Geometry/Global refinement=1" --set "Particles/Particles per cell=27" \
+  --set "Particles/Weights=quadratic"
+# 3D particles moving (RK2 stage points across cell and rank boundaries)
+# with a rotating elastic stress, 2 ranks.
+scene jaumann-3d 2 prm/jaumann-rotation-3d.prm --set "Time/Maximum number of steps=5"
 
 if [ "$failed" = 0 ]; then
   echo "check-debug: all passed"
