@@ -390,15 +390,16 @@ strata_script_test(rheology/extension_short LABELS "rheology;fast"
 strata_script_test(rheology/extension_short_np2 NP 2 LABELS "rheology;fast"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})
 # Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (15 s): Nu within
-# 6e-4 and Vrms within 3e-4 (measured 4.1e-4 and 1.4e-4 with the consistent
-# SUPG; -5.4e-3 and -4.6e-3 when the SUPG residual lacked the diffusion),
+# 4.9e-4 and Vrms within 1.65e-4, the errors measured with the consistent
+# SUPG (4.07e-4, 1.37e-4) + 20% (-5.4e-3 and -4.6e-3 when the SUPG residual
+# lacked the diffusion),
 # steady to 1e-4 over the last 10% of the run, and the same values on 2
 # ranks.
 strata_script_test(energy/blankenbach_1a_short NP 2 LABELS "energy;fast"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
   --set "Geometry/Global refinement=4" --set "Time/End time=1"
   --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
-  --tolerance nusselt=6e-4 vrms=3e-4 --steady 1e-4 --compare-np 1)
+  --tolerance nusselt=4.9e-4 vrms=1.65e-4 --steady 1e-4 --compare-np 1)
 # The same in 3D (six stored stress components): build-up under pure shear
 # in x-y with the z faces fixed, and the rigid rotation about z.
 strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"
@@ -609,7 +610,7 @@ strata_extreme(courant_100_temperature FAST ARGS --prm ${STRATA_PRM}/blankenbach
   --set "Geometry/Global refinement=4" --set "Time/Courant number=100" --set "Time/End time=2"
   --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
   --expect-output "steps are capped" "Steady state"
-  --check "abs(last['nusselt'] / 4.884409 - 1) < 0.007" "abs(last['vrms'] / 42.864947 - 1) < 0.007")
+  --check "abs(last['nusselt'] / 4.884409 - 1) < 4.9e-4" "abs(last['vrms'] / 42.864947 - 1) < 1.65e-4")
 # A NaN or Inf: detected, the run stops naming the step, the field and the
 # place (output/nan_stops_np*: a boundary velocity 0/0). A bad initial or
 # fixed temperature is caught before the first solve, naming the
