@@ -5,10 +5,19 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 namespace strata::test
 {
+  /** Write @p text to @p file as it is (no newline added): input files for the tests. */
+  inline void
+  write(const std::string &file, const std::string &text)
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+  }
+
   inline int failures = 0;
 
   /** |value - expected| <= tolerance (absolute). */

@@ -17,13 +17,6 @@ using namespace strata::test;
 
 namespace
 {
-  void
-  write(const std::string &file, const std::string &text)
-  {
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-  }
-
   bool
   mentions(const std::string &text, const std::string &part)
   {

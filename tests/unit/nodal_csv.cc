@@ -19,13 +19,6 @@ using namespace strata::test;
 
 namespace
 {
-  void
-  write(const std::string &file, const std::string &text)
-  {
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-  }
-
   /** The message of the InputError that reading @p file throws ("" if none). */
   std::string
   error_of(const std::string &file, const unsigned int n_values, const Core::PrmReader &reader)
