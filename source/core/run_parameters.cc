@@ -65,8 +65,10 @@ namespace strata::Core
                         "Stop before 'End time' once the flow is steady: when the "
                         "relative rate of change of vrms (and of the Nusselt "
                         "number, with a temperature field), |d ln(q)/dt|, has "
-                        "stayed below this value for 10 steps (1/time unit). 0: "
-                        "run to the end.");
+                        "stayed below this value (1/time unit) over the last 10 "
+                        "steps or more and over at least the last 5% of the time "
+                        "run, so that a slow oscillation is not taken for a "
+                        "steady state. 0: run to the end.");
     }
     prm.leave_subsection();
   }
