@@ -63,6 +63,8 @@ namespace strata
     {
       sources.temperature_dofs = &temperature->dof_handler();
       sources.temperature      = &temperature->solution();
+      sources.entropy_viscosity =
+        parameters.temperature.stabilization == Energy::Stabilization::entropy_viscosity;
     }
     if (parameters.output.write_fields)
     {

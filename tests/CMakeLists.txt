@@ -372,6 +372,7 @@ strata_script_test(rheology/temperature_solver_no_precision_abort
   LABELS "rheology;energy;extremes;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --timeout 120
   --set "Materials/Temperature factor=6.907755" --set "Time/Maximum number of steps=40"
+  --set "Time/Courant number=1"
   --set "Output/Write fields=false" --check "last['step'] == 40")
 # The Jaumann rate: a pre-stressed body in rigid rotation.
 strata_script_test(rheology/jaumann_rotation_exponential LABELS "rheology;fast"
@@ -389,17 +390,33 @@ strata_script_test(rheology/extension_short LABELS "rheology;fast"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})
 strata_script_test(rheology/extension_short_np2 NP 2 LABELS "rheology;fast"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})
-# Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (15 s): Nu within
-# 4.9e-4 and Vrms within 1.65e-4, the errors measured with the consistent
-# SUPG (4.07e-4, 1.37e-4) + 20% (-5.4e-3 and -4.6e-3 when the SUPG residual
-# lacked the diffusion),
-# steady to 1e-4 over the last 10% of the run, and the same values on 2
-# ranks.
+# Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (6 s; BDF2, SUPG,
+# Courant number 8 as shipped): Nu within 1.43e-4 and Vrms within 1.65e-4,
+# the errors measured (-1.19e-4, -1.37e-4) + 20% (-5.4e-3 and -4.6e-3 when
+# the SUPG residual lacked the diffusion; Nu +4.07e-4 when the boundary
+# flux left out the SUPG rows), steady to 1e-4 over the last 10% of the run,
+# and the same values on 2 ranks.
 strata_script_test(energy/blankenbach_1a_short NP 2 LABELS "energy;fast"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
-  --set "Geometry/Global refinement=4" --set "Time/End time=1"
-  --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
-  --tolerance nusselt=4.9e-4 vrms=1.65e-4 --steady 1e-4 --compare-np 1)
+  --set "Geometry/Global refinement=4" --set "Output/Write fields=false"
+  --tolerance nusselt=1.43e-4 vrms=1.65e-4 --steady 1e-4 --compare-np 1)
+# The same with entropy viscosity (Guermond et al. 2011): Nu within 3.9e-3,
+# Vrms within 1.66e-3 (measured +3.23e-3, +1.38e-3, + 20%).
+strata_script_test(energy/blankenbach_1a_entropy_viscosity LABELS "energy;fast"
+  SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
+  --set "Geometry/Global refinement=4" --set "Output/Write fields=false"
+  --set "Temperature/Stabilization=entropy viscosity"
+  --tolerance nusselt=3.9e-3 vrms=1.66e-3 --steady 1e-4)
+# Blankenbach 1a as shipped (32 x 32, 220 steps, 15 s): Nu within 1.1e-5,
+# Vrms within 1.21e-5 (measured -9.16e-6, -1.006e-5, + 20%), and 1b on
+# 32 x 32: Nu within 6.9e-5, Vrms within 5.6e-5 (measured -5.74e-5,
+# -4.62e-5, + 20%).
+strata_script_test(energy/blankenbach_1a_32 LABELS "energy;validation"
+  SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
+  --set "Output/Write fields=false" --tolerance nusselt=1.1e-5 vrms=1.21e-5 --steady 1e-4)
+strata_script_test(energy/blankenbach_1b_32 LABELS "energy;validation"
+  SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1b.prm --case 1b
+  --set "Output/Write fields=false" --tolerance nusselt=6.9e-5 vrms=5.6e-5 --steady 1e-4)
 # The same in 3D (six stored stress components): build-up under pure shear
 # in x-y with the z faces fixed, and the rigid rotation about z.
 strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"
@@ -596,8 +613,9 @@ endforeach()
 # A fixed step 1e6 (the flow crosses a cell in about 145): capped at one
 # cell, said so; no particle lost, no cell emptied. Without particles
 # (Blankenbach 1a, 16 x 16, Courant number 100): capped at a quarter of the
-# box, said so, and the same steady state as at Courant number 4 (Nu and
-# Vrms within 0.7%; uncapped, Nu was 47% off without any solver failing).
+# box, said so, and the same steady state as the shipped Courant number 8
+# (Nu and Vrms within the bounds of energy/blankenbach_1a_short; uncapped,
+# Nu was 47% off without any solver failing).
 set(_sb ${STRATA_PRM}/sinking-block.prm)
 strata_extreme(courant_5_particles FAST ARGS --prm ${_sb} --set "Time/Courant number=5"
   --stop "Time/Courant number" "at most 1")
@@ -610,7 +628,7 @@ strata_extreme(courant_100_temperature FAST ARGS --prm ${STRATA_PRM}/blankenbach
   --set "Geometry/Global refinement=4" --set "Time/Courant number=100" --set "Time/End time=2"
   --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
   --expect-output "steps are capped" "Steady state"
-  --check "abs(last['nusselt'] / 4.884409 - 1) < 4.9e-4" "abs(last['vrms'] / 42.864947 - 1) < 1.65e-4")
+  --check "abs(last['nusselt'] / 4.884409 - 1) < 1.43e-4" "abs(last['vrms'] / 42.864947 - 1) < 1.65e-4")
 # A NaN or Inf: detected, the run stops naming the step, the field and the
 # place (output/nan_stops_np*: a boundary velocity 0/0). A bad initial or
 # fixed temperature is caught before the first solve, naming the

@@ -293,8 +293,11 @@ namespace strata::Checkpoint
       if (state.temperature)
       {
         r.set("temperature_last_dt", state.temperature->last_time_step());
+        r.set("temperature_previous_dt", state.temperature->previous_time_step());
         r.set("temperature_iterations", state.temperature_report->iterations);
         r.set("temperature_seconds", state.temperature_report->seconds);
+        r.set("temperature_artificial_viscosity",
+              state.temperature_report->max_artificial_viscosity);
       }
       std::ostringstream prm;
       Core::print_documented_parameters(*state.resolved, prm);
@@ -443,9 +446,12 @@ namespace strata::Checkpoint
     *state.ghosted_solution = *state.solution;
     if (state.temperature)
     {
-      state.temperature->deserialize(number("temperature_last_dt"));
+      state.temperature->deserialize(number("temperature_last_dt"),
+                                     number("temperature_previous_dt"));
       state.temperature_report->iterations = number("temperature_iterations");
       state.temperature_report->seconds    = number("temperature_seconds");
+      state.temperature_report->max_artificial_viscosity =
+        number("temperature_artificial_viscosity");
     }
 
     // The series continue; rows and entries after the checkpoint are dropped.

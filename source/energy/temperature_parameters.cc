@@ -74,16 +74,37 @@ namespace strata::Energy
     prm.declare_entry("Reference temperature", "0", Double(), "T_ref of the thermal buoyancy (K).");
     prm.declare_entry("Stabilization",
                       "SUPG",
-                      Selection("SUPG|none"),
-                      "Streamline-upwind Petrov-Galerkin stabilisation of the "
-                      "advection term (needed at cell Peclet numbers above 1), or "
-                      "none (plain Galerkin).");
+                      Selection("SUPG|entropy viscosity|none"),
+                      "Stabilisation of the advection term (needed at cell Peclet "
+                      "numbers above 1): SUPG, streamline-upwind Petrov-Galerkin "
+                      "on the whole residual; entropy viscosity, the artificial "
+                      "diffusion of Guermond, Pasquetti and Popov (2011), large "
+                      "only where the residual is; or none (plain Galerkin). "
+                      "doc/method.md section 7, doc/energy.md for the comparison.");
+    prm.declare_entry("Entropy viscosity beta",
+                      "0.052",
+                      Double(0),
+                      "beta of the entropy viscosity's upper bound beta h |u| "
+                      "(h the cell diameter, |u| the cell's largest speed).");
+    prm.declare_entry("Entropy viscosity cR",
+                      "0.11",
+                      Double(0),
+                      "c_R of the entropy viscosity's residual part c_R h^2 "
+                      "|R_E| / |E - mean E|_max.");
+    prm.declare_entry("Time discretization",
+                      "BDF2",
+                      Selection("BDF2|theta"),
+                      "BDF2: second-order backward differences with variable step "
+                      "(the first step backward Euler), L-stable, so that large "
+                      "steps damp instead of oscillating; theta: the theta scheme "
+                      "of 'Theta'. The velocity is that of the Stokes solve at the "
+                      "start of the step.");
     prm.declare_entry("Theta",
                       "0.5",
                       Double(0.5, 1),
-                      "Time discretisation: 0.5 Crank-Nicolson (second order), 1 "
-                      "backward Euler (first order, most damping). The velocity is "
-                      "that of the Stokes solve at the start of the step.");
+                      "With 'Time discretization = theta': 0.5 Crank-Nicolson "
+                      "(second order), 1 backward Euler (first order, most "
+                      "damping).");
     prm.declare_entry("Solver tolerance",
                       "1e-10",
                       Double(0, 1),
@@ -98,20 +119,26 @@ namespace strata::Energy
                                           const unsigned int        dim)
   {
     prm.enter_subsection("Temperature");
-    enabled                          = prm.get_bool("Model temperature");
-    degree                           = prm.get_integer("Degree");
-    initial_temperature              = prm.get("Initial temperature");
-    initial_file                     = prm.get("Initial temperature file");
-    write_final                      = prm.get_bool("Write final temperature");
-    const std::string constants_text = prm.get("Constants");
-    const std::string fixed_text     = prm.get("Fixed temperature");
-    diffusivity                      = prm.get_double("Diffusivity");
-    internal_heating                 = prm.get_double("Internal heating");
-    thermal_expansion                = prm.get_double("Thermal expansion");
-    reference_density                = prm.get_double("Reference density");
-    reference_temperature            = prm.get_double("Reference temperature");
-    stabilization = prm.get("Stabilization") == "SUPG" ? Stabilization::supg : Stabilization::none;
-    theta         = prm.get_double("Theta");
+    enabled                              = prm.get_bool("Model temperature");
+    degree                               = prm.get_integer("Degree");
+    initial_temperature                  = prm.get("Initial temperature");
+    initial_file                         = prm.get("Initial temperature file");
+    write_final                          = prm.get_bool("Write final temperature");
+    const std::string constants_text     = prm.get("Constants");
+    const std::string fixed_text         = prm.get("Fixed temperature");
+    diffusivity                          = prm.get_double("Diffusivity");
+    internal_heating                     = prm.get_double("Internal heating");
+    thermal_expansion                    = prm.get_double("Thermal expansion");
+    reference_density                    = prm.get_double("Reference density");
+    reference_temperature                = prm.get_double("Reference temperature");
+    const std::string stabilization_name = prm.get("Stabilization");
+    stabilization                        = stabilization_name == "SUPG" ? Stabilization::supg :
+                                           stabilization_name == "entropy viscosity" ? Stabilization::entropy_viscosity :
+                                                                                       Stabilization::none;
+    entropy_beta                         = prm.get_double("Entropy viscosity beta");
+    entropy_cr                           = prm.get_double("Entropy viscosity cR");
+    time_scheme = prm.get("Time discretization") == "BDF2" ? TimeScheme::bdf2 : TimeScheme::theta;
+    theta       = prm.get_double("Theta");
     solver_tolerance = prm.get_double("Solver tolerance");
     prm.leave_subsection();
 
@@ -154,6 +181,18 @@ namespace strata::Energy
                               "Temperature/Initial temperature file",
                               "is set together with 'Temperature/Initial temperature'; "
                               "give one of them");
+    if (time_scheme == TimeScheme::bdf2 && reader.is_changed("Temperature/Theta"))
+      Core::throw_input_error(reader,
+                              "Temperature/Theta",
+                              "is set, but 'Temperature/Time discretization' is BDF2; "
+                              "set 'Time discretization = theta' to use it");
+    for (const char *name : {"Entropy viscosity beta", "Entropy viscosity cR"})
+      if (stabilization != Stabilization::entropy_viscosity &&
+          reader.is_changed(std::string("Temperature/") + name))
+        Core::throw_input_error(reader,
+                                std::string("Temperature/") + name,
+                                "is set, but 'Temperature/Stabilization' is not "
+                                "'entropy viscosity'");
     if (!enabled && !fixed.empty())
       Core::throw_input_error(reader,
                               "Temperature/Fixed temperature",

@@ -20,6 +20,7 @@
 #include <strata/core/named_list.h>
 #include <strata/core/parsed_function.h>
 #include <strata/energy/temperature_solver.h>
+#include <strata/energy/time_weights.h>
 #include <strata/fe/nodal_csv.h>
 #include <strata/fe/node_key.h>
 #include <strata/fe/solution_check.h>
@@ -141,6 +142,8 @@ namespace strata::Energy
     current.reinit(owned, comm);
     ghosted.reinit(owned, relevant, comm);
     old_ghosted.reinit(owned, relevant, comm);
+    older_ghosted.reinit(owned, relevant, comm);
+    artificial_viscosity.assign(triangulation.n_active_cells(), 0.);
   }
 
   template <int dim>
@@ -179,9 +182,11 @@ namespace strata::Energy
     }
     make_constraints(0);
     constraints.distribute(current);
-    ghosted     = current;
-    old_ghosted = current;
-    last_dt     = 0;
+    ghosted       = current;
+    old_ghosted   = current;
+    older_ghosted = current;
+    last_dt       = 0;
+    previous_dt   = 0;
     check_finite("the initial temperature",
                  "check 'Temperature/Initial temperature' and 'Temperature/Fixed temperature' "
                  "(a division by zero, or the root or logarithm of a negative number?)");
@@ -202,13 +207,115 @@ namespace strata::Energy
 
   template <int dim>
   void
+  TemperatureSolver<dim>::compute_entropy_viscosity(
+    const dealii::DoFHandler<dim>                    &stokes_dofs,
+    const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+    const double                                      dt_before)
+  {
+    // doc/method.md section 7: nu_K = min(beta h |u|_K, c_R h^2 max |R_E| /
+    // |E - mean E|_max), h the cell diameter over the degree,
+    // E = (T - mean T)^2, R_E = R(T) |T - mean T|,
+    // from T^n and T^{n-1} (lagged: the viscosity is known before the
+    // step); the upper bound alone without a T^{n-1}.
+    const unsigned int                  k = fe.degree;
+    const dealii::QGauss<dim>           quadrature(k + 1);
+    dealii::FEValues<dim>               values(mapping,
+                                 fe,
+                                 quadrature,
+                                 dealii::update_values | dealii::update_gradients |
+                                   dealii::update_hessians | dealii::update_JxW_values);
+    CellVelocity<dim>                   flow(mapping, stokes_dofs, quadrature);
+    const unsigned int                  n_q      = quadrature.size();
+    const bool                          residual = dt_before > 0;
+    std::vector<double>                 T(n_q), T_before(n_q), lap(n_q), lap_before(n_q);
+    std::vector<dealii::Tensor<1, dim>> grad(n_q), grad_before(n_q);
+    const auto                          extrapolate = [&](const unsigned int q)
+    { return residual ? 0.5 * (T[q] + T_before[q]) : T[q]; };
+
+    // The global mean of T and the range of E.
+    std::vector<double> sums(3, 0.); // int T, int T^2, volume
+    double              t_min = std::numeric_limits<double>::max(), t_max = -t_min;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        values.reinit(cell);
+        values.get_function_values(old_ghosted, T);
+        if (residual)
+          values.get_function_values(older_ghosted, T_before);
+        for (unsigned int q = 0; q < n_q; ++q)
+        {
+          const double t = extrapolate(q);
+          sums[0] += values.JxW(q) * t;
+          sums[1] += values.JxW(q) * t * t;
+          sums[2] += values.JxW(q);
+          t_min = std::min(t_min, t);
+          t_max = std::max(t_max, t);
+        }
+      }
+    dealii::Utilities::MPI::sum(sums, comm, sums);
+    t_min                = dealii::Utilities::MPI::min(t_min, comm);
+    t_max                = dealii::Utilities::MPI::max(t_max, comm);
+    const double mean    = sums[0] / sums[2];
+    const double E_mean  = std::max(0., sums[1] / sums[2] - mean * mean);
+    const double E_max   = std::max(std::pow(t_max - mean, 2), std::pow(t_min - mean, 2));
+    const double E_range = std::max(E_max - E_mean, E_mean);
+
+    const double kappa = parameters.diffusivity, H = parameters.internal_heating;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        values.reinit(cell);
+        const auto &u     = flow.at(cell, stokes_solution);
+        double      speed = 0;
+        for (const auto &v : u)
+          speed = std::max(speed, v.norm());
+        const double h     = cell->diameter() / k;
+        const double upper = parameters.entropy_beta * h * speed;
+        double       nu    = upper;
+        if (residual && E_range > 0)
+        {
+          values.get_function_values(old_ghosted, T);
+          values.get_function_values(older_ghosted, T_before);
+          values.get_function_gradients(old_ghosted, grad);
+          values.get_function_gradients(older_ghosted, grad_before);
+          values.get_function_laplacians(old_ghosted, lap);
+          values.get_function_laplacians(older_ghosted, lap_before);
+          double largest = 0;
+          for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const double R = (T[q] - T_before[q]) / dt_before +
+                             0.5 * (u[q] * (grad[q] + grad_before[q])) -
+                             0.5 * kappa * (lap[q] + lap_before[q]) - H;
+            largest = std::max(largest, std::abs(R * (extrapolate(q) - mean)));
+          }
+          nu = std::min(upper, parameters.entropy_cr * h * h * largest / E_range);
+        }
+        artificial_viscosity[cell->active_cell_index()] = nu;
+      }
+  }
+
+  template <int dim>
+  double
+  TemperatureSolver<dim>::max_artificial_viscosity() const
+  {
+    double largest = 0;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        largest = std::max(largest, artificial_viscosity[cell->active_cell_index()]);
+    return dealii::Utilities::MPI::max(largest, comm);
+  }
+
+  template <int dim>
+  void
   TemperatureSolver<dim>::assemble(
     const dealii::DoFHandler<dim>                    &stokes_dofs,
     const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
-    const double                                      dt)
+    const double                                      dt,
+    const TimeWeights                                &weights)
   {
-    const unsigned int        k    = fe.degree;
-    const bool                supg = parameters.stabilization == Stabilization::supg;
+    const unsigned int k       = fe.degree;
+    const bool         supg    = parameters.stabilization == Stabilization::supg;
+    const bool         entropy = parameters.stabilization == Stabilization::entropy_viscosity;
     const dealii::QGauss<dim> quadrature(k + 1);
     // SUPG tests the whole residual of the equation, the diffusion -kappa
     // Laplacian(T) included (doc/method.md, section 7): shape Hessians.
@@ -224,8 +331,9 @@ namespace strata::Energy
     dealii::Vector<double>                       local_rhs(n);
     std::vector<dealii::types::global_dof_index> local_dofs(n);
     std::vector<dealii::Tensor<1, dim>>          grad_old(n_q);
-    std::vector<double> T_old(n_q), laplacian_old(n_q), phi(n), u_grad_phi(n), laplacian_phi(n);
-    const double        theta = parameters.theta, kappa = parameters.diffusivity,
+    std::vector<double> T_old(n_q), T_older(n_q, 0.), laplacian_old(n_q), phi(n), u_grad_phi(n),
+      laplacian_phi(n);
+    const double theta = weights.theta, kappa = parameters.diffusivity,
                  H = parameters.internal_heating;
 
     matrix = 0;
@@ -237,6 +345,8 @@ namespace strata::Energy
       values.reinit(cell);
       const auto &u = flow.at(cell, stokes_solution);
       values.get_function_values(old_ghosted, T_old);
+      if (weights.a2 != 0)
+        values.get_function_values(older_ghosted, T_older);
       values.get_function_gradients(old_ghosted, grad_old);
       if (supg)
         values.get_function_laplacians(old_ghosted, laplacian_old);
@@ -245,6 +355,7 @@ namespace strata::Energy
       for (const auto &v : u)
         speed = std::max(speed, v.norm());
       const double tau = supg ? supg_tau(cell->diameter(), speed, kappa, k) : 0.;
+      const double nu  = entropy ? artificial_viscosity[cell->active_cell_index()] : 0.;
       local_matrix     = 0;
       local_rhs        = 0;
       for (unsigned int q = 0; q < n_q; ++q)
@@ -256,21 +367,25 @@ namespace strata::Energy
           u_grad_phi[i]    = u[q] * values.shape_grad(i, q);
           laplacian_phi[i] = supg ? dealii::trace(values.shape_hessian(i, q)) : 0.;
         }
-        const double old_residual  = -(1 - theta) * (u[q] * grad_old[q]) + H;
+        // The known part of the residual: the time difference's old
+        // levels, the explicit share of advection, the heating.
+        const double known = -(weights.a1 * T_old[q] + weights.a2 * T_older[q]) / dt -
+                             (1 - theta) * (u[q] * grad_old[q]) + H;
         const double old_diffusion = supg ? (1 - theta) * kappa * laplacian_old[q] : 0.;
         for (unsigned int i = 0; i < n; ++i)
         {
           // Galerkin: the diffusion integrated by parts; SUPG: the strong
-          // residual (T - T_old)/dt + u.grad T - kappa Lap T - H, tested
-          // with tau u.grad phi_i.
+          // residual (a0 T + a1 T^n + a2 T^{n-1})/dt + u.grad T - kappa
+          // Lap T - H, tested with tau u.grad phi_i; entropy viscosity:
+          // the extra diffusion nu grad T . grad phi_i.
           const double test   = phi[i] + tau * u_grad_phi[i];
           const double upwind = tau * u_grad_phi[i];
           for (unsigned int j = 0; j < n; ++j)
             local_matrix(i, j) +=
-              w * (test * (phi[j] / dt + theta * u_grad_phi[j]) +
-                   theta * kappa * (values.shape_grad(i, q) * values.shape_grad(j, q)) -
+              w * (test * (weights.a0 * phi[j] / dt + theta * u_grad_phi[j]) +
+                   (theta * kappa + nu) * (values.shape_grad(i, q) * values.shape_grad(j, q)) -
                    upwind * theta * kappa * laplacian_phi[j]);
-          local_rhs(i) += w * (test * (T_old[q] / dt + old_residual) + upwind * old_diffusion -
+          local_rhs(i) += w * (test * known + upwind * old_diffusion -
                                (1 - theta) * kappa * (values.shape_grad(i, q) * grad_old[q]));
         }
       }
@@ -316,9 +431,15 @@ namespace strata::Energy
     const double                                      dt)
   {
     dealii::Timer timer;
-    old_ghosted = ghosted;
+    older_ghosted = old_ghosted;
+    old_ghosted   = ghosted;
+    const TimeWeights weights =
+      TimeWeights::of(parameters.time_scheme, parameters.theta, dt, last_dt);
+    if (parameters.stabilization == Stabilization::entropy_viscosity)
+      // From T^n and T^{n-1}, which the last step joined.
+      compute_entropy_viscosity(stokes_dofs, stokes_solution, last_dt);
     make_constraints(time + dt);
-    assemble(stokes_dofs, stokes_solution, dt);
+    assemble(stokes_dofs, stokes_solution, dt, weights);
 
     dealii::TrilinosWrappers::PreconditionAMG                 amg;
     dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
@@ -380,9 +501,15 @@ namespace strata::Energy
                            "'Temperature/Solver tolerance'");
     }
     constraints.distribute(current);
-    ghosted = current;
-    last_dt = dt;
-    return {control.last_step(), timer.wall_time()};
+    ghosted     = current;
+    previous_dt = last_dt;
+    last_dt     = dt;
+    TemperatureReport report;
+    report.iterations = control.last_step();
+    if (parameters.stabilization == Stabilization::entropy_viscosity)
+      report.max_artificial_viscosity = max_artificial_viscosity();
+    report.seconds = timer.wall_time();
+    return report;
   }
 
   template <int dim>
@@ -411,8 +538,12 @@ namespace strata::Energy
     const unsigned int                           n = fe.n_dofs_per_cell(), n_q = quadrature.size();
     std::vector<dealii::types::global_dof_index> local_dofs(n);
     std::vector<dealii::Tensor<1, dim>>          grad(n_q);
-    std::vector<double>                          T(n_q), T_old(n_q), T_face(face_quadrature.size());
-    dealii::Vector<double>                       local(n);
+    std::vector<double>                          T(n_q), T_old(n_q), T_older(n_q), laplacian(n_q),
+      T_face(face_quadrature.size());
+    const TimeWeights weights =
+      TimeWeights::of(parameters.time_scheme, parameters.theta, last_dt, previous_dt);
+    const bool             entropy = parameters.stabilization == Stabilization::entropy_viscosity;
+    dealii::Vector<double> local(n);
 
     // Residual of the heat equation with the current temperature: at the
     // nodes of a fixed face it is the boundary flux int kappa dT/dn phi_i.
@@ -428,16 +559,34 @@ namespace strata::Energy
       const auto &u = flow.at(cell, stokes_solution);
       values.get_function_values(ghosted, T);
       values.get_function_values(old_ghosted, T_old);
+      values.get_function_values(older_ghosted, T_older);
       values.get_function_gradients(ghosted, grad);
-      local = 0;
+      if (supg)
+        values.get_function_laplacians(ghosted, laplacian);
+      // The diffusion the step solved with: kappa and the artificial one.
+      const double diffusion =
+        parameters.diffusivity + (entropy ? artificial_viscosity[cell->active_cell_index()] : 0.);
+      double speed = 0;
+      for (const auto &v : u)
+        speed = std::max(speed, v.norm());
+      const double tau = supg ? supg_tau(cell->diameter(), speed, parameters.diffusivity, k) : 0.;
+      local            = 0;
       for (unsigned int q = 0; q < n_q; ++q)
       {
-        const double w    = values.JxW(q);
-        const double dTdt = last_dt > 0 ? (T[q] - T_old[q]) / last_dt : 0.;
-        const double r    = dTdt + u[q] * grad[q] - parameters.internal_heating;
+        const double w = values.JxW(q);
+        const double dTdt =
+          last_dt > 0 ?
+            (weights.a0 * T[q] + weights.a1 * T_old[q] + weights.a2 * T_older[q]) / last_dt :
+            0.;
+        const double r = dTdt + u[q] * grad[q] - parameters.internal_heating;
+        // The SUPG rows too: summed over all nodes they cancel (the test
+        // functions sum to one), so with them the fluxes through the faces
+        // balance the heat budget exactly.
+        const double strong = supg ? r - parameters.diffusivity * laplacian[q] : 0.;
         for (unsigned int i = 0; i < n; ++i)
-          local(i) += w * (r * values.shape_value(i, q) +
-                           parameters.diffusivity * (grad[q] * values.shape_grad(i, q)));
+          local(i) +=
+            w * ((r * values.shape_value(i, q)) + diffusion * (grad[q] * values.shape_grad(i, q)) +
+                 tau * (u[q] * values.shape_grad(i, q)) * strong);
         sums[0] += w * T[q];
         sums[1] += w;
         t_min = std::min(t_min, T[q]);
@@ -568,21 +717,27 @@ namespace strata::Energy
       dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>(
       dofs);
     transfer->prepare_for_coarsening_and_refinement(
-      std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted, &old_ghosted});
+      std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted,
+                                                                 &old_ghosted,
+                                                                 &older_ghosted});
   }
 
   template <int dim>
   void
   TemperatureSolver<dim>::finish_repartition()
   {
+    // setup() resets the artificial viscosity (per cell): the next step
+    // computes it again before it is used.
     setup();
-    dealii::TrilinosWrappers::MPI::Vector                now(owned, comm), before(owned, comm);
-    std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before};
+    dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm),
+      earlier(owned, comm);
+    std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before, &earlier};
     transfer->interpolate(out);
     transfer.reset();
-    ghosted     = now;
-    old_ghosted = before;
-    current     = now;
+    ghosted       = now;
+    old_ghosted   = before;
+    older_ghosted = earlier;
+    current       = now;
   }
 
   template <int dim>
@@ -593,23 +748,28 @@ namespace strata::Energy
       dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>(
       dofs);
     transfer->prepare_for_serialization(
-      std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted, &old_ghosted});
+      std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted,
+                                                                 &old_ghosted,
+                                                                 &older_ghosted});
   }
 
   template <int dim>
   void
-  TemperatureSolver<dim>::deserialize(const double dt)
+  TemperatureSolver<dim>::deserialize(const double dt, const double before_dt)
   {
-    dealii::TrilinosWrappers::MPI::Vector                now(owned, comm), before(owned, comm);
-    std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before};
+    dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm),
+      earlier(owned, comm);
+    std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before, &earlier};
     dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>
       reader(dofs);
     reader.deserialize(out);
     transfer.reset();
-    ghosted     = now;
-    old_ghosted = before;
-    current     = now;
-    last_dt     = dt;
+    ghosted       = now;
+    old_ghosted   = before;
+    older_ghosted = earlier;
+    current       = now;
+    last_dt       = dt;
+    previous_dt   = before_dt;
   }
 
   template <int dim>

@@ -12,6 +12,11 @@ namespace strata::Postprocess
     class HeatFlowColumns : public Postprocessor<dim>
     {
     public:
+      explicit HeatFlowColumns(const bool entropy_viscosity)
+          : entropy_viscosity(entropy_viscosity)
+      {
+      }
+
       void
       execute(const StepState<dim> &state, Output::StatisticsTable &s) override
       {
@@ -28,19 +33,24 @@ namespace strata::Postprocess
           s.set("q" + std::to_string(c + 1), h.corner_gradients[c]);
         s.set("temperature_iterations", state.temperature->iterations);
         s.set("temperature_seconds", state.temperature->seconds);
+        if (entropy_viscosity)
+          s.set("entropy_viscosity_max", state.temperature->max_artificial_viscosity);
       }
+
+    private:
+      const bool entropy_viscosity;
     };
   } // namespace
 
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
-  make_heat_flow_columns()
+  make_heat_flow_columns(const bool entropy_viscosity)
   {
-    return std::make_unique<HeatFlowColumns<dim>>();
+    return std::make_unique<HeatFlowColumns<dim>>(entropy_viscosity);
   }
 
   template std::unique_ptr<Postprocessor<2>>
-  make_heat_flow_columns<2>();
+  make_heat_flow_columns<2>(bool);
   template std::unique_ptr<Postprocessor<3>>
-  make_heat_flow_columns<3>();
+  make_heat_flow_columns<3>(bool);
 } // namespace strata::Postprocess

@@ -35,6 +35,13 @@ CASES = [
     ("bad number in a material list",
      "subsection Materials\n  set Names = a, b\n  set Density = 1, x\nend\n", [],
      ["bad.prm:3:", "'Materials/Density'", "'x' is not a finite number"]),
+    ("theta with BDF2",
+     "subsection Temperature\n  set Model temperature = true\n  set Theta = 1\nend\n", [],
+     ["bad.prm:3:", "'Temperature/Theta'", "is BDF2", "Time discretization = theta"]),
+    ("entropy-viscosity parameter without entropy viscosity",
+     "subsection Temperature\n  set Model temperature = true\n"
+     "  set Entropy viscosity cR = 0.2\nend\n", [],
+     ["bad.prm:3:", "'Temperature/Entropy viscosity cR'", "is not 'entropy viscosity'"]),
     ("unknown material in a list",
      "subsection Materials\n  set Names = fluid, block\n  set Viscosity = fluid: 1, blok: 2\nend\n", [],
      ["bad.prm:3:", "unknown material 'blok'", "did you mean 'block'"]),

@@ -76,7 +76,10 @@ main()
     // time run (t >= 0.3085 / 0.95 = 0.3247) and 10 steps.
     Core::SteadyState steady(tol);
     const double      t = run(
-      steady, [](const double t) { return 1 + std::exp(-t / 0.02); }, 1e-3, 2.0);
+      steady,
+      [](const double t) { return 1 + std::exp(-t / 0.02); },
+      1e-3,
+      2.0);
     check_near("decay: steady once the window is 5% of the run", t, 0.3247, 1.5e-3);
   }
   {
@@ -86,12 +89,18 @@ main()
     // 5% of the time run.
     Core::SteadyState steady(tol);
     const double      t = run(
-      steady, [](const double t) { return 1 + 1e-3 * std::sin(2 * M_PI * t); }, 1e-5, 3.0);
+      steady,
+      [](const double t) { return 1 + 1e-3 * std::sin(2 * M_PI * t); },
+      1e-5,
+      3.0);
     check_near("oscillation: never steady (-1)", t, -1, 0);
 
     Core::SteadyState counting(tol, 10, 0.);
     const double      c = run(
-      counting, [](const double t) { return 1 + 1e-3 * std::sin(2 * M_PI * t); }, 1e-5, 3.0);
+      counting,
+      [](const double t) { return 1 + 1e-3 * std::sin(2 * M_PI * t); },
+      1e-5,
+      3.0);
     check_near("oscillation: 10 steps alone are fooled near t = 0.25", c, 0.25, 2e-4);
   }
   {

@@ -12,7 +12,18 @@ namespace strata::Energy
   enum class Stabilization
   {
     none,
-    supg
+    supg,
+    entropy_viscosity
+  };
+
+  /** Time discretisation of the heat equation. */
+  enum class TimeScheme
+  {
+    /** Second-order backward differences with variable step (the first
+     * step backward Euler). */
+    bdf2,
+    /** The theta scheme ('Theta'). */
+    theta
   };
 
   /**
@@ -41,8 +52,12 @@ namespace strata::Energy
     double                                            reference_density     = 1;
     double                                            reference_temperature = 0;
     Stabilization                                     stabilization         = Stabilization::supg;
-    double                                            theta                 = 0.5;
-    double                                            solver_tolerance      = 1e-10;
+    /** The entropy viscosity's beta (of the upper bound beta h |u|) and
+     * c_R (of the residual part), doc/method.md section 7. */
+    double     entropy_beta = 0.052, entropy_cr = 0.11;
+    TimeScheme time_scheme      = TimeScheme::bdf2;
+    double     theta            = 0.5;
+    double     solver_tolerance = 1e-10;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

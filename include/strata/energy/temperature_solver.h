@@ -19,11 +19,15 @@
 
 namespace strata::Energy
 {
+  struct TimeWeights;
+
   /** What one temperature step did. */
   struct TemperatureReport
   {
     unsigned int iterations = 0;
     double       seconds    = 0;
+    /** The largest entropy viscosity of the step (0 without). */
+    double max_artificial_viscosity = 0;
   };
 
   /** Heat-flow diagnostics of the current temperature (all ranks). */
@@ -45,8 +49,9 @@ namespace strata::Energy
   /**
    * The temperature field of a scene (doc/method.md section 7): continuous
    * FE_Q(k) on the Stokes mesh, advected with the Stokes velocity and
-   * diffused, dT/dt + u . grad T = kappa laplace T + H, by the theta scheme
-   * with SUPG stabilisation, solved by GMRES with algebraic multigrid.
+   * diffused, dT/dt + u . grad T = kappa laplace T + H, by variable-step
+   * BDF2 (or the theta scheme) with SUPG or entropy-viscosity
+   * stabilisation, solved by GMRES with algebraic multigrid.
    * Fixed temperatures on chosen faces, insulating elsewhere.
    */
   template <int dim>
@@ -137,29 +142,52 @@ namespace strata::Energy
     prepare_for_serialization();
 
     /** After the mesh was loaded and setup(): read them back, with the last
-     * time step @p dt (of the SUPG residual). */
+     * time step @p dt and the one before, @p previous_dt (of BDF2 and of
+     * the residuals). */
     void
-    deserialize(double dt);
+    deserialize(double dt, double previous_dt);
 
-    /** The last time step (for a checkpoint). */
+    /** The last time step and the one before (for a checkpoint). */
     double
     last_time_step() const
     {
       return last_dt;
     }
+    double
+    previous_time_step() const
+    {
+      return previous_dt;
+    }
+
+    /** The largest artificial (entropy) viscosity of the last step, over
+     * all ranks (0 without entropy viscosity). */
+    double
+    max_artificial_viscosity() const;
 
   private:
-    /** Assemble the theta-scheme matrix and right-hand side. */
+    /** Assemble and solve one step. */
     TemperatureReport
     solve_step(const dealii::DoFHandler<dim>                    &stokes_dofs,
                const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
                double                                            time,
                double                                            dt);
 
+    /** The matrix and right-hand side of a step @p dt with @p weights. */
     void
     assemble(const dealii::DoFHandler<dim>                    &stokes_dofs,
              const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
-             double                                            dt);
+             double                                            dt,
+             const TimeWeights                                &weights);
+
+    /** The entropy viscosity of each locally owned cell for the step
+     * from T^n (old_ghosted) with the velocity of @p stokes_solution,
+     * from the residual of T^n and T^{n-1}; the upper bound beta h |u|
+     * without a T^{n-1} (@p dt_before, the step that joined them, 0).
+     * doc/method.md section 7. */
+    void
+    compute_entropy_viscosity(const dealii::DoFHandler<dim>                    &stokes_dofs,
+                              const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
+                              double                                            dt_before);
 
     /** Dirichlet constraints at @p time. */
     void
@@ -174,10 +202,15 @@ namespace strata::Energy
     dealii::AffineConstraints<double>                        constraints;
     dealii::IndexSet                                         owned, relevant;
     dealii::TrilinosWrappers::SparseMatrix                   matrix;
-    dealii::TrilinosWrappers::MPI::Vector                    rhs, current, ghosted, old_ghosted;
-    double                                                   last_dt = 0;
-    std::unique_ptr<dealii::FunctionParser<dim>>             initial;
-    const Core::PrmReader                                   &reader;
+    /** T^{n+1} (after a step: the current field), T^n and T^{n-1}. */
+    dealii::TrilinosWrappers::MPI::Vector rhs, current, ghosted, old_ghosted, older_ghosted;
+    /** The last step and the one before it (0: none). */
+    double last_dt = 0, previous_dt = 0;
+
+    /** The artificial viscosity per active cell index (entropy viscosity). */
+    std::vector<double>                                                  artificial_viscosity;
+    std::unique_ptr<dealii::FunctionParser<dim>>                         initial;
+    const Core::PrmReader                                               &reader;
     std::map<unsigned int, std::unique_ptr<dealii::FunctionParser<dim>>> fixed;
     std::unique_ptr<
       dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>

@@ -44,6 +44,9 @@ namespace strata::Postprocess
     /** The temperature field (null without one). */
     const dealii::DoFHandler<dim>               *temperature_dofs = nullptr;
     const dealii::TrilinosWrappers::MPI::Vector *temperature      = nullptr;
+    /** Whether the temperature is stabilised by entropy viscosity (its
+     * largest value is a column). */
+    bool entropy_viscosity = false;
     /** Timing: the run's wall clock, the seconds before it (a resumed run)
      * and the set-up seconds. */
     const dealii::Timer *wall_clock    = nullptr;
@@ -83,7 +86,7 @@ namespace strata::Postprocess
   make_stress_columns(const Sources<dim> &sources);
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
-  make_heat_flow_columns();
+  make_heat_flow_columns(bool entropy_viscosity);
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
   make_tracer_rows(const Sources<dim> &sources);
