@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Blankenbach et al. (1989) cases 1a and 1b at several resolutions: how Nu,
-Vrms, q1 and q2 converge with h, and what a run to steady state costs
-(steps, wall time, seconds per step split into Stokes and temperature work).
+Vrms, q1 and q2 converge with h (with the observed order between successive
+meshes), and what a run to steady state costs (steps, wall time, seconds
+per step split into Stokes and temperature work), for each temperature
+stabilisation asked for.
 
   /usr/bin/python3 contrib/blankenbach_study.py [--out doc/benchmarks] [--quick]
-        [--strata build/strata]
+        [--strata build/strata] [--max-refinement 6]
+        [--stabilizations SUPG "entropy viscosity" none]
 
 Each run starts from the conductive profile with the perturbation of
 prm/blankenbach-1a.prm and stops at steady state ('Time/Steady state
@@ -13,6 +16,7 @@ blankenbach-table.md into --out. One run at a time on one core; timings are
 wall-clock seconds on this machine, to compare within the table only.
 """
 
+import math
 import os
 import sys
 import tempfile
@@ -25,50 +29,82 @@ RUNS = [("1a", "Q2-P1disc", r) for r in (3, 4, 5, 6)] + \
 RA = {"1a": 1e4, "1b": 1e5}
 
 
+def order(x):
+    return "" if math.isnan(x) else "%.2f" % x
+
+
 def main():
     ap = options.parser(__doc__, strata=options.DEFAULT_STRATA, prm=None)
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     ap.add_argument("--quick", action="store_true", help="only the two coarsest of each")
     ap.add_argument("--max-refinement", type=int, default=6,
                     help="leave out meshes finer than 2^R cells per direction")
+    ap.add_argument("--stabilizations", nargs="+", default=["SUPG"],
+                    help="values of 'Temperature/Stabilization' to run")
     a = ap.parse_args()
     strata = run.Strata.from_args(a, prm=os.path.join(ROOT, "prm", "blankenbach-1a.prm"))
     rows = []
     runs = [r for r in RUNS if r[2] <= a.max_refinement]
     if a.quick:
         runs = [r for r in runs if r[2] <= (4 if r[1] == "Q2-P1disc" else 5)]
+    runs = [(c, e, r, st) for st in a.stabilizations for c, e, r in runs]
+    failed = []
     with tempfile.TemporaryDirectory() as tmp:
-        for case, element, r in runs:
-            stats = strata.statistics(os.path.join(tmp, "%s-%s-%d" % (case, element, r)), [
-                "Gravity/Magnitude=%g" % RA[case], "Discretization/Stokes element=" + element,
-                "Geometry/Global refinement=%d" % r, "Time/End time=2",
-                "Time/Steady state tolerance=1e-5"], fields=False)
+        for case, element, r, stab in runs:
+            try:
+                stats = strata.statistics(os.path.join(tmp, "%s-%s-%d-%s" % (
+                    case, element, r, stab.replace(" ", "_"))), [
+                    "Gravity/Magnitude=%g" % RA[case], "Discretization/Stokes element=" + element,
+                    "Geometry/Global refinement=%d" % r, "Time/End time=2",
+                    "Time/Steady state tolerance=1e-5", "Temperature/Stabilization=" + stab],
+                    fields=False)
+            except run.StrataError as e:
+                # A run that stops is a result too: kept with its message.
+                failed.append((case, element, "%d x %d" % (2 ** r, 2 ** r), stab,
+                               run.message(e.stderr or str(e))))
+                print("failed:", failed[-1], flush=True)
+                continue
             last = stats[-1]
             ref = analytic.BLANKENBACH[case]
             steps = stats[1:]
             stokes = sum(s["assembly_seconds"] + s["preconditioner_seconds"] + s["solve_seconds"]
                          for s in steps) / len(steps)
             heat = sum(s["temperature_seconds"] for s in steps) / len(steps)
-            row = {"case": case, "element": element, "cells": "%d x %d" % (2 ** r, 2 ** r),
+            row = {"case": case, "element": element, "stabilization": stab,
+                   "cells": "%d x %d" % (2 ** r, 2 ** r),
                    "dofs": int(last["dofs"]), "steps": int(last["step"]), "t_steady": last["time"],
                    "wall_seconds": last["wall_seconds"], "stokes_s_per_step": stokes,
                    "temperature_s_per_step": heat}
             for k, v in ref.items():
                 row[k] = last[k]
                 row[k + "_error"] = last[k] / v - 1
+            before = [x for x in rows if (x["case"], x["element"], x["stabilization"]) ==
+                      (case, element, stab)]
+            for k in ("nusselt", "vrms"):
+                e0 = abs(before[-1][k + "_error"]) if before else 0
+                e1 = abs(row[k + "_error"])
+                row[k + "_order"] = math.log2(e0 / e1) if e0 > 0 and e1 > 0 else float("nan")
             rows.append(row)
             print(row, flush=True)
     os.makedirs(a.out, exist_ok=True)
     statistics.write_csv(os.path.join(a.out, "blankenbach.csv"), rows)
     statistics.write_markdown(
         os.path.join(a.out, "blankenbach-table.md"),
-        ["case", "element", "cells", "Nu (error)", "Vrms (error)", "q1 (error)", "q2 (error)",
+        ["case", "element", "stabilisation", "cells", "Nu (error)", "order", "Vrms (error)",
+         "order", "q1 (error)", "q2 (error)",
          "steps to steady", "t", "wall s", "Stokes s/step", "temperature s/step"],
-        [[x["case"], x["element"], x["cells"], "%.5f (%+.2e)" % (x["nusselt"], x["nusselt_error"]),
-          "%.4f (%+.2e)" % (x["vrms"], x["vrms_error"]), "%.4f (%+.2e)" % (x["q1"], x["q1_error"]),
+        [[x["case"], x["element"], x["stabilization"], x["cells"],
+          "%.5f (%+.2e)" % (x["nusselt"], x["nusselt_error"]), order(x["nusselt_order"]),
+          "%.4f (%+.2e)" % (x["vrms"], x["vrms_error"]), order(x["vrms_order"]),
+          "%.4f (%+.2e)" % (x["q1"], x["q1_error"]),
           "%.4f (%+.2e)" % (x["q2"], x["q2_error"]), "%d" % x["steps"], "%.3f" % x["t_steady"],
           "%.1f" % x["wall_seconds"], "%.4f" % x["stokes_s_per_step"],
           "%.4f" % x["temperature_s_per_step"]] for x in rows])
+    if failed:
+        with open(os.path.join(a.out, "blankenbach-table.md"), "a") as f:
+            f.write("\nRuns that stopped:\n\n")
+            for case, element, cells, stab, text in failed:
+                f.write("- %s %s %s %s: %s\n" % (case, element, stab, cells, text))
     print("wrote", os.path.join(a.out, "blankenbach-table.md"))
 
 

@@ -365,9 +365,10 @@ namespace strata
       {
         if (steady && !finished)
           pcout << "Steady state at t = " << time << " (step " << step
-                << "): the relative rates of change stayed below "
-                << parameters.run.steady_tolerance << " since t = " << steady_state.window_start()
-                << " (at least " << steady_state.required_steps() << " steps and "
+                << "): since t = " << steady_state.window_start()
+                << " the mean relative rates of change stayed below "
+                << parameters.run.steady_tolerance << " (a window of at least "
+                << steady_state.required_steps() << " steps and "
                 << 100 * steady_state.required_fraction() << "% of the time run)" << std::endl;
         break;
       }

@@ -696,6 +696,17 @@ strata_script_test(restart/np1_to_np2 NP 2 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --np 1 --resume-np 2 --mode stop
   --close vrms max_velocity stress_xx_mean stress_yy_mean stress_II_max yielding_fraction
   plastic_strain_max box_upper_x _x _stress_xx _stress_yy _stress_II)
+# The same for a temperature scene: BDF2 needs the two temperatures before
+# the step and the step between them, the entropy viscosity its largest
+# value, the steady-state test its window (Blankenbach 1a, 8 x 8, stopped
+# at step 15 of 30 and resumed from the checkpoint of step 10).
+foreach(_np 1 2)
+  strata_script_test(restart/temperature_np${_np} NP ${_np} LABELS "restart;energy;fast"
+    SCRIPT restart.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
+    --set "Geometry/Global refinement=3" --set "Time/Maximum number of steps=30"
+    --set "Temperature/Stabilization=entropy viscosity" --set "Output/Interval=5"
+    --every 10 --stop-at 15 --mode stop)
+endforeach()
 strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)
 strata_script_test(restart/errors_np2 NP 2 LABELS "restart;fast"

@@ -63,12 +63,13 @@ namespace strata::Core
                         "0",
                         Double(0),
                         "Stop before 'End time' once the flow is steady: when the "
-                        "relative rate of change of vrms (and of the Nusselt "
-                        "number, with a temperature field), |d ln(q)/dt|, has "
-                        "stayed below this value (1/time unit) over the last 10 "
-                        "steps or more and over at least the last 5% of the time "
-                        "run, so that a slow oscillation is not taken for a "
-                        "steady state. 0: run to the end.");
+                        "mean relative rate of change of vrms (and of the "
+                        "Nusselt number, with a temperature field), "
+                        "|d ln(q)/dt|, over a window of the last 10 steps or "
+                        "more and at least the last 5% of the time run is below "
+                        "this value (1/time unit): a slow oscillation is not "
+                        "taken for a steady state, solver noise from step to "
+                        "step does not prevent one. 0: run to the end.");
     }
     prm.leave_subsection();
   }

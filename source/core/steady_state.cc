@@ -35,15 +35,20 @@ namespace strata::Core
     {
       const auto rate = [dt](const double now, const double before)
       { return now != 0 ? std::abs(now - before) / (std::abs(now) * dt) : 0.; };
-      r = std::max(rate(vrms, last_vrms), rate(current_nusselt, last_nusselt));
-      if (r < tolerance)
-      {
+      r           = std::max(rate(vrms, last_vrms), rate(current_nusselt, last_nusselt));
+      vrms_min    = std::min(vrms_min, vrms);
+      vrms_max    = std::max(vrms_max, vrms);
+      nusselt_min = std::min(nusselt_min, nusselt);
+      nusselt_max = std::max(nusselt_max, nusselt);
+      // The range the window may hold: the tolerance times its length, and
+      // while it is shorter than the required span, times that span (so
+      // that round-off and solver noise from step to step, which a rate
+      // per step divides by dt, does not restart it).
+      const double allowed = tolerance * std::max(time - start_time, window_fraction * time);
+      const auto   within  = [allowed](const double lo, const double hi, const double now)
+      { return now == 0 || hi - lo <= allowed * std::abs(now); };
+      if (within(vrms_min, vrms_max, vrms) && within(nusselt_min, nusselt_max, nusselt))
         ++steady_steps;
-        vrms_min    = std::min(vrms_min, vrms);
-        vrms_max    = std::max(vrms_max, vrms);
-        nusselt_min = std::min(nusselt_min, nusselt);
-        nusselt_max = std::max(nusselt_max, nusselt);
-      }
       else
         restart(time, vrms, nusselt);
     }
@@ -61,11 +66,7 @@ namespace strata::Core
     if (tolerance <= 0 || steady_steps < steps)
       return false;
     const double span = last_time - start_time;
-    if (span <= 0 || span < window_fraction * last_time)
-      return false;
-    const auto flat = [&](const double lo, const double hi, const double now)
-    { return now == 0 || (hi - lo) <= tolerance * span * std::abs(now); };
-    return flat(vrms_min, vrms_max, last_vrms) && flat(nusselt_min, nusselt_max, last_nusselt);
+    return span > 0 && span >= window_fraction * last_time;
   }
 
   void

@@ -90,6 +90,7 @@ namespace strata::Energy
       , fe(parameters.degree > 0 ? parameters.degree : velocity_degree)
       , dofs(triangulation)
       , reader(reader)
+      , cell_dofs(triangulation)
   {
     const dealii::Point<dim> probe;
     initial = Core::make_parsed_function<dim>(parameters.initial_temperature,
@@ -143,7 +144,11 @@ namespace strata::Energy
     ghosted.reinit(owned, relevant, comm);
     old_ghosted.reinit(owned, relevant, comm);
     older_ghosted.reinit(owned, relevant, comm);
-    artificial_viscosity.assign(triangulation.n_active_cells(), 0.);
+    cell_dofs.distribute_dofs(cell_fe);
+    artificial_viscosity.reinit(cell_dofs.locally_owned_dofs(), comm);
+    artificial_viscosity_ghosted.reinit(cell_dofs.locally_owned_dofs(),
+                                        dealii::DoFTools::extract_locally_relevant_dofs(cell_dofs),
+                                        comm);
   }
 
   template <int dim>
@@ -290,8 +295,9 @@ namespace strata::Energy
           }
           nu = std::min(upper, parameters.entropy_cr * h * h * largest / E_range);
         }
-        artificial_viscosity[cell->active_cell_index()] = nu;
+        artificial_viscosity(cell_index(cell)) = nu;
       }
+    artificial_viscosity.compress(dealii::VectorOperation::insert);
   }
 
   template <int dim>
@@ -301,7 +307,7 @@ namespace strata::Energy
     double largest = 0;
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
-        largest = std::max(largest, artificial_viscosity[cell->active_cell_index()]);
+        largest = std::max(largest, artificial_viscosity(cell_index(cell)));
     return dealii::Utilities::MPI::max(largest, comm);
   }
 
@@ -355,7 +361,7 @@ namespace strata::Energy
       for (const auto &v : u)
         speed = std::max(speed, v.norm());
       const double tau = supg ? supg_tau(cell->diameter(), speed, kappa, k) : 0.;
-      const double nu  = entropy ? artificial_viscosity[cell->active_cell_index()] : 0.;
+      const double nu  = entropy ? artificial_viscosity(cell_index(cell)) : 0.;
       local_matrix     = 0;
       local_rhs        = 0;
       for (unsigned int q = 0; q < n_q; ++q)
@@ -565,7 +571,7 @@ namespace strata::Energy
         values.get_function_laplacians(ghosted, laplacian);
       // The diffusion the step solved with: kappa and the artificial one.
       const double diffusion =
-        parameters.diffusivity + (entropy ? artificial_viscosity[cell->active_cell_index()] : 0.);
+        parameters.diffusivity + (entropy ? artificial_viscosity(cell_index(cell)) : 0.);
       double speed = 0;
       for (const auto &v : u)
         speed = std::max(speed, v.norm());
@@ -713,21 +719,22 @@ namespace strata::Energy
   void
   TemperatureSolver<dim>::prepare_for_repartition()
   {
-    transfer = std::make_unique<
-      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>(
-      dofs);
+    using Transfer =
+      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>;
+    transfer = std::make_unique<Transfer>(dofs);
     transfer->prepare_for_coarsening_and_refinement(
       std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted,
                                                                  &old_ghosted,
                                                                  &older_ghosted});
+    artificial_viscosity_ghosted = artificial_viscosity;
+    cell_transfer                = std::make_unique<Transfer>(cell_dofs);
+    cell_transfer->prepare_for_coarsening_and_refinement(artificial_viscosity_ghosted);
   }
 
   template <int dim>
   void
   TemperatureSolver<dim>::finish_repartition()
   {
-    // setup() resets the artificial viscosity (per cell): the next step
-    // computes it again before it is used.
     setup();
     dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm),
       earlier(owned, comm);
@@ -738,32 +745,41 @@ namespace strata::Energy
     old_ghosted   = before;
     older_ghosted = earlier;
     current       = now;
+    cell_transfer->interpolate(artificial_viscosity);
+    cell_transfer.reset();
   }
 
   template <int dim>
   void
   TemperatureSolver<dim>::prepare_for_serialization()
   {
-    transfer = std::make_unique<
-      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>(
-      dofs);
+    using Transfer =
+      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>;
+    transfer = std::make_unique<Transfer>(dofs);
     transfer->prepare_for_serialization(
       std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted,
                                                                  &old_ghosted,
                                                                  &older_ghosted});
+    artificial_viscosity_ghosted = artificial_viscosity;
+    cell_transfer                = std::make_unique<Transfer>(cell_dofs);
+    cell_transfer->prepare_for_serialization(artificial_viscosity_ghosted);
   }
 
   template <int dim>
   void
   TemperatureSolver<dim>::deserialize(const double dt, const double before_dt)
   {
+    using Transfer =
+      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>;
     dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm),
       earlier(owned, comm);
     std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before, &earlier};
-    dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>
-      reader(dofs);
+    Transfer                                             reader(dofs);
     reader.deserialize(out);
+    Transfer cells(cell_dofs);
+    cells.deserialize(artificial_viscosity);
     transfer.reset();
+    cell_transfer.reset();
     ghosted       = now;
     old_ghosted   = before;
     older_ghosted = earlier;

@@ -1,8 +1,10 @@
 // The steady-state test without a mesh (Core::SteadyState): a decaying
-// transient is called steady once the rates stay small over the window; a
+// transient is called steady once its range over the window is small; a
 // slow oscillation is not, though 10 consecutive steps near its maximum
 // have rates below the tolerance (the test that counted steps only stopped
-// there); a jump restarts the window; the state survives a checkpoint.
+// there); a constant with solver noise is, though its rates per step never
+// fall below the tolerance; a jump restarts the window; the state survives
+// a checkpoint.
 
 #include "check.h"
 
@@ -72,15 +74,40 @@ main()
   const double tol = 1e-5;
   {
     // x = 1 + exp(-t / 0.02): the rate 50 exp(-t/0.02) / x falls below
-    // 1e-5 at t = 0.02 ln(5e6) = 0.3085; the window then needs 5% of the
-    // time run (t >= 0.3085 / 0.95 = 0.3247) and 10 steps.
+    // 1e-5 at t = 0.02 ln(5e6) = 0.3085; a window of 5% of the run whose
+    // range is below 1e-5 times its length starts near there, so the
+    // report comes between 0.31 and 0.34, when the rate is below the
+    // tolerance.
     Core::SteadyState steady(tol);
     const double      t = run(
       steady,
       [](const double t) { return 1 + std::exp(-t / 0.02); },
       1e-3,
       2.0);
-    check_near("decay: steady once the window is 5% of the run", t, 0.3247, 1.5e-3);
+    check_near("decay: steady at the end of a 5% window", t, 0.325, 0.015);
+    check_near("decay: rate at the report below the tolerance",
+               50 * std::exp(-t / 0.02) / (1 + std::exp(-t / 0.02)) < tol,
+               1,
+               0);
+  }
+  {
+    // vrms = 193.239 (1 + 1e-7 n_k), n_k in [-1, 1] pseudo-random, at steps
+    // of 7e-4: the rates per step, up to 2e-7 / 7e-4 = 3e-4, stay above
+    // the tolerance, but the range over 5% of the run is below it once
+    // 5e-7 t > 2e-7, t > 0.4.
+    Core::SteadyState steady(tol);
+    unsigned int      seed  = 12345;
+    const auto        noise = [&seed]()
+    {
+      seed = 1103515245u * seed + 12345u;
+      return (seed >> 8) / double(1u << 24) * 2 - 1;
+    };
+    const double t = run(
+      steady,
+      [&](const double) { return 193.239 * (1 + 1e-7 * noise()); },
+      7e-4,
+      2.0);
+    check_near("noise 1e-7 at short steps: steady by t = 0.45", t > 0 && t < 0.45, 1, 0);
   }
   {
     // x = 1 + 1e-3 sin(2 pi t / P), P = 1, dt = 1e-5: near each maximum

@@ -5,20 +5,26 @@
 namespace strata::Core
 {
   /**
-   * Detects a steady state (doc/method.md, time stepping): the relative
-   * rates of change of the rms velocity (and of the Nusselt number, when
-   * there is one), |x_n - x_{n-1}| / (|x_n| dt), stay below the tolerance
-   * ('Time/Steady state tolerance'; 0: never) over a trailing window that
-   * holds at least @p steps steps and spans at least @p window_fraction of
-   * the time run so far, and the relative range (max - min) / |x| of each
-   * quantity over that window stays below tolerance times its length.
+   * Detects a steady state (doc/method.md, time stepping): over a trailing
+   * window that holds at least @p steps steps and spans at least
+   * @p window_fraction of the time run so far, the relative range
+   * (max - min) / |x| of the rms velocity (and of the Nusselt number, when
+   * there is one) stays below the tolerance ('Time/Steady state
+   * tolerance', per time unit; 0: never) times the window's length: the
+   * mean relative rate of change over the window is below the tolerance.
+   * A value outside that range restarts the window at it; while the
+   * window is shorter than the required span, the range may be the
+   * tolerance times that span.
    *
    * The window that grows with the time run is what keeps an oscillating
    * run from being called steady: a fixed count of steps can fall inside
    * the flat part of a slow oscillation (at a maximum or minimum the rate
    * passes through zero), a span of 5% of the run time cannot unless the
-   * oscillation's amplitude is below tolerance times its period.
-   * A rate at or above the tolerance restarts the window.
+   * oscillation's amplitude is below about tolerance times its period.
+   * And a range rather than a rate per step is what lets a run with short
+   * steps end: the Stokes solve leaves noise of about its tolerance from
+   * step to step, which a rate per step divides by dt (Blankenbach 1b on
+   * 16 x 16: vrms noise 1e-7, dt 7e-4, rates 1e-5 to 9e-5 forever).
    *
    * Pure logic without a mesh, unit-tested in tests/unit/steady_state.cc.
    */
@@ -29,8 +35,9 @@ namespace strata::Core
 
     /**
      * The values of @p step at @p time, reached by a step @p dt; @p nusselt
-     * 0 when the scene has none. Returns the rate of change (0 for the
-     * first step or when the test is off).
+     * 0 when the scene has none. Returns the relative rate of change of
+     * this step, the larger of the two (0 for the first step or when the
+     * test is off; for the statistics, the test itself uses the window).
      */
     double
     observe(unsigned int step, double time, double dt, double vrms, double nusselt);
@@ -63,8 +70,8 @@ namespace strata::Core
       return window_fraction;
     }
 
-    /** The time at which the current window started (the last step whose
-     * rate was at or above the tolerance). */
+    /** The time at which the current window started (the last value
+     * outside the allowed range). */
     double
     window_start() const
     {

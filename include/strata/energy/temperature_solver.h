@@ -4,6 +4,7 @@
 #include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_dgq.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
@@ -130,14 +131,16 @@ namespace strata::Energy
       return ghosted;
     }
 
-    /** Around a repartition of the mesh: keep the temperature. */
+    /** Around a repartition of the mesh: keep the three temperatures and
+     * the artificial viscosity. */
     void
     prepare_for_repartition();
     void
     finish_repartition();
 
-    /** Attach the current and previous temperature to the mesh before the
-     * mesh is saved for a checkpoint (after the Stokes vectors). */
+    /** Attach the three temperatures (T^{n+1}, T^n, T^{n-1}) and the
+     * artificial viscosity to the mesh before the mesh is saved for a
+     * checkpoint (after the Stokes vectors). */
     void
     prepare_for_serialization();
 
@@ -207,8 +210,27 @@ namespace strata::Energy
     /** The last step and the one before it (0: none). */
     double last_dt = 0, previous_dt = 0;
 
-    /** The artificial viscosity per active cell index (entropy viscosity). */
-    std::vector<double>                                                  artificial_viscosity;
+    /** The artificial (entropy) viscosity of the last step, one value
+     * per cell (FE_DGQ(0)), so that it goes with the cells through a
+     * repartition and a checkpoint (the heat flux of the step reads it). */
+    const dealii::FE_DGQ<dim>             cell_fe{0};
+    dealii::DoFHandler<dim>               cell_dofs;
+    dealii::TrilinosWrappers::MPI::Vector artificial_viscosity, artificial_viscosity_ghosted;
+    std::unique_ptr<
+      dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>>
+      cell_transfer;
+
+    /** The index of the artificial viscosity of @p cell (locally owned). */
+    template <typename Cell>
+    dealii::types::global_dof_index
+    cell_index(const Cell &cell) const
+    {
+      const typename dealii::DoFHandler<dim>::active_cell_iterator c(&triangulation,
+                                                                     cell->level(),
+                                                                     cell->index(),
+                                                                     &cell_dofs);
+      return c->dof_index(0);
+    }
     std::unique_ptr<dealii::FunctionParser<dim>>                         initial;
     const Core::PrmReader                                               &reader;
     std::map<unsigned int, std::unique_ptr<dealii::FunctionParser<dim>>> fixed;
