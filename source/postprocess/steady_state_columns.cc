@@ -20,7 +20,8 @@ namespace strata::Postprocess
       execute(const StepState<dim> &state, Output::StatisticsTable &s) override
       {
         const double nusselt = state.heat_flow ? state.heat_flow->nusselt : 0.;
-        const double rate    = steady.observe(state.step, state.time, state.dt, state.velocity->vrms, nusselt);
+        const double rate =
+          steady.observe(state.step, state.time, state.dt, state.velocity->vrms, nusselt);
         if (steady.enabled() && state.step > 0 && state.dt > 0)
           s.set("rate_of_change", rate);
       }
