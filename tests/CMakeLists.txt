@@ -374,6 +374,16 @@ strata_script_test(rheology/temperature_solver_no_precision_abort
   --set "Materials/Temperature factor=6.907755" --set "Time/Maximum number of steps=40"
   --set "Time/Courant number=1"
   --set "Output/Write fields=false" --check "last['step'] == 40")
+# The temperature solve on the unstabilised matrix at cell Peclet numbers
+# near 20 (Blankenbach 1b, 32 x 32, no stabilisation): GMRES with AMG
+# stagnated at step 2 and the run stopped; it falls back to ILU(1), says so,
+# and runs its 5 steps.
+strata_script_test(energy/temperature_solve_falls_back_to_ilu
+  LABELS "energy;extremes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/blankenbach-1b.prm --timeout 120
+  --set "Temperature/Stabilization=none" --set "Time/Maximum number of steps=5"
+  --set "Temperature/Write final temperature=false" --set "Output/Write fields=false"
+  --expect-output "use ILU(1)" --check "last['step'] == 5")
 # The Jaumann rate: a pre-stressed body in rigid rotation.
 strata_script_test(rheology/jaumann_rotation_exponential LABELS "rheology;fast"
   SCRIPT maxwell.py ARGS --prm ${STRATA_PRM}/jaumann-rotation.prm --mode rotation --alpha 1e6

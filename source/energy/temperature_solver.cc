@@ -13,6 +13,7 @@
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -447,16 +448,6 @@ namespace strata::Energy
     make_constraints(time + dt);
     assemble(stokes_dofs, stokes_solution, dt, weights);
 
-    dealii::TrilinosWrappers::PreconditionAMG                 amg;
-    dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
-    data.elliptic              = false;
-    data.higher_order_elements = fe.degree > 1;
-    data.smoother_sweeps       = 2;
-    // Chebyshev smoothing assumes a symmetric positive definite matrix; the
-    // SUPG terms make this one nonsymmetric.
-    data.smoother_type         = "symmetric Gauss-Seidel";
-    data.aggregation_threshold = 0.02;
-
     current = ghosted;
     constraints.set_zero(current);
     // The tolerance is relative to the right-hand side, but never below
@@ -468,24 +459,69 @@ namespace strata::Energy
     const double rhs_norm = rhs.l2_norm();
     const double floor    = 100. * std::numeric_limits<double>::epsilon() *
                          (rhs_norm + matrix.linfty_norm() * current.l2_norm());
-    dealii::SolverControl                                      control(1000,
-                                  std::max(
-                                    {parameters.solver_tolerance * rhs_norm, floor, 1e-300}));
-    dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector> gmres(
-      control,
-      dealii::SolverGMRES<dealii::TrilinosWrappers::MPI::Vector>::AdditionalData(
-        50,
-        /*right_preconditioning=*/true));
-    const std::string what =
-      "the temperature solve (GMRES with AMG) of the step to t = " + Core::format_number(time + dt);
+    const double tolerance = std::max({parameters.solver_tolerance * rhs_norm, floor, 1e-300});
+    using Vector           = dealii::TrilinosWrappers::MPI::Vector;
+    const auto what        = [&]()
+    {
+      return "the temperature solve (GMRES with " + std::string(use_ilu ? "ILU(1)" : "AMG") +
+             ") of the step to t = " + Core::format_number(time + dt);
+    };
+    dealii::SolverControl control(1000, tolerance);
+    const auto            solve_with_ilu = [&]()
+    {
+      dealii::TrilinosWrappers::PreconditionILU ilu;
+      ilu.initialize(matrix, dealii::TrilinosWrappers::PreconditionILU::AdditionalData(1));
+      dealii::SolverGMRES<Vector> gmres(control,
+                                        dealii::SolverGMRES<Vector>::AdditionalData(50, true));
+      gmres.solve(matrix, current, rhs, ilu);
+    };
     try
     {
-      amg.initialize(matrix, data);
-      gmres.solve(matrix, current, rhs, amg);
+      if (use_ilu)
+        solve_with_ilu();
+      else
+      {
+        // Algebraic multigrid first: robust where diffusion or the mass
+        // term dominates. On the Galerkin matrix at cell Peclet numbers of
+        // about 20 (no stabilisation, or an entropy viscosity that is small
+        // almost everywhere; Blankenbach 1b on 32 x 32) its symmetric
+        // Gauss-Seidel smoothing fails and GMRES stagnates, where ILU(1)
+        // converges in about 10 iterations: after 200 iterations the step
+        // is solved again with ILU(1), and so are the steps after it.
+        dealii::TrilinosWrappers::PreconditionAMG                 amg;
+        dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+        data.elliptic              = false;
+        data.higher_order_elements = fe.degree > 1;
+        data.smoother_sweeps       = 2;
+        // Chebyshev smoothing assumes a symmetric positive definite
+        // matrix; advection and the SUPG terms make this one nonsymmetric.
+        data.smoother_type         = "symmetric Gauss-Seidel";
+        data.aggregation_threshold = 0.02;
+        amg.initialize(matrix, data);
+        dealii::SolverControl       first(200, tolerance);
+        dealii::SolverGMRES<Vector> gmres(first,
+                                          dealii::SolverGMRES<Vector>::AdditionalData(50, true));
+        try
+        {
+          gmres.solve(matrix, current, rhs, amg);
+          control.check(first.last_step(), first.last_value());
+        }
+        catch (const dealii::SolverControl::NoConvergence &e)
+        {
+          use_ilu = true;
+          if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+            std::cout << "Note: the temperature solve with AMG did not converge in " << e.last_step
+                      << " iterations (step to t = " << time + dt
+                      << "); this and the later steps use ILU(1)" << std::endl;
+          current = ghosted;
+          constraints.set_zero(current);
+          solve_with_ilu();
+        }
+      }
     }
     catch (const dealii::SolverControl::NoConvergence &e)
     {
-      throw Core::RunError(what + " did not converge: " + std::to_string(e.last_step) +
+      throw Core::RunError(what() + " did not converge: " + std::to_string(e.last_step) +
                            " iterations, residual " + Core::format_number(e.last_residual) +
                            " (tolerance " + Core::format_number(control.tolerance()) +
                            "). Shorten the time step ('Time/Courant number'), check the "
@@ -502,7 +538,7 @@ namespace strata::Energy
         message.pop_back();
       while (!message.empty() && std::isspace(static_cast<unsigned char>(message.front())))
         message.erase(message.begin());
-      throw Core::RunError(what + " failed (" + message +
+      throw Core::RunError(what() + " failed (" + message +
                            "). Shorten the time step ('Time/Courant number') or loosen "
                            "'Temperature/Solver tolerance'");
     }

@@ -207,6 +207,9 @@ namespace strata::Energy
     dealii::TrilinosWrappers::SparseMatrix                   matrix;
     /** T^{n+1} (after a step: the current field), T^n and T^{n-1}. */
     dealii::TrilinosWrappers::MPI::Vector rhs, current, ghosted, old_ghosted, older_ghosted;
+    /** Whether the temperature solve uses ILU(1) instead of AMG (from the
+     * first step on which AMG stagnated on). */
+    bool use_ilu = false;
     /** The last step and the one before it (0: none). */
     double last_dt = 0, previous_dt = 0;
 
