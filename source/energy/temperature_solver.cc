@@ -20,6 +20,7 @@
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/core/parsed_function.h>
+#include <strata/energy/cell_velocity.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/energy/time_weights.h>
 #include <strata/fe/nodal_csv.h>
@@ -28,54 +29,9 @@
 
 namespace strata::Energy
 {
-  namespace
-  {
-    /**
-     * The Stokes velocity at the quadrature points of a temperature cell:
-     * the same triangulation cell seen through the Stokes DoFHandler.
-     */
-    template <int dim>
-    class CellVelocity
-    {
-    public:
-      CellVelocity(const dealii::Mapping<dim>    &mapping,
-                   const dealii::DoFHandler<dim> &stokes_dofs,
-                   const dealii::Quadrature<dim> &quadrature)
-          : stokes_dofs(stokes_dofs)
-          , flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values)
-          , u(quadrature.size())
-      {
-      }
+  using internal::CellVelocity;
+  using internal::supg_tau;
 
-      const std::vector<dealii::Tensor<1, dim>> &
-      at(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-         const dealii::TrilinosWrappers::MPI::BlockVector             &solution)
-      {
-        const typename dealii::DoFHandler<dim>::active_cell_iterator
-          stokes_cell(&cell->get_triangulation(), cell->level(), cell->index(), &stokes_dofs);
-        flow.reinit(stokes_cell);
-        flow[dealii::FEValuesExtractors::Vector(0)].get_function_values(solution, u);
-        return u;
-      }
-
-    private:
-      const dealii::DoFHandler<dim>      &stokes_dofs;
-      dealii::FEValues<dim>               flow;
-      std::vector<dealii::Tensor<1, dim>> u;
-    };
-
-    /** Streamline-upwind parameter of a cell of size h with speed |u|. */
-    double
-    supg_tau(const double h, const double speed, const double kappa, const unsigned int degree)
-    {
-      if (speed <= 0)
-        return 0;
-      const double h_k = h / degree;
-      const double pe  = speed * h_k / (2 * std::max(kappa, 1e-300));
-      const double xi  = pe > 20 ? 1 - 1 / pe : (pe < 1e-6 ? pe / 3 : 1 / std::tanh(pe) - 1 / pe);
-      return h_k / (2 * speed) * xi;
-    }
-  } // namespace
 
   template <int dim>
   TemperatureSolver<dim>::TemperatureSolver(
@@ -90,8 +46,8 @@ namespace strata::Energy
       , comm(triangulation.get_communicator())
       , fe(parameters.degree > 0 ? parameters.degree : velocity_degree)
       , dofs(triangulation)
-      , reader(reader)
       , cell_dofs(triangulation)
+      , reader(reader)
   {
     const dealii::Point<dim> probe;
     initial = Core::make_parsed_function<dim>(parameters.initial_temperature,
@@ -209,107 +165,6 @@ namespace strata::Energy
       if (owned.is_element(i))
         rows.emplace_back(x, std::vector<double>{ghosted(i)});
     FE::write_nodal_csv<dim>(filename, {"T"}, rows, comm);
-  }
-
-  template <int dim>
-  void
-  TemperatureSolver<dim>::compute_entropy_viscosity(
-    const dealii::DoFHandler<dim>                    &stokes_dofs,
-    const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
-    const double                                      dt_before)
-  {
-    // doc/method.md section 7: nu_K = min(beta h |u|_K, c_R h^2 max |R_E| /
-    // |E - mean E|_max), h the cell diameter over the degree,
-    // E = (T - mean T)^2, R_E = R(T) |T - mean T|,
-    // from T^n and T^{n-1} (lagged: the viscosity is known before the
-    // step); the upper bound alone without a T^{n-1}.
-    const unsigned int                  k = fe.degree;
-    const dealii::QGauss<dim>           quadrature(k + 1);
-    dealii::FEValues<dim>               values(mapping,
-                                 fe,
-                                 quadrature,
-                                 dealii::update_values | dealii::update_gradients |
-                                   dealii::update_hessians | dealii::update_JxW_values);
-    CellVelocity<dim>                   flow(mapping, stokes_dofs, quadrature);
-    const unsigned int                  n_q      = quadrature.size();
-    const bool                          residual = dt_before > 0;
-    std::vector<double>                 T(n_q), T_before(n_q), lap(n_q), lap_before(n_q);
-    std::vector<dealii::Tensor<1, dim>> grad(n_q), grad_before(n_q);
-    const auto                          extrapolate = [&](const unsigned int q)
-    { return residual ? 0.5 * (T[q] + T_before[q]) : T[q]; };
-
-    // The global mean of T and the range of E.
-    std::vector<double> sums(3, 0.); // int T, int T^2, volume
-    double              t_min = std::numeric_limits<double>::max(), t_max = -t_min;
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
-      {
-        values.reinit(cell);
-        values.get_function_values(old_ghosted, T);
-        if (residual)
-          values.get_function_values(older_ghosted, T_before);
-        for (unsigned int q = 0; q < n_q; ++q)
-        {
-          const double t = extrapolate(q);
-          sums[0] += values.JxW(q) * t;
-          sums[1] += values.JxW(q) * t * t;
-          sums[2] += values.JxW(q);
-          t_min = std::min(t_min, t);
-          t_max = std::max(t_max, t);
-        }
-      }
-    dealii::Utilities::MPI::sum(sums, comm, sums);
-    t_min                = dealii::Utilities::MPI::min(t_min, comm);
-    t_max                = dealii::Utilities::MPI::max(t_max, comm);
-    const double mean    = sums[0] / sums[2];
-    const double E_mean  = std::max(0., sums[1] / sums[2] - mean * mean);
-    const double E_max   = std::max(std::pow(t_max - mean, 2), std::pow(t_min - mean, 2));
-    const double E_range = std::max(E_max - E_mean, E_mean);
-
-    const double kappa = parameters.diffusivity, H = parameters.internal_heating;
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
-      {
-        values.reinit(cell);
-        const auto &u     = flow.at(cell, stokes_solution);
-        double      speed = 0;
-        for (const auto &v : u)
-          speed = std::max(speed, v.norm());
-        const double h     = cell->diameter() / k;
-        const double upper = parameters.entropy_beta * h * speed;
-        double       nu    = upper;
-        if (residual && E_range > 0)
-        {
-          values.get_function_values(old_ghosted, T);
-          values.get_function_values(older_ghosted, T_before);
-          values.get_function_gradients(old_ghosted, grad);
-          values.get_function_gradients(older_ghosted, grad_before);
-          values.get_function_laplacians(old_ghosted, lap);
-          values.get_function_laplacians(older_ghosted, lap_before);
-          double largest = 0;
-          for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const double R = (T[q] - T_before[q]) / dt_before +
-                             0.5 * (u[q] * (grad[q] + grad_before[q])) -
-                             0.5 * kappa * (lap[q] + lap_before[q]) - H;
-            largest = std::max(largest, std::abs(R * (extrapolate(q) - mean)));
-          }
-          nu = std::min(upper, parameters.entropy_cr * h * h * largest / E_range);
-        }
-        artificial_viscosity(cell_index(cell)) = nu;
-      }
-    artificial_viscosity.compress(dealii::VectorOperation::insert);
-  }
-
-  template <int dim>
-  double
-  TemperatureSolver<dim>::max_artificial_viscosity() const
-  {
-    double largest = 0;
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
-        largest = std::max(largest, artificial_viscosity(cell_index(cell)));
-    return dealii::Utilities::MPI::max(largest, comm);
   }
 
   template <int dim>
@@ -552,184 +407,6 @@ namespace strata::Energy
       report.max_artificial_viscosity = max_artificial_viscosity();
     report.seconds = timer.wall_time();
     return report;
-  }
-
-  template <int dim>
-  HeatFlow
-  TemperatureSolver<dim>::heat_flow(
-    const dealii::DoFHandler<dim>                    &stokes_dofs,
-    const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution) const
-  {
-    const unsigned int        k    = fe.degree;
-    const bool                supg = parameters.stabilization == Stabilization::supg;
-    const dealii::QGauss<dim> quadrature(k + 1);
-    // SUPG tests the whole residual of the equation, the diffusion -kappa
-    // Laplacian(T) included (doc/method.md, section 7): shape Hessians.
-    dealii::FEValues<dim>                        values(mapping,
-                                 fe,
-                                 quadrature,
-                                 dealii::update_values | dealii::update_gradients |
-                                   dealii::update_JxW_values |
-                                   (supg ? dealii::update_hessians : dealii::update_default));
-    CellVelocity<dim>                            flow(mapping, stokes_dofs, quadrature);
-    const dealii::QGauss<dim - 1>                face_quadrature(k + 1);
-    dealii::FEFaceValues<dim>                    face_values(mapping,
-                                          fe,
-                                          face_quadrature,
-                                          dealii::update_values | dealii::update_JxW_values);
-    const unsigned int                           n = fe.n_dofs_per_cell(), n_q = quadrature.size();
-    std::vector<dealii::types::global_dof_index> local_dofs(n);
-    std::vector<dealii::Tensor<1, dim>>          grad(n_q);
-    std::vector<double>                          T(n_q), T_old(n_q), T_older(n_q), laplacian(n_q),
-      T_face(face_quadrature.size());
-    const TimeWeights weights =
-      TimeWeights::of(parameters.time_scheme, parameters.theta, last_dt, previous_dt);
-    const bool             entropy = parameters.stabilization == Stabilization::entropy_viscosity;
-    dealii::Vector<double> local(n);
-
-    // Residual of the heat equation with the current temperature: at the
-    // nodes of a fixed face it is the boundary flux int kappa dT/dn phi_i.
-    dealii::TrilinosWrappers::MPI::Vector residual(owned, comm);
-    const unsigned int                    n_faces = 2 * dim;
-    std::vector<double> sums(3 + 2 * n_faces, 0.); // int T, volume, -, face T, face area
-    double              t_min = std::numeric_limits<double>::max(), t_max = -t_min;
-    for (const auto &cell : dofs.active_cell_iterators())
-    {
-      if (!cell->is_locally_owned())
-        continue;
-      values.reinit(cell);
-      const auto &u = flow.at(cell, stokes_solution);
-      values.get_function_values(ghosted, T);
-      values.get_function_values(old_ghosted, T_old);
-      values.get_function_values(older_ghosted, T_older);
-      values.get_function_gradients(ghosted, grad);
-      if (supg)
-        values.get_function_laplacians(ghosted, laplacian);
-      // The diffusion the step solved with: kappa and the artificial one.
-      const double diffusion =
-        parameters.diffusivity + (entropy ? artificial_viscosity(cell_index(cell)) : 0.);
-      double speed = 0;
-      for (const auto &v : u)
-        speed = std::max(speed, v.norm());
-      const double tau = supg ? supg_tau(cell->diameter(), speed, parameters.diffusivity, k) : 0.;
-      local            = 0;
-      for (unsigned int q = 0; q < n_q; ++q)
-      {
-        const double w = values.JxW(q);
-        const double dTdt =
-          last_dt > 0 ?
-            (weights.a0 * T[q] + weights.a1 * T_old[q] + weights.a2 * T_older[q]) / last_dt :
-            0.;
-        const double r = dTdt + u[q] * grad[q] - parameters.internal_heating;
-        // The SUPG rows too: summed over all nodes they cancel (the test
-        // functions sum to one), so with them the fluxes through the faces
-        // balance the heat budget exactly.
-        const double strong = supg ? r - parameters.diffusivity * laplacian[q] : 0.;
-        for (unsigned int i = 0; i < n; ++i)
-          local(i) +=
-            w * ((r * values.shape_value(i, q)) + diffusion * (grad[q] * values.shape_grad(i, q)) +
-                 tau * (u[q] * values.shape_grad(i, q)) * strong);
-        sums[0] += w * T[q];
-        sums[1] += w;
-        t_min = std::min(t_min, T[q]);
-        t_max = std::max(t_max, T[q]);
-      }
-      cell->get_dof_indices(local_dofs);
-      residual.add(local_dofs, local);
-      for (const unsigned int f : cell->face_indices())
-        if (cell->at_boundary(f))
-        {
-          const unsigned int id = cell->face(f)->boundary_id();
-          face_values.reinit(cell, f);
-          face_values.get_function_values(ghosted, T_face);
-          for (unsigned int q = 0; q < T_face.size(); ++q)
-          {
-            sums[3 + 2 * id] += face_values.JxW(q) * T_face[q];
-            sums[4 + 2 * id] += face_values.JxW(q);
-          }
-        }
-    }
-    residual.compress(dealii::VectorOperation::add);
-    dealii::Utilities::MPI::sum(sums, comm, sums);
-
-    HeatFlow h;
-    h.mean_temperature = sums[0] / sums[1];
-    h.min_temperature  = dealii::Utilities::MPI::min(t_min, comm);
-    h.max_temperature  = dealii::Utilities::MPI::max(t_max, comm);
-    for (const auto &[id, f] : fixed)
-    {
-      const dealii::IndexSet face_dofs =
-        dealii::DoFTools::extract_boundary_dofs(dofs,
-                                                dealii::ComponentMask(),
-                                                {static_cast<dealii::types::boundary_id>(id)});
-      double local_sum = 0;
-      for (const auto i : face_dofs)
-        if (owned.is_element(i))
-          local_sum += residual(i);
-      // int kappa dT/dn over the face = sum of the residual; the outward
-      // heat flux is its negative.
-      h.face_flux[id] = -dealii::Utilities::MPI::sum(local_sum, comm);
-    }
-    const unsigned int top = 2 * dim - 1, bottom = 2 * dim - 2;
-    if (fixed.count(top) && fixed.count(bottom))
-    {
-      const double dT =
-        sums[3 + 2 * bottom] / sums[4 + 2 * bottom] - sums[3 + 2 * top] / sums[4 + 2 * top];
-      const double height = sums[1] / sums[4 + 2 * top];
-      if (dT != 0)
-        h.nusselt = h.face_flux[top] * height / (parameters.diffusivity * dT * sums[4 + 2 * top]);
-    }
-
-    if (dim == 2)
-    {
-      // The corners of the box and -dT/dy there, from the cell that owns
-      // each corner vertex.
-      dealii::Point<dim> lo, hi;
-      for (unsigned int d = 0; d < dim; ++d)
-      {
-        lo[d] = std::numeric_limits<double>::max();
-        hi[d] = -lo[d];
-      }
-      for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int v : cell->vertex_indices())
-            for (unsigned int d = 0; d < dim; ++d)
-            {
-              lo[d] = std::min(lo[d], cell->vertex(v)[d]);
-              hi[d] = std::max(hi[d], cell->vertex(v)[d]);
-            }
-      for (unsigned int d = 0; d < dim; ++d)
-      {
-        lo[d] = dealii::Utilities::MPI::min(lo[d], comm);
-        hi[d] = dealii::Utilities::MPI::max(hi[d], comm);
-      }
-      std::vector<dealii::Point<dim>> corners(4);
-      corners[0][0] = lo[0], corners[0][1] = hi[1];
-      corners[1][0] = hi[0], corners[1][1] = hi[1];
-      corners[2][0] = hi[0], corners[2][1] = lo[1];
-      corners[3][0] = lo[0], corners[3][1] = lo[1];
-      std::vector<double> g(8, 0.);
-      const double        tol = 1e-10 * (hi - lo).norm();
-      for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int v : cell->vertex_indices())
-            for (unsigned int c = 0; c < 4; ++c)
-              if (cell->vertex(v).distance(corners[c]) < tol && g[4 + c] == 0)
-              {
-                const dealii::Quadrature<dim> at_vertex(
-                  dealii::GeometryInfo<dim>::unit_cell_vertex(v));
-                dealii::FEValues<dim> fv(mapping, fe, at_vertex, dealii::update_gradients);
-                fv.reinit(cell);
-                std::vector<dealii::Tensor<1, dim>> gr(1);
-                fv.get_function_gradients(ghosted, gr);
-                g[c]     = -gr[0][dim - 1];
-                g[4 + c] = 1;
-              }
-      dealii::Utilities::MPI::sum(g, comm, g);
-      for (unsigned int c = 0; c < 4; ++c)
-        h.corner_gradients.push_back(g[4 + c] > 0 ? g[c] / g[4 + c] : 0.);
-    }
-    return h;
   }
 
   template <int dim>

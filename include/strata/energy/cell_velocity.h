@@ -1,0 +1,63 @@
+#pragma once
+
+// What the temperature assembly, its entropy viscosity and its heat-flow
+// diagnostics share (source/energy/): the Stokes velocity at the quadrature
+// points of a temperature cell, and the SUPG parameter.
+
+#include <algorithm>
+#include <cmath>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <vector>
+
+namespace strata::Energy::internal
+{
+  /**
+   * The Stokes velocity at the quadrature points of a temperature cell:
+   * the same triangulation cell seen through the Stokes DoFHandler.
+   */
+  template <int dim>
+  class CellVelocity
+  {
+  public:
+    CellVelocity(const dealii::Mapping<dim>    &mapping,
+                 const dealii::DoFHandler<dim> &stokes_dofs,
+                 const dealii::Quadrature<dim> &quadrature)
+        : stokes_dofs(stokes_dofs)
+        , flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values)
+        , u(quadrature.size())
+    {
+    }
+
+    const std::vector<dealii::Tensor<1, dim>> &
+    at(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+       const dealii::TrilinosWrappers::MPI::BlockVector             &solution)
+    {
+      const typename dealii::DoFHandler<dim>::active_cell_iterator
+        stokes_cell(&cell->get_triangulation(), cell->level(), cell->index(), &stokes_dofs);
+      flow.reinit(stokes_cell);
+      flow[dealii::FEValuesExtractors::Vector(0)].get_function_values(solution, u);
+      return u;
+    }
+
+  private:
+    const dealii::DoFHandler<dim>      &stokes_dofs;
+    dealii::FEValues<dim>               flow;
+    std::vector<dealii::Tensor<1, dim>> u;
+  };
+
+  /** Streamline-upwind parameter of a cell of size h with speed |u|
+   * (doc/method.md section 7). */
+  inline double
+  supg_tau(const double h, const double speed, const double kappa, const unsigned int degree)
+  {
+    if (speed <= 0)
+      return 0;
+    const double h_k = h / degree;
+    const double pe  = speed * h_k / (2 * std::max(kappa, 1e-300));
+    const double xi  = pe > 20 ? 1 - 1 / pe : (pe < 1e-6 ? pe / 3 : 1 / std::tanh(pe) - 1 / pe);
+    return h_k / (2 * speed) * xi;
+  }
+} // namespace strata::Energy::internal
