@@ -28,13 +28,18 @@ namespace strata::Energy
     // E = (T - mean T)^2, R_E = R(T) |T - mean T|,
     // from T^n and T^{n-1} (lagged: the viscosity is known before the
     // step); the upper bound alone without a T^{n-1}.
-    const unsigned int                  k = fe.degree;
-    const dealii::QGauss<dim>           quadrature(k + 1);
-    dealii::FEValues<dim>               values(mapping,
+    const unsigned int        k = fe.degree;
+    const dealii::QGauss<dim> quadrature(k + 1);
+    dealii::FEValues<dim>     values(mapping,
                                  fe,
                                  quadrature,
                                  dealii::update_values | dealii::update_gradients |
                                    dealii::update_hessians | dealii::update_JxW_values);
+    // The first pass needs only values: no Hessians for it.
+    dealii::FEValues<dim>               plain(mapping,
+                                fe,
+                                quadrature,
+                                dealii::update_values | dealii::update_JxW_values);
     CellVelocity<dim>                   flow(mapping, stokes_dofs, quadrature);
     const unsigned int                  n_q      = quadrature.size();
     const bool                          residual = dt_before > 0;
@@ -49,16 +54,16 @@ namespace strata::Energy
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        values.reinit(cell);
-        values.get_function_values(old_ghosted, T);
+        plain.reinit(cell);
+        plain.get_function_values(old_ghosted, T);
         if (residual)
-          values.get_function_values(older_ghosted, T_before);
+          plain.get_function_values(older_ghosted, T_before);
         for (unsigned int q = 0; q < n_q; ++q)
         {
           const double t = extrapolate(q);
-          sums[0] += values.JxW(q) * t;
-          sums[1] += values.JxW(q) * t * t;
-          sums[2] += values.JxW(q);
+          sums[0] += plain.JxW(q) * t;
+          sums[1] += plain.JxW(q) * t * t;
+          sums[2] += plain.JxW(q);
           t_min = std::min(t_min, t);
           t_max = std::max(t_max, t);
         }
@@ -110,11 +115,8 @@ namespace strata::Energy
   double
   TemperatureSolver<dim>::max_artificial_viscosity() const
   {
-    double largest = 0;
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
-        largest = std::max(largest, artificial_viscosity(cell_index(cell)));
-    return dealii::Utilities::MPI::max(largest, comm);
+    // The values are not negative: the largest is the maximum norm.
+    return artificial_viscosity.linfty_norm();
   }
 
   template void

@@ -32,6 +32,39 @@ namespace strata::Energy
   using internal::CellVelocity;
   using internal::supg_tau;
 
+  namespace
+  {
+    using Vector = dealii::TrilinosWrappers::MPI::Vector;
+
+    /** The temperatures T^{n+1}, T^n, T^{n-1} a solution transfer carries
+     * (the order of prepare_for_repartition and prepare_for_serialization). */
+    std::vector<const Vector *>
+    levels(const Vector &now, const Vector &before, const Vector &earlier)
+    {
+      return {&now, &before, &earlier};
+    }
+
+    /** Read the three temperatures back with @p read (interpolate or
+     * deserialize) into @p now, @p before, @p earlier and @p current. */
+    template <typename Read>
+    void
+    read_levels(const dealii::IndexSet &owned,
+                const MPI_Comm          comm,
+                const Read             &read,
+                Vector                 &now,
+                Vector                 &before,
+                Vector                 &earlier,
+                Vector                 &current)
+    {
+      Vector a(owned, comm), b(owned, comm), c(owned, comm);
+      read(std::vector<Vector *>{&a, &b, &c});
+      now     = a;
+      before  = b;
+      earlier = c;
+      current = a;
+    }
+  } // namespace
+
 
   template <int dim>
   TemperatureSolver<dim>::TemperatureSolver(
@@ -435,10 +468,7 @@ namespace strata::Energy
     using Transfer =
       dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>;
     transfer = std::make_unique<Transfer>(dofs);
-    transfer->prepare_for_coarsening_and_refinement(
-      std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted,
-                                                                 &old_ghosted,
-                                                                 &older_ghosted});
+    transfer->prepare_for_coarsening_and_refinement(levels(ghosted, old_ghosted, older_ghosted));
     artificial_viscosity_ghosted = artificial_viscosity;
     cell_transfer                = std::make_unique<Transfer>(cell_dofs);
     cell_transfer->prepare_for_coarsening_and_refinement(artificial_viscosity_ghosted);
@@ -449,15 +479,15 @@ namespace strata::Energy
   TemperatureSolver<dim>::finish_repartition()
   {
     setup();
-    dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm),
-      earlier(owned, comm);
-    std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before, &earlier};
-    transfer->interpolate(out);
+    read_levels(
+      owned,
+      comm,
+      [this](std::vector<Vector *> out) { transfer->interpolate(out); },
+      ghosted,
+      old_ghosted,
+      older_ghosted,
+      current);
     transfer.reset();
-    ghosted       = now;
-    old_ghosted   = before;
-    older_ghosted = earlier;
-    current       = now;
     cell_transfer->interpolate(artificial_viscosity);
     cell_transfer.reset();
   }
@@ -469,10 +499,7 @@ namespace strata::Energy
     using Transfer =
       dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>;
     transfer = std::make_unique<Transfer>(dofs);
-    transfer->prepare_for_serialization(
-      std::vector<const dealii::TrilinosWrappers::MPI::Vector *>{&ghosted,
-                                                                 &old_ghosted,
-                                                                 &older_ghosted});
+    transfer->prepare_for_serialization(levels(ghosted, old_ghosted, older_ghosted));
     artificial_viscosity_ghosted = artificial_viscosity;
     cell_transfer                = std::make_unique<Transfer>(cell_dofs);
     cell_transfer->prepare_for_serialization(artificial_viscosity_ghosted);
@@ -484,21 +511,21 @@ namespace strata::Energy
   {
     using Transfer =
       dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector>;
-    dealii::TrilinosWrappers::MPI::Vector now(owned, comm), before(owned, comm),
-      earlier(owned, comm);
-    std::vector<dealii::TrilinosWrappers::MPI::Vector *> out{&now, &before, &earlier};
-    Transfer                                             reader(dofs);
-    reader.deserialize(out);
+    Transfer reader(dofs);
+    read_levels(
+      owned,
+      comm,
+      [&reader](std::vector<Vector *> out) { reader.deserialize(out); },
+      ghosted,
+      old_ghosted,
+      older_ghosted,
+      current);
     Transfer cells(cell_dofs);
     cells.deserialize(artificial_viscosity);
     transfer.reset();
     cell_transfer.reset();
-    ghosted       = now;
-    old_ghosted   = before;
-    older_ghosted = earlier;
-    current       = now;
-    last_dt       = dt;
-    previous_dt   = before_dt;
+    last_dt     = dt;
+    previous_dt = before_dt;
   }
 
   template <int dim>
