@@ -88,6 +88,10 @@ namespace strata::Output
     dealii::DataOutBase::VtkFlags flags;
     flags.time  = time;
     flags.cycle = step;
+    // zlib's fastest level: on Blankenbach 1a (Q2, 32 x 32) an output step
+    // took 0.02 s against 0.12 s with deal.II's default best_compression,
+    // for a file 6% larger (README.md).
+    flags.compression_level = dealii::DataOutBase::VtkFlags::best_speed;
     data_out.set_flags(flags);
     return "fields/" + write_vtu_files(data_out,
                                        fields,
