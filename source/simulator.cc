@@ -187,7 +187,8 @@ namespace strata
       if (fresh_start)
         temperature->initialize();
     }
-    assembler = std::make_unique<Stokes::StokesAssembler<dim>>(dofs, mapping);
+    assembler =
+      std::make_unique<Stokes::StokesAssembler<dim>>(dofs, mapping, parameters.solver.reuse_matrix);
     // The mesh-motion hook: what caches the cells' geometry refreshes it
     // when the mesh moves (Mesh::MovingBox fires the signal) or changes.
     mesh_moved = triangulation.signals.mesh_movement.connect(

@@ -400,6 +400,34 @@ strata_script_test(rheology/extension_short LABELS "rheology;fast"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})
 strata_script_test(rheology/extension_short_np2 NP 2 LABELS "rheology;fast"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short})
+# The Stokes matrix and its AMG are kept while their inputs do not change
+# ('Stokes solver/Reuse unchanged matrix', doc/method.md section 9): the same
+# statistics to 1e-10 as assembling everything every step (measured: equal
+# to the last digit). Isoviscous convection keeps it on every step after
+# the first; the driven cavity on Gauss points, driven by its lid alone,
+# exercises the prescribed velocities of a kept matrix (f - A g), on 2
+# ranks; a temperature-dependent viscosity and moving
+# particles change the matrix every step and must never keep it.
+strata_script_test(stokes/matrix_reuse_convection LABELS "stokes;energy;fast"
+  SCRIPT matrix_reuse.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
+  --set "Geometry/Global refinement=4" --set "Time/Maximum number of steps=30"
+  --close vrms nusselt q1 max_velocity --min-reused 30)
+strata_script_test(stokes/matrix_reuse_prescribed_np2 NP 2 LABELS "stokes;fast"
+  SCRIPT matrix_reuse.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
+  --set "Particles/Particles per cell=0" --set "Particles/Split stretch=0"
+  --set "Particles/Weights=automatic" --set "Geometry/Cells per direction=24"
+  --set "Time/Maximum number of steps=5"
+  --close vrms max_velocity --min-reused 5)
+strata_script_test(stokes/matrix_reuse_variable_viscosity LABELS "stokes;energy;fast"
+  SCRIPT matrix_reuse.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
+  --set "Geometry/Global refinement=3" --set "Time/Maximum number of steps=10"
+  --set "Materials/Temperature factor=6.907755"
+  --close vrms nusselt --min-reused 0 --max-reused 0)
+strata_script_test(stokes/matrix_reuse_particles LABELS "stokes;particles;fast"
+  SCRIPT matrix_reuse.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --set "Geometry/Global refinement=4" --set "Particles/Particles per cell=16"
+  --set "Time/Maximum number of steps=5" --set "Time/End time=0"
+  --close vrms --min-reused 0 --max-reused 0)
 # Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (6 s; BDF2, SUPG,
 # Courant number 8 as shipped): Nu within 1.43e-4 and Vrms within 1.65e-4,
 # the errors measured (-1.19e-4, -1.37e-4) + 20% (-5.4e-3 and -4.6e-3 when

@@ -1,5 +1,6 @@
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <strata/core/fingerprint.h>
 #include <strata/fe/stokes_dofs.h>
 
 namespace strata::FE
@@ -44,6 +45,18 @@ namespace strata::FE
     dealii::DoFTools::make_hanging_node_constraints(handler, constraint_set);
     boundary.add_constraints(handler, mapping, time, constraint_set);
     constraint_set.close();
+
+    Core::Fingerprint fingerprint;
+    for (const auto &line : constraint_set.get_lines())
+    {
+      fingerprint.add(static_cast<std::uint64_t>(line.index));
+      for (const auto &[column, weight] : line.entries)
+      {
+        fingerprint.add(static_cast<std::uint64_t>(column));
+        fingerprint.add(weight);
+      }
+    }
+    structure = fingerprint.value();
   }
 
   template class StokesDofs<2>;

@@ -31,6 +31,8 @@ namespace strata::Postprocess
           s.set("setup_seconds", setup_seconds);
         s.set("assembly_seconds", state.report->assembly_seconds);
         s.set("preconditioner_seconds", state.report->linear.setup_seconds);
+        // 1 where the matrix and its AMG were those of the step before.
+        s.set("matrix_reused", state.report->linear.preconditioner_reused ? 1 : 0);
         s.set("solve_seconds", state.report->linear.solve_seconds);
         s.set("wall_seconds", wall_offset + wall_clock.wall_time());
         dealii::Utilities::System::MemoryStats memory;

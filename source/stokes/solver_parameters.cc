@@ -85,6 +85,16 @@ namespace strata::Stokes
                       "is the same; larger gamma makes the Schur complement better "
                       "conditioned (fewer outer iterations, notably for the unstable Q1-P0 "
                       "element) and the velocity block harder for AMG (dimensionless).");
+    prm.declare_entry("Reuse unchanged matrix",
+                      "true",
+                      Bool(),
+                      "Keep the matrix and its AMG preconditioner from the previous "
+                      "solve when everything the matrix is built from (integration "
+                      "points and weights, viscosities, compressibility, constraints, "
+                      "mesh) is bit-for-bit the same, and assemble the right-hand side "
+                      "only (a constant viscosity on Gauss points, as in isoviscous "
+                      "convection). 'false' assembles and sets up everything every "
+                      "time; the solution is the same to round-off.");
     prm.leave_subsection();
   }
 
@@ -131,6 +141,7 @@ namespace strata::Stokes
     augmentation_text   = prm.get("Augmented Lagrangian");
     inner_budget_text   = prm.get("Maximum inner iterations");
     stagnation_window   = prm.get_integer("Stagnation iterations");
+    reuse_matrix        = prm.get_bool("Reuse unchanged matrix");
     prm.leave_subsection();
   }
 } // namespace strata::Stokes

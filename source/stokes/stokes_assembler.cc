@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values_extractors.h>
+#include <strata/core/fingerprint.h>
 #include <strata/core/input_error.h>
 #include <strata/stokes/stokes_assembler.h>
 
@@ -10,6 +11,8 @@ namespace strata::Stokes
                                            const unsigned int n_pressure_dofs)
       : matrix(n_dofs, n_dofs)
       , rhs(n_dofs)
+      , prescribed(n_dofs)
+      , correction(n_dofs)
       , mass(n_pressure_dofs, n_pressure_dofs)
       , compressibility(n_pressure_dofs, n_pressure_dofs)
       , dof_indices(n_dofs)
@@ -20,12 +23,14 @@ namespace strata::Stokes
 
   template <int dim>
   StokesAssembler<dim>::StokesAssembler(const FE::StokesDofs<dim>  &dofs,
-                                        const dealii::Mapping<dim> &mapping)
+                                        const dealii::Mapping<dim> &mapping,
+                                        const bool                  reuse_matrix)
       : dofs(dofs)
       , mapping(mapping)
       , gauss(FE::velocity_degree(dofs.element()) + 1)
       , shapes(dofs.fe())
       , pressure_shapes(dofs.fe())
+      , reuse_matrix(reuse_matrix)
   {
     const auto &fe = dofs.fe();
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
@@ -37,6 +42,7 @@ namespace strata::Stokes
   void
   StokesAssembler<dim>::geometry_changed()
   {
+    cell_inputs.clear();
     gauss_values_storage =
       std::make_unique<dealii::FEValues<dim>>(mapping,
                                               dofs.fe(),
@@ -51,17 +57,38 @@ namespace strata::Stokes
                                  StokesSystem<dim>         &system,
                                  CellMaterialFields        *fields)
   {
+    const MPI_Comm comm = dofs.dof_handler().get_communicator();
+    // Every rank takes the same branch: the passes end in collective calls.
+    const bool may_keep =
+      reuse_matrix && !cell_inputs.empty() && global_inputs(system) == assembled_for;
+    kept = dealii::Utilities::MPI::min(may_keep ? 1u : 0u, comm) == 1;
+    if (kept)
+      kept =
+        dealii::Utilities::MPI::min(assemble_rhs_only(in, system, fields) ? 1u : 0u, comm) == 1;
+    if (!kept)
+      assemble_all(in, system, fields);
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::assemble_all(const AssemblyInputs<dim> &in,
+                                     StokesSystem<dim>         &system,
+                                     CellMaterialFields        *fields)
+  {
     const auto &handler = dofs.dof_handler();
     system.matrix       = 0;
     system.rhs          = 0;
     system.schur_inverse.reinit(dofs.owned_partitioning()[1]);
+    ++system.matrix_version;
+    const auto n_cells = handler.get_triangulation().n_active_cells();
     if (fields)
     {
-      const auto n_cells = handler.get_triangulation().n_active_cells();
       fields->viscosity.reinit(n_cells);
       fields->density.reinit(n_cells);
       fields->material.reinit(n_cells);
     }
+    if (reuse_matrix)
+      cell_inputs.assign(n_cells, 0);
 
     CellData     data(dofs.fe().n_dofs_per_cell(), p_dofs.size());
     unsigned int empty_cells = 0;
@@ -78,12 +105,10 @@ namespace strata::Stokes
       }
       shapes.reinit(cell, data.points.reference);
       evaluate_material(cell, in, data);
-      viscous_block_and_force(in, data);
-      geometric_blocks(cell, system.pressure_scaling, data);
-      if (system.augmentation > 0 && data.inverse_bulk == 0)
-        augment(system.augmentation, data);
-      if (data.inverse_bulk > 0)
-        add_compressibility(data);
+      if (reuse_matrix)
+        cell_inputs[cell->active_cell_index()] = matrix_inputs(data);
+      local_matrix(cell, system, data);
+      body_force(in, data);
 
       dofs.constraints().distribute_local_to_global(data.matrix,
                                                     data.rhs,
@@ -101,13 +126,129 @@ namespace strata::Stokes
 
     system.matrix.compress(dealii::VectorOperation::add);
     system.rhs.compress(dealii::VectorOperation::add);
+    assembled_for = global_inputs(system);
 
     const unsigned int total_empty =
       dealii::Utilities::MPI::sum(empty_cells, handler.get_communicator());
     if (total_empty > 0)
+    {
+      cell_inputs.clear();
       throw Core::RunError(std::to_string(total_empty) +
                            " cells have no integration points; the viscous "
                            "block cannot be assembled there");
+    }
+  }
+
+  template <int dim>
+  bool
+  StokesAssembler<dim>::assemble_rhs_only(const AssemblyInputs<dim> &in,
+                                          StokesSystem<dim>         &system,
+                                          CellMaterialFields        *fields)
+  {
+    const auto &handler     = dofs.dof_handler();
+    const auto &constraints = dofs.constraints();
+    system.rhs              = 0;
+    if (fields)
+    {
+      const auto n_cells = handler.get_triangulation().n_active_cells();
+      fields->viscosity.reinit(n_cells);
+      fields->density.reinit(n_cells);
+      fields->material.reinit(n_cells);
+    }
+
+    CellData data(dofs.fe().n_dofs_per_cell(), p_dofs.size());
+    bool     same = true;
+    for (const auto &cell : handler.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      cell->get_dof_indices(data.dof_indices);
+      in.points->fill(cell, data.points);
+      if (data.points.size() == 0)
+      {
+        same = false;
+        break;
+      }
+      shapes.reinit(cell, data.points.reference);
+      evaluate_material(cell, in, data);
+      if (matrix_inputs(data) != cell_inputs[cell->active_cell_index()])
+      {
+        same = false;
+        break;
+      }
+      body_force(in, data);
+      // Prescribed velocities g enter the right-hand side through the
+      // cell's matrix columns, f - A g: rebuild the matrix where they act.
+      if (constraints.has_inhomogeneities())
+      {
+        bool inhomogeneous = false;
+        for (unsigned int j = 0; j < data.dof_indices.size(); ++j)
+        {
+          const auto i = data.dof_indices[j];
+          data.prescribed[j] =
+            constraints.is_inhomogeneously_constrained(i) ? constraints.get_inhomogeneity(i) : 0.;
+          inhomogeneous = inhomogeneous || data.prescribed[j] != 0;
+        }
+        if (inhomogeneous)
+        {
+          local_matrix(cell, system, data);
+          data.matrix.vmult(data.correction, data.prescribed);
+          data.rhs -= data.correction;
+        }
+      }
+      constraints.distribute_local_to_global(data.rhs, data.dof_indices, system.rhs);
+      if (fields)
+        record_fields(cell, data, *fields);
+    }
+    system.rhs.compress(dealii::VectorOperation::add);
+    return same;
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::local_matrix(
+    const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+    const StokesSystem<dim>                                      &system,
+    CellData                                                     &data)
+  {
+    viscous_block(data);
+    geometric_blocks(cell, system.pressure_scaling, data);
+    if (system.augmentation > 0 && data.inverse_bulk == 0)
+      augment(system.augmentation, data);
+    if (data.inverse_bulk > 0)
+      add_compressibility(data);
+  }
+
+  template <int dim>
+  std::uint64_t
+  StokesAssembler<dim>::matrix_inputs(const CellData &data) const
+  {
+    Core::Fingerprint fingerprint;
+    const auto       &points = data.points;
+    const auto       &out    = data.material_out;
+    fingerprint.add(static_cast<std::uint64_t>(points.size()));
+    for (unsigned int q = 0; q < points.size(); ++q)
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        fingerprint.add(points.reference[q][d]);
+      fingerprint.add(points.JxW[q]);
+      fingerprint.add(out.viscosity[q]);
+      if (!out.inverse_bulk_viscosity.empty())
+        fingerprint.add(out.inverse_bulk_viscosity[q]);
+    }
+    return fingerprint.value();
+  }
+
+  template <int dim>
+  std::uint64_t
+  StokesAssembler<dim>::global_inputs(const StokesSystem<dim> &system) const
+  {
+    Core::Fingerprint fingerprint;
+    fingerprint.add(system.matrix_version);
+    fingerprint.add(system.pressure_scaling);
+    fingerprint.add(system.augmentation);
+    fingerprint.add(dofs.constraint_structure());
+    return fingerprint.value();
   }
 
   template <int dim>
@@ -160,7 +301,7 @@ namespace strata::Stokes
 
   template <int dim>
   void
-  StokesAssembler<dim>::viscous_block_and_force(const AssemblyInputs<dim> &in, CellData &data) const
+  StokesAssembler<dim>::viscous_block(CellData &data) const
   {
     // A_ij = sum_q w 2 eta eps(phi_i) : eps(phi_j) with phi = psi e_c:
     // eps_i : eps_j = (delta_cd grad psi_a . grad psi_b + d_d psi_a d_c psi_b) / 2.
@@ -168,18 +309,10 @@ namespace strata::Stokes
     const auto &points  = data.points;
     const auto &out     = data.material_out;
     auto       &matrix  = data.matrix;
-    auto       &rhs     = data.rhs;
     matrix              = 0;
-    rhs                 = 0;
     for (unsigned int q = 0; q < points.size(); ++q)
     {
-      const double           eta_w = out.viscosity[q] * points.JxW[q];
-      dealii::Tensor<1, dim> force = out.density[q] * in.gravity;
-      if (in.temperature)
-        force -= in.buoyancy.reference_density * in.buoyancy.expansion *
-                 (data.material_in.temperature[q] - in.buoyancy.reference_temperature) * in.gravity;
-      if (!out.additional_force.empty())
-        force += out.additional_force[q];
+      const double eta_w = out.viscosity[q] * points.JxW[q];
       for (unsigned int a = 0; a < u_shape.size(); ++a)
       {
         const auto &ia = u_shape[a];
@@ -193,21 +326,46 @@ namespace strata::Stokes
             v += ga * gb;
           matrix(ia.system_index, ib.system_index) += eta_w * v;
         }
-        rhs(ia.system_index) += points.JxW[q] * force[ia.component] * shapes.value(ia.scalar, q);
-        if (!out.stress_memory.empty())
-        {
-          // - S : eps(phi) = - sum_j S_cj d_j psi.
-          double s_eps = 0;
-          for (unsigned int j = 0; j < dim; ++j)
-            s_eps += out.stress_memory[q][ia.component][j] * ga[j];
-          rhs(ia.system_index) -= points.JxW[q] * s_eps;
-        }
       }
     }
     for (unsigned int a = 0; a < u_shape.size(); ++a)
       for (unsigned int b = 0; b < a; ++b)
         matrix(u_shape[b].system_index, u_shape[a].system_index) =
           matrix(u_shape[a].system_index, u_shape[b].system_index);
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::body_force(const AssemblyInputs<dim> &in, CellData &data) const
+  {
+    const auto &u_shape = shapes.dofs();
+    const auto &points  = data.points;
+    const auto &out     = data.material_out;
+    auto       &rhs     = data.rhs;
+    rhs                 = 0;
+    for (unsigned int q = 0; q < points.size(); ++q)
+    {
+      dealii::Tensor<1, dim> force = out.density[q] * in.gravity;
+      if (in.temperature)
+        force -= in.buoyancy.reference_density * in.buoyancy.expansion *
+                 (data.material_in.temperature[q] - in.buoyancy.reference_temperature) * in.gravity;
+      if (!out.additional_force.empty())
+        force += out.additional_force[q];
+      for (unsigned int a = 0; a < u_shape.size(); ++a)
+      {
+        const auto &ia = u_shape[a];
+        rhs(ia.system_index) += points.JxW[q] * force[ia.component] * shapes.value(ia.scalar, q);
+        if (!out.stress_memory.empty())
+        {
+          // - S : eps(phi) = - sum_j S_cj d_j psi.
+          const auto &ga    = shapes.gradient(ia.scalar, q);
+          double      s_eps = 0;
+          for (unsigned int j = 0; j < dim; ++j)
+            s_eps += out.stress_memory[q][ia.component][j] * ga[j];
+          rhs(ia.system_index) -= points.JxW[q] * s_eps;
+        }
+      }
+    }
   }
 
   template <int dim>

@@ -283,35 +283,46 @@ namespace strata::Stokes
 
   template <int dim>
   SolveReport
-  StokesSolver<dim>::solve(const StokesSystem<dim> &system,
-                           const bool               pressure_null_space,
-                           BlockVector             &solution) const
+  StokesSolver<dim>::solve(StokesSystem<dim> &system,
+                           const bool         pressure_null_space,
+                           BlockVector       &solution) const
   {
     SolveReport    report;
     dealii::Timer  timer;
     const MPI_Comm comm = dofs.dof_handler().get_communicator();
     const double   s    = system.pressure_scaling;
 
-    // AMG on the velocity block, with the constant modes of each component.
-    dealii::TrilinosWrappers::PreconditionAMG                 amg;
-    dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-    std::vector<bool>                                         velocity_mask(dim + 1, true);
-    velocity_mask[dim] = false;
-    dealii::DoFTools::extract_constant_modes(dofs.dof_handler(),
-                                             velocity_mask,
-                                             amg_data.constant_modes);
-    amg_data.elliptic              = true;
-    amg_data.higher_order_elements = dofs.fe().degree > 1;
-    amg_data.smoother_sweeps       = parameters.amg_smoother_sweeps;
-    amg_data.aggregation_threshold = parameters.amg_threshold;
-    try
+    // AMG on the velocity block, with the constant modes of each component;
+    // kept while the matrix is (an assembly that found its inputs unchanged
+    // keeps the matrix: StokesAssembler).
+    if (!system.velocity_amg || system.amg_version != system.matrix_version)
     {
-      amg.initialize(system.matrix.block(0, 0), amg_data);
+      system.velocity_amg.reset();
+      auto amg = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
+      dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+      std::vector<bool>                                         velocity_mask(dim + 1, true);
+      velocity_mask[dim] = false;
+      dealii::DoFTools::extract_constant_modes(dofs.dof_handler(),
+                                               velocity_mask,
+                                               amg_data.constant_modes);
+      amg_data.elliptic              = true;
+      amg_data.higher_order_elements = dofs.fe().degree > 1;
+      amg_data.smoother_sweeps       = parameters.amg_smoother_sweeps;
+      amg_data.aggregation_threshold = parameters.amg_threshold;
+      try
+      {
+        amg->initialize(system.matrix.block(0, 0), amg_data);
+      }
+      catch (const dealii::ExceptionBase &e)
+      {
+        throw_solver_failure("building the AMG preconditioner of the velocity block", e);
+      }
+      system.velocity_amg = std::move(amg);
+      system.amg_version  = system.matrix_version;
     }
-    catch (const dealii::ExceptionBase &e)
-    {
-      throw_solver_failure("building the AMG preconditioner of the velocity block", e);
-    }
+    else
+      report.preconditioner_reused = true;
+    const dealii::TrilinosWrappers::PreconditionAMG &amg = *system.velocity_amg;
 
     std::unique_ptr<PressureNullSpace<dim>> null_space;
     BlockVector                             rhs(system.rhs);

@@ -1,14 +1,27 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_precondition.h>
 #include <strata/stokes/stokes_system.h>
 
 namespace strata::Stokes
 {
   template <int dim>
+  StokesSystem<dim>::StokesSystem() = default;
+
+  template <int dim>
+  StokesSystem<dim>::~StokesSystem()
+  {
+    // The preconditioner refers to the matrix: it goes first.
+    velocity_amg.reset();
+  }
+
+  template <int dim>
   void
   StokesSystem<dim>::reinit(const FE::StokesDofs<dim> &dofs, MPI_Comm comm)
   {
+    velocity_amg.reset();
+    ++matrix_version;
     matrix.clear();
     dealii::Table<2, dealii::DoFTools::Coupling> coupling(dim + 1, dim + 1);
     // Pressure-pressure couplings exist within a cell only (the pressure

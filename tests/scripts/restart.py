@@ -42,6 +42,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from strata_tools import checks, folders, options, run as runner, statistics, vtu  # noqa: E402
 
 TIMING = ("_seconds", "peak_memory_MB")
+# Whether the Stokes matrix was kept from the step before: a resumed run
+# assembles its first step in full (the same solution, to the last digit).
+COST = ("matrix_reused",)
 # Solver-dependent on another number of ranks (the preconditioner depends on
 # the partition): compared only when the resume runs on the same ranks.
 SOLVER = ("outer_iterations", "inner_iterations", "nonlinear_iterations", "nonlinear_history",
@@ -72,7 +75,7 @@ def compare_tables(reference, resumed, exact, tolerance, name, close=()):
                 pass
     for i, (a, b) in enumerate(zip(reference, resumed)):
         for column in a:
-            if column.endswith(TIMING) or column == "peak_memory_MB":
+            if column.endswith(TIMING) or column in COST:
                 continue
             if not exact and (column in SOLVER or not (
                     column in CENSUS or any(column.endswith(c) for c in close))):

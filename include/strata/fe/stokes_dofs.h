@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <deal.II/base/index_set.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
@@ -78,6 +79,18 @@ namespace strata::FE
       return constraint_set;
     }
 
+    /**
+     * A fingerprint (Core::Fingerprint) of which DoFs are constrained to
+     * which others with which weights, without the inhomogeneities: the
+     * part of the constraints that enters a matrix. Set by
+     * make_constraints().
+     */
+    std::uint64_t
+    constraint_structure() const
+    {
+      return structure;
+    }
+
     /** Number of velocity and pressure DoFs (global). */
     dealii::types::global_dof_index
     n_velocity_dofs() const
@@ -99,5 +112,6 @@ namespace strata::FE
     dealii::IndexSet                             all_relevant;
     std::vector<dealii::types::global_dof_index> dofs_per_block;
     dealii::AffineConstraints<double>            constraint_set;
+    std::uint64_t                                structure = 0;
   };
 } // namespace strata::FE

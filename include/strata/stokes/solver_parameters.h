@@ -42,6 +42,9 @@ namespace strata::Stokes
     std::string  inner_budget_text   = "automatic";
     unsigned int stagnation_window   = 100;
     double       stagnation_decrease = 0.01;
+    /** Keep the matrix and its AMG when their inputs did not change
+     * (StokesAssembler). */
+    bool reuse_matrix = true;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

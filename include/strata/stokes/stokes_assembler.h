@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_values.h>
@@ -67,12 +68,22 @@ namespace strata::Stokes
    *   complement approximation int psi_i psi_j / eta_K on Gauss points, since
    *   they are purely geometric (eta_K: the weighted harmonic mean of the
    *   cell's point viscosities).
+   *
+   * With @p reuse_matrix, each cell's matrix inputs (points, weights,
+   * viscosities, compressibility) are fingerprinted; when on every rank
+   * every cell's are those of the last full assembly, and the mesh, the
+   * constraints' structure, the pressure scaling and the augmentation are
+   * too, only the right-hand side is assembled and the matrix (with its
+   * matrix_version, so the solver keeps its AMG) stays (doc/method.md,
+   * section 9, 'Keeping the matrix').
    */
   template <int dim>
   class StokesAssembler
   {
   public:
-    StokesAssembler(const FE::StokesDofs<dim> &dofs, const dealii::Mapping<dim> &mapping);
+    StokesAssembler(const FE::StokesDofs<dim>  &dofs,
+                    const dealii::Mapping<dim> &mapping,
+                    bool                        reuse_matrix = true);
 
     /**
      * Assemble into @p system (matrix, rhs and Schur inverse), with the
@@ -92,6 +103,14 @@ namespace strata::Stokes
     void
     geometry_changed();
 
+    /** Whether the last assemble() kept the matrix and assembled the
+     * right-hand side only. */
+    bool
+    matrix_kept() const
+    {
+      return kept;
+    }
+
   private:
     /** The local system of one cell and what it is built from. */
     struct CellData
@@ -107,6 +126,9 @@ namespace strata::Stokes
       double                     inverse_bulk = 0;
       dealii::FullMatrix<double> matrix;
       dealii::Vector<double>     rhs;
+      /** The prescribed velocities of the cell's DoFs (0 elsewhere) and
+       * A times them (the right-hand side of a kept matrix). */
+      dealii::Vector<double> prescribed, correction;
       /** The scaled 1/eta pressure mass matrix, and the compressibility. */
       dealii::FullMatrix<double>                   mass, compressibility;
       std::vector<dealii::types::global_dof_index> dof_indices, pressure_indices;
@@ -119,10 +141,42 @@ namespace strata::Stokes
                       const AssemblyInputs<dim>                                    &in,
                       CellData                                                     &data);
 
-    /** The viscous block and the body force (and stress memory) at the
-     * integration points. */
+    /** Matrix and right-hand side, every cell; records the fingerprints. */
     void
-    viscous_block_and_force(const AssemblyInputs<dim> &in, CellData &data) const;
+    assemble_all(const AssemblyInputs<dim> &in,
+                 StokesSystem<dim>         &system,
+                 CellMaterialFields        *fields);
+
+    /** The right-hand side only, while every cell's fingerprint is the
+     * recorded one; false (the right-hand side incomplete) at the first
+     * cell whose is not. */
+    bool
+    assemble_rhs_only(const AssemblyInputs<dim> &in,
+                      StokesSystem<dim>         &system,
+                      CellMaterialFields        *fields);
+
+    /** The cell's matrix from its points and material (viscous block,
+     * geometric blocks, augmentation, compressibility). */
+    void
+    local_matrix(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                 const StokesSystem<dim>                                      &system,
+                 CellData                                                     &data);
+
+    /** What the cell's matrix is built from, as a Core::Fingerprint. */
+    std::uint64_t
+    matrix_inputs(const CellData &data) const;
+
+    /** What the whole matrix is built from besides the cells' inputs. */
+    std::uint64_t
+    global_inputs(const StokesSystem<dim> &system) const;
+
+    /** The viscous block at the integration points. */
+    void
+    viscous_block(CellData &data) const;
+
+    /** The body force (and stress memory) at the integration points. */
+    void
+    body_force(const AssemblyInputs<dim> &in, CellData &data) const;
 
     /** The divergence block, the 1/eta pressure mass matrix and the
      * compressibility on Gauss points. */
@@ -155,5 +209,12 @@ namespace strata::Stokes
     FE::PressureShapes<dim> pressure_shapes;
     /** Local DoFs of the velocity and of the pressure. */
     std::vector<unsigned int> u_dofs, p_dofs;
+
+    const bool reuse_matrix;
+    /** Per active cell, matrix_inputs() of the last full assembly (empty:
+     * none since the geometry changed), and its global_inputs(). */
+    std::vector<std::uint64_t> cell_inputs;
+    std::uint64_t              assembled_for = 0;
+    bool                       kept          = false;
   };
 } // namespace strata::Stokes

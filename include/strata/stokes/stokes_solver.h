@@ -26,9 +26,12 @@ namespace strata::Stokes
     std::string stop_reason;
     /** Whether it stopped at 'Maximum iterations' while still converging
      * (so that more iterations may help). */
-    bool   iteration_limit = false;
-    double setup_seconds   = 0;
-    double solve_seconds   = 0;
+    bool iteration_limit = false;
+    /** Whether the AMG of the previous solve was used again (the matrix
+     * had not changed). */
+    bool   preconditioner_reused = false;
+    double setup_seconds         = 0;
+    double solve_seconds         = 0;
   };
 
   /**
@@ -46,10 +49,12 @@ namespace strata::Stokes
 
     /**
      * @p solution (owned, physical pressure) is the initial guess on entry.
-     * Non-convergence is reported, not thrown: the caller decides.
+     * Non-convergence is reported, not thrown: the caller decides. The
+     * velocity block's AMG is built into @p system, or reused from there if
+     * it was built for the same matrix version.
      */
     SolveReport
-    solve(const StokesSystem<dim>                    &system,
+    solve(StokesSystem<dim>                          &system,
           bool                                        pressure_null_space,
           dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
 

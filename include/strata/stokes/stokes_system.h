@@ -1,10 +1,17 @@
 #pragma once
 
+#include <cstdint>
 #include <deal.II/lac/trilinos_block_sparse_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <memory>
 #include <mpi.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/stokes/cell_block_inverse.h>
+
+namespace dealii::TrilinosWrappers
+{
+  class PreconditionAMG;
+}
 
 namespace strata::Stokes
 {
@@ -19,6 +26,9 @@ namespace strata::Stokes
   template <int dim>
   struct StokesSystem
   {
+    StokesSystem();
+    ~StokesSystem();
+
     /** Allocate for the DoFs and their constraints (after every mesh change). */
     void
     reinit(const FE::StokesDofs<dim> &dofs, MPI_Comm comm);
@@ -38,5 +48,19 @@ namespace strata::Stokes
      * 1/eta-weighted pressure mass matrix); 0 for none.
      */
     double augmentation = 0;
+
+    /**
+     * Changes whenever the matrix does (a new assembly of it, or reinit);
+     * an assembly that keeps the matrix (StokesAssembler) keeps it.
+     */
+    std::uint64_t matrix_version = 0;
+
+    /**
+     * The AMG preconditioner of the velocity block, built by the solver for
+     * the matrix of version amg_version and kept while the matrix is; reset
+     * by reinit before the matrix it refers to goes.
+     */
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> velocity_amg;
+    std::uint64_t                                              amg_version = 0;
   };
 } // namespace strata::Stokes
