@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Blankenbach et al. (1989) cases 1a and 1b at several resolutions: how Nu,
+"""Blankenbach et al. (1989) cases 1a, 1b and 1c at several resolutions: how Nu,
 Vrms, q1 and q2 converge with h (with the observed order between successive
 meshes), and what a run to steady state costs (steps, wall time, seconds
 per step split into Stokes and temperature work), for each temperature
@@ -11,7 +11,8 @@ stabilisation asked for.
 
 Each run starts from the conductive profile with the perturbation of
 prm/blankenbach-1a.prm and stops at steady state ('Time/Steady state
-tolerance' = 1e-5 per time unit). Writes blankenbach.csv and
+tolerance' = 1e-5 per time unit; 1c as in prm/blankenbach-1c.prm: Courant
+number 4, 1e-4, at most to t = 0.5). Writes blankenbach.csv and
 blankenbach-table.md into --out. One run at a time on one core; timings are
 wall-clock seconds on this machine, to compare within the table only.
 """
@@ -25,8 +26,12 @@ from strata_tools import ROOT, analytic, options, run, statistics
 
 RUNS = [("1a", "Q2-P1disc", r) for r in (3, 4, 5, 6)] + \
        [("1a", "Q1-P0", r) for r in (4, 5, 6)] + \
-       [("1b", "Q2-P1disc", r) for r in (4, 5, 6)]
-RA = {"1a": 1e4, "1b": 1e5}
+       [("1b", "Q2-P1disc", r) for r in (4, 5, 6)] + \
+       [("1c", "Q2-P1disc", r) for r in (4, 5, 6)]
+RA = {"1a": 1e4, "1b": 1e5, "1c": 1e6}
+# End time, steady-state tolerance and Courant number of each case (1a's
+# Courant number 8 for 1a and 1b, prm/blankenbach-1c.prm's for 1c).
+TIME = {"1a": ("2", "1e-5", "8"), "1b": ("2", "1e-5", "8"), "1c": ("0.5", "1e-4", "4")}
 
 
 def order(x):
@@ -55,8 +60,9 @@ def main():
                 stats = strata.statistics(os.path.join(tmp, "%s-%s-%d-%s" % (
                     case, element, r, stab.replace(" ", "_"))), [
                     "Gravity/Magnitude=%g" % RA[case], "Discretization/Stokes element=" + element,
-                    "Geometry/Global refinement=%d" % r, "Time/End time=2",
-                    "Time/Steady state tolerance=1e-5", "Temperature/Stabilization=" + stab],
+                    "Geometry/Global refinement=%d" % r, "Time/End time=" + TIME[case][0],
+                    "Time/Steady state tolerance=" + TIME[case][1],
+                    "Time/Courant number=" + TIME[case][2], "Temperature/Stabilization=" + stab],
                     fields=False)
             except run.StrataError as e:
                 # A run that stops is a result too: kept with its message.

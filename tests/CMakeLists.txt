@@ -433,11 +433,13 @@ strata_script_test(stokes/matrix_reuse_particles LABELS "stokes;particles;fast"
 # the errors measured (-1.19e-4, -1.37e-4) + 20% (-5.4e-3 and -4.6e-3 when
 # the SUPG residual lacked the diffusion; Nu +4.07e-4 when the boundary
 # flux left out the SUPG rows), steady to 1e-4 over the last 10% of the run,
-# and the same values on 2 ranks.
+# and the same values on 2 ranks. The corner gradients q1, q2 from the
+# consistent flux of the fixed faces within 8.8e-4 and 1.67e-3 (measured
+# +7.35e-4, +1.39e-3, + 20%; +5.1e-2 and +4.0e-3 as point gradients).
 strata_script_test(energy/blankenbach_1a_short NP 2 LABELS "energy;fast"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
   --set "Geometry/Global refinement=4" --set "Output/Write fields=false"
-  --tolerance nusselt=1.43e-4 vrms=1.65e-4 --steady 1e-4 --compare-np 1)
+  --tolerance nusselt=1.43e-4 vrms=1.65e-4 q1=8.8e-4 q2=1.67e-3 --steady 1e-4 --compare-np 1)
 # The same with entropy viscosity (Guermond et al. 2011): Nu within 3.9e-3,
 # Vrms within 1.66e-3 (measured +3.23e-3, +1.38e-3, + 20%).
 strata_script_test(energy/blankenbach_1a_entropy_viscosity LABELS "energy;fast"
@@ -445,13 +447,15 @@ strata_script_test(energy/blankenbach_1a_entropy_viscosity LABELS "energy;fast"
   --set "Geometry/Global refinement=4" --set "Output/Write fields=false"
   --set "Temperature/Stabilization=entropy viscosity"
   --tolerance nusselt=3.9e-3 vrms=1.66e-3 --steady 1e-4)
-# Blankenbach 1a as shipped (32 x 32, 220 steps, 15 s): Nu within 1.1e-5,
-# Vrms within 1.21e-5 (measured -9.16e-6, -1.006e-5, + 20%), and 1b on
+# Blankenbach 1a as shipped (32 x 32, 195 steps, 12 s): Nu within 1.1e-5,
+# Vrms within 1.21e-5, q1 within 5.8e-5, q2 within 9.4e-5 (measured
+# -9.18e-6, -1.01e-5, +4.83e-5, +7.82e-5, + 20%), and 1b on
 # 32 x 32: Nu within 6.9e-5, Vrms within 5.6e-5 (measured -5.74e-5,
 # -4.62e-5, + 20%).
 strata_script_test(energy/blankenbach_1a_32 LABELS "energy;validation"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
-  --set "Output/Write fields=false" --tolerance nusselt=1.1e-5 vrms=1.21e-5 --steady 1e-4)
+  --set "Output/Write fields=false" --tolerance nusselt=1.1e-5 vrms=1.21e-5 q1=5.8e-5
+  q2=9.4e-5 --steady 1e-4)
 strata_script_test(energy/blankenbach_1b_32 LABELS "energy;validation"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1b.prm --case 1b
   --set "Output/Write fields=false" --tolerance nusselt=6.9e-5 vrms=5.6e-5 --steady 1e-4)

@@ -7,11 +7,12 @@ Strata with (doc/energy.md, doc/extension.md).
 
 import math
 
-# Blankenbach et al. (1989, Geophys. J. Int. 98), cases 1a and 1b at steady state:
-# the published benchmark values.
+# Blankenbach et al. (1989, Geophys. J. Int. 98), cases 1a, 1b and 1c
+# (isoviscous, Ra = 1e4, 1e5, 1e6) at steady state: the published values.
 BLANKENBACH = {
     "1a": {"nusselt": 4.884409, "vrms": 42.864947, "q1": 8.059384, "q2": 0.588810},
     "1b": {"nusselt": 10.534095, "vrms": 193.21454, "q1": 19.079440, "q2": 0.722751},
+    "1c": {"nusselt": 21.972465, "vrms": 833.98977, "q1": 45.964416, "q2": 0.877110},
 }
 
 

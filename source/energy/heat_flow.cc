@@ -7,6 +7,8 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <limits>
+#include <map>
+#include <strata/core/banded_solve.h>
 #include <strata/energy/cell_velocity.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/energy/time_weights.h>
@@ -16,6 +18,97 @@ namespace strata::Energy
 {
   using internal::CellVelocity;
   using internal::supg_tau;
+
+  namespace
+  {
+    /**
+     * 2D: -dT/dy at the two ends (smallest and largest x) of the fixed face
+     * @p id, y = const, from the face's consistent flux: the function g of
+     * the face's trace space with int g phi_i = s R_i / kappa for the
+     * face's nodes, R_i = int kappa dT/dn phi_i the residual of the heat
+     * equation there, s = -1 at the top (n = +y) and +1 at the bottom
+     * (doc/method.md section 7). The face's mass matrix, banded in the
+     * order of x, is gathered on every rank and solved there.
+     */
+    template <int dim>
+    std::pair<double, double>
+    consistent_end_gradients(const dealii::DoFHandler<dim>               &dofs,
+                             const dealii::Mapping<dim>                  &mapping,
+                             const dealii::TrilinosWrappers::MPI::Vector &residual,
+                             const dealii::IndexSet                      &owned,
+                             const unsigned int                           id,
+                             const double                                 sign_over_kappa,
+                             const MPI_Comm                               comm)
+    {
+      const auto                                  &fe = dofs.get_fe();
+      const dealii::QGauss<dim - 1>                q(fe.degree + 1);
+      dealii::FEFaceValues<dim>                    face(mapping,
+                                     fe,
+                                     q,
+                                     dealii::update_values | dealii::update_JxW_values);
+      std::vector<dealii::types::global_dof_index> local(fe.n_dofs_per_cell());
+      // (i, j, M_ij) of each cell's face, (i, x_i) of its nodes, (i, R_i)
+      // of the owned ones.
+      std::vector<double> entries, nodes, sums;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->at_boundary(f) && cell->face(f)->boundary_id() == id)
+            {
+              face.reinit(cell, f);
+              cell->get_dof_indices(local);
+              std::vector<unsigned int> on_face;
+              for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                if (fe.has_support_on_face(i, f))
+                  on_face.push_back(i);
+              for (const unsigned int a : on_face)
+              {
+                for (const unsigned int b : on_face)
+                {
+                  double m = 0;
+                  for (unsigned int k = 0; k < q.size(); ++k)
+                    m += face.shape_value(a, k) * face.shape_value(b, k) * face.JxW(k);
+                  entries.insert(entries.end(), {double(local[a]), double(local[b]), m});
+                }
+                const auto x =
+                  mapping.transform_unit_to_real_cell(cell, fe.get_unit_support_points()[a]);
+                nodes.insert(nodes.end(), {double(local[a]), x[0]});
+                if (owned.is_element(local[a]))
+                  sums.insert(sums.end(), {double(local[a]), residual(local[a])});
+              }
+            }
+      std::map<dealii::types::global_dof_index, double> x_of;
+      for (const auto &part : dealii::Utilities::MPI::all_gather(comm, nodes))
+        for (std::size_t k = 0; k < part.size(); k += 2)
+          x_of.emplace(static_cast<dealii::types::global_dof_index>(part[k]), part[k + 1]);
+      std::vector<std::pair<double, dealii::types::global_dof_index>> by_x;
+      for (const auto &[i, x] : x_of)
+        by_x.emplace_back(x, i);
+      std::sort(by_x.begin(), by_x.end());
+      std::map<dealii::types::global_dof_index, std::size_t> row;
+      for (const auto &[x, i] : by_x)
+        row.emplace(i, row.size());
+      const std::size_t                n = row.size(), w = fe.degree;
+      std::vector<std::vector<double>> band(n, std::vector<double>(2 * w + 1, 0.));
+      std::vector<double>              rhs(n, 0.);
+      for (const auto &part : dealii::Utilities::MPI::all_gather(comm, entries))
+        for (std::size_t k = 0; k < part.size(); k += 3)
+        {
+          const std::size_t i = row.at(static_cast<dealii::types::global_dof_index>(part[k]));
+          const std::size_t j = row.at(static_cast<dealii::types::global_dof_index>(part[k + 1]));
+          band[i][j + w - i] += part[k + 2];
+        }
+      // Each owned node once per cell that listed it: the same value.
+      for (const auto &part : dealii::Utilities::MPI::all_gather(comm, sums))
+        for (std::size_t k = 0; k < part.size(); k += 2)
+          rhs[row.at(static_cast<dealii::types::global_dof_index>(part[k]))] =
+            sign_over_kappa * part[k + 1];
+      if (n == 0)
+        return {0., 0.};
+      const auto g = Core::solve_banded_spd(band, rhs, w);
+      return {g.front(), g.back()};
+    }
+  } // namespace
 
   template <int dim>
   HeatFlow
@@ -191,6 +284,24 @@ namespace strata::Energy
       dealii::Utilities::MPI::sum(g, comm, g);
       for (unsigned int c = 0; c < 4; ++c)
         h.corner_gradients.push_back(g[4 + c] > 0 ? g[c] / g[4 + c] : 0.);
+      // On a fixed face the consistent flux replaces the point gradient:
+      // top-left and top-right are the top's ends, bottom-right and
+      // bottom-left the bottom's.
+      const double kappa = parameters.diffusivity;
+      if (fixed.count(top))
+      {
+        const auto [left, right] =
+          consistent_end_gradients(dofs, mapping, residual, owned, top, -1. / kappa, comm);
+        h.corner_gradients[0] = left;
+        h.corner_gradients[1] = right;
+      }
+      if (fixed.count(bottom))
+      {
+        const auto [left, right] =
+          consistent_end_gradients(dofs, mapping, residual, owned, bottom, 1. / kappa, comm);
+        h.corner_gradients[2] = right;
+        h.corner_gradients[3] = left;
+      }
     }
     return h;
   }
