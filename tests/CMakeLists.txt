@@ -429,17 +429,18 @@ strata_script_test(stokes/matrix_reuse_particles LABELS "stokes;particles;fast"
   --set "Time/Maximum number of steps=5" --set "Time/End time=0"
   --close vrms --min-reused 0 --max-reused 0)
 # Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (6 s; BDF2, SUPG,
-# Courant number 8 as shipped): Nu within 1.43e-4 and Vrms within 1.65e-4,
-# the errors measured (-1.19e-4, -1.37e-4) + 20% (-5.4e-3 and -4.6e-3 when
-# the SUPG residual lacked the diffusion; Nu +4.07e-4 when the boundary
-# flux left out the SUPG rows), steady to 1e-4 over the last 10% of the run,
-# and the same values on 2 ranks. The corner gradients q1, q2 from the
-# consistent flux of the fixed faces within 8.8e-4 and 1.67e-3 (measured
-# +7.35e-4, +1.39e-3, + 20%; +5.1e-2 and +4.0e-3 as point gradients).
+# Courant number 8 as shipped): Nu within 1.25e-5, Vrms within 3.84e-5,
+# q1 within 1.14e-4 and q2 within 1.23e-3, the errors measured (-1.035e-5,
+# -3.19e-5, +9.42e-5, +1.02e-3) + 20%; steady to 1e-4 over the last 10% of
+# the run, and the same values on 2 ranks. The test fails on each earlier
+# form: Nu -5.4e-3 and Vrms -4.6e-3 when the SUPG residual lacked the
+# diffusion; Nu +4.07e-4 when the boundary flux left out the SUPG rows;
+# Nu -1.19e-4, Vrms -1.37e-4 with the cell diameter as SUPG length; q1
+# +5.1e-2 as a point gradient (q1, q2 now from the consistent flux).
 strata_script_test(energy/blankenbach_1a_short NP 2 LABELS "energy;fast"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
   --set "Geometry/Global refinement=4" --set "Output/Write fields=false"
-  --tolerance nusselt=1.43e-4 vrms=1.65e-4 q1=8.8e-4 q2=1.67e-3 --steady 1e-4 --compare-np 1)
+  --tolerance nusselt=1.25e-5 vrms=3.84e-5 q1=1.14e-4 q2=1.23e-3 --steady 1e-4 --compare-np 1)
 # The same with entropy viscosity (Guermond et al. 2011): Nu within 3.9e-3,
 # Vrms within 1.66e-3 (measured +3.23e-3, +1.38e-3, + 20%).
 strata_script_test(energy/blankenbach_1a_entropy_viscosity LABELS "energy;fast"
@@ -447,18 +448,19 @@ strata_script_test(energy/blankenbach_1a_entropy_viscosity LABELS "energy;fast"
   --set "Geometry/Global refinement=4" --set "Output/Write fields=false"
   --set "Temperature/Stabilization=entropy viscosity"
   --tolerance nusselt=3.9e-3 vrms=1.66e-3 --steady 1e-4)
-# Blankenbach 1a as shipped (32 x 32, 195 steps, 12 s): Nu within 1.1e-5,
-# Vrms within 1.21e-5, q1 within 5.8e-5, q2 within 9.4e-5 (measured
-# -9.18e-6, -1.01e-5, +4.83e-5, +7.82e-5, + 20%), and 1b on
-# 32 x 32: Nu within 6.9e-5, Vrms within 5.6e-5 (measured -5.74e-5,
-# -4.62e-5, + 20%).
+# Blankenbach 1a as shipped (32 x 32, 195 steps, 12 s): Nu within 1.43e-6,
+# Vrms within 2.9e-6, q1 within 2.42e-5, q2 within 4.84e-5 (measured
+# -1.19e-6, -2.41e-6, +2.01e-5, +4.03e-5, + 20%), and 1b on 32 x 32: Nu
+# within 9.9e-6, Vrms within 1.0e-6, q1 within 9.2e-5, q2 within 3.6e-3
+# (measured +8.26e-6, +8.3e-7, +7.63e-5, +2.99e-3, + 20%).
 strata_script_test(energy/blankenbach_1a_32 LABELS "energy;validation"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
-  --set "Output/Write fields=false" --tolerance nusselt=1.1e-5 vrms=1.21e-5 q1=5.8e-5
-  q2=9.4e-5 --steady 1e-4)
+  --set "Output/Write fields=false" --tolerance nusselt=1.43e-6 vrms=2.9e-6 q1=2.42e-5
+  q2=4.84e-5 --steady 1e-4)
 strata_script_test(energy/blankenbach_1b_32 LABELS "energy;validation"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1b.prm --case 1b
-  --set "Output/Write fields=false" --tolerance nusselt=6.9e-5 vrms=5.6e-5 --steady 1e-4)
+  --set "Output/Write fields=false" --tolerance nusselt=9.9e-6 vrms=1.0e-6 q1=9.2e-5
+  q2=3.6e-3 --steady 1e-4)
 # The same in 3D (six stored stress components): build-up under pure shear
 # in x-y with the z faces fixed, and the rigid rotation about z.
 strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"
@@ -670,7 +672,7 @@ strata_extreme(courant_100_temperature FAST ARGS --prm ${STRATA_PRM}/blankenbach
   --set "Geometry/Global refinement=4" --set "Time/Courant number=100" --set "Time/End time=2"
   --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
   --expect-output "steps are capped" "Steady state"
-  --check "abs(last['nusselt'] / 4.884409 - 1) < 1.43e-4" "abs(last['vrms'] / 42.864947 - 1) < 1.65e-4")
+  --check "abs(last['nusselt'] / 4.884409 - 1) < 1.25e-5" "abs(last['vrms'] / 42.864947 - 1) < 3.84e-5")
 # A NaN or Inf: detected, the run stops naming the step, the field and the
 # place (output/nan_stops_np*: a boundary velocity 0/0). A bad initial or
 # fixed temperature is caught before the first solve, naming the

@@ -16,8 +16,8 @@
 
 namespace strata::Energy
 {
+  using internal::cell_supg_tau;
   using internal::CellVelocity;
-  using internal::supg_tau;
 
   namespace
   {
@@ -164,10 +164,7 @@ namespace strata::Energy
       // The diffusion the step solved with: kappa and the artificial one.
       const double diffusion =
         parameters.diffusivity + (entropy ? artificial_viscosity(cell_index(cell)) : 0.);
-      double speed = 0;
-      for (const auto &v : u)
-        speed = std::max(speed, v.norm());
-      const double tau = supg ? supg_tau(cell->diameter(), speed, parameters.diffusivity, k) : 0.;
+      const double tau = supg ? cell_supg_tau(cell, u, parameters.diffusivity, k) : 0.;
       local            = 0;
       for (unsigned int q = 0; q < n_q; ++q)
       {

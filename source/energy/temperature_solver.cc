@@ -29,8 +29,8 @@
 
 namespace strata::Energy
 {
+  using internal::cell_supg_tau;
   using internal::CellVelocity;
-  using internal::supg_tau;
 
   namespace
   {
@@ -246,10 +246,7 @@ namespace strata::Energy
       if (supg)
         values.get_function_laplacians(old_ghosted, laplacian_old);
 
-      double speed = 0;
-      for (const auto &v : u)
-        speed = std::max(speed, v.norm());
-      const double tau = supg ? supg_tau(cell->diameter(), speed, kappa, k) : 0.;
+      const double tau = supg ? cell_supg_tau(cell, u, kappa, k) : 0.;
       const double nu  = entropy ? artificial_viscosity(cell_index(cell)) : 0.;
       local_matrix     = 0;
       local_rhs        = 0;

@@ -60,4 +60,31 @@ namespace strata::Energy::internal
     const double xi  = pe > 20 ? 1 - 1 / pe : (pe < 1e-6 ? pe / 3 : 1 / std::tanh(pe) - 1 / pe);
     return h_k / (2 * speed) * xi;
   }
+
+  /**
+   * The SUPG parameter of a box-shaped cell: supg_tau with h the cell's
+   * length along the velocity of its fastest point @p u (the distance that
+   * point travels to cross the cell, min_d extent_d |u| / |u_d|; Brooks &
+   * Hughes 1982), which is between the shortest edge and the diameter.
+   */
+  template <int dim, typename CellIterator>
+  double
+  cell_supg_tau(const CellIterator                        &cell,
+                const std::vector<dealii::Tensor<1, dim>> &u,
+                const double                               kappa,
+                const unsigned int                         degree)
+  {
+    dealii::Tensor<1, dim> fastest;
+    for (const auto &v : u)
+      if (v.norm_square() > fastest.norm_square())
+        fastest = v;
+    const double speed = fastest.norm();
+    if (speed <= 0)
+      return 0;
+    double length = cell->diameter();
+    for (unsigned int d = 0; d < dim; ++d)
+      if (fastest[d] != 0)
+        length = std::min(length, cell->extent_in_direction(d) * speed / std::abs(fastest[d]));
+    return supg_tau(length, speed, kappa, degree);
+  }
 } // namespace strata::Energy::internal
