@@ -7,7 +7,7 @@ stabilisation asked for.
 
   /usr/bin/python3 contrib/blankenbach_study.py [--out doc/benchmarks] [--quick]
         [--strata build/strata] [--max-refinement 6]
-        [--stabilizations SUPG "entropy viscosity" none]
+        [--stabilizations SUPG "entropy viscosity" none] [--cases 1a 1b 1c]
 
 Each run starts from the conductive profile with the perturbation of
 prm/blankenbach-1a.prm and stops at steady state ('Time/Steady state
@@ -46,10 +46,12 @@ def main():
                     help="leave out meshes finer than 2^R cells per direction")
     ap.add_argument("--stabilizations", nargs="+", default=["SUPG"],
                     help="values of 'Temperature/Stabilization' to run")
+    ap.add_argument("--cases", nargs="+", default=sorted(RA), choices=sorted(RA),
+                    help="which of the cases to run")
     a = ap.parse_args()
     strata = run.Strata.from_args(a, prm=os.path.join(ROOT, "prm", "blankenbach-1a.prm"))
     rows = []
-    runs = [r for r in RUNS if r[2] <= a.max_refinement]
+    runs = [r for r in RUNS if r[2] <= a.max_refinement and r[0] in a.cases]
     if a.quick:
         runs = [r for r in runs if r[2] <= (4 if r[1] == "Q2-P1disc" else 5)]
     runs = [(c, e, r, st) for st in a.stabilizations for c, e, r in runs]

@@ -15,7 +15,7 @@ ARGUMENTS = [
     "--set", "Time/End time=2", "--set", "Time/Steady state tolerance=1e-5",
     "--sweep", "Discretization/Stokes element=Q1-P0,Q2-P1disc",
     "--sweep", "Geometry/Global refinement=3,4,5,6",
-    "--sweep", "Time/Courant number=0.5,1,2,4",
+    "--sweep", "Time/Courant number=1,2,4,8",
     "--where", 'not (s["Discretization/Stokes element"] == "Q2-P1disc" and'
                ' s["Geometry/Global refinement"] == 6)',
     "--error", "max(abs(last['nusselt'] / 4.884409 - 1), abs(last['vrms'] / 42.864947 - 1))",
