@@ -461,6 +461,14 @@ strata_script_test(energy/blankenbach_1b_32 LABELS "energy;validation"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1b.prm --case 1b
   --set "Output/Write fields=false" --tolerance nusselt=9.9e-6 vrms=1.0e-6 q1=9.2e-5
   q2=3.6e-3 --steady 1e-4)
+# Blankenbach 1c (Ra 1e6) as shipped, 64 x 64, 3,916 steps to steady state
+# at t = 0.16 (18 min on one core): Nu within 2.1e-5, Vrms within 1.2e-5,
+# q1 within 3.8e-5, q2 within 8.8e-3 (measured +1.74e-5, +9.9e-6, +3.15e-5,
+# +7.37e-3, + 20%; the issue asked for Nu within 0.5%).
+strata_script_test(energy/blankenbach_1c_64 LABELS "energy;validation"
+  SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1c.prm --case 1c
+  --set "Output/Write fields=false" --tolerance nusselt=2.1e-5 vrms=1.2e-5 q1=3.8e-5
+  q2=8.8e-3 --steady 1e-4)
 # The same in 3D (six stored stress components): build-up under pure shear
 # in x-y with the z faces fixed, and the rigid rotation about z.
 strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"
