@@ -18,6 +18,7 @@ namespace strata::Energy
 {
   using internal::cell_supg_tau;
   using internal::CellVelocity;
+  using internal::residual_values;
 
   namespace
   {
@@ -116,24 +117,17 @@ namespace strata::Energy
     const dealii::DoFHandler<dim>                    &stokes_dofs,
     const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution) const
   {
-    const unsigned int        k    = fe.degree;
-    const bool                supg = parameters.stabilization == Stabilization::supg;
-    const dealii::QGauss<dim> quadrature(k + 1);
-    // SUPG tests the whole residual of the equation, the diffusion -kappa
-    // Laplacian(T) included (doc/method.md, section 7): shape Hessians.
-    dealii::FEValues<dim>                        values(mapping,
-                                 fe,
-                                 quadrature,
-                                 dealii::update_values | dealii::update_gradients |
-                                   dealii::update_JxW_values |
-                                   (supg ? dealii::update_hessians : dealii::update_default));
-    CellVelocity<dim>                            flow(mapping, stokes_dofs, quadrature);
-    const dealii::QGauss<dim - 1>                face_quadrature(k + 1);
-    dealii::FEFaceValues<dim>                    face_values(mapping,
+    const unsigned int            k    = fe.degree;
+    const bool                    supg = parameters.stabilization == Stabilization::supg;
+    const dealii::QGauss<dim>     quadrature(k + 1);
+    dealii::FEValues<dim>         values = residual_values(mapping, fe, quadrature, supg);
+    CellVelocity<dim>             flow(mapping, stokes_dofs, quadrature);
+    const dealii::QGauss<dim - 1> face_quadrature(k + 1);
+    dealii::FEFaceValues<dim>     face_values(mapping,
                                           fe,
                                           face_quadrature,
                                           dealii::update_values | dealii::update_JxW_values);
-    const unsigned int                           n = fe.n_dofs_per_cell(), n_q = quadrature.size();
+    const unsigned int            n = fe.n_dofs_per_cell(), n_q = quadrature.size();
     std::vector<dealii::types::global_dof_index> local_dofs(n);
     std::vector<dealii::Tensor<1, dim>>          grad(n_q);
     std::vector<double>                          T(n_q), T_old(n_q), T_older(n_q), laplacian(n_q),

@@ -31,6 +31,7 @@ namespace strata::Energy
 {
   using internal::cell_supg_tau;
   using internal::CellVelocity;
+  using internal::residual_values;
 
   namespace
   {
@@ -211,19 +212,12 @@ namespace strata::Energy
     const unsigned int k       = fe.degree;
     const bool         supg    = parameters.stabilization == Stabilization::supg;
     const bool         entropy = parameters.stabilization == Stabilization::entropy_viscosity;
-    const dealii::QGauss<dim> quadrature(k + 1);
-    // SUPG tests the whole residual of the equation, the diffusion -kappa
-    // Laplacian(T) included (doc/method.md, section 7): shape Hessians.
-    dealii::FEValues<dim>                        values(mapping,
-                                 fe,
-                                 quadrature,
-                                 dealii::update_values | dealii::update_gradients |
-                                   dealii::update_JxW_values |
-                                   (supg ? dealii::update_hessians : dealii::update_default));
-    CellVelocity<dim>                            flow(mapping, stokes_dofs, quadrature);
-    const unsigned int                           n = fe.n_dofs_per_cell(), n_q = quadrature.size();
-    dealii::FullMatrix<double>                   local_matrix(n, n);
-    dealii::Vector<double>                       local_rhs(n);
+    const dealii::QGauss<dim>  quadrature(k + 1);
+    dealii::FEValues<dim>      values = residual_values(mapping, fe, quadrature, supg);
+    CellVelocity<dim>          flow(mapping, stokes_dofs, quadrature);
+    const unsigned int         n = fe.n_dofs_per_cell(), n_q = quadrature.size();
+    dealii::FullMatrix<double> local_matrix(n, n);
+    dealii::Vector<double>     local_rhs(n);
     std::vector<dealii::types::global_dof_index> local_dofs(n);
     std::vector<dealii::Tensor<1, dim>>          grad_old(n_q);
     std::vector<double> T_old(n_q), T_older(n_q, 0.), laplacian_old(n_q), phi(n), u_grad_phi(n),

@@ -80,15 +80,10 @@ namespace strata::Stokes
     system.rhs          = 0;
     system.schur_inverse.reinit(dofs.owned_partitioning()[1]);
     ++system.matrix_version;
-    const auto n_cells = handler.get_triangulation().n_active_cells();
     if (fields)
-    {
-      fields->viscosity.reinit(n_cells);
-      fields->density.reinit(n_cells);
-      fields->material.reinit(n_cells);
-    }
+      fields->reinit(handler.get_triangulation().n_active_cells());
     if (reuse_matrix)
-      cell_inputs.assign(n_cells, 0);
+      cell_inputs.assign(handler.get_triangulation().n_active_cells(), 0);
 
     CellData     data(dofs.fe().n_dofs_per_cell(), p_dofs.size());
     unsigned int empty_cells = 0;
@@ -96,15 +91,11 @@ namespace strata::Stokes
     {
       if (!cell->is_locally_owned())
         continue;
-      cell->get_dof_indices(data.dof_indices);
-      in.points->fill(cell, data.points);
-      if (data.points.size() == 0)
+      if (!prepare_cell(cell, in, data))
       {
         ++empty_cells;
         continue;
       }
-      shapes.reinit(cell, data.points.reference);
-      evaluate_material(cell, in, data);
       if (reuse_matrix)
         cell_inputs[cell->active_cell_index()] = matrix_inputs(data);
       local_matrix(cell, system, data);
@@ -149,12 +140,7 @@ namespace strata::Stokes
     const auto &constraints = dofs.constraints();
     system.rhs              = 0;
     if (fields)
-    {
-      const auto n_cells = handler.get_triangulation().n_active_cells();
-      fields->viscosity.reinit(n_cells);
-      fields->density.reinit(n_cells);
-      fields->material.reinit(n_cells);
-    }
+      fields->reinit(handler.get_triangulation().n_active_cells());
 
     CellData data(dofs.fe().n_dofs_per_cell(), p_dofs.size());
     bool     same = true;
@@ -162,16 +148,8 @@ namespace strata::Stokes
     {
       if (!cell->is_locally_owned())
         continue;
-      cell->get_dof_indices(data.dof_indices);
-      in.points->fill(cell, data.points);
-      if (data.points.size() == 0)
-      {
-        same = false;
-        break;
-      }
-      shapes.reinit(cell, data.points.reference);
-      evaluate_material(cell, in, data);
-      if (matrix_inputs(data) != cell_inputs[cell->active_cell_index()])
+      if (!prepare_cell(cell, in, data) ||
+          matrix_inputs(data) != cell_inputs[cell->active_cell_index()])
       {
         same = false;
         break;
@@ -202,6 +180,22 @@ namespace strata::Stokes
     }
     system.rhs.compress(dealii::VectorOperation::add);
     return same;
+  }
+
+  template <int dim>
+  bool
+  StokesAssembler<dim>::prepare_cell(
+    const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+    const AssemblyInputs<dim>                                    &in,
+    CellData                                                     &data)
+  {
+    cell->get_dof_indices(data.dof_indices);
+    in.points->fill(cell, data.points);
+    if (data.points.size() == 0)
+      return false;
+    shapes.reinit(cell, data.points.reference);
+    evaluate_material(cell, in, data);
+    return true;
   }
 
   template <int dim>

@@ -48,6 +48,28 @@ namespace strata::Energy::internal
     std::vector<dealii::Tensor<1, dim>> u;
   };
 
+  /**
+   * The temperature element's values, gradients and weights at
+   * @p quadrature, with the shape Hessians where SUPG needs them: it tests
+   * the whole residual, the diffusion -kappa Laplacian(T) included
+   * (doc/method.md, section 7). For the step's assembly and the heat flow
+   * alike.
+   */
+  template <int dim>
+  dealii::FEValues<dim>
+  residual_values(const dealii::Mapping<dim>       &mapping,
+                  const dealii::FiniteElement<dim> &fe,
+                  const dealii::Quadrature<dim>    &quadrature,
+                  const bool                        hessians)
+  {
+    return dealii::FEValues<dim>(mapping,
+                                 fe,
+                                 quadrature,
+                                 dealii::update_values | dealii::update_gradients |
+                                   dealii::update_JxW_values |
+                                   (hessians ? dealii::update_hessians : dealii::update_default));
+  }
+
   /** Streamline-upwind parameter of a cell of size h with speed |u|
    * (doc/method.md section 7). */
   inline double

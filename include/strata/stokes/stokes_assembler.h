@@ -54,6 +54,15 @@ namespace strata::Stokes
     dealii::Vector<float> viscosity; // weighted harmonic mean
     dealii::Vector<float> density;   // weighted arithmetic mean
     dealii::Vector<float> material;  // material of the largest weight
+
+    /** Zeroed, for @p n_cells active cells. */
+    void
+    reinit(const unsigned int n_cells)
+    {
+      viscosity.reinit(n_cells);
+      density.reinit(n_cells);
+      material.reinit(n_cells);
+    }
   };
 
   /**
@@ -154,6 +163,13 @@ namespace strata::Stokes
     assemble_rhs_only(const AssemblyInputs<dim> &in,
                       StokesSystem<dim>         &system,
                       CellMaterialFields        *fields);
+
+    /** The cell's DoFs, points, shape functions and material; false
+     * (nothing else done) if the cell has no integration points. */
+    bool
+    prepare_cell(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                 const AssemblyInputs<dim>                                    &in,
+                 CellData                                                     &data);
 
     /** The cell's matrix from its points and material (viscous block,
      * geometric blocks, augmentation, compressibility). */
