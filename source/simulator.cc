@@ -73,6 +73,8 @@ namespace strata
                               "is true in a scene whose box faces move; the temperature "
                               "on a moving mesh needs the mesh velocity in its advection "
                               "term, which Strata does not have yet");
+    if (parameters.temperature.enabled && parameters.temperature.coupling_iterations > 1)
+      time_stepper.iterate_coupling();
     if (parameters.temperature.enabled)
       temperature = std::make_unique<Energy::TemperatureSolver<dim>>(parameters.temperature,
                                                                      triangulation,
@@ -222,6 +224,22 @@ namespace strata
   StepReport
   Simulator<dim>::solve(const unsigned int step, const double time)
   {
+    const StepReport report = solve_flow(step, time);
+    // The yield flags of the particles describe the solution now written
+    // (their history advances later, with the same solution).
+    if (lagrangian)
+      Stokes::record_particle_yield_state(dofs,
+                                          ghosted_solution,
+                                          lagrangian->swarm(),
+                                          *scene.material_model,
+                                          history_inputs(time));
+    return report;
+  }
+
+  template <int dim>
+  StepReport
+  Simulator<dim>::solve_flow(const unsigned int step, const double time)
+  {
     dofs.make_constraints(scene.boundary, mapping, time);
 
     Stokes::AssemblyInputs<dim> in;
@@ -260,16 +278,6 @@ namespace strata
                                                       before_assembly,
                                                       after_assembly);
     assembly_seconds        = report.assembly_seconds;
-
-    // The yield flags of the particles describe the solution now written
-    // (their history advances later, with the same solution).
-    if (lagrangian)
-      Stokes::record_particle_yield_state(dofs,
-                                          ghosted_solution,
-                                          lagrangian->swarm(),
-                                          *scene.material_model,
-                                          history_inputs(time));
-
     return report;
   }
 
@@ -277,22 +285,38 @@ namespace strata
   double
   Simulator<dim>::time_step(const double time)
   {
-    double side = std::numeric_limits<double>::max();
-    for (unsigned int d = 0; d < dim; ++d)
-      side = std::min(side, box->upper()[d] - box->lower()[d]);
-    return time_stepper.next(time, side);
+    return time_stepper.next(time, shortest_box_side());
   }
 
   template <int dim>
-  void
-  Simulator<dim>::advance(const unsigned int step, const double time, const double dt)
+  double
+  Simulator<dim>::shortest_box_side() const
   {
+    double side = std::numeric_limits<double>::max();
+    for (unsigned int d = 0; d < dim; ++d)
+      side = std::min(side, box->upper()[d] - box->lower()[d]);
+    return side;
+  }
+
+  template <int dim>
+  double
+  Simulator<dim>::advance(const unsigned int step, const double time, double dt)
+  {
+    // First, since the coupling may shorten the step.
+    if (temperature)
+      dt = step_temperature(step, time, dt);
     if (tracers)
       tracers->advance(dofs.dof_handler(), mapping, ghosted_solution, dt);
-    if (temperature)
+    // What moves with the flow moved with the velocity at the start of the
+    // step; the next solve starts from the coupling's last velocity.
+    const auto take_initial_guess = [this]()
     {
-      temperature_report = temperature->step(step, dofs.dof_handler(), ghosted_solution, time, dt);
-    }
+      if (!next_initial_guess)
+        return;
+      solution         = *next_initial_guess;
+      ghosted_solution = solution;
+      next_initial_guess.reset();
+    };
     if (!lagrangian)
     {
       if (box->moves())
@@ -300,7 +324,8 @@ namespace strata
         const auto [lower, upper] = box->next(time, dt);
         box->move_to(triangulation, lower, upper);
       }
-      return;
+      take_initial_guess();
+      return dt;
     }
     Stokes::update_particle_history(dofs,
                                     ghosted_solution,
@@ -314,10 +339,12 @@ namespace strata
       move_mesh = [&, lower = lower, upper = upper]()
       { box->move_to(triangulation, lower, upper); };
     census = lagrangian->move(ghosted_solution, dt, lower, upper, move_mesh);
+    take_initial_guess();
 
     const unsigned int interval = parameters.swarm.repartition_interval;
     if (interval > 0 && (step + 1) % interval == 0)
       repartition(time + dt);
+    return dt;
   }
 
   template <int dim>
@@ -375,8 +402,7 @@ namespace strata
       }
 
       // The step size needs this step's velocity (set by postprocess).
-      dt = time_step(time);
-      advance(step, time, dt);
+      dt = advance(step, time, time_step(time));
       time += dt;
       ++step;
       Checkpoint::StopSignal::set_step(step);

@@ -65,6 +65,7 @@ namespace strata
       sources.temperature      = &temperature->solution();
       sources.entropy_viscosity =
         parameters.temperature.stabilization == Energy::Stabilization::entropy_viscosity;
+      sources.coupled = parameters.temperature.coupling_iterations > 1;
     }
     if (parameters.output.write_fields)
     {

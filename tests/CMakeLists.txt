@@ -679,8 +679,32 @@ strata_extreme(fixed_step_1e6_particles FAST ARGS --prm ${_sb}
 strata_extreme(courant_100_temperature FAST ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
   --set "Geometry/Global refinement=4" --set "Time/Courant number=100" --set "Time/End time=2"
   --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
-  --expect-output "steps are capped" "Steady state"
+  --set "Temperature/Coupling iterations=1"
+  --expect-output "steps are capped" "a quarter is the most" "Steady state"
   --check "abs(last['nusselt'] / 4.884409 - 1) < 1.25e-5" "abs(last['vrms'] / 42.864947 - 1) < 3.84e-5")
+# The same with flow and temperature iterated within each step (doc/method.md
+# section 7): capped at one box per step, the same steady state in fewer
+# steps (measured 41 against 190; bound 50), every step's iterations
+# converged within the 10 allowed. And a coupling given too few iterations
+# for its tolerance (4 for 1e-5): steps fail (measured 25 times), are
+# repeated with half their length, said so, and the run still reaches the
+# same steady state (in 124 steps).
+set(_coupled_steps 50)
+strata_extreme(courant_100_coupled FAST ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
+  --set "Geometry/Global refinement=4" --set "Time/Courant number=100" --set "Time/End time=2"
+  --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
+  --set "Temperature/Coupling iterations=10" --set "Temperature/Coupling tolerance=1e-4"
+  --expect-output "steps are capped" "with the iterated coupling" "Steady state"
+  --check "abs(last['nusselt'] / 4.884409 - 1) < 1.25e-5" "abs(last['vrms'] / 42.864947 - 1) < 3.84e-5"
+          "max(col('coupling_iterations')) <= 10" "last['coupling_retries'] == 0"
+          "max(col('coupling_change')) <= 1e-4" "last['step'] < ${_coupled_steps}")
+strata_extreme(coupling_retry FAST ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
+  --set "Geometry/Global refinement=4" --set "Time/Courant number=32" --set "Time/End time=2"
+  --set "Time/Steady state tolerance=1e-5" --set "Output/Write fields=false"
+  --set "Temperature/Coupling iterations=4" --set "Temperature/Coupling tolerance=1e-5"
+  --expect-output "did not converge; the step is repeated with half its length" "Steady state"
+  --check "abs(last['nusselt'] / 4.884409 - 1) < 1.25e-5" "abs(last['vrms'] / 42.864947 - 1) < 3.84e-5"
+          "last['coupling_retries'] >= 1" "max(col('coupling_change')) <= 1e-5")
 # A NaN or Inf: detected, the run stops naming the step, the field and the
 # place (output/nan_stops_np*: a boundary velocity 0/0). A bad initial or
 # fixed temperature is caught before the first solve, naming the

@@ -73,9 +73,24 @@ namespace strata
     void
     setup();
 
-    /** Assemble and solve at @p time (Picard iterations if nonlinear). */
+    /** Assemble and solve at @p time (Picard iterations if nonlinear);
+     * record the particles' yield state of the solution. */
     StepReport
     solve(unsigned int step, double time);
+
+    /** Assemble and solve the flow at @p time, nothing else (solve(), and
+     * the iterations of the coupling). */
+    StepReport
+    solve_flow(unsigned int step, double time);
+
+    /** The temperature step of length @p dt from @p time: one solve with
+     * the velocity at the start of the step, or the iterations of flow and
+     * temperature to their fixed point (repeated with shorter steps until
+     * they converge). Returns the length of the step taken; the Stokes
+     * solution is again that at the start of the step, and the last
+     * iterate is kept in next_initial_guess. */
+    double
+    step_temperature(unsigned int step, double time, double dt);
 
     /**
      * solve(); if a signal interrupts it (Checkpoint::Interrupted from the
@@ -107,8 +122,14 @@ namespace strata
     double
     time_step(double time);
 
-    /** Advance the particles' history, move them (and the mesh) by dt. */
-    void
+    /** The shortest side of the box now. */
+    double
+    shortest_box_side() const;
+
+    /** Advance the temperature, the particles' history, move them (and
+     * the mesh) by @p dt or, where the coupling of flow and temperature
+     * asked for it, a shorter step: returns the step taken. */
+    double
     advance(unsigned int step, double time, double dt);
 
     /** Rebalance cells and particles over the ranks; rebuild the DoFs. */
@@ -206,6 +227,9 @@ namespace strata
     Core::AvailableMemory available_memory;
     /** The mesh-motion hook (setup_modules()). */
     boost::signals2::scoped_connection mesh_moved;
+    /** The velocity of the last iterations of the coupling, the initial
+     * guess of the next solve (null without). */
+    std::unique_ptr<dealii::TrilinosWrappers::MPI::BlockVector> next_initial_guess;
     /** The postprocessors of the run (Postprocess::make_postprocessors). */
     std::vector<std::unique_ptr<Postprocess::Postprocessor<dim>>> postprocessors;
   };

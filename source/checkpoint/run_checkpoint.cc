@@ -298,6 +298,8 @@ namespace strata::Checkpoint
         r.set("temperature_seconds", state.temperature_report->seconds);
         r.set("temperature_artificial_viscosity",
               state.temperature_report->max_artificial_viscosity);
+        r.set("coupling_iterations", state.temperature_report->coupling_iterations);
+        r.set("coupling_change", state.temperature_report->coupling_change);
       }
       std::ostringstream prm;
       Core::print_documented_parameters(*state.resolved, prm);
@@ -452,6 +454,8 @@ namespace strata::Checkpoint
       state.temperature_report->seconds    = number("temperature_seconds");
       state.temperature_report->max_artificial_viscosity =
         number("temperature_artificial_viscosity");
+      state.temperature_report->coupling_iterations = number("coupling_iterations");
+      state.temperature_report->coupling_change     = number("coupling_change");
     }
 
     // The series continue; rows and entries after the checkpoint are dropped.

@@ -71,6 +71,8 @@ namespace strata::Core
     //   explicitly (one Stokes solve per step), and longer steps make the
     //   coupled solution oscillate or diverge without any solver failing
     //   (Blankenbach 1a on 16 x 16 at Courant number 100: Nu off by 47%).
+    //   With the iterated coupling the whole side, or what the last step
+    //   whose iterations failed left (box_fraction).
     const auto cap = [&](const double limit, const std::string &why)
     {
       if (!(dt > limit))
@@ -92,10 +94,13 @@ namespace strata::Core
           "fastest particles " + format_number(dt / last_crossing_time) +
             " cells (Courant number 1 is the most particles allow)");
     if (last_max_speed > 0)
-      cap(0.25 * shortest_side / last_max_speed,
+      cap(box_fraction * shortest_side / last_max_speed,
           "fastest point " + format_number(dt * last_max_speed / shortest_side) +
-            " of the box's shortest side (a quarter is the most the explicit coupling "
-            "of the flow and the step allows)");
+            " of the box's shortest side (" +
+            (!iterated ? std::string("a quarter is the most the explicit coupling "
+                                     "of the flow and the step allows") :
+                         "at most " + format_number(box_fraction) + " with the iterated coupling") +
+            ")");
     // Land on the time of the next timed change.
     if (next_change < change_times.size() && change_times[next_change] > time &&
         time + dt * (1 + 1e-3) >= change_times[next_change])
@@ -116,6 +121,39 @@ namespace strata::Core
     return dt;
   }
 
+  void
+  TimeStepper::coupling_failed(const double time, const double dt, const double shortest_side)
+  {
+    const double carried = last_max_speed > 0 ? dt * last_max_speed / shortest_side : box_fraction;
+    box_fraction         = 0.5 * std::min(carried, box_fraction);
+    if (!(box_fraction >= 1e-6))
+      throw RunError(
+        "the iterations of flow and temperature of the step from t = " + format_number(time) +
+        " did not converge even with a step of " + format_number(dt) +
+        ". Raise 'Temperature/Coupling iterations' or 'Temperature/Coupling "
+        "tolerance', or check the scene's buoyancy and viscosity");
+    ++coupling_retries;
+    if (coupling_retries <= 3)
+      note("Note: the iterations of flow and temperature of the step " + format_number(dt) +
+           " from t = " + format_number(time) +
+           " did not converge; the step is repeated with half its length, and the next steps "
+           "carry the fastest point at most " +
+           format_number(box_fraction) +
+           " of the box's shortest side (more again while the iterations converge quickly)" +
+           (coupling_retries == 3 ? "; further retries are counted in statistics.csv, "
+                                    "'coupling_retries'" :
+                                    ""));
+  }
+
+  void
+  TimeStepper::coupling_converged()
+  {
+    // Halved on a failure, grown by 1.2 on a success: the steps stay near
+    // the longest whose iterations converge (a fast transient at the start
+    // does not keep them short).
+    box_fraction = std::min(1.0, 1.2 * box_fraction);
+  }
+
   std::vector<unsigned int>
   TimeStepper::due_changes(const double time)
   {
@@ -133,6 +171,8 @@ namespace strata::Core
     v.visit("last_speed_step", last_speed_step);
     v.visit("capped_steps", capped_steps);
     v.visit("next_change", next_change);
+    v.visit("box_fraction", box_fraction);
+    v.visit("coupling_retries", coupling_retries);
   }
   bool
   TimeStepper::finished(const unsigned int step, const double time) const

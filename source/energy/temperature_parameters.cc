@@ -110,6 +110,29 @@ namespace strata::Energy
                       Double(0, 1),
                       "Relative residual of the GMRES solve of each temperature "
                       "step.");
+    prm.declare_entry("Coupling iterations",
+                      "1",
+                      Integer(1, 100),
+                      "Most temperature solves per time step. 1: the flow is "
+                      "solved once per step and the temperature step takes the "
+                      "velocity at its start (explicit coupling; no step carries "
+                      "the fastest point more than a quarter of the box). More: "
+                      "after the temperature step the flow is solved again with "
+                      "the new temperature and the step repeated with the new "
+                      "velocity, until T changes by less than 'Coupling "
+                      "tolerance' (the fixed point of the implicit coupling; a "
+                      "step may then carry the fastest point across the box). A "
+                      "step whose iterations do not converge is repeated with "
+                      "half its length, and no later step is longer. "
+                      "doc/method.md section 7, doc/energy.md.");
+    prm.declare_entry("Coupling tolerance",
+                      "1e-6",
+                      Double(0, 1),
+                      "With 'Coupling iterations' above 1: the iterations of a "
+                      "step end once the largest change of T between two of them "
+                      "is below this fraction of the temperature range. Unused "
+                      "with 'Coupling iterations = 1' (so that a scene that "
+                      "iterates can be run once without, by setting only that).");
     prm.leave_subsection();
   }
 
@@ -139,7 +162,9 @@ namespace strata::Energy
     entropy_cr                           = prm.get_double("Entropy viscosity cR");
     time_scheme = prm.get("Time discretization") == "BDF2" ? TimeScheme::bdf2 : TimeScheme::theta;
     theta       = prm.get_double("Theta");
-    solver_tolerance = prm.get_double("Solver tolerance");
+    solver_tolerance    = prm.get_double("Solver tolerance");
+    coupling_iterations = prm.get_integer("Coupling iterations");
+    coupling_tolerance  = prm.get_double("Coupling tolerance");
     prm.leave_subsection();
 
     constants = Core::parse_constants(constants_text, reader, "Temperature/Constants");
@@ -193,6 +218,11 @@ namespace strata::Energy
                                 std::string("Temperature/") + name,
                                 "is set, but 'Temperature/Stabilization' is not "
                                 "'entropy viscosity'");
+    if (!enabled && coupling_iterations > 1)
+      Core::throw_input_error(reader,
+                              "Temperature/Coupling iterations",
+                              "is above 1, but 'Temperature/Model temperature' is false "
+                              "(there is no temperature to couple the flow to)");
     if (!enabled && !fixed.empty())
       Core::throw_input_error(reader,
                               "Temperature/Fixed temperature",

@@ -422,15 +422,43 @@ namespace strata::Energy
                            "'Temperature/Solver tolerance'");
     }
     constraints.distribute(current);
-    ghosted     = current;
-    previous_dt = last_dt;
-    last_dt     = dt;
+    ghosted            = current;
+    dt_before_previous = previous_dt;
+    previous_dt        = last_dt;
+    last_dt            = dt;
     TemperatureReport report;
     report.iterations = control.last_step();
     if (parameters.stabilization == Stabilization::entropy_viscosity)
       report.max_artificial_viscosity = max_artificial_viscosity();
     report.seconds = timer.wall_time();
     return report;
+  }
+
+  template <int dim>
+  void
+  TemperatureSolver<dim>::undo_step()
+  {
+    // T^{n-2}, which older_ghosted held before the step, is not needed:
+    // the next step sets older_ghosted from old_ghosted before reading it.
+    ghosted     = old_ghosted;
+    old_ghosted = older_ghosted;
+    current     = ghosted;
+    last_dt     = previous_dt;
+    previous_dt = dt_before_previous;
+  }
+
+  template <int dim>
+  double
+  TemperatureSolver<dim>::change_since(const dealii::TrilinosWrappers::MPI::Vector &earlier) const
+  {
+    dealii::TrilinosWrappers::MPI::Vector difference(owned, comm);
+    difference = current;
+    dealii::TrilinosWrappers::MPI::Vector before(owned, comm);
+    before = earlier;
+    difference -= before;
+    const double range = current.max() - current.min();
+    const double scale = range > 0 ? range : std::max(current.linfty_norm(), 1e-300);
+    return difference.linfty_norm() / scale;
   }
 
   template <int dim>

@@ -12,8 +12,9 @@ namespace strata::Postprocess
     class HeatFlowColumns : public Postprocessor<dim>
     {
     public:
-      explicit HeatFlowColumns(const bool entropy_viscosity)
+      HeatFlowColumns(const bool entropy_viscosity, const bool coupled)
           : entropy_viscosity(entropy_viscosity)
+          , coupled(coupled)
       {
       }
 
@@ -35,22 +36,28 @@ namespace strata::Postprocess
         s.set("temperature_seconds", state.temperature->seconds);
         if (entropy_viscosity)
           s.set("entropy_viscosity_max", state.temperature->max_artificial_viscosity);
+        if (coupled)
+        {
+          // Of the step that led here (1 and 0 at the first solve).
+          s.set("coupling_iterations", state.temperature->coupling_iterations);
+          s.set("coupling_change", state.temperature->coupling_change);
+        }
       }
 
     private:
-      const bool entropy_viscosity;
+      const bool entropy_viscosity, coupled;
     };
   } // namespace
 
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
-  make_heat_flow_columns(const bool entropy_viscosity)
+  make_heat_flow_columns(const bool entropy_viscosity, const bool coupled)
   {
-    return std::make_unique<HeatFlowColumns<dim>>(entropy_viscosity);
+    return std::make_unique<HeatFlowColumns<dim>>(entropy_viscosity, coupled);
   }
 
   template std::unique_ptr<Postprocessor<2>>
-  make_heat_flow_columns<2>(bool);
+  make_heat_flow_columns<2>(bool, bool);
   template std::unique_ptr<Postprocessor<3>>
-  make_heat_flow_columns<3>(bool);
+  make_heat_flow_columns<3>(bool, bool);
 } // namespace strata::Postprocess

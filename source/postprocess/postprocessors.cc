@@ -23,7 +23,7 @@ namespace strata::Postprocess
       add(make_stress_columns(s));
     }
     if (s.temperature_dofs)
-      add(make_heat_flow_columns<dim>(s.entropy_viscosity));
+      add(make_heat_flow_columns<dim>(s.entropy_viscosity, s.coupled));
     if (s.tracers)
       add(make_tracer_rows(s));
     if (s.reference)

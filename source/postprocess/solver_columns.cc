@@ -35,6 +35,8 @@ namespace strata::Postprocess
           s.set("nonlinear_history", report.nonlinear_history);
         }
         s.set("capped_time_steps", time_stepper.n_capped_steps());
+        if (time_stepper.coupling_iterated())
+          s.set("coupling_retries", time_stepper.n_coupling_retries());
       }
 
     private:

@@ -42,6 +42,9 @@ CASES = [
      "subsection Temperature\n  set Model temperature = true\n"
      "  set Entropy viscosity cR = 0.2\nend\n", [],
      ["bad.prm:3:", "'Temperature/Entropy viscosity cR'", "is not 'entropy viscosity'"]),
+    ("coupling iterations without a temperature",
+     "subsection Temperature\n  set Coupling iterations = 5\nend\n", [],
+     ["bad.prm:2:", "'Temperature/Coupling iterations'", "'Temperature/Model temperature' is false"]),
     ("unknown material in a list",
      "subsection Materials\n  set Names = fluid, block\n  set Viscosity = fluid: 1, blok: 2\nend\n", [],
      ["bad.prm:3:", "unknown material 'blok'", "did you mean 'block'"]),

@@ -53,6 +53,45 @@ main()
     check_near("no sliver of a step", t.next(99.0005, 1), 100 - 99.0005, 1e-12);
   }
   {
+    // The iterated coupling of flow and temperature: the whole box per
+    // step; a step whose iterations fail halves what later steps may carry.
+    notes.clear();
+    Core::TimeStepper t(run(100, 0, 100), false, 0, {}, note);
+    t.iterate_coupling();
+    t.observe(0, 0.01, 1.0, true);
+    check_near("iterated: the whole box per step", t.next(0, 1), 1.0, 1e-15);
+    t.coupling_failed(0, 1.0, 1);
+    check_near("half of the failed step's share", t.largest_box_fraction(), 0.5, 1e-15);
+    check_near("the failure is announced", notes.size(), 1, 0);
+    check_near("the step again, half as long", t.next(0, 1), 0.5, 1e-15);
+    // A failed step shorter than the cap (Courant-limited) halves its own
+    // share, not the cap.
+    t.observe(1, 0.001, 1.0, true);
+    const double courant_step = t.next(1, 1);
+    check_near("a Courant-limited step", courant_step, 0.1, 1e-15);
+    t.coupling_failed(1, courant_step, 1);
+    check_near("half of that step's share", t.largest_box_fraction(), 0.05, 1e-15);
+    t.coupling_converged();
+    check_near("a converged step lets the share grow by 1.2",
+               t.largest_box_fraction(),
+               0.06,
+               1e-15);
+    for (int i = 0; i < 30; ++i)
+      t.coupling_converged();
+    check_near("up to the whole box", t.largest_box_fraction(), 1.0, 0);
+    bool thrown = false;
+    try
+    {
+      for (int i = 0; i < 40; ++i)
+        t.coupling_failed(2, t.next(2, 1), 1);
+    }
+    catch (const Core::RunError &e)
+    {
+      thrown = std::string(e.what()).find("Coupling iterations") != std::string::npos;
+    }
+    check_near("a coupling that never converges stops the run, naming the parameter", thrown, 1, 0);
+  }
+  {
     // When the run ends: the end time (within round-off), the step count,
     // or after the first solve without either.
     Core::TimeStepper t(run(0.5, 0, 1.0), false, 0, {}, note);

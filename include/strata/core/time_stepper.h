@@ -15,7 +15,10 @@ namespace strata::Core
    * - the largest step, and with particles one cell per step (a fixed step
    *   that would carry them further is cut to the Courant number 1);
    * - a quarter of the box's shortest side for the fastest point (flow and
-   *   temperature are coupled explicitly, one Stokes solve per step);
+   *   temperature are coupled explicitly, one Stokes solve per step), the
+   *   whole side with the iterated coupling (iterate_coupling()), and after
+   *   a step whose coupling did not converge, half of that step's share
+   *   (coupling_failed());
    * - the elastic time step dte (the stored stress advances by dt/dte of an
    *   elastic step);
    * - the times of timed changes, which steps land on, and the end time.
@@ -56,6 +59,50 @@ namespace strata::Core
      */
     double
     next(double time, double shortest_side);
+
+    /** Flow and temperature are iterated to their fixed point within each
+     * step: a step may carry the fastest point across the box's shortest
+     * side, not only a quarter of it. */
+    void
+    iterate_coupling()
+    {
+      iterated     = true;
+      box_fraction = 1;
+    }
+
+    /** The coupling iterations of the step @p dt from @p time did not
+     * converge: from now on no step carries the fastest point more than
+     * half as far as that one did (announced). Throws a RunError once that
+     * is below 1e-6 of the box's side @p shortest_side. */
+    void
+    coupling_failed(double time, double dt, double shortest_side);
+
+    /** The coupling iterations of a step converged: the share of the box
+     * a step may carry grows by 1.2 again, up to the whole side. */
+    void
+    coupling_converged();
+
+    /** Whether flow and temperature are iterated within each step. */
+    bool
+    coupling_iterated() const
+    {
+      return iterated;
+    }
+
+    /** Steps repeated because their coupling iterations did not converge. */
+    unsigned int
+    n_coupling_retries() const
+    {
+      return coupling_retries;
+    }
+
+    /** The most of the box's shortest side that a step may carry the
+     * fastest point. */
+    double
+    largest_box_fraction() const
+    {
+      return box_fraction;
+    }
 
     /** Whether the run ends with the solve of @p step at @p time: the
      * step count or the end time is reached (without either limit, the run
@@ -102,5 +149,10 @@ namespace strata::Core
     bool         last_failed  = false;
     unsigned int capped_steps = 0;
     unsigned int next_change  = 0;
+    /** The most of the box's shortest side a step carries the fastest
+     * point (a quarter with the explicit coupling). */
+    double       box_fraction     = 0.25;
+    bool         iterated         = false;
+    unsigned int coupling_retries = 0;
   };
 } // namespace strata::Core

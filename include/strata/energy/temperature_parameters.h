@@ -58,6 +58,12 @@ namespace strata::Energy
     TimeScheme time_scheme      = TimeScheme::bdf2;
     double     theta            = 0.5;
     double     solver_tolerance = 1e-10;
+    /** Most temperature solves per step of the fixed-point coupling of flow
+     * and temperature (1: one, with the velocity at the start of the step)
+     * and its tolerance on the change of T between two of them, relative to
+     * the temperature range (doc/method.md section 7, coupling). */
+    unsigned int coupling_iterations = 1;
+    double       coupling_tolerance  = 1e-6;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

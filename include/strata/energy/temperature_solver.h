@@ -29,6 +29,12 @@ namespace strata::Energy
     double       seconds    = 0;
     /** The largest entropy viscosity of the step (0 without). */
     double max_artificial_viscosity = 0;
+    /** With the iterated coupling of flow and temperature: the
+     * temperature solves of the step and the last change of T between two
+     * of them over the temperature range (iterations and seconds then sum
+     * over the solves). */
+    unsigned int coupling_iterations = 1;
+    double       coupling_change     = 0;
   };
 
   /** Heat-flow diagnostics of the current temperature (all ranks). */
@@ -96,6 +102,17 @@ namespace strata::Energy
          const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
          double                                            time,
          double                                            dt);
+
+    /** Take back the last step(): the temperature, its history and the
+     * step lengths are those before it (for a step that is repeated). */
+    void
+    undo_step();
+
+    /** The largest difference between the current temperature and
+     * @p earlier (ghosted or not, on this DoFHandler) over the range of the
+     * current one (its largest magnitude if it is uniform; collective). */
+    double
+    change_since(const dealii::TrilinosWrappers::MPI::Vector &earlier) const;
 
     /** The temperature at unit-cell points of a cell, as the Stokes
      * assembly and the history update read it (values()). */
@@ -212,6 +229,8 @@ namespace strata::Energy
     bool use_ilu = false;
     /** The last step and the one before it (0: none). */
     double last_dt = 0, previous_dt = 0;
+    /** previous_dt before the last step (of undo_step()). */
+    double dt_before_previous = 0;
 
     /** The artificial (entropy) viscosity of the last step, one value
      * per cell (FE_DGQ(0)), so that it goes with the cells through a

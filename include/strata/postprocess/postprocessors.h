@@ -47,6 +47,9 @@ namespace strata::Postprocess
     /** Whether the temperature is stabilised by entropy viscosity (its
      * largest value is a column). */
     bool entropy_viscosity = false;
+    /** Whether flow and temperature are iterated within each step
+     * (statistics.csv then has coupling_iterations and coupling_change). */
+    bool coupled = false;
     /** Timing: the run's wall clock, the seconds before it (a resumed run)
      * and the set-up seconds. */
     const dealii::Timer *wall_clock    = nullptr;
@@ -86,7 +89,7 @@ namespace strata::Postprocess
   make_stress_columns(const Sources<dim> &sources);
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
-  make_heat_flow_columns(bool entropy_viscosity);
+  make_heat_flow_columns(bool entropy_viscosity, bool coupled);
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
   make_tracer_rows(const Sources<dim> &sources);
