@@ -64,7 +64,10 @@ def main():
                     "Gravity/Magnitude=%g" % RA[case], "Discretization/Stokes element=" + element,
                     "Geometry/Global refinement=%d" % r, "Time/End time=" + TIME[case][0],
                     "Time/Steady state tolerance=" + TIME[case][1],
-                    "Time/Courant number=" + TIME[case][2], "Temperature/Stabilization=" + stab],
+                    "Time/Courant number=" + TIME[case][2], "Temperature/Stabilization=" + stab,
+                    # The table's runs: one Stokes solve per step (the
+                    # shipped scenes iterate the coupling, doc/energy.md).
+                    "Temperature/Coupling iterations=1"],
                     fields=False)
             except run.StrataError as e:
                 # A run that stops is a result too: kept with its message.

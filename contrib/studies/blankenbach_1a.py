@@ -13,6 +13,9 @@ ARGUMENTS = [
     "--out", os.path.join(ROOT, "doc", "studies", "blankenbach-1a"),
     "--title", "Blankenbach 1a at steady state",
     "--set", "Time/End time=2", "--set", "Time/Steady state tolerance=1e-5",
+    # As in doc/studies/blankenbach-1a/: one Stokes solve per step (the
+    # shipped scene iterates the coupling of flow and temperature).
+    "--set", "Temperature/Coupling iterations=1",
     "--sweep", "Discretization/Stokes element=Q1-P0,Q2-P1disc",
     "--sweep", "Geometry/Global refinement=3,4,5,6",
     "--sweep", "Time/Courant number=1,2,4,8",
