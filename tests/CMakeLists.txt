@@ -428,9 +428,10 @@ strata_script_test(stokes/matrix_reuse_particles LABELS "stokes;particles;fast"
   --set "Geometry/Global refinement=4" --set "Particles/Particles per cell=16"
   --set "Time/Maximum number of steps=5" --set "Time/End time=0"
   --close vrms --min-reused 0 --max-reused 0)
-# Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (6 s; BDF2, SUPG,
-# Courant number 8 as shipped): Nu within 1.25e-5, Vrms within 3.84e-5,
-# q1 within 1.14e-4 and q2 within 1.23e-3, the errors measured (-1.035e-5,
+# Blankenbach 1a on 16 x 16 Q2-P1disc to steady state (3 s; BDF2, SUPG,
+# the coupling iterated as shipped, one box per step): Nu within 1.25e-5,
+# Vrms within 3.84e-5, q1 within 1.14e-4 and q2 within 1.23e-3, the errors
+# measured (-1.035e-5,
 # -3.19e-5, +9.42e-5, +1.02e-3) + 20%; steady to 1e-4 over the last 10% of
 # the run, and the same values on 2 ranks. The test fails on each earlier
 # form: Nu -5.4e-3 and Vrms -4.6e-3 when the SUPG residual lacked the
@@ -448,11 +449,13 @@ strata_script_test(energy/blankenbach_1a_entropy_viscosity LABELS "energy;fast"
   --set "Geometry/Global refinement=4" --set "Output/Write fields=false"
   --set "Temperature/Stabilization=entropy viscosity"
   --tolerance nusselt=3.9e-3 vrms=1.66e-3 --steady 1e-4)
-# Blankenbach 1a as shipped (32 x 32, 195 steps, 12 s): Nu within 1.43e-6,
-# Vrms within 2.9e-6, q1 within 2.42e-5, q2 within 4.84e-5 (measured
-# -1.19e-6, -2.41e-6, +2.01e-5, +4.03e-5, + 20%), and 1b on 32 x 32: Nu
-# within 9.9e-6, Vrms within 1.0e-6, q1 within 9.2e-5, q2 within 3.6e-3
-# (measured +8.26e-6, +8.3e-7, +7.63e-5, +2.99e-3, + 20%).
+# Blankenbach 1a as shipped (32 x 32, the coupling iterated: 41 steps, 6 s):
+# Nu within 1.43e-6, Vrms within 2.9e-6, q1 within 2.42e-5, q2 within
+# 4.84e-5 (measured with one Stokes solve per step -1.19e-6, -2.41e-6,
+# +2.01e-5, +4.03e-5, + 20%; iterated -1.18e-6, -2.36e-6, +2.01e-5,
+# +4.02e-5), and 1b on 32 x 32: Nu within 9.9e-6, Vrms within 1.0e-6, q1
+# within 9.2e-5, q2 within 3.6e-3 (measured +8.26e-6, +8.3e-7, +7.63e-5,
+# +2.99e-3, + 20%; iterated +8.29e-6, +8.8e-7, +7.63e-5, +2.99e-3).
 strata_script_test(energy/blankenbach_1a_32 LABELS "energy;validation"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
   --set "Output/Write fields=false" --tolerance nusselt=1.43e-6 vrms=2.9e-6 q1=2.42e-5

@@ -139,7 +139,8 @@ namespace strata::Core
            " did not converge; the step is repeated with half its length, and the next steps "
            "carry the fastest point at most " +
            format_number(box_fraction) +
-           " of the box's shortest side (more again while the iterations converge quickly)" +
+           " of the box's shortest side (1.2 times more after each step whose iterations "
+           "converge)" +
            (coupling_retries == 3 ? "; further retries are counted in statistics.csv, "
                                     "'coupling_retries'" :
                                     ""));

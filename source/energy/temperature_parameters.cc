@@ -123,10 +123,11 @@ namespace strata::Energy
                       "tolerance' (the fixed point of the implicit coupling; a "
                       "step may then carry the fastest point across the box). A "
                       "step whose iterations do not converge is repeated with "
-                      "half its length, and no later step is longer. "
-                      "doc/method.md section 7, doc/energy.md.");
+                      "half its length, and the steps after it grow back by 1.2 "
+                      "per step whose iterations converge. doc/method.md "
+                      "section 7, doc/energy.md.");
     prm.declare_entry("Coupling tolerance",
-                      "1e-6",
+                      "1e-4",
                       Double(0, 1),
                       "With 'Coupling iterations' above 1: the iterations of a "
                       "step end once the largest change of T between two of them "

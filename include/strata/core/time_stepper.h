@@ -71,9 +71,10 @@ namespace strata::Core
     }
 
     /** The coupling iterations of the step @p dt from @p time did not
-     * converge: from now on no step carries the fastest point more than
-     * half as far as that one did (announced). Throws a RunError once that
-     * is below 1e-6 of the box's side @p shortest_side. */
+     * converge: the next steps carry the fastest point at most half as far
+     * as that one did (announced; they grow back with coupling_converged()).
+     * Throws a RunError once that is below 1e-6 of the box's side
+     * @p shortest_side. */
     void
     coupling_failed(double time, double dt, double shortest_side);
 

@@ -63,7 +63,7 @@ namespace strata::Energy
      * and its tolerance on the change of T between two of them, relative to
      * the temperature range (doc/method.md section 7, coupling). */
     unsigned int coupling_iterations = 1;
-    double       coupling_tolerance  = 1e-6;
+    double       coupling_tolerance  = 1e-4;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
