@@ -161,6 +161,17 @@ namespace strata
     const Factors &f = dim == 2 ? factors_2d : factors_3d;
     e.mesh_bytes     = e.stokes_dofs * (q1 ? f.per_stokes_dof_q1 : f.per_stokes_dof) +
                    e.temperature_dofs * f.per_temperature_dof;
+    // The factors were fitted with CG inner solves: FGMRES then stores about
+    // 30 vectors (2 per outer iteration). V-cycle iterations need more:
+    // 60-70 outer iterations measured in 2D, over 100 in 3D, up to the
+    // restart length.
+    if (parameters.solver.method == Stokes::SolverParameters::Method::fgmres &&
+        parameters.solver.velocity_solve != Stokes::SolverParameters::VelocitySolve::cg)
+    {
+      const double restart = parameters.solver.restart_length;
+      const double vectors = 2 * (dim == 2 ? std::min(restart, 70.) : restart);
+      e.mesh_bytes += e.stokes_dofs * 8. * std::max(0., vectors - 30);
+    }
     e.particle_bytes = e.particles * (f.per_particle + f.per_property * n_particle_properties);
     e.fixed_bytes    = f.fixed;
     e.bytes_per_rank = f.fixed + (e.mesh_bytes + e.particle_bytes) / std::max(1u, n_ranks) *

@@ -80,6 +80,39 @@ foreach(_np 1 2)
   strata_script_test(input/bad_input_np${_np} NP ${_np} LABELS "input;fast"
     SCRIPT bad_input.py)
 endforeach()
+# Iteration ceilings of the 3D solver benchmark (prm/benchmarks/
+# sinking-sphere-3d.prm, 8^3 cells, viscosity 1e3 inside cells; issue 16,
+# doc/benchmarks/stokes-solver-3d.md): the measured value + 20%. Measured:
+# default (V-cycles, restart 100) 117 outer iterations on 1 rank, 109 on 2;
+# CG inner solves 34 outer (652 inner) on 1 rank, 33 on 2.
+foreach(_np 1 2)
+  if(_np EQUAL 1)
+    set(_vcycle 140)
+    set(_cg 41)
+  else()
+    set(_vcycle 131)
+    set(_cg 40)
+  endif()
+  strata_script_test(stokes/sphere_3d_iterations_np${_np} NP ${_np} LABELS "stokes;fast"
+    SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
+    --set "Output/Write fields=false" --timeout 120
+    --check "last['converged'] == 1" "last['cg_fallbacks'] == 0"
+            "last['outer_iterations'] <= ${_vcycle}")
+  strata_script_test(stokes/sphere_3d_iterations_cg_np${_np} NP ${_np} LABELS "stokes;fast"
+    SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
+    --set "Output/Write fields=false" --set "Stokes solver/Velocity block solve=CG" --timeout 120
+    --check "last['converged'] == 1" "last['outer_iterations'] <= ${_cg}")
+endforeach()
+# 'V-cycle then CG' when the V-cycles do not converge: SolCx on 32^2 cells
+# needs about 50 V-cycle iterations; allowed 10, CG inner solves take over
+# from where they got to and reach the published errors (ASPECT's, in
+# tests/reference/solcx-q2-p1disc.csv) to 1e-3.
+strata_script_test(stokes/v_cycle_then_cg LABELS "stokes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
+  --set "Stokes solver/Maximum V-cycle iterations=10" --set "Output/Write fields=false"
+  --check "last['converged'] == 1" "last['cg_fallbacks'] == 1"
+          "last['inner_iterations'] > 2 * last['outer_iterations']"
+          "abs(last['u_L2'] / 2.083e-07 - 1) < 1e-3" "abs(last['p_L2'] / 9.224e-05 - 1) < 1e-3")
 # Measured (manufactured 3D Q1-P0, refinements 2-4): u_L2 / interpolant
 # 0.44-0.48, p_L2 / projection 1.95-6.98.
 strata_script_test(stokes/manufactured_3d_q1_p0_np1 LABELS "stokes;fast"
@@ -343,7 +376,11 @@ strata_script_test(rheology/contrast_1e20_stops_early LABELS "rheology;extremes;
   --stop "did not converge" "inner velocity solves used" "More iterations will not help")
 strata_script_test(rheology/contrast_1e20_harmonic_no_false_convergence
   LABELS "rheology;extremes;fast" SCRIPT extreme.py ARGS ${_c20} --timeout 60
-  --stop "did not converge" "stagnated")
+  --stop "did not converge" "More iterations will not help")
+# The same with CG inner solves: the residual stagnates.
+strata_script_test(rheology/contrast_1e20_harmonic_cg_stagnates
+  LABELS "rheology;extremes;fast" SCRIPT extreme.py ARGS ${_c20} --timeout 60
+  --set "Stokes solver/Velocity block solve=CG" --stop "did not converge" "stagnated")
 # With 'On nonconvergence = warn', a step whose solve did not converge does
 # not choose the next time step from its velocity (the contrast rises to
 # 1e20 at t = 1000): the step after it is no longer than the converged
@@ -627,8 +664,11 @@ endforeach()
 # in rheology/extension_short): with yield 1e12 the layer loads
 # elastically throughout (every check of extension.py); with yield 1e-3
 # (3e-9 of the scene's) the layer becomes 1e5 times weaker than its
-# surroundings and the solver stops, naming the contrast and
-# 'Materials/Minimum viscosity'; with that bound (1e-2) it converges.
+# surroundings: the solver converges on every step (at most 171 outer
+# iterations, measured) and the layer's stress saturates at the yield
+# stress; with FGMRES restarting after 50 search directions it stopped at
+# step 27, naming the contrast and 'Materials/Minimum viscosity'. With that
+# bound (1e-2) it converges.
 foreach(_y 1e-12 1e12)
   strata_script_test(extremes/maxwell_yield_${_y} LABELS "extremes;fast"
     SCRIPT maxwell.py ARGS --prm ${_mx} --scheme exponential --dt 0.05 --yield-stress ${_y}
@@ -639,7 +679,8 @@ strata_script_test(extremes/extension_yield_1e12 LABELS "extremes;validation"
   --set "Materials/Yield stress=layer: 1e12" --yield-stress 1e12)
 strata_extreme(extension_yield_1e-3 FAST ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short}
   --set "Materials/Yield stress=layer: 1e-3"
-  --stop "did not converge" "Materials/Minimum viscosity")
+  --check "last['time'] >= 0.11" "min(col('converged')) == 1"
+          "abs(last['stress_II_max'] / 1e-3 - 1) < 1e-3" "sum(col('particles_lost')) == 0")
 strata_extreme(extension_yield_1e-3_bounded ARGS --prm ${STRATA_PRM}/extension.prm ${_ext_short}
   --set "Materials/Yield stress=layer: 1e-3" --set "Materials/Minimum viscosity=1e-2"
   --check "last['time'] >= 0.11" "last['stress_II_max'] < 0.05" "sum(col('particles_lost')) == 0")

@@ -26,6 +26,8 @@ namespace strata::Postprocess
         s.set("dofs", static_cast<double>(state.dofs->dof_handler().n_dofs()));
         s.set("outer_iterations", report.outer_total);
         s.set("inner_iterations", report.inner_total);
+        // Solves of the step whose V-cycles did not converge and CG took over.
+        s.set("cg_fallbacks", report.cg_fallbacks);
         s.set("residual", report.linear.relative_residual);
         s.set("converged", report.converged() ? 1. : 0.);
         if (scene.material_model->is_nonlinear())

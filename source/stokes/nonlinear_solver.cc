@@ -60,6 +60,7 @@ namespace strata::Stokes
       }
       report.outer_total += report.linear.outer_iterations;
       report.inner_total += report.linear.inner_iterations;
+      report.cg_fallbacks += report.linear.cg_fallback ? 1 : 0;
       ghosted_solution = solution;
 
       if (const auto bad = FE::find_non_finite(dofs.dof_handler(), ghosted_solution);

@@ -30,12 +30,33 @@ namespace strata::Stokes
                       "Outer iterations allowed before the solve counts as "
                       "not converged.");
     prm.declare_entry("Velocity block solve",
-                      "CG",
-                      Selection("V-cycle|CG"),
+                      "automatic",
+                      Selection("automatic|V-cycle|CG|V-cycle then CG"),
                       "How the preconditioner applies the inverse of the "
-                      "velocity block: one AMG V-cycle (cheap per outer "
-                      "iteration, more outer iterations) or CG preconditioned "
-                      "by AMG to the inner tolerance. Uzawa always uses CG.");
+                      "velocity block. V-cycle: one AMG V-cycle (cheap outer "
+                      "iterations, more of them). CG: CG preconditioned by AMG "
+                      "to the inner tolerance (few, costly outer iterations). "
+                      "V-cycle then CG: V-cycles; if that solve stops without "
+                      "converging (maximum iterations or stagnation), CG from "
+                      "where it got to, with the iteration limits counted "
+                      "afresh. automatic: V-cycle then CG for Q2-P1disc, CG for "
+                      "Q1-P0 (whose augmented velocity block a single V-cycle "
+                      "approximates poorly); measured in "
+                      "doc/benchmarks/stokes-solver-3d.md. Uzawa always uses CG.");
+    prm.declare_entry("Maximum V-cycle iterations",
+                      "500",
+                      Integer(1),
+                      "With 'V-cycle then CG': outer V-cycle iterations after "
+                      "which, not converged, CG inner solves take over (at most "
+                      "'Maximum iterations').");
+    prm.declare_entry("Restart length",
+                      "100",
+                      Integer(5, 1000),
+                      "FGMRES search directions kept before it restarts. Each "
+                      "costs two vectors of the whole system; fewer make the "
+                      "V-cycle iterations converge more slowly (3D sinking "
+                      "sphere on 16^3 cells: 468 iterations with 50, 201 with "
+                      "100).");
     prm.declare_entry("Inner tolerance",
                       "1e-2",
                       Double(1e-16, 1),
@@ -113,6 +134,13 @@ namespace strata::Stokes
                                 "must be 'automatic' or a whole number >= 1");
       max_inner_iterations = static_cast<unsigned int>(n);
     }
+    if (velocity_solve_text == "automatic")
+      velocity_solve =
+        element == FE::StokesElement::q1_p0 ? VelocitySolve::cg : VelocitySolve::v_cycle_then_cg;
+    else
+      velocity_solve = velocity_solve_text == "CG"      ? VelocitySolve::cg :
+                       velocity_solve_text == "V-cycle" ? VelocitySolve::v_cycle :
+                                                          VelocitySolve::v_cycle_then_cg;
     if (augmentation_text == "automatic")
       augmentation = element == FE::StokesElement::q1_p0 ? 10. : 0.;
     else
@@ -130,18 +158,20 @@ namespace strata::Stokes
   SolverParameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &)
   {
     prm.enter_subsection("Stokes solver");
-    method              = prm.get("Method") == "Uzawa" ? Method::uzawa : Method::fgmres;
-    tolerance           = prm.get_double("Relative tolerance");
-    max_iterations      = prm.get_integer("Maximum iterations");
-    inner_cg            = prm.get("Velocity block solve") == "CG";
-    inner_tolerance     = prm.get_double("Inner tolerance");
-    stop_on_failure     = prm.get("On nonconvergence") == "stop";
-    amg_smoother_sweeps = prm.get_integer("AMG smoother sweeps");
-    amg_threshold       = prm.get_double("AMG aggregation threshold");
-    augmentation_text   = prm.get("Augmented Lagrangian");
-    inner_budget_text   = prm.get("Maximum inner iterations");
-    stagnation_window   = prm.get_integer("Stagnation iterations");
-    reuse_matrix        = prm.get_bool("Reuse unchanged matrix");
+    method                 = prm.get("Method") == "Uzawa" ? Method::uzawa : Method::fgmres;
+    tolerance              = prm.get_double("Relative tolerance");
+    max_iterations         = prm.get_integer("Maximum iterations");
+    velocity_solve_text    = prm.get("Velocity block solve");
+    restart_length         = prm.get_integer("Restart length");
+    max_v_cycle_iterations = prm.get_integer("Maximum V-cycle iterations");
+    inner_tolerance        = prm.get_double("Inner tolerance");
+    stop_on_failure        = prm.get("On nonconvergence") == "stop";
+    amg_smoother_sweeps    = prm.get_integer("AMG smoother sweeps");
+    amg_threshold          = prm.get_double("AMG aggregation threshold");
+    augmentation_text      = prm.get("Augmented Lagrangian");
+    inner_budget_text      = prm.get("Maximum inner iterations");
+    stagnation_window      = prm.get_integer("Stagnation iterations");
+    reuse_matrix           = prm.get_bool("Reuse unchanged matrix");
     prm.leave_subsection();
   }
 } // namespace strata::Stokes

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/solver_cg.h>
@@ -135,7 +137,10 @@ namespace strata::Stokes
       bool                         limit = false;
     };
 
-    /** Applies A^{-1}: one AMG V-cycle, or CG + AMG to a relative tolerance. */
+    /**
+     * Applies A^{-1}: one AMG V-cycle, or CG + AMG to a relative tolerance
+     * (use_cg, which may change between solves).
+     */
     class VelocityInverse
     {
     public:
@@ -143,9 +148,9 @@ namespace strata::Stokes
                       const dealii::TrilinosWrappers::PreconditionAMG &amg,
                       const bool                                       use_cg,
                       const double                                     tolerance)
-          : A(A)
+          : use_cg(use_cg)
+          , A(A)
           , amg(amg)
-          , use_cg(use_cg)
           , tolerance(tolerance)
       {
       }
@@ -175,11 +180,11 @@ namespace strata::Stokes
       }
 
       mutable unsigned int iterations = 0;
+      bool                 use_cg;
 
     private:
       const Matrix                                    &A;
       const dealii::TrilinosWrappers::PreconditionAMG &amg;
-      const bool                                       use_cg;
       const double                                     tolerance;
     };
 
@@ -353,39 +358,63 @@ namespace strata::Stokes
     }
     else if (parameters.method == SolverParameters::Method::fgmres)
     {
-      const VelocityInverse A_inverse(system.matrix.block(0, 0),
-                                      amg,
-                                      parameters.inner_cg,
-                                      parameters.inner_tolerance);
+      using VelocitySolve = SolverParameters::VelocitySolve;
+      VelocityInverse       A_inverse(system.matrix.block(0, 0),
+                                amg,
+                                parameters.velocity_solve == VelocitySolve::cg,
+                                parameters.inner_tolerance);
       const BlockTriangular preconditioner(system.matrix, A_inverse, system.schur_inverse);
-      GuardedControl        control(parameters.max_iterations,
-                             parameters.tolerance * rhs_norm,
-                             parameters.stagnation_window,
-                             parameters.stagnation_decrease,
-                             parameters.max_inner_iterations,
-                             A_inverse.iterations,
-                             interruption_check);
-      // 50 Krylov vectors (twice that stored by FGMRES): outer iterations
-      // stay below that with inner CG solves; memory is 100 vectors.
-      dealii::SolverFGMRES<BlockVector> fgmres(control,
-                                               dealii::SolverFGMRES<BlockVector>::AdditionalData(
-                                                 50));
-      try
+      // With 'V-cycle then CG', a solve of cheap V-cycle iterations that
+      // stops without converging is followed by one with inner CG solves,
+      // from the iterate it reached (FGMRES updates x before it reports
+      // the failure), with the limits counted afresh.
+      const bool  fallback = parameters.velocity_solve == VelocitySolve::v_cycle_then_cg;
+      BlockVector start;
+      if (fallback)
+        start = x;
+      for (unsigned int phase = 0;; ++phase)
       {
-        fgmres.solve(system.matrix, x, rhs, preconditioner);
-        report.converged = true;
+        const unsigned int max_steps =
+          fallback && phase == 0 ?
+            std::min(parameters.max_iterations, parameters.max_v_cycle_iterations) :
+            parameters.max_iterations;
+        GuardedControl control(max_steps,
+                               parameters.tolerance * rhs_norm,
+                               parameters.stagnation_window,
+                               parameters.stagnation_decrease,
+                               parameters.max_inner_iterations,
+                               A_inverse.iterations,
+                               interruption_check);
+        // restart_length search directions, as many preconditioned ones.
+        dealii::SolverFGMRES<BlockVector> fgmres(control,
+                                                 dealii::SolverFGMRES<BlockVector>::AdditionalData(
+                                                   parameters.restart_length));
+        try
+        {
+          fgmres.solve(system.matrix, x, rhs, preconditioner);
+          report.converged = true;
+        }
+        catch (const dealii::SolverControl::NoConvergence &)
+        {
+          report.stop_reason     = control.reason();
+          report.iteration_limit = control.at_iteration_limit();
+        }
+        catch (const dealii::ExceptionBase &e)
+        {
+          throw_solver_failure("FGMRES", e);
+        }
+        report.outer_iterations += control.last_step();
+        report.inner_iterations += A_inverse.iterations;
+        A_inverse.iterations = 0;
+        if (report.converged || !fallback || phase > 0)
+          break;
+        A_inverse.use_cg   = true;
+        report.cg_fallback = true;
+        // A V-cycle phase that diverged to inf or NaN leaves nothing to
+        // start from.
+        if (!std::isfinite(x.l2_norm()))
+          x = start;
       }
-      catch (const dealii::SolverControl::NoConvergence &)
-      {
-        report.stop_reason     = control.reason();
-        report.iteration_limit = control.at_iteration_limit();
-      }
-      catch (const dealii::ExceptionBase &e)
-      {
-        throw_solver_failure("FGMRES", e);
-      }
-      report.outer_iterations = control.last_step();
-      report.inner_iterations = A_inverse.iterations;
     }
     else
     {

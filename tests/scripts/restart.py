@@ -47,7 +47,7 @@ TIMING = ("_seconds", "peak_memory_MB")
 COST = ("matrix_reused",)
 # Solver-dependent on another number of ranks (the preconditioner depends on
 # the partition): compared only when the resume runs on the same ranks.
-SOLVER = ("outer_iterations", "inner_iterations", "nonlinear_iterations", "nonlinear_history",
+SOLVER = ("outer_iterations", "inner_iterations", "cg_fallbacks", "nonlinear_iterations", "nonlinear_history",
           "nonlinear_change", "residual", "temperature_iterations", "cells_inexact_weights")
 # Particle census columns: integers, exact on any number of ranks.
 CENSUS = ("step", "particles", "particles_min_per_cell", "particles_max_per_cell",

@@ -17,8 +17,11 @@ namespace strata::Stokes
   {
     /** The linear solve of the last iteration. */
     SolveReport  linear;
-    unsigned int outer_total          = 0;
-    unsigned int inner_total          = 0;
+    unsigned int outer_total = 0;
+    unsigned int inner_total = 0;
+    /** Linear solves whose V-cycle iterations gave way to CG inner solves
+     * (SolveReport::cg_fallback). */
+    unsigned int cg_fallbacks         = 0;
     unsigned int nonlinear_iterations = 1;
     /** |u_k - u_{k-1}| / |u_k| of the last iteration. */
     double nonlinear_change = 0;

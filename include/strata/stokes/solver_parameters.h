@@ -24,9 +24,25 @@ namespace strata::Stokes
     Method       method         = Method::fgmres;
     double       tolerance      = 1e-8;
     unsigned int max_iterations = 1000;
-    /** Inner velocity solves in the preconditioner: a single AMG V-cycle
-     * (false) or CG preconditioned by AMG to inner_tolerance (true). */
-    bool         inner_cg            = true;
+    /** How the preconditioner applies the inverse of the velocity block. */
+    enum class VelocitySolve
+    {
+      /** One AMG V-cycle per outer iteration. */
+      v_cycle,
+      /** CG preconditioned by AMG to inner_tolerance. */
+      cg,
+      /** V-cycles first; if that solve does not converge, CG from where it
+       * got to (resolved from 'automatic' for Q2-P1disc). */
+      v_cycle_then_cg
+    };
+
+    VelocitySolve velocity_solve      = VelocitySolve::v_cycle_then_cg;
+    std::string   velocity_solve_text = "automatic";
+    /** Outer iterations of the V-cycle solve before CG takes over
+     * (v_cycle_then_cg). */
+    unsigned int max_v_cycle_iterations = 500;
+    /** FGMRES search directions kept before a restart. */
+    unsigned int restart_length      = 100;
     double       inner_tolerance     = 1e-2;
     bool         stop_on_failure     = true;
     unsigned int amg_smoother_sweeps = 2;

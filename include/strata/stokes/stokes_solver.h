@@ -27,6 +27,9 @@ namespace strata::Stokes
     /** Whether it stopped at 'Maximum iterations' while still converging
      * (so that more iterations may help). */
     bool iteration_limit = false;
+    /** Whether V-cycle iterations did not converge and CG inner solves
+     * took over ('Velocity block solve = V-cycle then CG'). */
+    bool cg_fallback = false;
     /** Whether the AMG of the previous solve was used again (the matrix
      * had not changed). */
     bool   preconditioner_reused = false;
