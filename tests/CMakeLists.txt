@@ -105,7 +105,7 @@ foreach(_np 1 2)
 endforeach()
 # 'V-cycle then CG' when the V-cycles do not converge: SolCx on 32^2 cells
 # needs about 50 V-cycle iterations; allowed 10, CG inner solves take over
-# from where they got to and reach the published errors (ASPECT's, in
+# (from the initial guess) and reach the published errors (ASPECT's, in
 # tests/reference/solcx-q2-p1disc.csv) to 1e-3.
 strata_script_test(stokes/v_cycle_then_cg LABELS "stokes;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm

@@ -38,8 +38,8 @@ namespace strata::Stokes
                       "to the inner tolerance (few, costly outer iterations). "
                       "V-cycle then CG: V-cycles; if that solve stops without "
                       "converging (maximum iterations or stagnation), CG from "
-                      "where it got to, with the iteration limits counted "
-                      "afresh. automatic: V-cycle then CG for Q2-P1disc, CG for "
+                      "the same initial guess, with the iteration limits "
+                      "counted afresh. automatic: V-cycle then CG for Q2-P1disc, CG for "
                       "Q1-P0 (whose augmented velocity block a single V-cycle "
                       "approximates poorly); measured in "
                       "doc/benchmarks/stokes-solver-3d.md. Uzawa always uses CG.");
@@ -53,10 +53,11 @@ namespace strata::Stokes
                       "100",
                       Integer(5, 1000),
                       "FGMRES search directions kept before it restarts. Each "
-                      "costs two vectors of the whole system; fewer make the "
-                      "V-cycle iterations converge more slowly (3D sinking "
-                      "sphere on 16^3 cells: 468 iterations with 50, 201 with "
-                      "100).");
+                      "costs two vectors of the whole system; with fewer, "
+                      "FGMRES restarts before it has converged more often "
+                      "(3D sinking sphere on 16^3 cells, CG inner solves: 93 "
+                      "outer iterations with 50, 69 with 100; V-cycles: 215 "
+                      "and 201).");
     prm.declare_entry("Inner tolerance",
                       "1e-2",
                       Double(1e-16, 1),

@@ -365,9 +365,10 @@ namespace strata::Stokes
                                 parameters.inner_tolerance);
       const BlockTriangular preconditioner(system.matrix, A_inverse, system.schur_inverse);
       // With 'V-cycle then CG', a solve of cheap V-cycle iterations that
-      // stops without converging is followed by one with inner CG solves,
-      // from the iterate it reached (FGMRES updates x before it reports
-      // the failure), with the limits counted afresh.
+      // stops without converging is followed by one with inner CG solves
+      // from the same initial guess, with the limits counted afresh (from
+      // the V-cycles' iterate instead, the sphere of contrast 1e6 needed
+      // 16,594 CG steps against 11,268: doc/benchmarks/stokes-solver-3d.md).
       const bool  fallback = parameters.velocity_solve == VelocitySolve::v_cycle_then_cg;
       BlockVector start;
       if (fallback)
@@ -410,10 +411,7 @@ namespace strata::Stokes
           break;
         A_inverse.use_cg   = true;
         report.cg_fallback = true;
-        // A V-cycle phase that diverged to inf or NaN leaves nothing to
-        // start from.
-        if (!std::isfinite(x.l2_norm()))
-          x = start;
+        x                  = start;
       }
     }
     else

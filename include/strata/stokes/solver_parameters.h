@@ -31,8 +31,8 @@ namespace strata::Stokes
       v_cycle,
       /** CG preconditioned by AMG to inner_tolerance. */
       cg,
-      /** V-cycles first; if that solve does not converge, CG from where it
-       * got to (resolved from 'automatic' for Q2-P1disc). */
+      /** V-cycles first; if that solve does not converge, CG from the same
+       * initial guess (resolved from 'automatic' for Q2-P1disc). */
       v_cycle_then_cg
     };
 
