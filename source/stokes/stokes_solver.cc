@@ -390,6 +390,8 @@ namespace strata::Stokes
         dealii::SolverFGMRES<BlockVector> fgmres(control,
                                                  dealii::SolverFGMRES<BlockVector>::AdditionalData(
                                                    parameters.restart_length));
+        report.stop_reason.clear();
+        report.iteration_limit = false;
         try
         {
           fgmres.solve(system.matrix, x, rhs, preconditioner);
