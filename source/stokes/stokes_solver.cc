@@ -138,6 +138,37 @@ namespace strata::Stokes
     };
 
     /**
+     * Runs one Krylov solve under @p control and records in @p report
+     * whether it converged or why it stopped (stop_reason and
+     * iteration_limit are those of this solve); a failure inside Trilinos
+     * becomes a RunError naming @p stage.
+     */
+    template <typename Solve>
+    void
+    run_guarded(const std::string    &stage,
+                const GuardedControl &control,
+                SolveReport          &report,
+                const Solve          &solve)
+    {
+      report.stop_reason.clear();
+      report.iteration_limit = false;
+      try
+      {
+        solve();
+        report.converged = true;
+      }
+      catch (const dealii::SolverControl::NoConvergence &)
+      {
+        report.stop_reason     = control.reason();
+        report.iteration_limit = control.at_iteration_limit();
+      }
+      catch (const dealii::ExceptionBase &e)
+      {
+        throw_solver_failure(stage, e);
+      }
+    }
+
+    /**
      * Applies A^{-1}: one AMG V-cycle, or CG + AMG to a relative tolerance
      * (use_cg, which may change between solves).
      */
@@ -390,22 +421,10 @@ namespace strata::Stokes
         dealii::SolverFGMRES<BlockVector> fgmres(control,
                                                  dealii::SolverFGMRES<BlockVector>::AdditionalData(
                                                    parameters.restart_length));
-        report.stop_reason.clear();
-        report.iteration_limit = false;
-        try
-        {
-          fgmres.solve(system.matrix, x, rhs, preconditioner);
-          report.converged = true;
-        }
-        catch (const dealii::SolverControl::NoConvergence &)
-        {
-          report.stop_reason     = control.reason();
-          report.iteration_limit = control.at_iteration_limit();
-        }
-        catch (const dealii::ExceptionBase &e)
-        {
-          throw_solver_failure("FGMRES", e);
-        }
+        run_guarded("FGMRES",
+                    control,
+                    report,
+                    [&] { fgmres.solve(system.matrix, x, rhs, preconditioner); });
         report.outer_iterations += control.last_step();
         report.inner_iterations += A_inverse.iterations;
         A_inverse.iterations = 0;
@@ -439,20 +458,10 @@ namespace strata::Stokes
                              A_inverse.iterations,
                              interruption_check);
       dealii::SolverCG<Vector> cg(control);
-      try
-      {
-        cg.solve(S, x.block(1), schur_rhs, preconditioner);
-        report.converged = true;
-      }
-      catch (const dealii::SolverControl::NoConvergence &)
-      {
-        report.stop_reason     = control.reason();
-        report.iteration_limit = control.at_iteration_limit();
-      }
-      catch (const dealii::ExceptionBase &e)
-      {
-        throw_solver_failure("Uzawa's CG", e);
-      }
+      run_guarded("Uzawa's CG",
+                  control,
+                  report,
+                  [&] { cg.solve(S, x.block(1), schur_rhs, preconditioner); });
       report.outer_iterations = control.last_step();
 
       Vector f(rhs.block(0));
