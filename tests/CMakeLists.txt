@@ -113,6 +113,14 @@ strata_script_test(stokes/v_cycle_then_cg LABELS "stokes;fast"
   --check "last['converged'] == 1" "last['cg_fallbacks'] == 1"
           "last['inner_iterations'] > 2 * last['outer_iterations']"
           "abs(last['u_L2'] / 2.083e-07 - 1) < 1e-3" "abs(last['p_L2'] / 9.224e-05 - 1) < 1e-3")
+# The paper's Uzawa scheme (CG on the Schur complement, CG inner solves)
+# on SolCx 32^2 reaches the same published errors (measured: 7 outer
+# iterations, u_L2 2.0826e-7, p_L2 9.2235e-5).
+strata_script_test(stokes/uzawa_solcx LABELS "stokes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
+  --set "Stokes solver/Method=Uzawa" --set "Output/Write fields=false"
+  --check "last['converged'] == 1" "last['outer_iterations'] <= 12"
+          "abs(last['u_L2'] / 2.083e-07 - 1) < 1e-3" "abs(last['p_L2'] / 9.224e-05 - 1) < 1e-3")
 # Measured (manufactured 3D Q1-P0, refinements 2-4): u_L2 / interpolant
 # 0.44-0.48, p_L2 / projection 1.95-6.98.
 strata_script_test(stokes/manufactured_3d_q1_p0_np1 LABELS "stokes;fast"
