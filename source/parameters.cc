@@ -38,7 +38,7 @@ namespace strata
     scene.benchmark.parse_parameters(prm, reader);
     solver.parse_parameters(prm, reader);
     solver.resolve(element.element, reader);
-    nonlinear.parse_parameters(prm);
+    nonlinear.parse_parameters(prm, reader);
 
     // Viscoelastic laws need an elastic time step before the first solve.
     const auto &m = scene.materials;

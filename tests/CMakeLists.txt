@@ -363,15 +363,34 @@ endforeach()
 # A heterogeneous plastic case for the nonlinear solver
 # (prm/plastic-inclusion.prm): a von Mises matrix compressed around a weak
 # inclusion yields in bands from it. The Picard iterations converge to the
-# tolerance (1e-4) in several iterations, and the yielding part of the box
-# and the stress there are as measured: 6 iterations
-# (history 1, 2.8e-3, 1.0e-3, 4.2e-4, 1.9e-4, 9.3e-5), 3.76% of the box
-# yielding. With at most 4 iterations the run stops (exit 3), so the
-# test fails.
+# velocity-change tolerance (1e-4) in several iterations, and the yielding
+# part of the box and the stress there are as measured: 6 iterations
+# (changes 1, 2.8e-3, 1.0e-3, 4.2e-4, 1.9e-4, 9.3e-5; relative residuals
+# 1, 4.0e-4, 1.5e-4, 6.3e-5, 3.1e-5, 1.6e-5 and 8.7e-6 at the solution),
+# 3.76% of the box yielding. With at most 4 iterations the run stops
+# (exit 3), so the test fails.
 strata_script_test(rheology/plastic_inclusion LABELS "rheology;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120
   --check "last['converged'] == 1" "4 <= last['nonlinear_iterations'] <= 10" "last['nonlinear_change'] < 1e-4"
+          "last['nonlinear_residual'] < 2e-5" "falling(last['nonlinear_history'])"
+          "len(series(last['nonlinear_history'])) == last['nonlinear_iterations'] + 1"
           "0.030 < last['yielding_fraction'] < 0.045")
+# The residual test alone (issue 15): the residual of the solution, at an
+# assembly of its own, falls below 1e-6 of the initial one (measured: 10
+# iterations, 8.9e-7; the same on 2 ranks); with at most 8 iterations the
+# run stops and names the residual reached.
+foreach(_np 1 2)
+  strata_script_test(rheology/plastic_inclusion_residual_np${_np} NP ${_np} LABELS "rheology;fast"
+    SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120
+    --set "Nonlinear solver/Tolerance=0" --set "Output/Write fields=false"
+    --check "last['converged'] == 1" "8 <= last['nonlinear_iterations'] <= 14"
+            "last['nonlinear_residual'] <= 1e-6" "falling(last['nonlinear_history'])")
+endforeach()
+strata_script_test(rheology/plastic_inclusion_residual_limit LABELS "rheology;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120
+  --set "Nonlinear solver/Tolerance=0" --set "Nonlinear solver/Maximum iterations=8"
+  --set "Output/Write fields=false"
+  --stop "did not converge after 8 iterations: relative residual" "Residual tolerance 1e-06")
 # Solves that cannot converge stop early and say why (issue 14): a
 # viscosity contrast of 1e20 inside cells used to run 5 million inner
 # iterations (13 minutes on 770 DoFs) before stopping; with harmonic

@@ -66,9 +66,11 @@ def by_step(rows):
 def evaluate(expr, rows, settings=None, modules=None):
     """Evaluate the Python expression @p expr over the rows of a run's
     statistics: rows, first, last, col(name) (column()), s (@p settings;
-    numbers where they parse), math and @p modules (name: module), with
-    abs, max, min, sum, len, all, any. Used for the error of a study run and
-    the checks of an extreme case."""
+    numbers where they parse), series(v) (the numbers of a ';'-separated
+    history such as nonlinear_history), falling(v) (whether they decrease
+    strictly), math and @p modules (name: module), with abs, max, min, sum,
+    len, all, any. Used for the error of a study run and the checks of an
+    extreme case."""
 
     def setting(v):
         try:
@@ -76,8 +78,16 @@ def evaluate(expr, rows, settings=None, modules=None):
         except ValueError:
             return v
 
+    def series(v):
+        return [float(x) for x in str(v).split(";") if x.strip()]
+
+    def falling(v):
+        x = series(v)
+        return all(a > b for a, b in zip(x, x[1:]))
+
     names = dict(modules or {})
     names.update(rows=rows, first=rows[0], last=rows[-1], col=lambda n: column(rows, n),
+                 series=series, falling=falling,
                  math=math, s={k: setting(v) for k, v in (settings or {}).items()}, abs=abs,
                  max=max, min=min, sum=sum, len=len, all=all, any=any, __builtins__={})
     # One namespace (globals), so that generator expressions see the names.

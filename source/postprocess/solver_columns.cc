@@ -34,7 +34,10 @@ namespace strata::Postprocess
         {
           s.set("nonlinear_iterations", report.nonlinear_iterations);
           s.set("nonlinear_change", report.nonlinear_change);
+          // |R(u)| / |R(u_0)| at the step's solution, and per iterate.
+          s.set("nonlinear_residual", report.nonlinear_residual);
           s.set("nonlinear_history", report.nonlinear_history);
+          s.set("nonlinear_change_history", report.nonlinear_change_history);
         }
         s.set("capped_time_steps", time_stepper.n_capped_steps());
         if (time_stepper.coupling_iterated())

@@ -1,3 +1,4 @@
+#include <strata/core/prm_reader.h>
 #include <strata/stokes/nonlinear_parameters.h>
 
 namespace strata::Stokes
@@ -7,13 +8,24 @@ namespace strata::Stokes
   {
     using namespace dealii::Patterns;
     prm.enter_subsection("Nonlinear solver");
+    prm.declare_entry("Residual tolerance",
+                      "1e-6",
+                      Double(0, 1),
+                      "Picard iterations on the effective viscosity of plastic "
+                      "and power-law materials stop when the nonlinear residual "
+                      "of the Stokes equations (momentum and continuity, "
+                      "assembled at the iterate itself) has fallen to this "
+                      "fraction of its value at the step's initial guess, or "
+                      "when the velocity change is below 'Tolerance', whichever "
+                      "comes first (dimensionless; 0: this test is off).");
     prm.declare_entry("Tolerance",
                       "1e-4",
                       Double(0, 1),
-                      "Picard iterations on the effective viscosity of plastic "
-                      "and power-law materials stop when the relative change "
-                      "of the velocity |u_k - u_{k-1}| / |u_k| falls below "
-                      "this (dimensionless).");
+                      "The second test of the Picard iterations: the relative "
+                      "change of the velocity |u_k - u_{k-1}| / |u_k| falls "
+                      "below this (dimensionless; 0: this test is off). It "
+                      "ends the iterations where the residual cannot fall "
+                      "further, at the accuracy of the linear solves.");
     prm.declare_entry("Maximum iterations",
                       "30",
                       Integer(1),
@@ -28,10 +40,18 @@ namespace strata::Stokes
   }
 
   void
-  NonlinearParameters::parse_parameters(dealii::ParameterHandler &prm)
+  NonlinearParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                        const Core::PrmReader    &reader)
   {
     prm.enter_subsection("Nonlinear solver");
-    tolerance       = prm.get_double("Tolerance");
+    residual_tolerance = prm.get_double("Residual tolerance");
+    tolerance          = prm.get_double("Tolerance");
+    if (residual_tolerance == 0 && tolerance == 0)
+      Core::throw_input_error(reader,
+                              "Nonlinear solver/Residual tolerance",
+                              "is 0 and so is 'Nonlinear solver/Tolerance': give at least one "
+                              "of the two tests a positive value, or the iterations could "
+                              "stop only at 'Maximum iterations'");
     max_iterations  = prm.get_integer("Maximum iterations");
     stop_on_failure = prm.get("On nonconvergence") == "stop";
     prm.leave_subsection();

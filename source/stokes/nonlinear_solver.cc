@@ -36,7 +36,17 @@ namespace strata::Stokes
   {
     const unsigned int max_iterations = nonlinear ? parameters.max_iterations : 1;
     NonlinearReport    report;
-    for (unsigned int iteration = 1; iteration <= max_iterations; ++iteration)
+    bool               change_met = false;
+    const auto         append     = [](std::string &history, const double value)
+    {
+      std::ostringstream h;
+      h.precision(3);
+      h << (history.empty() ? "" : ";") << value;
+      history += h.str();
+    };
+    // Iteration k assembles at u_{k-1}, measures its residual, and solves
+    // for u_k unless u_{k-1} has converged; the last pass only measures.
+    for (unsigned int iteration = 1;; ++iteration)
     {
       if (iteration > 1 && interruption_check)
         interruption_check();
@@ -47,6 +57,27 @@ namespace strata::Stokes
       report.assembly_seconds += assembly_timer.wall_time();
       if (after_assembly)
         after_assembly();
+
+      if (nonlinear)
+      {
+        const double residual = solver.residual_norm(system, null_space, solution);
+        if (iteration == 1)
+          report.initial_nonlinear_residual = residual;
+        const double r0           = report.initial_nonlinear_residual;
+        report.nonlinear_residual = r0 > 0 ? residual / r0 : 0.;
+        append(report.nonlinear_history, report.nonlinear_residual);
+        if (iteration > 1)
+        {
+          if (parameters.residual_tolerance > 0 &&
+              report.nonlinear_residual <= parameters.residual_tolerance)
+            report.nonlinear_criterion = "residual";
+          else if (change_met)
+            report.nonlinear_criterion = "velocity change";
+          report.nonlinear_converged = !report.nonlinear_criterion.empty();
+          if (report.nonlinear_converged || iteration > max_iterations)
+            break;
+        }
+      }
 
       const dealii::TrilinosWrappers::MPI::Vector previous = solution.block(0);
       try
@@ -84,13 +115,8 @@ namespace strata::Stokes
       const double norm           = solution.block(0).l2_norm();
       report.nonlinear_change     = norm > 0 ? change.l2_norm() / norm : 0.;
       report.nonlinear_iterations = iteration;
-      std::ostringstream h;
-      h.precision(3);
-      h << (report.nonlinear_history.empty() ? "" : ";") << report.nonlinear_change;
-      report.nonlinear_history += h.str();
-      report.nonlinear_converged = report.nonlinear_change < parameters.tolerance;
-      if (report.nonlinear_converged)
-        break;
+      append(report.nonlinear_change_history, report.nonlinear_change);
+      change_met = parameters.tolerance > 0 && report.nonlinear_change < parameters.tolerance;
     }
     return report;
   }
@@ -146,9 +172,12 @@ namespace strata::Stokes
     {
       std::ostringstream message;
       message << "the nonlinear iterations of step " << step << " (t = " << time
-              << ") did not converge: velocity change " << report.nonlinear_change << " after "
-              << report.nonlinear_iterations << " iterations (tolerance " << nonlinear.tolerance
-              << "; history " << report.nonlinear_history
+              << ") did not converge after " << report.nonlinear_iterations
+              << " iterations: relative residual " << report.nonlinear_residual
+              << " (Residual tolerance " << nonlinear.residual_tolerance << "; history "
+              << report.nonlinear_history << "), velocity change " << report.nonlinear_change
+              << " (Tolerance " << nonlinear.tolerance << "; history "
+              << report.nonlinear_change_history
               << "). Raise 'Nonlinear solver/Maximum iterations', shorten the time "
                  "step, or set 'Nonlinear solver/On nonconvergence = warn'";
       if (nonlinear.stop_on_failure)

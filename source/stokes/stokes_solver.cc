@@ -506,6 +506,26 @@ namespace strata::Stokes
     return report;
   }
 
+  template <int dim>
+  double
+  StokesSolver<dim>::residual_norm(const StokesSystem<dim> &system,
+                                   const bool               pressure_null_space,
+                                   const BlockVector       &solution) const
+  {
+    BlockVector rhs(system.rhs);
+    if (pressure_null_space)
+      PressureNullSpace<dim>(dofs, mapping).filter(rhs.block(1));
+    BlockVector x(solution);
+    x.block(1) /= system.pressure_scaling;
+    BlockVector r(rhs);
+    system.matrix.vmult(r, x);
+    r.sadd(-1., rhs);
+    // A constrained row holds the constraint (its diagonal and value), not
+    // an equation: the condensed rows of the other DoFs carry its part.
+    dofs.constraints().set_zero(r);
+    return r.l2_norm();
+  }
+
   template class StokesSolver<2>;
   template class StokesSolver<3>;
 } // namespace strata::Stokes

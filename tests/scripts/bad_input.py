@@ -82,6 +82,9 @@ CASES = [
      "subsection Particles\n  set Particles per cell = 16\nend\n"
      "subsection Time\n  set Courant number = 3\nend\n", [],
      ["bad.prm:5:", "'Time/Courant number'", "at most 1 is allowed"]),
+    ("both nonlinear tests off",
+     "subsection Nonlinear solver\n  set Tolerance = 0\n  set Residual tolerance = 0\nend\n", [],
+     ["bad.prm:3:", "'Nonlinear solver/Residual tolerance'", "at least one"]),
     ("refinement region without levels",
      "subsection Geometry\n  set Refinement regions = abs(y - 0.5) < 0.1\nend\n", [],
      ["bad.prm:2:", "'Geometry/Refinement regions'", "'levels: condition'"]),

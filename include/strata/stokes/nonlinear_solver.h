@@ -21,12 +21,25 @@ namespace strata::Stokes
     unsigned int inner_total = 0;
     /** Linear solves whose V-cycle iterations gave way to CG inner solves
      * (SolveReport::cg_fallback). */
-    unsigned int cg_fallbacks         = 0;
+    unsigned int cg_fallbacks = 0;
+    /** Linear solves of the nonlinear iterations. */
     unsigned int nonlinear_iterations = 1;
     /** |u_k - u_{k-1}| / |u_k| of the last iteration. */
     double nonlinear_change = 0;
-    /** The changes of all iterations, ';'-separated. */
+    /** |R(u_k)| / |R(u_0)| of the solution of the step: the residual of the
+     * Stokes system assembled at the solution itself, relative to the one at
+     * the initial guess (StokesSolver::residual_norm). */
+    double nonlinear_residual = 0;
+    /** |R(u_0)|, the residual at the initial guess (scaled system). */
+    double initial_nonlinear_residual = 0;
+    /** The relative residuals |R(u_k)| / |R(u_0)|, k = 0, 1, ...,
+     * ';'-separated. */
     std::string nonlinear_history;
+    /** The velocity changes of the iterations, ';'-separated. */
+    std::string nonlinear_change_history;
+    /** Which test ended the iterations: "residual", "velocity change", or
+     * empty (not converged, or a linear law). */
+    std::string nonlinear_criterion;
     bool        nonlinear_converged = true;
     double      assembly_seconds    = 0;
 
@@ -41,9 +54,13 @@ namespace strata::Stokes
   /**
    * The Stokes solve of one step: assemble at the integration points, solve,
    * and for a law that depends on the solution repeat (Picard iterations on
-   * the effective viscosity, doc/method.md) until the relative change of the
-   * velocity falls below the tolerance or the iterations run out. A NaN or
-   * Inf in a solution stops the run (Core::RunError, on every rank).
+   * the effective viscosity, doc/method.md section 6) until the nonlinear
+   * residual has fallen by 'Residual tolerance' or the relative change of
+   * the velocity is below 'Tolerance', or the iterations run out. Every
+   * iterate's residual is measured at its own assembly, the solution's too:
+   * a converged step ends with an assembly at its solution (so that the
+   * viscosities of the output belong to it), without a further solve. A NaN
+   * or Inf in a solution stops the run (Core::RunError, on every rank).
    */
   template <int dim>
   class NonlinearSolver

@@ -62,6 +62,19 @@ namespace strata::Stokes
           dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
 
     /**
+     * ||b - K x|| of the assembled, scaled system at @p solution (owned,
+     * physical pressure; x holds pressure / s): the residual the solve
+     * starts from, with the continuity right-hand side filtered as in solve()
+     * and the rows of constrained DoFs left out. Assembled at the solution's
+     * own state (its viscosity, its pressure in the yield stress), this is the
+     * nonlinear residual of the Stokes equations at that solution.
+     */
+    double
+    residual_norm(const StokesSystem<dim>                          &system,
+                  bool                                              pressure_null_space,
+                  const dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
+
+    /**
      * A check called once per outer iteration, on every rank at the same
      * iteration, that may throw to abandon the solve (a stop on signal:
      * Checkpoint::StopSignal's contract); empty: none.
