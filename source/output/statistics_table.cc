@@ -18,8 +18,10 @@ namespace strata::Output
   void
   StatisticsTable::set(const std::string &column, const double value)
   {
+    // 12 significant digits: a relative difference of 1e-10 between two
+    // runs' errors is then resolved (5e-12 at most from the rounding).
     std::ostringstream s;
-    s.precision(10);
+    s.precision(12);
     s << value;
     set(column, s.str());
   }
