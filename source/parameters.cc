@@ -31,7 +31,7 @@ namespace strata
     scene.box.parse_parameters(prm, reader, dim);
     element.parse_parameters(prm);
     swarm.parse_parameters(prm, reader, element.element, dim);
-    scene.materials.parse_parameters(prm, reader);
+    scene.materials.parse_parameters(prm, reader, dim);
     scene.timed.parse_parameters(prm, reader, scene.materials);
     scene.boundary.parse_parameters(prm, reader, dim);
     scene.gravity.parse_parameters(prm);
@@ -42,7 +42,7 @@ namespace strata
 
     // Viscoelastic laws need an elastic time step before the first solve.
     const auto &m = scene.materials;
-    if (m.any_elastic() && scene.benchmark.name == "none" && m.elastic_time_step == 0 &&
+    if (m.any_elastic() && !scene.benchmark.defines_scene() && m.elastic_time_step == 0 &&
         run.fixed_time_step == 0)
       Core::throw_input_error(reader,
                               "Materials/Elastic time step",
@@ -50,7 +50,8 @@ namespace strata
                               "comes from the Courant condition, known only after the "
                               "first solve; elastic materials need 'Materials/Elastic "
                               "time step' or 'Time/Fixed time step'");
-    if ((m.any_elastic() || m.any_plastic()) && scene.benchmark.name == "none" && !swarm.enabled())
+    if ((m.any_elastic() || m.any_plastic()) && !scene.benchmark.defines_scene() &&
+        !swarm.enabled())
       Core::throw_input_error(reader,
                               "Particles/Particles per cell",
                               "is 0, but elastic and plastic materials keep their stress "
@@ -72,6 +73,11 @@ namespace strata
                                 "Materials/Temperature factor",
                                 "makes a viscosity depend on temperature, but the scene has "
                                 "none; set 'Temperature/Model temperature = true'");
+    if (const std::string path = m.expression_using("T"); !path.empty() && !temperature.enabled)
+      Core::throw_input_error(reader,
+                              path,
+                              "is an expression of the temperature T, but the scene has "
+                              "none; set 'Temperature/Model temperature = true'");
     if (temperature.thermal_expansion != 0 && !temperature.enabled)
       Core::throw_input_error(reader,
                               "Temperature/Thermal expansion",

@@ -113,6 +113,28 @@ strata_script_test(stokes/v_cycle_then_cg LABELS "stokes;fast"
   --check "last['converged'] == 1" "last['cg_fallbacks'] == 1"
           "last['inner_iterations'] > 2 * last['outer_iterations']"
           "abs(last['u_L2'] / 2.083e-07 - 1) < 1e-3" "abs(last['p_L2'] / 9.224e-05 - 1) < 1e-3")
+# SolKz as an ordinary scene (issue 15): its viscosity and density as
+# material expressions give the built-in benchmark's errors to 1e-10
+# (measured: the same to the 10 digits printed then), on Gauss points and
+# on particles (the expressions evaluated at each particle).
+strata_script_test(rheology/solkz_expression LABELS "rheology;fast"
+  SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/benchmarks/solkz-expression.prm
+  --reference-prm ${STRATA_PRM}/benchmarks/solkz.prm --set "Geometry/Global refinement=4"
+  --close u_L2 p_L2 u_L1 p_L1 --tolerance 1e-10)
+strata_script_test(rheology/solkz_expression_particles LABELS "rheology;fast"
+  SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/benchmarks/solkz-expression.prm
+  --reference-prm ${STRATA_PRM}/benchmarks/solkz.prm --set "Geometry/Global refinement=4"
+  --set "Particles/Particles per cell=16" --close u_L2 p_L2 u_L1 p_L1 --tolerance 1e-10)
+# A viscosity expression of the strain rate invariant edot is a nonlinear
+# law: the power law n = 3 of 'Stress exponent' written as an expression
+# gives the same Picard iterations and the same flow (measured: identical
+# to 12 digits, 18 iterations in step 0 on 16^2 cells).
+strata_script_test(rheology/power_law_expression LABELS "rheology;fast"
+  SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --set "Geometry/Global refinement=4" --set "Time/Maximum number of steps=2"
+  --reference-set "Materials/Stress exponent=fluid: 3, block: 1"
+  --scene-set "Materials/Viscosity=fluid: if(edot > 0, edot^(1/3 - 1), 1), block: 100"
+  --close vrms max_velocity nonlinear_iterations nonlinear_residual --tolerance 1e-10)
 # The paper's Uzawa scheme (CG on the Schur complement, CG inner solves)
 # on SolCx 32^2 reaches the same published errors (measured: 7 outer
 # iterations, u_L2 2.0826e-7, p_L2 9.2235e-5).

@@ -157,6 +157,101 @@ namespace strata::Core
     return words;
   }
 
+  bool
+  is_number(const std::string &text)
+  {
+    std::size_t used = 0;
+    try
+    {
+      const double value = std::stod(text, &used);
+      return used > 0 && trim(text.substr(used)).empty() && std::isfinite(value);
+    }
+    catch (...)
+    {
+      return false;
+    }
+  }
+
+  std::vector<std::string>
+  parse_material_entries(const std::string              &text,
+                         const std::vector<std::string> &names,
+                         const PrmReader                &reader,
+                         const std::string              &path)
+  {
+    std::vector<std::string> items;
+    for (std::string rest = text;;)
+    {
+      const auto comma = find_top_level(rest, ',');
+      items.push_back(trim(rest.substr(0, comma)));
+      if (comma == std::string::npos)
+        break;
+      rest = rest.substr(comma + 1);
+    }
+    if (items.size() == 1 && items[0].empty())
+      throw_input_error(reader,
+                        path,
+                        "needs a value for each material (" + std::to_string(names.size()) + ")");
+    const auto name_of = [](const std::string &item)
+    {
+      const auto colon = item.find(':');
+      if (colon == std::string::npos)
+        return std::string();
+      const std::string name = trim(item.substr(0, colon));
+      const bool        identifier =
+        !name.empty() &&
+        std::all_of(name.begin(),
+                    name.end(),
+                    [](const char c)
+                    { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+      return identifier ? name : std::string();
+    };
+    const bool named = std::any_of(items.begin(),
+                                   items.end(),
+                                   [&](const auto &item) { return !name_of(item).empty(); });
+    for (const auto &item : items)
+      if (item.empty())
+        throw_input_error(reader, path, "has an empty entry");
+    if (!named)
+    {
+      if (items.size() == 1)
+        return std::vector<std::string>(names.size(), items[0]);
+      if (items.size() != names.size())
+        throw_input_error(reader,
+                          path,
+                          "has " + std::to_string(items.size()) + " values for " +
+                            std::to_string(names.size()) +
+                            " materials; give one value, one per material, "
+                            "or 'name: value' entries (commas inside parentheses "
+                            "do not separate entries)");
+      return items;
+    }
+    std::vector<std::string> entries(names.size());
+    for (const auto &item : items)
+    {
+      const std::string name = name_of(item);
+      if (name.empty())
+        throw_input_error(reader,
+                          path,
+                          "mixes named and unnamed entries ('" + abbreviate(item, 40) +
+                            "'); write 'name: value' for every entry");
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end())
+        throw_input_error(reader,
+                          path,
+                          "names an unknown material '" + name + "'" + did_you_mean(name, names));
+      auto &entry = entries[it - names.begin()];
+      if (!entry.empty())
+        throw_input_error(reader, path, "gives material '" + name + "' twice");
+      entry = trim(item.substr(item.find(':') + 1));
+      if (entry.empty())
+        throw_input_error(reader, path, "has no value after '" + name + ":'");
+    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (entries[i].empty())
+        throw_input_error(reader, path, "has no value for material '" + names[i] + "'");
+    return entries;
+  }
+
   std::vector<double>
   parse_material_values(const std::string              &text,
                         const std::vector<std::string> &names,

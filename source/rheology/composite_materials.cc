@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <strata/rheology/composite_materials.h>
 #include <strata/rheology/plasticity.h>
 #include <strata/rheology/viscoelasticity.h>
@@ -12,11 +13,37 @@ namespace strata::Rheology
       : parameters(parameters)
       , slots(slots)
   {
+    const auto compile = [&](const std::string &text)
+    {
+      return text.empty() ? nullptr :
+                            std::make_unique<PropertyExpression>(text, dim, parameters.constants);
+    };
     for (unsigned int m = 0; m < parameters.names.size(); ++m)
     {
       nonlinear |= parameters.plastic[m] || parameters.stress_exponent[m] != 1.;
       compressible |= parameters.bulk_viscosity[m] > 0;
+      density_expression.push_back(compile(parameters.density_expression[m]));
+      viscosity_expression.push_back(compile(parameters.viscosity_expression[m]));
     }
+    nonlinear |= parameters.expressions_depend_on_solution();
+  }
+
+  template <int dim>
+  PropertyPoint
+  CompositeMaterials<dim>::property_point(const MaterialInputs<dim>             &in,
+                                          const unsigned int                     q,
+                                          const dealii::SymmetricTensor<2, dim> &D) const
+  {
+    PropertyPoint point;
+    point.x = in.position[q][0];
+    point.y = in.position[q][1];
+    if constexpr (dim == 3)
+      point.z = in.position[q][2];
+    point.t    = in.time;
+    point.T    = in.temperature.empty() ? 0. : in.temperature[q];
+    point.p    = in.pressure.empty() ? 0. : in.pressure[q];
+    point.edot = std::sqrt(0.5 * (D * D));
+    return point;
   }
 
   template <int dim>
@@ -62,8 +89,16 @@ namespace strata::Rheology
                                                 dealii::SymmetricTensor<2, dim>() :
                                                 dealii::deviator(in.strain_rate[q]);
 
-    // Viscous law.
+    // Viscous law. A viscosity expression that is not positive gives NaN:
+    // the solution's NaN check then stops the run (collectively) and names
+    // the expressions.
     double eta = p.viscosity[m];
+    if (viscosity_expression[m])
+    {
+      eta = viscosity_expression[m]->value(property_point(in, q, D));
+      if (!(eta > 0))
+        eta = std::numeric_limits<double>::quiet_NaN();
+    }
     if (p.temperature_factor[m] != 0 && !in.temperature.empty())
       eta *= std::exp(-p.temperature_factor[m] * in.temperature[q]);
     if (p.stress_exponent[m] != 1.)
@@ -122,9 +157,16 @@ namespace strata::Rheology
     for (unsigned int q = 0; q < n; ++q)
     {
       const unsigned int m = in.material[q];
-      out.density[q]       = parameters.density[m];
-      const PointLaw law   = at_point(in, q);
-      out.viscosity[q]     = law.viscosity;
+      out.density[q] =
+        density_expression[m] ?
+          density_expression[m]->value(property_point(in,
+                                                      q,
+                                                      in.strain_rate.empty() ?
+                                                        dealii::SymmetricTensor<2, dim>() :
+                                                        dealii::deviator(in.strain_rate[q]))) :
+          parameters.density[m];
+      const PointLaw law = at_point(in, q);
+      out.viscosity[q]   = law.viscosity;
       if (memory)
         out.stress_memory[q] = law.memory;
       if (compressible)

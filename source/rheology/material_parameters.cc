@@ -8,6 +8,7 @@
 #include <strata/core/named_list.h>
 #include <strata/core/nearest_name.h>
 #include <strata/rheology/material_parameters.h>
+#include <strata/rheology/property_expression.h>
 
 namespace strata::Rheology
 {
@@ -16,7 +17,7 @@ namespace strata::Rheology
     /** Where a material property that varies in space goes today. */
     const std::string layout_hint =
       "for a value that varies in space, give the regions their own materials with "
-      "'Materials/Layout'";
+      "'Materials/Layout' ('Materials/Density' and 'Materials/Viscosity' take expressions)";
   } // namespace
 
   bool
@@ -29,6 +30,57 @@ namespace strata::Rheology
   MaterialParameters::any_plastic() const
   {
     return std::find(plastic.begin(), plastic.end(), true) != plastic.end();
+  }
+
+  std::string
+  MaterialParameters::expression_using(const std::string &variable) const
+  {
+    for (const auto &[path, list] : {std::pair{"Materials/Density", &density_expression},
+                                     std::pair{"Materials/Viscosity", &viscosity_expression}})
+      for (const auto &e : *list)
+        if (!e.empty() && PropertyExpression(e, dim, constants).uses(variable))
+          return path;
+    return "";
+  }
+
+  void
+  MaterialParameters::parse_property(const std::string        &key,
+                                     const std::string        &text,
+                                     const Core::PrmReader    &reader,
+                                     std::vector<double>      &values,
+                                     std::vector<std::string> &expressions) const
+  {
+    const std::string  path    = "Materials/" + key;
+    const auto         entries = Core::parse_material_entries(text, names, reader, path);
+    const unsigned int n       = names.size();
+    values.assign(n, std::numeric_limits<double>::quiet_NaN());
+    expressions.assign(n, "");
+    for (unsigned int m = 0; m < n; ++m)
+    {
+      if (Core::is_number(entries[m]))
+      {
+        values[m] = Core::parse_number(entries[m], reader, path);
+        if (key == "Viscosity" && !(values[m] > 0))
+          Core::throw_input_error(reader,
+                                  path,
+                                  "must be positive (material '" + names[m] + "' has " +
+                                    Core::format_number(values[m]) + ")");
+        continue;
+      }
+      try
+      {
+        PropertyExpression e(entries[m], dim, constants);
+        // One evaluation, so that a misspelt function shows here.
+        PropertyPoint probe;
+        probe.edot = 1;
+        (void)e.value(probe);
+      }
+      catch (const std::exception &error)
+      {
+        Core::throw_input_error(reader, path, "of material '" + names[m] + "': " + error.what());
+      }
+      expressions[m] = entries[m];
+    }
   }
 
   void
@@ -143,12 +195,23 @@ namespace strata::Rheology
                       Anything(),
                       "Density of each material (kg/m^3): one value for all, "
                       "one value per material in the order of 'Names', or "
-                      "'name: value' entries.");
+                      "'name: value' entries. A value is a number or a muparser "
+                      "expression of x, y (z in 3D), t, the temperature T (when "
+                      "modelled), the pressure p (positive in compression), the "
+                      "strain rate invariant edot = sqrt(D:D / 2) of the "
+                      "deviatoric strain rate D, and the 'Constants', evaluated "
+                      "at every integration point; commas inside parentheses do "
+                      "not separate entries, e.g. 'fluid: 1, block: "
+                      "1 + 0.1 * sin(pi * x)'. An expression of p or edot makes "
+                      "the law nonlinear (Picard iterations).");
     prm.declare_entry("Viscosity",
                       "1",
                       Anything(),
                       "Shear viscosity of each material (Pa s), in the same "
-                      "forms as 'Density'.");
+                      "forms as 'Density' (numbers or expressions), e.g. "
+                      "'exp(2 * B * y)'. It is the eta0 that 'Temperature "
+                      "factor', 'Stress exponent', elasticity and plasticity "
+                      "act on; it must be positive wherever it is evaluated.");
     prm.declare_entry("Layout",
                       "",
                       Anything(),
@@ -268,7 +331,9 @@ namespace strata::Rheology
   }
 
   void
-  MaterialParameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader)
+  MaterialParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                       const Core::PrmReader    &reader,
+                                       const unsigned int        dim)
   {
     prm.enter_subsection("Materials");
     names                            = Core::split_list(prm.get("Names"));
@@ -297,6 +362,9 @@ namespace strata::Rheology
     initial_stress    = prm.get("Initial stress");
     prm.leave_subsection();
 
+    this->dim = dim;
+    constants = Core::parse_constants(constants_text, reader, "Materials/Constants");
+
     std::set<std::string> seen;
     for (const auto &n : names)
     {
@@ -315,32 +383,8 @@ namespace strata::Rheology
         Core::throw_input_error(reader, "Materials/Names", "names material '" + n + "' twice");
     }
 
-    // Until the material parameters take expressions, say where values that
-    // vary can be had today.
-    density   = Core::parse_material_values(density_text,
-                                          names,
-                                          reader,
-                                          "Materials/Density",
-                                          false,
-                                          0.,
-                                          layout_hint + "; 'Temperature/Thermal expansion' adds a "
-                                                          "thermal buoyancy");
-    viscosity = Core::parse_material_values(
-      viscosity_text,
-      names,
-      reader,
-      "Materials/Viscosity",
-      false,
-      0.,
-      layout_hint +
-        "; 'Materials/Temperature factor' makes it depend on temperature (eta0 exp(-b T)) and "
-        "'Materials/Stress exponent' on the strain rate");
-    for (unsigned int m = 0; m < names.size(); ++m)
-      if (!(viscosity[m] > 0))
-        Core::throw_input_error(reader,
-                                "Materials/Viscosity",
-                                "must be positive (material '" + names[m] + "' has " +
-                                  Core::format_number(viscosity[m]) + ")");
+    parse_property("Density", density_text, reader, density, density_expression);
+    parse_property("Viscosity", viscosity_text, reader, viscosity, viscosity_expression);
 
     parse_rheology(rheology_text, text, reader);
 
@@ -390,7 +434,5 @@ namespace strata::Rheology
       }
       layout.emplace_back(static_cast<unsigned int>(it - names.begin()), condition);
     }
-
-    constants = Core::parse_constants(constants_text, reader, "Materials/Constants");
   }
 } // namespace strata::Rheology

@@ -16,6 +16,16 @@ namespace strata::Scenes
                       "slip on every face. The benchmark supplies materials, boundary "
                       "conditions, gravity and the exact solution; error norms go to "
                       "statistics.csv. 'none': the scene of the other subsections.");
+    prm.declare_entry("Materials from",
+                      "benchmark",
+                      Selection("benchmark|scene"),
+                      "'benchmark': the benchmark defines the materials, boundary "
+                      "conditions and gravity. 'scene': the subsections Materials, "
+                      "Boundary conditions and Gravity do (e.g. the benchmark's "
+                      "coefficients written as expressions, prm/benchmarks/"
+                      "solkz-expression.prm), and the benchmark supplies only the "
+                      "exact solution that the errors are measured against; the box "
+                      "must still be the unit one.");
     prm.enter_subsection("SolCx");
     prm.declare_entry("Viscosity left",
                       "1",
@@ -48,10 +58,12 @@ namespace strata::Scenes
   }
 
   void
-  BenchmarkParameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &)
+  BenchmarkParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                        const Core::PrmReader    &reader)
   {
     prm.enter_subsection("Benchmark");
-    name = prm.get("Name");
+    name                 = prm.get("Name");
+    materials_from_scene = prm.get("Materials from") == "scene";
     prm.enter_subsection("SolCx");
     solcx_eta_left      = prm.get_double("Viscosity left");
     solcx_eta_right     = prm.get_double("Viscosity right");
@@ -64,6 +76,11 @@ namespace strata::Scenes
     manufactured_contrast = prm.get_double("Viscosity contrast");
     prm.leave_subsection();
     prm.leave_subsection();
+    if (materials_from_scene && name == "none")
+      Core::throw_input_error(reader,
+                              "Benchmark/Materials from",
+                              "is 'scene', but 'Benchmark/Name' is none: name the benchmark "
+                              "whose exact solution the errors are measured against");
   }
 
   template <int dim>

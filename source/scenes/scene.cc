@@ -4,6 +4,7 @@
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/rheology/composite_materials.h>
+#include <strata/rheology/property_expression.h>
 #include <strata/scenes/scene.h>
 
 namespace strata::Scenes
@@ -44,7 +45,7 @@ namespace strata::Scenes
   history_fields(const SceneParameters &p, const unsigned int dim)
   {
     std::vector<Swarm::PropertyField> fields;
-    if (p.benchmark.name != "none")
+    if (p.benchmark.defines_scene())
       return fields;
     if (p.materials.any_elastic())
       fields.push_back({"stress", dim * (dim + 1) / 2, Core::symmetric_tensor_components(dim)});
@@ -116,7 +117,8 @@ namespace strata::Scenes
     scene.benchmark = make_benchmark<dim>(p.benchmark, reader);
     if (scene.benchmark)
     {
-      refuse_overrides(p.benchmark.name, reader);
+      if (p.benchmark.defines_scene())
+        refuse_overrides(p.benchmark.name, reader);
       for (unsigned int d = 0; d < dim; ++d)
         if (p.box.origin[d] != 0. || p.box.extent[d] != 1.)
           Core::throw_input_error(reader,
@@ -125,13 +127,16 @@ namespace strata::Scenes
                                   "must describe the unit box for 'Benchmark/"
                                   "Name = " +
                                     p.benchmark.name + "'");
-      scene.benchmark_name      = p.benchmark.name;
+      scene.benchmark_name = p.benchmark.name;
+      scene.exact_solution = &scene.benchmark->exact_solution();
+    }
+    if (scene.benchmark && p.benchmark.defines_scene())
+    {
       scene.material_names      = scene.benchmark->material_names();
       scene.material_model      = scene.benchmark->make_material_model();
       const Benchmark<dim> *b   = scene.benchmark.get();
       scene.material_at         = [b](const dealii::Point<dim> &x) { return b->material_at(x); };
       scene.gravity[dim - 1]    = -scene.benchmark->gravity();
-      scene.exact_solution      = &scene.benchmark->exact_solution();
       scene.reference_viscosity = 1;
       return scene; // free slip everywhere is the default boundary
     }
@@ -188,10 +193,44 @@ namespace strata::Scenes
     scene.material_at = [layout](const dealii::Point<dim> &x) { return layout->material_at(x); };
     scene.gravity[dim - 1] = -p.gravity.magnitude;
 
-    double log_sum = 0;
-    for (const double eta : m.viscosity)
-      log_sum += std::log(eta);
-    scene.reference_viscosity = std::exp(log_sum / m.viscosity.size());
+    // The scale of the pressure (s = eta_ref / h): the geometric mean of the
+    // materials' viscosities; an expression counts with the geometric mean
+    // of its values on a grid of 9 points per direction over the box (at
+    // t = 0, T = 0, p = 0, edot = 1), where they are positive.
+    double       log_sum = 0;
+    unsigned int n_terms = 0;
+    for (unsigned int k = 0; k < m.viscosity.size(); ++k)
+    {
+      if (m.viscosity_expression[k].empty())
+      {
+        log_sum += std::log(m.viscosity[k]);
+        ++n_terms;
+        continue;
+      }
+      const Rheology::PropertyExpression eta(m.viscosity_expression[k], dim, m.constants);
+      double                             log_mean = 0;
+      unsigned int                       n_points = 0;
+      const unsigned int                 n_grid   = dim == 2 ? 81 : 729;
+      for (unsigned int i = 0; i < n_grid; ++i)
+      {
+        Rheology::PropertyPoint point;
+        point.edot   = 1;
+        double *x[3] = {&point.x, &point.y, &point.z};
+        for (unsigned int d = 0, j = i; d < dim; ++d, j /= 9)
+          *x[d] = lower[d] + (upper[d] - lower[d]) * (j % 9) / 8.;
+        if (const double v = eta.value(point); v > 0 && std::isfinite(v))
+        {
+          log_mean += std::log(v);
+          ++n_points;
+        }
+      }
+      if (n_points > 0)
+      {
+        log_sum += log_mean / n_points;
+        ++n_terms;
+      }
+    }
+    scene.reference_viscosity = n_terms > 0 ? std::exp(log_sum / n_terms) : 1.;
 
     for (unsigned int id = 0; id < 2 * dim; ++id)
     {

@@ -167,15 +167,17 @@ namespace strata::Scenes
         c.text = e.text;
         try
         {
-          c.materials.parse_parameters(prm, reader);
+          c.materials.parse_parameters(prm, reader, initial.dim);
         }
         catch (const Core::InputError &error)
         {
           throw Core::InputError(reader.where(path) + ": the change '" + e.text +
                                  "' makes the materials invalid: " + error.what());
         }
-        const auto &m          = c.materials;
-        bool        same_kinds = m.elastic == initial.elastic && m.plastic == initial.plastic;
+        const auto &m = c.materials;
+        bool        same_kinds =
+          m.elastic == initial.elastic && m.plastic == initial.plastic &&
+          m.expressions_depend_on_solution() == initial.expressions_depend_on_solution();
         for (unsigned int i = 0; i < m.bulk_viscosity.size(); ++i)
           same_kinds = same_kinds && (m.bulk_viscosity[i] > 0) == (initial.bulk_viscosity[i] > 0);
         if (!same_kinds)
@@ -183,7 +185,9 @@ namespace strata::Scenes
                                   path,
                                   "the change '" + e.text +
                                     "' would change which materials are elastic, "
-                                    "plastic or compressible, which is fixed for the run");
+                                    "plastic or compressible, or whether a property "
+                                    "expression reads p or edot (a nonlinear law), which "
+                                    "is fixed for the run");
         changes.push_back(std::move(c));
       }
     }

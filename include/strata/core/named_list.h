@@ -60,6 +60,24 @@ namespace strata::Core
                        const std::string              &fallback);
 
   /**
+   * The entries of a per-material list whose values may be expressions, as
+   * text: the forms of parse_material_values() (one for all, one per
+   * material, 'name: value'), every material given; entries are separated
+   * by the commas outside parentheses (so 'min(a, b)' is one), and an entry
+   * is named where the text before its first ':' is a material name (so
+   * 'y > 0.5 ? 1 : 2' is not). Errors name @p path.
+   */
+  std::vector<std::string>
+  parse_material_entries(const std::string              &text,
+                         const std::vector<std::string> &names,
+                         const PrmReader                &reader,
+                         const std::string              &path);
+
+  /** Whether @p text reads as one finite number (and nothing else). */
+  bool
+  is_number(const std::string &text);
+
+  /**
    * Named constants 'a = 1, b = 2e3' for muparser expressions, from the
    * parameter @p path. A name is an ASCII identifier ([A-Za-z_][A-Za-z0-9_]*)
    * of at most 64 characters that is not reserved_expression_names(); a

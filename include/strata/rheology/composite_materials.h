@@ -1,8 +1,11 @@
 #pragma once
 
 #include <deal.II/base/numbers.h>
+#include <memory>
 #include <strata/rheology/material_model.h>
 #include <strata/rheology/material_parameters.h>
+#include <strata/rheology/property_expression.h>
+#include <vector>
 
 namespace strata::Rheology
 {
@@ -23,7 +26,8 @@ namespace strata::Rheology
    * temperature dependent, power law), optionally Maxwell elasticity and
    * plasticity, and optionally a bulk viscosity (doc/method.md sections 1,
    * 5 and 6):
-   *   eta_v   = eta0 exp(-b T) (eps_II / eps_ref)^(1/n - 1),
+   *   eta_v   = eta0 exp(-b T) (eps_II / eps_ref)^(1/n - 1), eta0 a number
+   *             or an expression of x, t, T, p and edot (so is the density),
    *   eta_eff, S from the Maxwell update over dte (elastic materials),
    *   eta', S' from the yield return (plastic materials),
    * so that tau = 2 eta' D + S' and the solve sees the viscosity eta' and
@@ -87,8 +91,18 @@ namespace strata::Rheology
     dealii::SymmetricTensor<2, dim>
     stored_stress(const double *history) const;
 
+    /** The variables of the property expressions at point q of @p in,
+     * with edot from the deviatoric strain rate @p D. */
+    PropertyPoint
+    property_point(const MaterialInputs<dim>             &in,
+                   unsigned int                           q,
+                   const dealii::SymmetricTensor<2, dim> &D) const;
+
     const MaterialParameters parameters;
     const HistorySlots       slots;
     bool                     nonlinear = false, compressible = false;
+    /** Per material: the compiled Density and Viscosity expressions, or
+     * nullptr where a number applies. */
+    std::vector<std::unique_ptr<PropertyExpression>> density_expression, viscosity_expression;
   };
 } // namespace strata::Rheology

@@ -23,8 +23,16 @@ namespace strata::Rheology
   struct MaterialParameters
   {
     std::vector<std::string> names{"fluid"};
-    std::vector<double>      density{1.};
-    std::vector<double>      viscosity{1.};
+    /** Per material: the density and viscosity where they are numbers (NaN
+     * where an expression gives them). */
+    std::vector<double> density{1.};
+    std::vector<double> viscosity{1.};
+    /** Per material: the muparser expression of x, y, (z,) t, T, p, edot and
+     * the Constants that gives the density or viscosity (PropertyExpression);
+     * empty where the number above applies. */
+    std::vector<std::string> density_expression{""}, viscosity_expression{""};
+    /** The dimension the expressions were checked for. */
+    unsigned int dim = 2;
     /** Regions of the layout: material index and muparser condition. */
     std::vector<std::pair<unsigned int, std::string>> layout;
     /** Constants for the layout expressions: name and value. */
@@ -60,13 +68,44 @@ namespace strata::Rheology
     bool
     any_plastic() const;
 
+    /** The parameter ("Materials/Density" or "Materials/Viscosity") of the
+     * first expression that reads @p variable (x, T, p, edot...), or "". */
+    std::string
+    expression_using(const std::string &variable) const;
+
+    /** Whether some property expression reads @p variable. */
+    bool
+    expressions_use(const std::string &variable) const
+    {
+      return !expression_using(variable).empty();
+    }
+
+    /** Whether the expressions make the law depend on the solution (p, edot). */
+    bool
+    expressions_depend_on_solution() const
+    {
+      return expressions_use("p") || expressions_use("edot");
+    }
+
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
+    /** For a scene of dimension @p dim (which the expressions' variables
+     * depend on). */
     void
-    parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &reader);
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const Core::PrmReader    &reader,
+                     unsigned int              dim);
 
   private:
+    /** Density or Viscosity: numbers, or expressions checked here. */
+    void
+    parse_property(const std::string        &key,
+                   const std::string        &text,
+                   const Core::PrmReader    &reader,
+                   std::vector<double>      &values,
+                   std::vector<std::string> &expressions) const;
+
     void
     parse_rheology(const std::string                        &rheology_text,
                    const std::map<std::string, std::string> &text,

@@ -20,6 +20,18 @@ namespace strata::Scenes
     double      solcx_jump_position   = 0.5;
     double      solkz_contrast        = 1e6;
     double      manufactured_contrast = 100;
+    /** 'Materials from = scene': the prm defines materials, boundary
+     * conditions and gravity (e.g. as expressions of the same coefficients);
+     * the benchmark supplies only the exact solution for the errors. */
+    bool materials_from_scene = false;
+
+    /** Whether the benchmark defines the scene (its materials, boundary
+     * conditions and gravity). */
+    bool
+    defines_scene() const
+    {
+      return name != "none" && !materials_from_scene;
+    }
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
