@@ -135,6 +135,25 @@ strata_script_test(rheology/power_law_expression LABELS "rheology;fast"
   --reference-set "Materials/Stress exponent=fluid: 3, block: 1"
   --scene-set "Materials/Viscosity=fluid: if(edot > 0, edot^(1/3 - 1), 1), block: 100"
   --close vrms max_velocity nonlinear_iterations nonlinear_residual --tolerance 1e-10)
+# Power-law channel flow (prm/benchmarks/power-law-channel.prm, issue 15):
+# the closed-form profile against 'Benchmark/Exact solution'. n = 1 is
+# quadratic, in the Q2 space (measured u_L2 1.4e-14, p_L2 6.1e-13 on 4x8
+# cells); n = 3 and 5 converge at the element's rates through the Picard
+# iterations (measured on 2x4 to 8x16 cells: u_L2 rates 3.12/3.09 and
+# 2.32/2.90, p_L2 3.18/2.46 and 0.38/2.84, u_L2 / interpolant 1.38 to 1.05
+# and 1.28 to 1.09).
+strata_script_test(rheology/power_law_channel_n1 LABELS "rheology;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/power-law-channel.prm
+  --set "Materials/Constants=n = 1" --set "Materials/Stress exponent=1"
+  --set "Geometry/Global refinement=2" --set "Output/Write fields=false"
+  --check "last['converged'] == 1" "last['u_L2'] < 1e-11" "last['p_L2'] < 1e-10")
+foreach(_n 3 5)
+  strata_script_test(rheology/power_law_channel_n${_n} LABELS "rheology;fast"
+    SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/power-law-channel.prm
+    --set "Materials/Constants=n = ${_n}" --set "Materials/Stress exponent=${_n}"
+    --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2
+    --max-ratio u_L2/u_L2_interpolant=1.4)
+endforeach()
 # The paper's Uzawa scheme (CG on the Schur complement, CG inner solves)
 # on SolCx 32^2 reaches the same published errors (measured: 7 outer
 # iterations, u_L2 2.0826e-7, p_L2 9.2235e-5).

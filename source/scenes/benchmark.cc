@@ -26,6 +26,17 @@ namespace strata::Scenes
                       "solkz-expression.prm), and the benchmark supplies only the "
                       "exact solution that the errors are measured against; the box "
                       "must still be the unit one.");
+    prm.declare_entry("Exact solution",
+                      "",
+                      Anything(),
+                      "With 'Name = none': the exact solution of the scene, the "
+                      "velocity components and the pressure as muparser expressions "
+                      "of x, y, (z,) t and the 'Materials/Constants', separated by "
+                      "';' ('u_x; u_y; p' in 2D, 'u_x; u_y; u_z; p' in 3D); the "
+                      "error norms (u_L2, p_L2, ...) then go to statistics.csv as for "
+                      "a built-in benchmark. The pressure is compared as it is: in a "
+                      "closed box, where the computed pressure has zero mean, give it "
+                      "with zero mean.");
     prm.enter_subsection("SolCx");
     prm.declare_entry("Viscosity left",
                       "1",
@@ -64,6 +75,7 @@ namespace strata::Scenes
     prm.enter_subsection("Benchmark");
     name                 = prm.get("Name");
     materials_from_scene = prm.get("Materials from") == "scene";
+    exact_solution       = prm.get("Exact solution");
     prm.enter_subsection("SolCx");
     solcx_eta_left      = prm.get_double("Viscosity left");
     solcx_eta_right     = prm.get_double("Viscosity right");
@@ -76,6 +88,11 @@ namespace strata::Scenes
     manufactured_contrast = prm.get_double("Viscosity contrast");
     prm.leave_subsection();
     prm.leave_subsection();
+    if (name != "none" && exact_solution.find_first_not_of(" \t") != std::string::npos)
+      Core::throw_input_error(reader,
+                              "Benchmark/Exact solution",
+                              "is set, but 'Benchmark/Name = " + name +
+                                "' has its own exact solution; remove one of the two");
     if (materials_from_scene && name == "none")
       Core::throw_input_error(reader,
                               "Benchmark/Materials from",

@@ -143,6 +143,16 @@ namespace strata::Scenes
 
     const auto &m        = p.materials;
     scene.material_names = m.names;
+    if (p.benchmark.exact_solution.find_first_not_of(" \t") != std::string::npos)
+    {
+      scene.exact_expression = Core::make_parsed_function<dim>(p.benchmark.exact_solution,
+                                                               dim + 1,
+                                                               m.constants,
+                                                               reader,
+                                                               "Benchmark/Exact solution",
+                                                               centre);
+      scene.exact_solution   = scene.exact_expression.get();
+    }
     if ((m.any_elastic() || m.any_plastic()) && properties == nullptr)
       Core::throw_input_error(reader,
                               "Materials/Rheology",

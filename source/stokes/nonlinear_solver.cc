@@ -121,6 +121,26 @@ namespace strata::Stokes
     return report;
   }
 
+  namespace
+  {
+    /** A ';'-separated history for a message: the first and the last four
+     * values of a long one, with the count (the whole is in statistics.csv). */
+    std::string
+    abbreviated(const std::string &history)
+    {
+      const auto values = Core::split_list(history, ';');
+      if (values.size() <= 10)
+        return history;
+      std::string out;
+      for (std::size_t i = 0; i < 4; ++i)
+        out += values[i] + ";";
+      out += "...";
+      for (std::size_t i = values.size() - 4; i < values.size(); ++i)
+        out += ";" + values[i];
+      return out + " (" + std::to_string(values.size()) + " values, all in statistics.csv)";
+    }
+  } // namespace
+
   void
   act_on_report(const NonlinearReport     &report,
                 const unsigned int         step,
@@ -175,9 +195,9 @@ namespace strata::Stokes
               << ") did not converge after " << report.nonlinear_iterations
               << " iterations: relative residual " << report.nonlinear_residual
               << " (Residual tolerance " << nonlinear.residual_tolerance << "; history "
-              << report.nonlinear_history << "), velocity change " << report.nonlinear_change
-              << " (Tolerance " << nonlinear.tolerance << "; history "
-              << report.nonlinear_change_history
+              << abbreviated(report.nonlinear_history) << "), velocity change "
+              << report.nonlinear_change << " (Tolerance " << nonlinear.tolerance << "; history "
+              << abbreviated(report.nonlinear_change_history)
               << "). Raise 'Nonlinear solver/Maximum iterations', shorten the time "
                  "step, or set 'Nonlinear solver/On nonconvergence = warn'";
       if (nonlinear.stop_on_failure)

@@ -24,6 +24,9 @@ namespace strata::Scenes
      * conditions and gravity (e.g. as expressions of the same coefficients);
      * the benchmark supplies only the exact solution for the errors. */
     bool materials_from_scene = false;
+    /** With name "none": the scene's exact velocity and pressure as
+     * ';'-separated expressions ("u_x; u_y; p"), or empty. */
+    std::string exact_solution;
 
     /** Whether the benchmark defines the scene (its materials, boundary
      * conditions and gravity). */

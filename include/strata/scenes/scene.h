@@ -49,6 +49,8 @@ namespace strata::Scenes
     std::unique_ptr<Benchmark<dim>>                           benchmark;
     std::unique_ptr<MaterialLayout<dim>>                      layout;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> initial_stress;
+    /** 'Benchmark/Exact solution' (dim + 1 components), or nullptr. */
+    std::unique_ptr<dealii::FunctionParser<dim>>              exact_expression;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> refinement_conditions;
   };
 
