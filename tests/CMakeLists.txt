@@ -414,6 +414,7 @@ strata_script_test(rheology/plastic_inclusion LABELS "rheology;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120
   --check "last['converged'] == 1" "4 <= last['nonlinear_iterations'] <= 10" "last['nonlinear_change'] < 1e-4"
           "last['nonlinear_residual'] < 2e-5" "falling(last['nonlinear_history'])"
+          "last['nonlinear_criterion'] == 'velocity change'"
           "len(series(last['nonlinear_history'])) == last['nonlinear_iterations'] + 1"
           "0.030 < last['yielding_fraction'] < 0.045")
 # The residual test alone (issue 15): the residual of the solution, at an
@@ -425,7 +426,8 @@ foreach(_np 1 2)
     SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120
     --set "Nonlinear solver/Tolerance=0" --set "Output/Write fields=false"
     --check "last['converged'] == 1" "8 <= last['nonlinear_iterations'] <= 14"
-            "last['nonlinear_residual'] <= 1e-6" "falling(last['nonlinear_history'])")
+            "last['nonlinear_residual'] <= 1e-6" "falling(last['nonlinear_history'])"
+            "last['nonlinear_criterion'] == 'residual'")
 endforeach()
 strata_script_test(rheology/plastic_inclusion_residual_limit LABELS "rheology;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120

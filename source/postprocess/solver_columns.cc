@@ -38,6 +38,11 @@ namespace strata::Postprocess
           s.set("nonlinear_residual", report.nonlinear_residual);
           s.set("nonlinear_history", report.nonlinear_history);
           s.set("nonlinear_change_history", report.nonlinear_change_history);
+          // Which test ended the iterations: residual, velocity change, or
+          // none (not converged).
+          s.set("nonlinear_criterion",
+                report.nonlinear_criterion.empty() ? std::string("none") :
+                                                     report.nonlinear_criterion);
         }
         s.set("capped_time_steps", time_stepper.n_capped_steps());
         if (time_stepper.coupling_iterated())
