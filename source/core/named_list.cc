@@ -58,26 +58,53 @@ namespace strata::Core
     return s.str();
   }
 
-  double
-  parse_number(const std::string &text, const PrmReader &reader, const std::string &path)
+  bool
+  is_number(const std::string &text)
   {
     std::size_t used = 0;
-    double      value;
     try
     {
-      value = std::stod(text, &used);
+      const double value = std::stod(text, &used);
+      return used > 0 && trim(text.substr(used)).empty() && std::isfinite(value);
     }
     catch (...)
     {
-      used = 0;
+      return false;
     }
-    if (used == 0 || trim(text.substr(used)).size() > 0 || !std::isfinite(value))
+  }
+
+  double
+  parse_number(const std::string &text, const PrmReader &reader, const std::string &path)
+  {
+    if (!is_number(text))
       throw_input_error(reader, path, "'" + abbreviate(text, 60) + "' is not a finite number");
-    return value;
+    return std::stod(text);
   }
 
   namespace
   {
+    /** The unnamed forms of a per-material list of @p items: one for all,
+     * or one per material; else an error naming @p path. */
+    std::vector<std::string>
+    unnamed_entries(const std::vector<std::string> &items,
+                    const std::vector<std::string> &names,
+                    const PrmReader                &reader,
+                    const std::string              &path,
+                    const std::string              &note)
+    {
+      if (items.size() == 1)
+        return std::vector<std::string>(names.size(), items[0]);
+      if (items.size() != names.size())
+        throw_input_error(reader,
+                          path,
+                          "has " + std::to_string(items.size()) + " values for " +
+                            std::to_string(names.size()) +
+                            " materials; give one value, one per material, "
+                            "or 'name: value' entries" +
+                            note);
+      return items;
+    }
+
     /** Whether @p text, which is not a number, looks like an expression. */
     bool
     looks_like_expression(const std::string &text)
@@ -128,18 +155,7 @@ namespace strata::Core
                                    items.end(),
                                    [](auto &s) { return s.find(':') != std::string::npos; });
     if (!named)
-    {
-      if (items.size() == 1)
-        return std::vector<std::string>(names.size(), items[0]);
-      if (items.size() != names.size())
-        throw_input_error(reader,
-                          path,
-                          "has " + std::to_string(items.size()) + " entries for " +
-                            std::to_string(names.size()) +
-                            " materials; give one, one per material, or "
-                            "'name: value' entries");
-      return items;
-    }
+      return unnamed_entries(items, names, reader, path, "");
     std::vector<std::string> words(names.size(), fallback);
     for (const auto &item : items)
     {
@@ -155,21 +171,6 @@ namespace strata::Core
       words[it - names.begin()] = trim(item.substr(colon + 1));
     }
     return words;
-  }
-
-  bool
-  is_number(const std::string &text)
-  {
-    std::size_t used = 0;
-    try
-    {
-      const double value = std::stod(text, &used);
-      return used > 0 && trim(text.substr(used)).empty() && std::isfinite(value);
-    }
-    catch (...)
-    {
-      return false;
-    }
   }
 
   std::vector<std::string>
@@ -212,19 +213,11 @@ namespace strata::Core
       if (item.empty())
         throw_input_error(reader, path, "has an empty entry");
     if (!named)
-    {
-      if (items.size() == 1)
-        return std::vector<std::string>(names.size(), items[0]);
-      if (items.size() != names.size())
-        throw_input_error(reader,
-                          path,
-                          "has " + std::to_string(items.size()) + " values for " +
-                            std::to_string(names.size()) +
-                            " materials; give one value, one per material, "
-                            "or 'name: value' entries (commas inside parentheses "
-                            "do not separate entries)");
-      return items;
-    }
+      return unnamed_entries(items,
+                             names,
+                             reader,
+                             path,
+                             " (commas inside parentheses do not separate entries)");
     std::vector<std::string> entries(names.size());
     for (const auto &item : items)
     {

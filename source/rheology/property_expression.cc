@@ -5,47 +5,6 @@
 
 namespace strata::Rheology
 {
-  namespace
-  {
-    // The functions deal.II's FunctionParser adds to muparser's, so that a
-    // property reads like the other expressions of a prm.
-    double
-    pow_function(const double a, const double b)
-    {
-      return std::pow(a, b);
-    }
-    double
-    if_function(const double condition, const double a, const double b)
-    {
-      return condition != 0 ? a : b;
-    }
-    double
-    atan2_function(const double a, const double b)
-    {
-      return std::atan2(a, b);
-    }
-    double
-    floor_function(const double a)
-    {
-      return std::floor(a);
-    }
-    double
-    ceil_function(const double a)
-    {
-      return std::ceil(a);
-    }
-    double
-    erf_function(const double a)
-    {
-      return std::erf(a);
-    }
-    double
-    erfc_function(const double a)
-    {
-      return std::erfc(a);
-    }
-  } // namespace
-
   struct PropertyExpression::Parser
   {
     PropertyPoint            variables;
@@ -75,13 +34,20 @@ namespace strata::Rheology
       p.DefineVar("p", &v.p);
       p.DefineVar("edot", &v.edot);
       p.DefineConst("pi", M_PI);
-      p.DefineFun("pow", pow_function);
-      p.DefineFun("if", if_function);
-      p.DefineFun("atan2", atan2_function);
-      p.DefineFun("floor", floor_function);
-      p.DefineFun("ceil", ceil_function);
-      p.DefineFun("erf", erf_function);
-      p.DefineFun("erfc", erfc_function);
+      // The functions deal.II's FunctionParser adds to muparser's, so that
+      // a property reads like the other expressions of a prm.
+      using Unary  = double (*)(double);
+      using Binary = double (*)(double, double);
+      p.DefineFun("pow", static_cast<Binary>(std::pow));
+      p.DefineFun("atan2", static_cast<Binary>(std::atan2));
+      for (const auto &[name, f] : {std::pair{"floor", static_cast<Unary>(std::floor)},
+                                    std::pair{"ceil", static_cast<Unary>(std::ceil)},
+                                    std::pair{"erf", static_cast<Unary>(std::erf)},
+                                    std::pair{"erfc", static_cast<Unary>(std::erfc)}})
+        p.DefineFun(name, f);
+      p.DefineFun(
+        "if",
+        +[](double condition, double a, double b) { return condition != 0 ? a : b; });
       for (const auto &[name, value] : constants)
         p.DefineConst(name, value);
       p.SetExpr(text);
