@@ -73,6 +73,14 @@ namespace strata
                                 "Materials/Temperature factor",
                                 "makes a viscosity depend on temperature, but the scene has "
                                 "none; set 'Temperature/Model temperature = true'");
+    if (const std::string path = m.creep_parameter_using_temperature();
+        !path.empty() && !temperature.enabled)
+      Core::throw_input_error(reader,
+                              path,
+                              "makes a creep law depend on temperature (exp((E + p V) / "
+                              "(n R T))), but the scene has none; set 'Temperature/Model "
+                              "temperature = true'");
+    scene.materials.scale_temperature = temperature.reference_temperature;
     if (const std::string path = m.expression_using("T"); !path.empty() && !temperature.enabled)
       Core::throw_input_error(reader,
                               path,

@@ -154,6 +154,18 @@ foreach(_n 3 5)
     --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2
     --max-ratio u_L2/u_L2_interpolant=1.4)
 endforeach()
+# Dislocation creep with A = 2^-n, E = V = 0 is the power law eta0 (edot /
+# edot_ref)^(1/n - 1) with eta0 = 1, edot_ref = 1: the channel flow with
+# 'Rheology = dislocation' gives the same errors and iterations (measured:
+# identical to 15 digits; the residual at the step's end, 8.8e-6 of the
+# first, is Picard's round-off floor here and differs in the 4th digit, so
+# it is not compared).
+strata_script_test(rheology/dislocation_channel LABELS "rheology;fast"
+  SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/benchmarks/power-law-channel.prm
+  --set "Geometry/Global refinement=2" --set "Output/Write fields=false"
+  --scene-set "Materials/Rheology=dislocation" --scene-set "Materials/Dislocation prefactor=0.125"
+  --scene-set "Materials/Dislocation stress exponent=3"
+  --close u_L2 p_L2 nonlinear_iterations --tolerance 1e-10)
 # The paper's Uzawa scheme (CG on the Schur complement, CG inner solves)
 # on SolCx 32^2 reaches the same published errors (measured: 7 outer
 # iterations, u_L2 2.0826e-7, p_L2 9.2235e-5).

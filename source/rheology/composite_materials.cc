@@ -20,7 +20,9 @@ namespace strata::Rheology
     };
     for (unsigned int m = 0; m < parameters.names.size(); ++m)
     {
-      nonlinear |= parameters.plastic[m] || parameters.stress_exponent[m] != 1.;
+      nonlinear |= parameters.plastic[m] ||
+                   (parameters.viscous[m] && parameters.stress_exponent[m] != 1.) ||
+                   parameters.creep_is_nonlinear(m);
       compressible |= parameters.bulk_viscosity[m] > 0;
       density_expression.push_back(compile(parameters.density_expression[m]));
       viscosity_expression.push_back(compile(parameters.viscosity_expression[m]));
@@ -83,39 +85,54 @@ namespace strata::Rheology
   typename CompositeMaterials<dim>::PointLaw
   CompositeMaterials<dim>::at_point(const MaterialInputs<dim> &in, const unsigned int q) const
   {
-    const unsigned int                    m = in.material[q];
-    const auto                           &p = parameters;
+    const unsigned int m = in.material[q];
+    const auto        &p = parameters;
+    // A viscosity that is infinite (a creep law at a tiny strain rate,
+    // unbounded) or not positive becomes NaN, for the NaN check.
+    const auto finite = [](PointLaw law)
+    {
+      if (!(law.viscosity > 0) || !std::isfinite(law.viscosity))
+        law.viscosity = std::numeric_limits<double>::quiet_NaN();
+      return law;
+    };
     const dealii::SymmetricTensor<2, dim> D = in.strain_rate.empty() ?
                                                 dealii::SymmetricTensor<2, dim>() :
                                                 dealii::deviator(in.strain_rate[q]);
 
-    // Viscous law. A viscosity expression that is not positive gives NaN:
-    // the solution's NaN check then stops the run (collectively) and names
-    // the expressions.
-    double eta = p.viscosity[m];
-    if (viscosity_expression[m])
+    // Creep: the viscous law and the creep laws in parallel. A viscosity
+    // that is not positive or not finite gives NaN: the solution's NaN check
+    // then stops the run (collectively) and names the expressions.
+    const double eps_II = std::sqrt(0.5 * (D * D));
+    double       eta    = 0;
+    if (p.viscous[m])
     {
-      eta = viscosity_expression[m]->value(property_point(in, q, D));
+      eta = viscosity_expression[m] ? viscosity_expression[m]->value(property_point(in, q, D)) :
+                                      p.viscosity[m];
       if (!(eta > 0))
         eta = std::numeric_limits<double>::quiet_NaN();
+      if (p.temperature_factor[m] != 0 && !in.temperature.empty())
+        eta *= std::exp(-p.temperature_factor[m] * in.temperature[q]);
+      if (p.stress_exponent[m] != 1.)
+      {
+        const double ratio = eps_II > 0 ? eps_II / p.reference_strain_rate[m] : 1.;
+        eta *= std::pow(ratio, 1. / p.stress_exponent[m] - 1.);
+      }
     }
-    if (p.temperature_factor[m] != 0 && !in.temperature.empty())
-      eta *= std::exp(-p.temperature_factor[m] * in.temperature[q]);
-    if (p.stress_exponent[m] != 1.)
+    if (p.has_creep_law(m))
     {
-      const double eps_II = std::sqrt(0.5 * (D * D));
-      const double ratio  = eps_II > 0 ? eps_II / p.reference_strain_rate[m] : 1.;
-      eta *= std::pow(ratio, 1. / p.stress_exponent[m] - 1.);
+      CreepState state;
+      state.strain_rate = eps_II;
+      state.pressure    = in.pressure.empty() ? 0. : in.pressure[q];
+      state.temperature = in.temperature.empty() ? 0. : in.temperature[q];
+      eta               = p.creep_viscosity(m, {eta, 0.}, state).value;
     }
-    const auto bound = [&](double v)
-    {
-      if (p.minimum_viscosity > 0)
-        v = std::max(v, p.minimum_viscosity);
-      if (p.maximum_viscosity > 0)
-        v = std::min(v, p.maximum_viscosity);
-      return v;
-    };
-    eta = bound(eta);
+    const bool smooth = p.bounds_form == BoundsForm::smooth;
+    const auto bound  = [&](const double v)
+    { return bound_viscosity(v, p.minimum_viscosity, p.maximum_viscosity, p.bounds_form).value; };
+    // Clipped bounds act on the creep viscosity and on the yield viscosity,
+    // smooth ones once on the effective viscosity of the whole law (below).
+    if (!smooth)
+      eta = bound(eta);
 
     // Maxwell elasticity.
     double                          eta_eff = eta;
@@ -139,10 +156,21 @@ namespace strata::Rheology
       const double pressure = in.pressure.empty() ? 0. : in.pressure[q];
       const double tau_y =
         yield_stress(p.yield[m], pressure, plastic_strain, 1e-6 * p.yield[m].cohesion);
-      const auto r = yield_return<dim>(eta_eff, D, S, tau_y);
-      return {bound(r.viscosity), r.memory, r.yielding, r.plastic_strain_rate};
+      const auto   r       = yield_return<dim>(eta_eff, D, S, tau_y);
+      const double bounded = bound(r.viscosity);
+      // Smooth bounds scale the memory with the viscosity, so that the
+      // stress keeps the direction of 2 eta' D_eff.
+      return finite({bounded,
+                     smooth ? (bounded / r.viscosity) * r.memory : r.memory,
+                     r.yielding,
+                     r.plastic_strain_rate});
     }
-    return {eta_eff, S, false, 0.};
+    if (smooth)
+    {
+      const double bounded = bound(eta_eff);
+      return finite({bounded, (bounded / eta_eff) * S, false, 0.});
+    }
+    return finite({eta_eff, S, false, 0.});
   }
 
   template <int dim>

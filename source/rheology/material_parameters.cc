@@ -9,6 +9,7 @@
 #include <strata/core/nearest_name.h>
 #include <strata/rheology/material_parameters.h>
 #include <strata/rheology/property_expression.h>
+#include <tuple>
 
 namespace strata::Rheology
 {
@@ -30,6 +31,51 @@ namespace strata::Rheology
   MaterialParameters::any_plastic() const
   {
     return std::find(plastic.begin(), plastic.end(), true) != plastic.end();
+  }
+
+  bool
+  MaterialParameters::creep_is_nonlinear(const unsigned int m) const
+  {
+    return (dislocation[m] && (dislocation_law[m].stress_exponent != 1 ||
+                               dislocation_law[m].activation_volume != 0)) ||
+           (diffusion[m] && diffusion_law[m].activation_volume != 0);
+  }
+
+  std::string
+  MaterialParameters::creep_parameter_using_temperature() const
+  {
+    for (unsigned int m = 0; m < names.size(); ++m)
+      for (const auto &[name, on, law] :
+           {std::tuple{"Diffusion", diffusion[m], &diffusion_law[m]},
+            std::tuple{"Dislocation", dislocation[m], &dislocation_law[m]}})
+      {
+        if (on && law->activation_energy != 0)
+          return std::string("Materials/") + name + " activation energy";
+        if (on && law->activation_volume != 0)
+          return std::string("Materials/") + name + " activation volume";
+      }
+    return "";
+  }
+
+  ViscosityWithDerivative
+  MaterialParameters::creep_viscosity(const unsigned int             m,
+                                      const ViscosityWithDerivative &viscous_part,
+                                      CreepState                     state) const
+  {
+    ViscosityWithDerivative eta{std::numeric_limits<double>::infinity(), 0.};
+    if (viscous[m])
+      eta = viscous_part;
+    if (!has_creep_law(m))
+      return eta;
+    if (!(state.strain_rate > 0))
+      state.strain_rate = reference_strain_rate[m];
+    state.grain_size   = grain_size[m];
+    state.gas_constant = gas_constant;
+    if (diffusion[m])
+      eta = harmonic_sum(eta, Rheology::creep_viscosity(diffusion_law[m], state));
+    if (dislocation[m])
+      eta = harmonic_sum(eta, Rheology::creep_viscosity(dislocation_law[m], state));
+    return eta;
   }
 
   std::string
@@ -84,39 +130,92 @@ namespace strata::Rheology
   }
 
   void
+  MaterialParameters::parse_creep_laws(
+    const std::function<std::vector<double>(const std::string &,
+                                            const std::vector<bool> &,
+                                            const std::string &)>         &required,
+    const std::function<std::vector<double>(const std::string &, double)> &values,
+    const Core::PrmReader                                                 &reader)
+  {
+    const unsigned int n = names.size();
+    for (auto [name, on, laws] :
+         {std::tuple{std::string("Diffusion"), &diffusion, &diffusion_law},
+          std::tuple{std::string("Dislocation"), &dislocation, &dislocation_law}})
+    {
+      const std::string what   = name == "Diffusion" ? "diffusion creep" : "dislocation creep";
+      const auto        A      = required(name + " prefactor", *on, what);
+      const auto        E      = values(name + " activation energy", 0.);
+      const auto        V      = values(name + " activation volume", 0.);
+      const auto        n_or_m = name == "Diffusion" ? values("Diffusion grain size exponent", 0.) :
+                                                       values("Dislocation stress exponent", 1.);
+      laws->assign(n, CreepParameters());
+      for (unsigned int m = 0; m < n; ++m)
+      {
+        if (!(*on)[m])
+          continue;
+        auto &law             = (*laws)[m];
+        law.prefactor         = A[m];
+        law.activation_energy = E[m];
+        law.activation_volume = V[m];
+        if (name == "Diffusion")
+          law.grain_size_exponent = n_or_m[m];
+        else
+          law.stress_exponent = n_or_m[m];
+        if (!(law.stress_exponent >= 1))
+          Core::throw_input_error(reader,
+                                  "Materials/Dislocation stress exponent",
+                                  "must be at least 1 (material '" + names[m] + "' has " +
+                                    Core::format_number(law.stress_exponent) + ")");
+        if (law.activation_energy < 0)
+          Core::throw_input_error(reader,
+                                  "Materials/" + name + " activation energy",
+                                  "must not be negative (material '" + names[m] + "')");
+      }
+    }
+    std::vector<bool> grain_size_dependent(n, false);
+    for (unsigned int m = 0; m < n; ++m)
+      grain_size_dependent[m] = diffusion[m] && diffusion_law[m].grain_size_exponent != 0;
+    grain_size =
+      required("Grain size", grain_size_dependent, "grain-size dependent diffusion creep");
+  }
+
+  void
   MaterialParameters::parse_rheology(const std::string                        &rheology_text,
                                      const std::map<std::string, std::string> &text,
                                      const Core::PrmReader                    &reader)
   {
     const unsigned int n = names.size();
-    elastic.assign(n, false);
-    plastic.assign(n, false);
+    for (auto *parts : {&viscous, &diffusion, &dislocation, &elastic, &plastic})
+      parts->assign(n, false);
     const auto laws =
       Core::parse_material_words(rheology_text, names, reader, "Materials/Rheology", "viscous");
+    const std::vector<std::string> known{"viscous",
+                                         "diffusion",
+                                         "dislocation",
+                                         "elastic",
+                                         "plastic"};
     for (unsigned int m = 0; m < n; ++m)
     {
-      bool viscous = false;
       for (const auto &part : Core::split_list(laws[m], '+'))
       {
-        if (part == "viscous")
-          viscous = true;
-        else if (part == "elastic")
-          elastic[m] = true;
-        else if (part == "plastic")
-          plastic[m] = true;
-        else
+        const auto it = std::find(known.begin(), known.end(), part);
+        if (it == known.end())
           Core::throw_input_error(reader,
                                   "Materials/Rheology",
                                   "material '" + names[m] + "' has an unknown part '" + part + "'" +
-                                    Core::did_you_mean(part, {"viscous", "elastic", "plastic"}) +
-                                    "; parts are viscous, elastic and plastic, joined by '+'");
+                                    Core::did_you_mean(part, known) +
+                                    "; parts are viscous, diffusion, dislocation, elastic and "
+                                    "plastic, joined by '+'");
+        std::vector<bool> *flags[]      = {&viscous, &diffusion, &dislocation, &elastic, &plastic};
+        (*flags[it - known.begin()])[m] = true;
       }
-      if (!viscous)
+      if (!viscous[m] && !has_creep_law(m))
         Core::throw_input_error(reader,
                                 "Materials/Rheology",
                                 "material '" + names[m] +
-                                  "' needs 'viscous' (every law has a viscosity; e.g. "
-                                  "'viscous+elastic')");
+                                  "' needs a creep mechanism: 'viscous', 'diffusion' or "
+                                  "'dislocation' (every law has a viscosity; e.g. "
+                                  "'viscous+elastic', 'diffusion+dislocation+plastic')");
     }
 
     const auto values = [&](const std::string &key, const double fallback)
@@ -151,6 +250,7 @@ namespace strata::Rheology
     reference_strain_rate  = values("Reference strain rate", 1.);
     temperature_factor     = values("Temperature factor", 0.);
     bulk_viscosity         = values("Bulk viscosity", 0.);
+    parse_creep_laws(required, values, reader);
     yield.assign(n, YieldParameters());
     for (unsigned int m = 0; m < n; ++m)
     {
@@ -228,11 +328,16 @@ namespace strata::Rheology
     prm.declare_entry("Rheology",
                       "viscous",
                       Anything(),
-                      "The law of each material, composed of 'viscous' (always), 'elastic' "
+                      "The law of each material, composed of creep mechanisms (at least "
+                      "one: 'viscous', the 'Viscosity' with its power law and "
+                      "temperature factor; 'diffusion' and 'dislocation', the creep "
+                      "laws of 'Diffusion ...' and 'Dislocation ...'; several act in "
+                      "parallel, their viscosities add harmonically), 'elastic' "
                       "(Maxwell viscoelasticity with the Jaumann rate; needs 'Shear "
                       "modulus') and 'plastic' (yield through an effective viscosity; "
                       "needs 'Yield stress'), joined by '+': e.g. 'matrix: viscous, layer: "
-                      "viscous+elastic+plastic'. Forms as for 'Density'.");
+                      "viscous+elastic+plastic, mantle: diffusion+dislocation'. Forms as "
+                      "for 'Density'.");
     prm.declare_entry("Shear modulus",
                       "",
                       Anything(),
@@ -286,6 +391,61 @@ namespace strata::Rheology
                       "there. 0: incompressible. For a weak surrounding that "
                       "must not resist a change of volume (the extension "
                       "test of Moresi et al.).");
+    prm.declare_entry("Diffusion prefactor",
+                      "",
+                      Anything(),
+                      "A of the diffusion creep materials (Pa^-1 m^m / s), in "
+                      "the forms of 'Density': the law edot = A tau d^(-m) "
+                      "exp(-(E + p V) / (R T)) between the second invariants "
+                      "edot = sqrt(D:D / 2) and tau = sqrt(tau:tau / 2), "
+                      "i.e. eta = A^-1 d^m exp((E + p V) / (R T)) / 2. A "
+                      "law measured in uniaxial tests converts as "
+                      "A_II = 3^((n+1)/2) A / 2 (doc/rheology.md).");
+    prm.declare_entry("Diffusion grain size exponent",
+                      "0",
+                      Anything(),
+                      "m of diffusion creep (dimensionless, typically 2-3); "
+                      "0: no grain size dependence.");
+    prm.declare_entry("Diffusion activation energy",
+                      "0",
+                      Anything(),
+                      "E of diffusion creep (J/mol).");
+    prm.declare_entry("Diffusion activation volume",
+                      "0",
+                      Anything(),
+                      "V of diffusion creep (m^3/mol); nonzero makes the law "
+                      "depend on the pressure (nonlinear).");
+    prm.declare_entry("Dislocation prefactor",
+                      "",
+                      Anything(),
+                      "A of the dislocation creep materials (Pa^-n / s): edot "
+                      "= A tau^n exp(-(E + p V) / (R T)) between the second "
+                      "invariants, i.e. eta = A^(-1/n) edot^((1-n)/n) exp((E "
+                      "+ p V) / (n R T)) / 2. Where edot = 0 (the first "
+                      "iteration), the 'Reference strain rate' stands in.");
+    prm.declare_entry("Dislocation stress exponent",
+                      "1",
+                      Anything(),
+                      "n of dislocation creep (dimensionless, at least 1; "
+                      "typically 3-3.5).");
+    prm.declare_entry("Dislocation activation energy",
+                      "0",
+                      Anything(),
+                      "E of dislocation creep (J/mol).");
+    prm.declare_entry("Dislocation activation volume",
+                      "0",
+                      Anything(),
+                      "V of dislocation creep (m^3/mol).");
+    prm.declare_entry("Grain size",
+                      "",
+                      Anything(),
+                      "d of the diffusion creep materials with a grain size "
+                      "exponent (m).");
+    prm.declare_entry("Gas constant",
+                      "8.31446261815324",
+                      Double(0),
+                      "R of the creep laws (J/(mol K)); e.g. 1 for "
+                      "nondimensional activation energies.");
     prm.declare_entry("Minimum viscosity",
                       "0",
                       Double(0),
@@ -294,6 +454,15 @@ namespace strata::Rheology
                       "0",
                       Double(0),
                       "Upper bound on every effective viscosity (Pa s); 0: none.");
+    prm.declare_entry("Viscosity bounds",
+                      "clip",
+                      Selection("clip|smooth"),
+                      "How the bounds act: 'clip' cuts the creep viscosity and "
+                      "the yield viscosity at them (exact bounds, with kinks); "
+                      "'smooth' maps the effective viscosity eta of the whole "
+                      "law to eta_min + 1 / (1 / eta + 1 / eta_max), "
+                      "differentiable, above eta_min and below eta_min + "
+                      "eta_max, near eta between them.");
     prm.declare_entry("Stress update",
                       "exponential",
                       Selection("paper|exponential"),
@@ -353,10 +522,21 @@ namespace strata::Rheology
                             "Stress exponent",
                             "Reference strain rate",
                             "Temperature factor",
-                            "Bulk viscosity"})
+                            "Bulk viscosity",
+                            "Diffusion prefactor",
+                            "Diffusion grain size exponent",
+                            "Diffusion activation energy",
+                            "Diffusion activation volume",
+                            "Dislocation prefactor",
+                            "Dislocation stress exponent",
+                            "Dislocation activation energy",
+                            "Dislocation activation volume",
+                            "Grain size"})
       text[key] = prm.get(key);
     minimum_viscosity = prm.get_double("Minimum viscosity");
     maximum_viscosity = prm.get_double("Maximum viscosity");
+    bounds_form       = parse_bounds_form(prm.get("Viscosity bounds"));
+    gas_constant      = prm.get_double("Gas constant");
     stress_update     = parse_stress_update(prm.get("Stress update"));
     elastic_time_step = prm.get_double("Elastic time step");
     initial_stress    = prm.get("Initial stress");

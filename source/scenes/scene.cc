@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <strata/core/component_names.h>
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
@@ -206,37 +207,65 @@ namespace strata::Scenes
     // The scale of the pressure (s = eta_ref / h): the geometric mean of the
     // materials' viscosities; an expression counts with the geometric mean
     // of its values on a grid of 9 points per direction over the box (at
-    // t = 0, T = 0, p = 0, edot = 1), where they are positive.
+    // t = 0, T = 0, p = 0, edot = 1), where they are positive; a creep law
+    // with its value at the reference strain rate, p = 0 and the reference
+    // temperature, within the viscosity bounds.
     double       log_sum = 0;
     unsigned int n_terms = 0;
     for (unsigned int k = 0; k < m.viscosity.size(); ++k)
     {
-      if (m.viscosity_expression[k].empty())
+      double log_viscous = 0;
+      bool   has_viscous = m.viscous[k];
+      if (has_viscous && m.viscosity_expression[k].empty())
+        log_viscous = std::log(m.viscosity[k]);
+      else if (has_viscous)
       {
-        log_sum += std::log(m.viscosity[k]);
-        ++n_terms;
+        const Rheology::PropertyExpression eta(m.viscosity_expression[k], dim, m.constants);
+        unsigned int                       n_points = 0;
+        const unsigned int                 n_grid   = dim == 2 ? 81 : 729;
+        for (unsigned int i = 0; i < n_grid; ++i)
+        {
+          Rheology::PropertyPoint point;
+          point.edot   = 1;
+          double *x[3] = {&point.x, &point.y, &point.z};
+          for (unsigned int d = 0, j = i; d < dim; ++d, j /= 9)
+            *x[d] = lower[d] + (upper[d] - lower[d]) * (j % 9) / 8.;
+          if (const double v = eta.value(point); v > 0 && std::isfinite(v))
+          {
+            log_viscous += std::log(v);
+            ++n_points;
+          }
+        }
+        has_viscous = n_points > 0;
+        if (has_viscous)
+          log_viscous /= n_points;
+      }
+      if (!m.has_creep_law(k))
+      {
+        if (has_viscous)
+        {
+          log_sum += log_viscous;
+          ++n_terms;
+        }
         continue;
       }
-      const Rheology::PropertyExpression eta(m.viscosity_expression[k], dim, m.constants);
-      double                             log_mean = 0;
-      unsigned int                       n_points = 0;
-      const unsigned int                 n_grid   = dim == 2 ? 81 : 729;
-      for (unsigned int i = 0; i < n_grid; ++i)
+      Rheology::CreepState state;
+      state.temperature = m.scale_temperature;
+      const double eta =
+        Rheology::bound_viscosity(m.creep_viscosity(k,
+                                                    {has_viscous ?
+                                                       std::exp(log_viscous) :
+                                                       std::numeric_limits<double>::infinity(),
+                                                     0.},
+                                                    state)
+                                    .value,
+                                  m.minimum_viscosity,
+                                  m.maximum_viscosity,
+                                  Rheology::BoundsForm::clip)
+          .value;
+      if (eta > 0 && std::isfinite(eta))
       {
-        Rheology::PropertyPoint point;
-        point.edot   = 1;
-        double *x[3] = {&point.x, &point.y, &point.z};
-        for (unsigned int d = 0, j = i; d < dim; ++d, j /= 9)
-          *x[d] = lower[d] + (upper[d] - lower[d]) * (j % 9) / 8.;
-        if (const double v = eta.value(point); v > 0 && std::isfinite(v))
-        {
-          log_mean += std::log(v);
-          ++n_points;
-        }
-      }
-      if (n_points > 0)
-      {
-        log_sum += log_mean / n_points;
+        log_sum += std::log(eta);
         ++n_terms;
       }
     }

@@ -103,7 +103,9 @@ namespace strata::Stokes
         if (bad.found)
           message << " in the " << (bad.component < dim ? "velocity" : "pressure")
                   << ", in the cell centred at (" << bad.location << ")";
-        message << "; check the material properties, the boundary conditions and the "
+        message << "; check the material properties (a viscosity that is not positive or "
+                   "not finite there, e.g. a creep law at a strain rate near 0 without "
+                   "'Materials/Maximum viscosity'), the boundary conditions and the "
                    "expressions there. The output of the previous step is kept";
         throw Core::RunError(message.str());
       }

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <deal.II/base/parameter_handler.h>
+#include <functional>
 #include <map>
 #include <strata/core/prm_reader.h>
 #include <strata/rheology/averaging.h>
+#include <strata/rheology/creep.h>
 #include <strata/rheology/plasticity.h>
 #include <strata/rheology/viscoelasticity.h>
 #include <string>
@@ -39,8 +41,21 @@ namespace strata::Rheology
     std::vector<std::pair<std::string, double>> constants;
     Averaging                                   averaging = Averaging::none;
 
-    /** Per material: the parts of the law (viscous always). */
-    std::vector<bool> elastic, plastic;
+    /** Per material: the parts of the law. At least one creep mechanism
+     * (viscous, diffusion, dislocation); several act in parallel
+     * (harmonic sum, creep_viscosity()). */
+    std::vector<bool> viscous{true}, diffusion{false}, dislocation{false}, elastic{false},
+      plastic{false};
+    /** Per material: the diffusion and dislocation creep laws of the
+     * materials that have them (doc/rheology.md, creep laws). */
+    std::vector<CreepParameters> diffusion_law{1}, dislocation_law{1};
+    /** Per material: grain size d (m) of the diffusion creep laws. */
+    std::vector<double> grain_size{1.};
+    /** R (J/(mol K)) of the creep laws. */
+    double gas_constant = 8.31446261815324;
+    /** The temperature at which a creep law counts in the pressure scale
+     * (Temperature/Reference temperature). */
+    double scale_temperature = 0;
     /** Per material: mu (Pa) of elastic materials. */
     std::vector<double> shear_modulus;
     /** Per material: yield parameters of plastic materials. */
@@ -55,6 +70,7 @@ namespace strata::Rheology
     std::vector<double> bulk_viscosity;
     /** Bounds on every effective viscosity (Pa s); 0: none. */
     double       minimum_viscosity = 0, maximum_viscosity = 0;
+    BoundsForm   bounds_form   = BoundsForm::clip;
     StressUpdate stress_update = StressUpdate::exponential;
     /** The elastic time step dte (s); 0: the advection time step. */
     double elastic_time_step = 0;
@@ -64,6 +80,32 @@ namespace strata::Rheology
 
     bool
     any_elastic() const;
+
+    /** Whether material @p m has a diffusion or dislocation creep law. */
+    bool
+    has_creep_law(unsigned int m) const
+    {
+      return diffusion[m] || dislocation[m];
+    }
+
+    /** Whether the creep laws of material @p m depend on the solution (a
+     * stress exponent other than 1, or an activation volume). */
+    bool
+    creep_is_nonlinear(unsigned int m) const;
+
+    /** The first creep parameter that needs a temperature (a nonzero
+     * activation energy or volume), as "Materials/...", or "". */
+    std::string
+    creep_parameter_using_temperature() const;
+
+    /**
+     * The creep viscosity of material @p m at @p state: the harmonic sum of
+     * its viscous part @p viscous (ignored without 'viscous') and its
+     * diffusion and dislocation creep laws, unbounded. Where the strain
+     * rate is 0, the 'Reference strain rate' stands in.
+     */
+    ViscosityWithDerivative
+    creep_viscosity(unsigned int m, const ViscosityWithDerivative &viscous, CreepState state) const;
 
     bool
     any_plastic() const;
@@ -105,6 +147,15 @@ namespace strata::Rheology
                    const Core::PrmReader    &reader,
                    std::vector<double>      &values,
                    std::vector<std::string> &expressions) const;
+
+    /** The Diffusion and Dislocation parameters and the grain size, with
+     * parse_rheology()'s readers of per-material lists. */
+    void
+    parse_creep_laws(const std::function<std::vector<double>(const std::string &,
+                                                             const std::vector<bool> &,
+                                                             const std::string &)> &required,
+                     const std::function<std::vector<double>(const std::string &, double)> &values,
+                     const Core::PrmReader                                                 &reader);
 
     void
     parse_rheology(const std::string                        &rheology_text,
