@@ -66,6 +66,13 @@ namespace strata
                               "is " + Core::format_number(run.courant_number) +
                                 ", but with particles at most 1 is allowed (a step would "
                                 "carry them across more than one cell; 0.5 is the default)");
+    if (nonlinear.scheme != Stokes::NonlinearScheme::picard &&
+        m.averaging != Rheology::Averaging::none)
+      Core::throw_input_error(reader,
+                              "Nonlinear solver/Scheme",
+                              "is Newton, whose tangent is that of each point's law, but "
+                              "'Materials/Viscosity averaging' averages the viscosity over "
+                              "each cell; set the averaging to none or the scheme to picard");
     temperature.parse_parameters(prm, reader, dim);
     for (const double b : m.temperature_factor)
       if (b != 0 && !temperature.enabled)

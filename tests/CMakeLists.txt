@@ -446,6 +446,39 @@ strata_script_test(rheology/plastic_inclusion_residual_limit LABELS "rheology;fa
   --set "Nonlinear solver/Tolerance=0" --set "Nonlinear solver/Maximum iterations=8"
   --set "Output/Write fields=false"
   --stop "did not converge after 8 iterations: relative residual" "Residual tolerance 1e-06")
+# Newton (issue 15, item 4): Picard until the residual is 1e-2 of the
+# first, then Newton with the line search and Eisenstat-Walker forcing, to
+# a residual of 1e-8. Measured on the plastic inclusion: 8 iterations (7
+# Newton; residuals 1, 4.0e-4, 5.5e-5, 1.0e-5, 9.1e-7, 4.0e-7, 3.7e-8,
+# 2.5e-8, 3.5e-9) against Picard's 18; on the sinking block with a power-law
+# fluid (n = 3, smooth upper bound 1e3, Gauss points): 6 (3 Newton;
+# 4.6e-4, 3.1e-6, 9.3e-9 after the switch) against 9. The limits are the
+# measured counts + 30%; the answers agree with Picard's to 1e-6.
+set(_newton --set "Nonlinear solver/Tolerance=0" --set "Nonlinear solver/Residual tolerance=1e-8"
+  --set "Output/Write fields=false")
+set(_power_law --set "Geometry/Global refinement=4" --set "Time/End time=0"
+  --set "Materials/Stress exponent=fluid: 3, block: 1" --set "Materials/Maximum viscosity=1e3"
+  --set "Materials/Viscosity bounds=smooth" --set "Materials/Viscosity averaging=none"
+  --set "Particles/Particles per cell=0")
+strata_script_test(rheology/newton_plastic_inclusion LABELS "rheology;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm --timeout 120 ${_newton}
+  --set "Nonlinear solver/Scheme=picard then newton"
+  --check "last['converged'] == 1" "last['nonlinear_iterations'] <= 10"
+          "last['newton_iterations'] >= 4" "last['nonlinear_residual'] <= 1e-8"
+          "last['nonlinear_criterion'] == 'residual'")
+strata_script_test(rheology/newton_plastic_inclusion_agrees LABELS "rheology;fast"
+  SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/plastic-inclusion.prm ${_newton}
+  --scene-set "Nonlinear solver/Scheme=picard then newton"
+  --close vrms max_velocity --tolerance 1e-6)
+strata_script_test(rheology/newton_power_law LABELS "rheology;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/sinking-block.prm ${_newton} ${_power_law}
+  --set "Nonlinear solver/Scheme=picard then newton"
+  --check "last['converged'] == 1" "last['nonlinear_iterations'] <= 7"
+          "last['newton_iterations'] >= 2" "last['nonlinear_residual'] <= 1e-8")
+strata_script_test(rheology/newton_power_law_agrees LABELS "rheology;fast"
+  SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/sinking-block.prm ${_newton} ${_power_law}
+  --scene-set "Nonlinear solver/Scheme=picard then newton"
+  --close vrms max_velocity --tolerance 1e-6)
 # Solves that cannot converge stop early and say why (issue 14): a
 # viscosity contrast of 1e20 inside cells used to run 5 million inner
 # iterations (13 minutes on 770 DoFs) before stopping; with harmonic
@@ -591,6 +624,14 @@ strata_script_test(energy/blankenbach_1c_64 LABELS "energy;validation"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1c.prm --case 1c
   --set "Output/Write fields=false" --tolerance nusselt=2.1e-5 vrms=1.2e-5 q1=3.8e-5
   q2=8.8e-3 --steady 1e-4)
+# Blankenbach 2a (Ra 1e4, eta = exp(-ln(1000) T)) as shipped, 32 x 32,
+# 1,010 steps to steady state at t = 0.68 (98 coupling retries): Nu within
+# 1.12e-3, Vrms within 1.4e-4, q1 within 3.2e-3, q2 within 2.1e-3 (measured
+# +9.33e-4, -1.16e-4, +2.65e-3, -1.76e-3, + 20%; doc/nonlinear.md).
+strata_script_test(energy/blankenbach_2a LABELS "energy;validation"
+  SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-2a.prm --case 2a
+  --set "Output/Write fields=false" --tolerance nusselt=1.12e-3 vrms=1.4e-4 q1=3.2e-3
+  q2=2.1e-3 --steady 1e-4)
 # The same in 3D (six stored stress components): build-up under pure shear
 # in x-y with the z faces fixed, and the rigid rotation about z.
 strata_script_test(rheology/maxwell_buildup_3d LABELS "rheology;fast"

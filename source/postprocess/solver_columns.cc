@@ -33,6 +33,10 @@ namespace strata::Postprocess
         if (scene.material_model->is_nonlinear())
         {
           s.set("nonlinear_iterations", report.nonlinear_iterations);
+          // Of those, the solves with Newton's matrix, and the halvings of
+          // Newton steps in the line search.
+          s.set("newton_iterations", report.newton_iterations);
+          s.set("line_search_steps", report.line_search_steps);
           s.set("nonlinear_change", report.nonlinear_change);
           // |R(u)| / |R(u_0)| at the step's solution, and per iterate.
           s.set("nonlinear_residual", report.nonlinear_residual);

@@ -101,9 +101,11 @@ namespace strata::Rheology
 
     // Creep: the viscous law and the creep laws in parallel. A viscosity
     // that is not positive or not finite gives NaN: the solution's NaN check
-    // then stops the run (collectively) and names the expressions.
+    // then stops the run (collectively) and names the expressions. Beside
+    // the viscosity, its derivative d eta / d edot (Newton's tangent; a
+    // viscosity expression counts as independent of edot there).
     const double eps_II = std::sqrt(0.5 * (D * D));
-    double       eta    = 0;
+    double       eta = 0, d_eta = 0;
     if (p.viscous[m])
     {
       eta = viscosity_expression[m] ? viscosity_expression[m]->value(property_point(in, q, D)) :
@@ -115,7 +117,9 @@ namespace strata::Rheology
       if (p.stress_exponent[m] != 1.)
       {
         const double ratio = eps_II > 0 ? eps_II / p.reference_strain_rate[m] : 1.;
-        eta *= std::pow(ratio, 1. / p.stress_exponent[m] - 1.);
+        const double power = 1. / p.stress_exponent[m] - 1.;
+        eta *= std::pow(ratio, power);
+        d_eta = eps_II > 0 ? eta * power / eps_II : 0.;
       }
     }
     if (p.has_creep_law(m))
@@ -124,18 +128,26 @@ namespace strata::Rheology
       state.strain_rate = eps_II;
       state.pressure    = in.pressure.empty() ? 0. : in.pressure[q];
       state.temperature = in.temperature.empty() ? 0. : in.temperature[q];
-      eta               = p.creep_viscosity(m, {eta, 0.}, state).value;
+      const auto creep  = p.creep_viscosity(m, {eta, d_eta}, state);
+      eta               = creep.value;
+      d_eta             = eps_II > 0 ? creep.derivative : 0.;
     }
     const bool smooth = p.bounds_form == BoundsForm::smooth;
-    const auto bound  = [&](const double v)
-    { return bound_viscosity(v, p.minimum_viscosity, p.maximum_viscosity, p.bounds_form).value; };
+    // The bounded viscosity, the derivative carried through the bound.
+    const auto bound = [&](const double v, double &derivative)
+    {
+      const auto b = bound_viscosity(v, p.minimum_viscosity, p.maximum_viscosity, p.bounds_form);
+      derivative *= b.derivative;
+      return b.value;
+    };
     // Clipped bounds act on the creep viscosity and on the yield viscosity,
     // smooth ones once on the effective viscosity of the whole law (below).
     if (!smooth)
-      eta = bound(eta);
+      eta = bound(eta, d_eta);
 
-    // Maxwell elasticity.
-    double                          eta_eff = eta;
+    // Maxwell elasticity (the tangent through eta_eff only: the memory's
+    // dependence on eta is left out).
+    double                          eta_eff = eta, d_eta_eff = d_eta;
     dealii::SymmetricTensor<2, dim> S;
     if (p.elastic[m] && in.elastic_time_step > 0)
     {
@@ -143,10 +155,12 @@ namespace strata::Rheology
       const double                 dte = in.elastic_time_step;
       const dealii::Tensor<2, dim> W   = in.spin.empty() ? dealii::Tensor<2, dim>() : in.spin[q];
       eta_eff                          = maxwell_effective_viscosity(eta, mu, dte, p.stress_update);
+      d_eta_eff = d_eta * maxwell_effective_viscosity_derivative(eta, mu, dte, p.stress_update);
       S = maxwell_memory<dim>(stored_stress(in.history[q]), W, eta, mu, dte, p.stress_update);
     }
 
-    // Plasticity.
+    // Plasticity. At a yielding point tau = 2 eta' (D + S / (2 eta_eff)):
+    // eta' depends on the invariant of that shifted strain rate.
     if (p.plastic[m])
     {
       const double plastic_strain =
@@ -156,21 +170,34 @@ namespace strata::Rheology
       const double pressure = in.pressure.empty() ? 0. : in.pressure[q];
       const double tau_y =
         yield_stress(p.yield[m], pressure, plastic_strain, 1e-6 * p.yield[m].cohesion);
-      const auto   r       = yield_return<dim>(eta_eff, D, S, tau_y);
-      const double bounded = bound(r.viscosity);
+      const auto r = yield_return<dim>(eta_eff, D, S, tau_y);
+      // Yielding: eta' = tau_y / (2 |D_eff|), so d eta' / d edot = -eta' /
+      // |D_eff| (exact without memory; the pressure's part of a
+      // Drucker-Prager tau_y is left out).
+      double                          d_plastic = d_eta_eff;
+      dealii::SymmetricTensor<2, dim> shift;
+      if (r.yielding)
+      {
+        shift                 = S / (2. * eta_eff);
+        const double edot_eff = second_invariant<dim>(D + shift);
+        d_plastic             = edot_eff > 0 ? -r.viscosity / edot_eff : 0.;
+      }
+      const double bounded = bound(r.viscosity, d_plastic);
       // Smooth bounds scale the memory with the viscosity, so that the
       // stress keeps the direction of 2 eta' D_eff.
       return finite({bounded,
                      smooth ? (bounded / r.viscosity) * r.memory : r.memory,
                      r.yielding,
-                     r.plastic_strain_rate});
+                     r.plastic_strain_rate,
+                     d_plastic,
+                     shift});
     }
     if (smooth)
     {
-      const double bounded = bound(eta_eff);
-      return finite({bounded, (bounded / eta_eff) * S, false, 0.});
+      const double bounded = bound(eta_eff, d_eta_eff);
+      return finite({bounded, (bounded / eta_eff) * S, false, 0., d_eta_eff});
     }
-    return finite({eta_eff, S, false, 0.});
+    return finite({eta_eff, S, false, 0., d_eta_eff});
   }
 
   template <int dim>
@@ -181,6 +208,8 @@ namespace strata::Rheology
     out.resize(n);
     const bool memory = parameters.any_elastic();
     out.stress_memory.resize(memory ? n : 0);
+    out.viscosity_derivative.resize(in.want_derivative ? n : 0);
+    out.tangent_shift.resize(in.want_derivative && memory ? n : 0);
     out.inverse_bulk_viscosity.resize(compressible ? n : 0);
     for (unsigned int q = 0; q < n; ++q)
     {
@@ -195,6 +224,10 @@ namespace strata::Rheology
           parameters.density[m];
       const PointLaw law = at_point(in, q);
       out.viscosity[q]   = law.viscosity;
+      if (in.want_derivative)
+        out.viscosity_derivative[q] = law.derivative;
+      if (in.want_derivative && memory)
+        out.tangent_shift[q] = law.shift;
       if (memory)
         out.stress_memory[q] = law.memory;
       if (compressible)

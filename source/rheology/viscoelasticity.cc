@@ -25,6 +25,18 @@ namespace strata::Rheology
     return eta * dte / (dte + alpha);
   }
 
+  double
+  maxwell_effective_viscosity_derivative(const double       eta,
+                                         const double       mu,
+                                         const double       dte,
+                                         const StressUpdate scheme)
+  {
+    const double x = mu * dte / eta;
+    if (scheme == StressUpdate::exponential)
+      return -std::expm1(-x) - x * std::exp(-x); // d/d eta of eta (1 - e^-x)
+    return 1. / ((1. + 1. / x) * (1. + 1. / x)); // (mu dte)^2 / (eta + mu dte)^2
+  }
+
   template <int dim>
   dealii::SymmetricTensor<2, dim>
   jaumann_term(const dealii::SymmetricTensor<2, dim> &tau, const dealii::Tensor<2, dim> &W)

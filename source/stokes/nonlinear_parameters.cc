@@ -29,7 +29,38 @@ namespace strata::Stokes
     prm.declare_entry("Maximum iterations",
                       "30",
                       Integer(1),
-                      "Picard iterations allowed per time step.");
+                      "Nonlinear iterations (linear solves) allowed per time step.");
+    prm.declare_entry("Scheme",
+                      "picard",
+                      Selection("picard|newton|picard then newton"),
+                      "How each iteration linearises the law: 'picard' solves "
+                      "with the viscosity of the last iterate; 'newton' adds "
+                      "the derivative of the viscosity along the strain rate "
+                      "(power law, creep laws, yield; kept positive definite), "
+                      "with a backtracking line search on the residual; "
+                      "'picard then newton' starts with Picard and switches "
+                      "when the relative residual is below 'Newton switch "
+                      "tolerance' (doc/method.md section 9). Newton needs "
+                      "'Materials/Viscosity averaging = none'.");
+    prm.declare_entry("Newton switch tolerance",
+                      "1e-2",
+                      Double(0, 1),
+                      "The relative residual below which 'picard then newton' "
+                      "switches to Newton (dimensionless).");
+    prm.declare_entry("Maximum line search steps",
+                      "5",
+                      Integer(0),
+                      "Most halvings of a Newton step whose residual did not "
+                      "fall (sufficient decrease: |R| <= (1 - 1e-4 lambda) "
+                      "|R_previous|); 0: full steps.");
+    prm.declare_entry("Eisenstat-Walker forcing",
+                      "true",
+                      Bool(),
+                      "Solve each Newton step only as accurately as its "
+                      "residual warrants: the linear tolerance relative to "
+                      "the nonlinear residual is 0.9 (|R_k| / |R_k-1|)^2, "
+                      "safeguarded, between 'Stokes solver/Relative "
+                      "tolerance' and 0.1 (Eisenstat and Walker 1996, choice 2).");
     prm.declare_entry("On nonconvergence",
                       "stop",
                       Selection("stop|warn"),
@@ -52,8 +83,15 @@ namespace strata::Stokes
                               "is 0 and so is 'Nonlinear solver/Tolerance': give at least one "
                               "of the two tests a positive value, or the iterations could "
                               "stop only at 'Maximum iterations'");
-    max_iterations  = prm.get_integer("Maximum iterations");
-    stop_on_failure = prm.get("On nonconvergence") == "stop";
+    max_iterations                = prm.get_integer("Maximum iterations");
+    const std::string scheme_name = prm.get("Scheme");
+    scheme                        = scheme_name == "newton"             ? NonlinearScheme::newton :
+                                    scheme_name == "picard then newton" ? NonlinearScheme::picard_then_newton :
+                                                                          NonlinearScheme::picard;
+    newton_switch_tolerance       = prm.get_double("Newton switch tolerance");
+    max_line_search_steps         = prm.get_integer("Maximum line search steps");
+    eisenstat_walker              = prm.get_bool("Eisenstat-Walker forcing");
+    stop_on_failure               = prm.get("On nonconvergence") == "stop";
     prm.leave_subsection();
   }
 } // namespace strata::Stokes

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <deal.II/base/timer.h>
 #include <sstream>
 #include <strata/core/input_error.h>
@@ -21,9 +23,25 @@ namespace strata::Stokes
   {
   }
 
+  double
+  newton_forcing(const double residual,
+                 const double previous_residual,
+                 const double previous_forcing)
+  {
+    // Eisenstat and Walker (1996), choice 2 (gamma = 0.9, exponent 2); 0.1
+    // for the first Newton step and at most (their safeguard against a
+    // forcing that falls too fast, max(eta, gamma eta_prev^2) where that
+    // exceeds 0.1, never acts below this cap).
+    constexpr double gamma = 0.9, largest = 0.1;
+    if (!(previous_residual > 0) || !(previous_forcing > 0))
+      return largest;
+    const double ratio = residual / previous_residual;
+    return std::min(gamma * ratio * ratio, largest);
+  }
+
   template <int dim>
   NonlinearReport
-  NonlinearSolver<dim>::solve(const AssemblyInputs<dim>                  &in,
+  NonlinearSolver<dim>::solve(const AssemblyInputs<dim>                  &inputs,
                               const bool                                  nonlinear,
                               const bool                                  null_space,
                               const unsigned int                          step,
@@ -44,12 +62,10 @@ namespace strata::Stokes
       h << (history.empty() ? "" : ";") << value;
       history += h.str();
     };
-    // Iteration k assembles at u_{k-1}, measures its residual, and solves
-    // for u_k unless u_{k-1} has converged; the last pass only measures.
-    for (unsigned int iteration = 1;; ++iteration)
+    AssemblyInputs<dim> in = inputs;
+    in.newton              = nonlinear && parameters.scheme == NonlinearScheme::newton;
+    const auto assemble    = [&]()
     {
-      if (iteration > 1 && interruption_check)
-        interruption_check();
       dealii::Timer assembly_timer;
       if (before_assembly)
         before_assembly();
@@ -57,38 +73,102 @@ namespace strata::Stokes
       report.assembly_seconds += assembly_timer.wall_time();
       if (after_assembly)
         after_assembly();
+    };
+    using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
+    // The iterate a solve started from and the velocity of the last
+    // accepted iterate; after a Newton solve, its step (for the line search).
+    BlockVector                           start, direction;
+    dealii::TrilinosWrappers::MPI::Vector previous;
+    bool                                  searching = false;
+    double                                lambda = 1, accepted_residual = 0, forcing = 0;
+    unsigned int                          halvings = 0, solves = 0;
 
+    // Each pass assembles at the current iterate and measures its residual;
+    // a Newton step whose residual did not fall enough is halved (and the
+    // pass repeated); then the tests, and a solve unless they are met.
+    for (;;)
+    {
+      if (solves > 0 && interruption_check)
+        interruption_check();
+      assemble();
       if (nonlinear)
       {
         const double residual = solver.residual_norm(system, null_space, solution);
-        if (iteration == 1)
+        if (searching && residual > (1 - 1e-4 * lambda) * accepted_residual &&
+            halvings < parameters.max_line_search_steps)
+        {
+          lambda /= 2;
+          ++halvings;
+          ++report.line_search_steps;
+          solution = start;
+          solution.add(lambda, direction);
+          ghosted_solution = solution;
+          continue;
+        }
+        searching = false;
+        if (solves == 0)
           report.initial_nonlinear_residual = residual;
+        else
+        {
+          dealii::TrilinosWrappers::MPI::Vector change = solution.block(0);
+          change -= previous;
+          const double norm       = solution.block(0).l2_norm();
+          report.nonlinear_change = norm > 0 ? change.l2_norm() / norm : 0.;
+          append(report.nonlinear_change_history, report.nonlinear_change);
+          change_met = parameters.tolerance > 0 && report.nonlinear_change < parameters.tolerance;
+        }
         const double r0           = report.initial_nonlinear_residual;
         report.nonlinear_residual = r0 > 0 ? residual / r0 : 0.;
         append(report.nonlinear_history, report.nonlinear_residual);
-        if (iteration > 1)
+        if (solves > 0)
         {
-          if (parameters.residual_tolerance > 0 &&
-              report.nonlinear_residual <= parameters.residual_tolerance)
+          // A linear solve that had nothing to do (its start already met
+          // the linear tolerance relative to the right-hand side) leaves a
+          // fixed point: a step that starts converged (the residual cannot
+          // fall relative to its own small start) ends there too.
+          if ((parameters.residual_tolerance > 0 &&
+               report.nonlinear_residual <= parameters.residual_tolerance) ||
+              report.linear.outer_iterations == 0)
             report.nonlinear_criterion = "residual";
           else if (change_met)
             report.nonlinear_criterion = "velocity change";
           report.nonlinear_converged = !report.nonlinear_criterion.empty();
-          if (report.nonlinear_converged || iteration > max_iterations)
+          if (report.nonlinear_converged || solves >= max_iterations)
             break;
         }
+        if (!in.newton && parameters.scheme == NonlinearScheme::picard_then_newton &&
+            report.nonlinear_residual <= parameters.newton_switch_tolerance)
+        {
+          // The residual is the same in both forms; the matrix is not.
+          in.newton = true;
+          assemble();
+        }
+        if (in.newton && parameters.eisenstat_walker)
+          forcing = newton_forcing(report.nonlinear_residual,
+                                   accepted_residual > 0 && r0 > 0 ? accepted_residual / r0 : 0.,
+                                   forcing);
+        accepted_residual = residual;
       }
 
-      const dealii::TrilinosWrappers::MPI::Vector previous = solution.block(0);
+      if (in.newton)
+        start = solution;
+      previous = solution.block(0);
       try
       {
-        report.linear = solver.solve(system, null_space, solution);
+        // The forcing is relative to the nonlinear residual of the iterate,
+        // the residual this solve starts from (the rows of constrained DoFs
+        // aside).
+        report.linear =
+          solver.solve(system, null_space, solution, in.newton ? forcing * accepted_residual : 0.);
       }
       catch (const Core::RunError &e)
       {
         throw Core::RunError("step " + std::to_string(step) + " (t = " + Core::format_number(time) +
                              "): " + e.what());
       }
+      ++solves;
+      report.nonlinear_iterations = solves;
+      report.newton_iterations += in.newton ? 1 : 0;
       report.outer_total += report.linear.outer_iterations;
       report.inner_total += report.linear.inner_iterations;
       report.cg_fallbacks += report.linear.cg_fallback ? 1 : 0;
@@ -111,14 +191,14 @@ namespace strata::Stokes
       }
       if (!nonlinear)
         break;
-
-      dealii::TrilinosWrappers::MPI::Vector change = solution.block(0);
-      change -= previous;
-      const double norm           = solution.block(0).l2_norm();
-      report.nonlinear_change     = norm > 0 ? change.l2_norm() / norm : 0.;
-      report.nonlinear_iterations = iteration;
-      append(report.nonlinear_change_history, report.nonlinear_change);
-      change_met = parameters.tolerance > 0 && report.nonlinear_change < parameters.tolerance;
+      if (in.newton)
+      {
+        direction = solution;
+        direction -= start;
+        lambda    = 1;
+        halvings  = 0;
+        searching = parameters.max_line_search_steps > 0;
+      }
     }
     return report;
   }

@@ -59,14 +59,18 @@ namespace strata::Stokes
   {
     const MPI_Comm comm = dofs.dof_handler().get_communicator();
     // Every rank takes the same branch: the passes end in collective calls.
+    // Newton's matrix depends on more than the viscosities: never kept,
+    // and the next assembly does not keep it either.
     const bool may_keep =
-      reuse_matrix && !cell_inputs.empty() && global_inputs(system) == assembled_for;
+      reuse_matrix && !in.newton && !cell_inputs.empty() && global_inputs(system) == assembled_for;
     kept = dealii::Utilities::MPI::min(may_keep ? 1u : 0u, comm) == 1;
     if (kept)
       kept =
         dealii::Utilities::MPI::min(assemble_rhs_only(in, system, fields) ? 1u : 0u, comm) == 1;
     if (!kept)
       assemble_all(in, system, fields);
+    if (in.newton)
+      cell_inputs.clear();
   }
 
   template <int dim>
@@ -100,6 +104,8 @@ namespace strata::Stokes
         cell_inputs[cell->active_cell_index()] = matrix_inputs(data);
       local_matrix(cell, system, data);
       body_force(in, data);
+      if (in.newton)
+        newton_block(data);
 
       dofs.constraints().distribute_local_to_global(data.matrix,
                                                     data.rhs,
@@ -260,6 +266,7 @@ namespace strata::Stokes
     m_in.history              = points.properties;
     m_in.time                 = in.time;
     m_in.elastic_time_step    = in.elastic_time_step;
+    m_in.want_derivative      = in.newton;
     if (in.material->needs_strain_rate() && in.current_solution)
     {
       cell->get_dof_values(*in.current_solution,
@@ -326,6 +333,84 @@ namespace strata::Stokes
       for (unsigned int b = 0; b < a; ++b)
         matrix(u_shape[b].system_index, u_shape[a].system_index) =
           matrix(u_shape[a].system_index, u_shape[b].system_index);
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::newton_block(CellData &data)
+  {
+    // tau = 2 eta(edot) eps(u), edot = |D|, D = dev eps(u): the derivative
+    // along du is 2 eta eps(du) + (eta' / edot) (D : eps(du)) eps(u), so
+    // N_ij = sum_q w alpha (eta' / edot) (eps(u) : eps_i)(D : eps_j). At a
+    // yielding point with a memory, tau = 2 eta' (eps(u) + shift) with eta'
+    // a function of |D + shift| (the memory scales with eta'): D and eps(u)
+    // are shifted (G and H below). Not symmetric where div u != 0 at the
+    // point (Q2-P1disc is divergence-free only weakly); its symmetric form
+    // with D on both sides converged only linearly (the sinking block with
+    // n = 3 stalled near 1e-6 of the first residual, against 1.2e-8 in 6
+    // Newton steps with this one). Since (D : e)^2 <= 2 edot^2 e : e, the
+    // block with D on both sides is positive definite if eta + alpha eta'
+    // edot > 0: alpha = 1 where that holds with a margin of 10% of eta,
+    // else the largest alpha that keeps the margin (a yielding point has
+    // eta' edot = -eta; doc/method.md section 9).
+    const auto &u_shape = shapes.dofs();
+    const auto &points  = data.points;
+    const auto &out     = data.material_out;
+    const auto &in      = data.material_in;
+    auto       &N       = data.newton;
+    if (N.m() != data.matrix.m())
+      N.reinit(data.matrix.m(), data.matrix.n());
+    N = 0;
+    std::vector<double> d_eps(u_shape.size()), e_eps(u_shape.size());
+    for (unsigned int q = 0; q < points.size(); ++q)
+    {
+      if (in.strain_rate.empty() || out.viscosity_derivative.empty())
+        break;
+      const double eta = out.viscosity[q], d_eta = out.viscosity_derivative[q];
+      // The strain rate the viscosity depends on (G) and the one that
+      // carries the stress change (H), shifted at yielding points with a
+      // memory (MaterialOutputs::tangent_shift).
+      dealii::SymmetricTensor<2, dim> G = dealii::deviator(in.strain_rate[q]);
+      dealii::SymmetricTensor<2, dim> H = in.strain_rate[q];
+      if (!out.tangent_shift.empty())
+      {
+        G += out.tangent_shift[q];
+        H += out.tangent_shift[q];
+      }
+      const double edot = std::sqrt(0.5 * (G * G));
+      if (d_eta == 0 || !(edot > 0))
+        continue;
+      constexpr double margin = 0.1;
+      double           alpha  = 1;
+      if (d_eta < 0 && eta + d_eta * edot < margin * eta)
+        alpha = (1 - margin) * eta / (-d_eta * edot);
+      const double c = alpha * d_eta / edot * points.JxW[q];
+      for (unsigned int a = 0; a < u_shape.size(); ++a)
+      {
+        const auto &ga = shapes.gradient(u_shape[a].scalar, q);
+        double      g = 0, h = 0;
+        for (unsigned int j = 0; j < dim; ++j)
+        {
+          g += G[u_shape[a].component][j] * ga[j];
+          h += H[u_shape[a].component][j] * ga[j];
+        }
+        d_eps[a] = g;
+        e_eps[a] = h;
+      }
+      for (unsigned int a = 0; a < u_shape.size(); ++a)
+        for (unsigned int b = 0; b < u_shape.size(); ++b)
+          N(u_shape[a].system_index, u_shape[b].system_index) += c * e_eps[a] * d_eps[b];
+    }
+    data.matrix.add(1., N);
+    // The right-hand side F + N u, with u the cell's values of the
+    // current solution (read by evaluate_material).
+    for (unsigned int i = 0; i < N.m(); ++i)
+    {
+      double sum = 0;
+      for (unsigned int j = 0; j < N.n(); ++j)
+        sum += N(i, j) * data.solution_values[j];
+      data.rhs(i) += sum;
+    }
   }
 
   template <int dim>

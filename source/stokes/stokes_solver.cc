@@ -321,7 +321,8 @@ namespace strata::Stokes
   SolveReport
   StokesSolver<dim>::solve(StokesSystem<dim> &system,
                            const bool         pressure_null_space,
-                           BlockVector       &solution) const
+                           BlockVector       &solution,
+                           const double       residual_target) const
   {
     SolveReport    report;
     dealii::Timer  timer;
@@ -381,6 +382,8 @@ namespace strata::Stokes
       r.sadd(-1., rhs);
       initial_residual = r.l2_norm();
     }
+    // The residual the Krylov method stops at.
+    const double target = std::max(parameters.tolerance * rhs_norm, residual_target);
 
     if (rhs_norm == 0)
     {
@@ -411,7 +414,7 @@ namespace strata::Stokes
             std::min(parameters.max_iterations, parameters.max_v_cycle_iterations) :
             parameters.max_iterations;
         GuardedControl control(max_steps,
-                               parameters.tolerance * rhs_norm,
+                               target,
                                parameters.stagnation_window,
                                parameters.stagnation_decrease,
                                parameters.max_inner_iterations,
@@ -485,8 +488,10 @@ namespace strata::Stokes
     // residual (a right-hand side of round-off size, as when every velocity
     // is prescribed, cannot be met relative to itself).
     constexpr double estimate_slack = 100;
-    if (report.converged && residual.l2_norm() > estimate_slack * parameters.tolerance *
-                                                   std::max(rhs_norm, initial_residual))
+    if (report.converged &&
+        residual.l2_norm() >
+          estimate_slack *
+            std::max(parameters.tolerance * std::max(rhs_norm, initial_residual), residual_target))
     {
       report.converged   = false;
       report.stop_reason = "its true residual is more than " +

@@ -151,6 +151,10 @@ CASES = [
     ("misspelt creep mechanism",
      "subsection Materials\n  set Rheology = dislocaton\nend\n", [],
      ["bad.prm:2:", "did you mean 'dislocation'"]),
+    ("Newton with viscosity averaging",
+     "subsection Materials\n  set Viscosity averaging = harmonic\nend\n"
+     "subsection Nonlinear solver\n  set Scheme = newton\nend\n", [],
+     ["bad.prm:5:", "'Nonlinear solver/Scheme'", "averaging to none"]),
     ("tracer point with the wrong dimension",
      "subsection Postprocess\n  set Tracer names = a\n  set Tracer points = 0.5\nend\n", [],
      ["bad.prm:3:", "expected 2"]),

@@ -50,6 +50,7 @@ COST = ("matrix_reused",)
 # the partition): compared only when the resume runs on the same ranks.
 SOLVER = ("outer_iterations", "inner_iterations", "cg_fallbacks", "nonlinear_iterations", "nonlinear_history",
           "nonlinear_change", "nonlinear_residual", "nonlinear_change_history", "nonlinear_criterion",
+          "newton_iterations", "line_search_steps",
           "residual", "temperature_iterations", "cells_inexact_weights")
 # Particle census columns: integers, exact on any number of ranks.
 CENSUS = ("step", "particles", "particles_min_per_cell", "particles_max_per_cell",

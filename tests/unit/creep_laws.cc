@@ -90,24 +90,40 @@ namespace
   }
 
   /** The viscosity of @p materials at a point in pure shear at rate @p edot
-   * (the second invariant), 3 GPa and 1600 K. */
+   * (the second invariant), 3 GPa and 1600 K; with @p derivative, its
+   * d eta / d edot (MaterialOutputs::viscosity_derivative) instead. */
   double
-  viscosity_at(const CompositeMaterials<2> &materials, const double edot)
+  viscosity_at(const CompositeMaterials<2> &materials,
+               const double                 edot,
+               const bool                   derivative = false)
   {
     MaterialInputs<2> in;
     in.position = {dealii::Point<2>(0.5, 0.5)};
     in.material = {0};
     dealii::SymmetricTensor<2, 2> D;
-    D[0][0]        = edot;
-    D[1][1]        = -edot;
-    in.strain_rate = {D};
-    in.spin        = {dealii::Tensor<2, 2>()};
-    in.pressure    = {3e9};
-    in.temperature = {1600.};
-    in.history     = {nullptr};
+    D[0][0]            = edot;
+    D[1][1]            = -edot;
+    in.strain_rate     = {D};
+    in.spin            = {dealii::Tensor<2, 2>()};
+    in.pressure        = {3e9};
+    in.temperature     = {1600.};
+    in.history         = {nullptr};
+    in.want_derivative = derivative;
     MaterialOutputs<2> out;
     materials.evaluate(in, out);
-    return out.viscosity[0];
+    return derivative ? out.viscosity_derivative[0] : out.viscosity[0];
+  }
+
+  /** d eta / d edot of @p materials at @p edot against a central difference. */
+  void
+  check_derivative(const std::string           &what,
+                   const CompositeMaterials<2> &materials,
+                   const double                 edot)
+  {
+    check_relative(what,
+                   viscosity_at(materials, edot, true),
+                   derivative([&](double e) { return viscosity_at(materials, e); }, edot),
+                   1e-7);
   }
 } // namespace
 
@@ -246,6 +262,10 @@ main()
     bounded_parameters.bounds_form       = BoundsForm::smooth;
     const CompositeMaterials<2> bounded(bounded_parameters, HistorySlots());
     const double raw = creep_viscosity(olivine_dislocation(), mantle_state(1e-18)).value;
+    check_derivative("d eta / d edot: diffusion + dislocation", creep, 3e-15);
+    check_derivative("d eta / d edot: yielding", plastic, fast);
+    check_derivative("d eta / d edot: below yield", plastic, 1e-17);
+    check_derivative("d eta / d edot: smooth bounds", bounded, 1e-18);
     check_relative("smooth bounds on the creep law",
                    viscosity_at(bounded, 1e-18),
                    1e18 + 1 / (1 / raw + 1e-22),
@@ -271,6 +291,7 @@ main()
                      viscosity_at(dislocation, edot),
                      viscosity_at(viscous, edot),
                      1e-14);
+    check_derivative("d eta / d edot: power law", viscous, 0.7);
     check_relative("edot = 0: the reference strain rate stands in",
                    viscosity_at(dislocation, 0.),
                    viscosity_at(dislocation, 1.),

@@ -83,6 +83,10 @@ namespace strata::Rheology
       dealii::SymmetricTensor<2, dim> memory;
       bool                            yielding;
       double                          plastic_strain_rate;
+      /** d viscosity / d edot (MaterialOutputs::viscosity_derivative). */
+      double derivative = 0;
+      /** MaterialOutputs::tangent_shift. */
+      dealii::SymmetricTensor<2, dim> shift;
     };
 
     PointLaw

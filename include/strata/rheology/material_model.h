@@ -30,6 +30,8 @@ namespace strata::Rheology
     double                      time = 0;
     /** The elastic time step dte (s) of viscoelastic laws. */
     double elastic_time_step = 0;
+    /** Whether to fill MaterialOutputs::viscosity_derivative (Newton). */
+    bool want_derivative = false;
 
     unsigned int
     size() const
@@ -44,6 +46,17 @@ namespace strata::Rheology
   {
     /** Effective shear viscosity (Pa s). */
     std::vector<double> viscosity;
+    /** d viscosity / d edot (Pa s^2), edot = sqrt(D:D / 2) of the deviatoric
+     * strain rate, at fixed direction of D: the part of the Newton tangent
+     * of the law (doc/method.md section 9); filled only if asked
+     * (MaterialInputs::want_derivative), else empty. */
+    std::vector<double> viscosity_derivative;
+    /** Where a yielding point has a memory S: the shift S / (2 eta_eff) of
+     * the strain rate whose invariant its viscosity depends on, so that
+     * viscosity_derivative is d eta / d |D + shift| and the stress changes
+     * along 2 (eps(u) + shift); zero elsewhere. Filled with
+     * viscosity_derivative where stress_memory is, else empty. */
+    std::vector<dealii::SymmetricTensor<2, dim>> tangent_shift;
     /** Density (kg/m^3), the only place where density enters (Boussinesq). */
     std::vector<double> density;
     /** A body force added to density * gravity (N/m^3); empty if none. */

@@ -41,6 +41,11 @@ namespace strata::Rheology
   double
   maxwell_effective_viscosity(double eta, double mu, double dte, StressUpdate scheme);
 
+  /** d eta_eff / d eta of maxwell_effective_viscosity() (the Newton tangent
+   * of a viscoelastic law whose viscosity depends on the strain rate). */
+  double
+  maxwell_effective_viscosity_derivative(double eta, double mu, double dte, StressUpdate scheme);
+
   /** The memory term S of the stored stress @p tau under the spin @p W. */
   template <int dim>
   dealii::SymmetricTensor<2, dim>

@@ -24,6 +24,10 @@ namespace strata::Stokes
     unsigned int cg_fallbacks = 0;
     /** Linear solves of the nonlinear iterations. */
     unsigned int nonlinear_iterations = 1;
+    /** Of those, the solves with Newton's matrix. */
+    unsigned int newton_iterations = 0;
+    /** Halvings of Newton steps in the line search. */
+    unsigned int line_search_steps = 0;
     /** |u_k - u_{k-1}| / |u_k| of the last iteration. */
     double nonlinear_change = 0;
     /** |R(u_k)| / |R(u_0)| of the solution of the step: the residual of the
@@ -54,7 +58,8 @@ namespace strata::Stokes
   /**
    * The Stokes solve of one step: assemble at the integration points, solve,
    * and for a law that depends on the solution repeat (Picard iterations on
-   * the effective viscosity, doc/method.md section 6) until the nonlinear
+   * the effective viscosity, or Newton's with a backtracking line search on
+   * the residual and Eisenstat-Walker forcing, doc/method.md section 9) until the nonlinear
    * residual has fallen by 'Residual tolerance' or the relative change of
    * the velocity is below 'Tolerance', or the iterations run out. Every
    * iterate's residual is measured at its own assembly, the solution's too:
@@ -107,6 +112,16 @@ namespace strata::Stokes
     const StokesSolver<dim>   &solver;
     StokesSystem<dim>         &system;
   };
+
+  /**
+   * The forcing term of a Newton solve (Eisenstat and Walker 1996, choice
+   * 2): the linear residual may stop at this fraction of the nonlinear
+   * residual it starts from. @p residual and @p previous_residual are the
+   * relative nonlinear residuals of this iterate and the last, @p
+   * previous_forcing the last forcing (0: none yet, then 0.1).
+   */
+  double
+  newton_forcing(double residual, double previous_residual, double previous_forcing);
 
   /**
    * What the report of a step's solve asks for. A warning on @p out (where

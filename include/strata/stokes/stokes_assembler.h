@@ -46,6 +46,12 @@ namespace strata::Stokes
      * buoyancy. */
     FE::FieldAt<dim> temperature;
     ThermalBuoyancy  buoyancy;
+    /** Assemble Newton's system at current_solution u instead of Picard's:
+     * the matrix K(u) + N(u), N the derivative of the viscosity along the
+     * strain rate (stabilised to stay positive definite), and the
+     * right-hand side F + N(u) u, whose solution is the Newton iterate
+     * (doc/method.md section 9). Needs Averaging::none. */
+    bool newton = false;
   };
 
   /** Per-cell material summaries for output (indexed by active cell). */
@@ -142,6 +148,8 @@ namespace strata::Stokes
       dealii::FullMatrix<double>                   mass, compressibility;
       std::vector<dealii::types::global_dof_index> dof_indices, pressure_indices;
       std::vector<double>                          solution_values;
+      /** Newton's part N of the viscous block. */
+      dealii::FullMatrix<double> newton;
     };
 
     /** The material law at the cell's points, averaged if asked. */
@@ -189,6 +197,11 @@ namespace strata::Stokes
     /** The viscous block at the integration points. */
     void
     viscous_block(CellData &data) const;
+
+    /** Newton's part N of the viscous block at the integration points,
+     * added to the matrix, and N u to the right-hand side. */
+    void
+    newton_block(CellData &data);
 
     /** The body force (and stress memory) at the integration points. */
     void

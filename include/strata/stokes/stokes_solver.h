@@ -54,12 +54,15 @@ namespace strata::Stokes
      * @p solution (owned, physical pressure) is the initial guess on entry.
      * Non-convergence is reported, not thrown: the caller decides. The
      * velocity block's AMG is built into @p system, or reused from there if
-     * it was built for the same matrix version.
+     * it was built for the same matrix version. With @p residual_target > 0
+     * the solve may also stop once its residual |b - K x| (scaled system) is
+     * at most that (a Newton step's inexact solve).
      */
     SolveReport
     solve(StokesSystem<dim>                          &system,
           bool                                        pressure_null_space,
-          dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
+          dealii::TrilinosWrappers::MPI::BlockVector &solution,
+          double                                      residual_target = 0) const;
 
     /**
      * ||b - K x|| of the assembled, scaled system at @p solution (owned,
