@@ -79,7 +79,7 @@ namespace strata::Stokes
     // accepted iterate; after a Newton solve, its step (for the line search).
     BlockVector                           start, direction;
     dealii::TrilinosWrappers::MPI::Vector previous;
-    bool                                  searching = false;
+    bool                                  searching = false, newton_failed = false;
     double                                lambda = 1, accepted_residual = 0, forcing = 0;
     unsigned int                          halvings = 0, solves = 0;
 
@@ -104,6 +104,15 @@ namespace strata::Stokes
           solution.add(lambda, direction);
           ghosted_solution = solution;
           continue;
+        }
+        // A Newton step that the halvings could not make decrease the
+        // residual: Newton does not help from here, and the rest of the
+        // step is Picard's (re-assembled in its form).
+        if (searching && residual > (1 - 1e-4 * lambda) * accepted_residual)
+        {
+          newton_failed = true;
+          in.newton     = false;
+          assemble();
         }
         searching = false;
         if (solves == 0)
@@ -136,7 +145,8 @@ namespace strata::Stokes
           if (report.nonlinear_converged || solves >= max_iterations)
             break;
         }
-        if (!in.newton && parameters.scheme == NonlinearScheme::picard_then_newton &&
+        if (!in.newton && !newton_failed &&
+            parameters.scheme == NonlinearScheme::picard_then_newton &&
             report.nonlinear_residual <= parameters.newton_switch_tolerance)
         {
           // The residual is the same in both forms; the matrix is not.
