@@ -195,9 +195,9 @@ namespace strata::Rheology
     if (smooth)
     {
       const double bounded = bound(eta_eff, d_eta_eff);
-      return finite({bounded, (bounded / eta_eff) * S, false, 0., d_eta_eff});
+      return finite({bounded, (bounded / eta_eff) * S, false, 0., d_eta_eff, {}});
     }
-    return finite({eta_eff, S, false, 0., d_eta_eff});
+    return finite({eta_eff, S, false, 0., d_eta_eff, {}});
   }
 
   template <int dim>
