@@ -479,6 +479,16 @@ strata_script_test(rheology/newton_power_law_agrees LABELS "rheology;fast"
   SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/sinking-block.prm ${_newton} ${_power_law}
   --scene-set "Nonlinear solver/Scheme=picard then newton"
   --close vrms max_velocity --tolerance 1e-6)
+# Drucker-Prager with an absolute pressure: 11 solves to 1e-8 with the
+# pressure's part of the tangent (24 without it, Picard 15): at most 14.
+strata_script_test(rheology/newton_drucker_prager LABELS "rheology;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/drucker-prager-inclusion.prm --timeout 120
+  --check "last['converged'] == 1" "last['nonlinear_iterations'] <= 14"
+          "last['newton_iterations'] >= 5" "last['nonlinear_residual'] <= 1e-8")
+strata_script_test(rheology/newton_drucker_prager_agrees LABELS "rheology;fast"
+  SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/drucker-prager-inclusion.prm
+  --scene-set "Nonlinear solver/Scheme=picard"
+  --close vrms max_velocity --tolerance 1e-6)
 # Solves that cannot converge stop early and say why (issue 14): a
 # viscosity contrast of 1e20 inside cells used to run 5 million inner
 # iterations (13 minutes on 770 DoFs) before stopping; with harmonic

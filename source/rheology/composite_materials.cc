@@ -133,11 +133,15 @@ namespace strata::Rheology
       d_eta             = eps_II > 0 ? creep.derivative : 0.;
     }
     const bool smooth = p.bounds_form == BoundsForm::smooth;
-    // The bounded viscosity, the derivative carried through the bound.
-    const auto bound = [&](const double v, double &derivative)
+    // The bounded viscosity, the derivatives carried through the bound.
+    const auto bound =
+      [&](const double v, double &derivative, double *pressure_derivative = nullptr)
     {
-      const auto b = bound_viscosity(v, p.minimum_viscosity, p.maximum_viscosity, p.bounds_form);
+      const auto b =
+        bound_viscosity(v, p.minimum_viscosity[m], p.maximum_viscosity[m], p.bounds_form);
       derivative *= b.derivative;
+      if (pressure_derivative)
+        *pressure_derivative *= b.derivative;
       return b.value;
     };
     // Clipped bounds act on the creep viscosity and on the yield viscosity,
@@ -168,21 +172,26 @@ namespace strata::Rheology
           in.history[q][slots.plastic_strain] :
           0.;
       const double pressure = in.pressure.empty() ? 0. : in.pressure[q];
-      const double tau_y =
-        yield_stress(p.yield[m], pressure, plastic_strain, 1e-6 * p.yield[m].cohesion);
-      const auto r = yield_return<dim>(eta_eff, D, S, tau_y);
+      const double floor    = 1e-6 * p.yield[m].cohesion;
+      const double tau_y    = yield_stress(p.yield[m], pressure, plastic_strain, floor);
+      const auto   r        = yield_return<dim>(eta_eff, D, S, tau_y);
       // Yielding: eta' = tau_y / (2 |D_eff|), so d eta' / d edot = -eta' /
-      // |D_eff| (exact without memory; the pressure's part of a
-      // Drucker-Prager tau_y is left out).
-      double                          d_plastic = d_eta_eff;
+      // |D_eff| (exact without memory) and d eta' / d p = (d tau_y / d p) /
+      // (2 |D_eff|) (Drucker-Prager).
+      double                          d_plastic = d_eta_eff, d_pressure = 0;
       dealii::SymmetricTensor<2, dim> shift;
       if (r.yielding)
       {
         shift                 = S / (2. * eta_eff);
         const double edot_eff = second_invariant<dim>(D + shift);
         d_plastic             = edot_eff > 0 ? -r.viscosity / edot_eff : 0.;
+        d_pressure =
+          edot_eff > 0 ?
+            yield_stress_pressure_derivative(p.yield[m], pressure, plastic_strain, floor) /
+              (2. * edot_eff) :
+            0.;
       }
-      const double bounded = bound(r.viscosity, d_plastic);
+      const double bounded = bound(r.viscosity, d_plastic, &d_pressure);
       // Smooth bounds scale the memory with the viscosity, so that the
       // stress keeps the direction of 2 eta' D_eff.
       return finite({bounded,
@@ -190,14 +199,15 @@ namespace strata::Rheology
                      r.yielding,
                      r.plastic_strain_rate,
                      d_plastic,
-                     shift});
+                     shift,
+                     d_pressure});
     }
     if (smooth)
     {
       const double bounded = bound(eta_eff, d_eta_eff);
-      return finite({bounded, (bounded / eta_eff) * S, false, 0., d_eta_eff, {}});
+      return finite({bounded, (bounded / eta_eff) * S, false, 0., d_eta_eff, {}, 0.});
     }
-    return finite({eta_eff, S, false, 0., d_eta_eff, {}});
+    return finite({eta_eff, S, false, 0., d_eta_eff, {}, 0.});
   }
 
   template <int dim>
@@ -209,6 +219,7 @@ namespace strata::Rheology
     const bool memory = parameters.any_elastic();
     out.stress_memory.resize(memory ? n : 0);
     out.viscosity_derivative.resize(in.want_derivative ? n : 0);
+    out.viscosity_pressure_derivative.resize(in.want_derivative ? n : 0);
     out.tangent_shift.resize(in.want_derivative && memory ? n : 0);
     out.inverse_bulk_viscosity.resize(compressible ? n : 0);
     for (unsigned int q = 0; q < n; ++q)
@@ -225,7 +236,10 @@ namespace strata::Rheology
       const PointLaw law = at_point(in, q);
       out.viscosity[q]   = law.viscosity;
       if (in.want_derivative)
-        out.viscosity_derivative[q] = law.derivative;
+      {
+        out.viscosity_derivative[q]          = law.derivative;
+        out.viscosity_pressure_derivative[q] = law.pressure_derivative;
+      }
       if (in.want_derivative && memory)
         out.tangent_shift[q] = law.shift;
       if (memory)

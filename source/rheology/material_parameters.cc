@@ -250,6 +250,28 @@ namespace strata::Rheology
     reference_strain_rate  = values("Reference strain rate", 1.);
     temperature_factor     = values("Temperature factor", 0.);
     bulk_viscosity         = values("Bulk viscosity", 0.);
+    minimum_viscosity      = values("Minimum viscosity", 0.);
+    maximum_viscosity      = values("Maximum viscosity", 0.);
+    for (unsigned int m = 0; m < n; ++m)
+    {
+      for (const auto *key : {"Minimum viscosity", "Maximum viscosity"})
+      {
+        const double v =
+          std::string(key) == "Minimum viscosity" ? minimum_viscosity[m] : maximum_viscosity[m];
+        if (!(v >= 0) || !std::isfinite(v))
+          Core::throw_input_error(reader,
+                                  std::string("Materials/") + key,
+                                  "must be 0 (no bound) or positive (material '" + names[m] +
+                                    "' has " + Core::format_number(v) + ")");
+      }
+      if (minimum_viscosity[m] > 0 && maximum_viscosity[m] > 0 &&
+          !(minimum_viscosity[m] < maximum_viscosity[m]))
+        Core::throw_input_error(reader,
+                                "Materials/Maximum viscosity",
+                                "must exceed 'Minimum viscosity' (material '" + names[m] +
+                                  "': " + Core::format_number(minimum_viscosity[m]) + " and " +
+                                  Core::format_number(maximum_viscosity[m]) + ")");
+    }
     parse_creep_laws(required, values, reader);
     yield.assign(n, YieldParameters());
     for (unsigned int m = 0; m < n; ++m)
@@ -448,12 +470,15 @@ namespace strata::Rheology
                       "nondimensional activation energies.");
     prm.declare_entry("Minimum viscosity",
                       "0",
-                      Double(0),
-                      "Lower bound on every effective viscosity (Pa s); 0: none.");
+                      Anything(),
+                      "Lower bound on the effective viscosity (Pa s): one value "
+                      "for all materials, one per material, or 'name: value' "
+                      "entries (the others unbounded); 0: none.");
     prm.declare_entry("Maximum viscosity",
                       "0",
-                      Double(0),
-                      "Upper bound on every effective viscosity (Pa s); 0: none.");
+                      Anything(),
+                      "Upper bound on the effective viscosity (Pa s), in the "
+                      "forms of 'Minimum viscosity'; 0: none.");
     prm.declare_entry("Viscosity bounds",
                       "clip",
                       Selection("clip|smooth"),
@@ -531,10 +556,10 @@ namespace strata::Rheology
                             "Dislocation stress exponent",
                             "Dislocation activation energy",
                             "Dislocation activation volume",
-                            "Grain size"})
+                            "Grain size",
+                            "Minimum viscosity",
+                            "Maximum viscosity"})
       text[key] = prm.get(key);
-    minimum_viscosity = prm.get_double("Minimum viscosity");
-    maximum_viscosity = prm.get_double("Maximum viscosity");
     bounds_form       = parse_bounds_form(prm.get("Viscosity bounds"));
     gas_constant      = prm.get_double("Gas constant");
     stress_update     = parse_stress_update(prm.get("Stress update"));

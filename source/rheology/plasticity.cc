@@ -21,6 +21,21 @@ namespace strata::Rheology
     return std::max(tau, floor);
   }
 
+  double
+  yield_stress_pressure_derivative(const YieldParameters &y,
+                                   const double           p,
+                                   const double           plastic_strain,
+                                   const double           floor)
+  {
+    const double tau = yield_stress(y, p, plastic_strain, floor);
+    if (tau <= floor)
+      return 0.;
+    // The branch that gave tau: the cut-off p + T, or C cos(phi) + p sin(phi).
+    if (y.tensile_strength >= 0 && tau == p + y.tensile_strength)
+      return 1.;
+    return std::sin(y.friction_angle);
+  }
+
   template <int dim>
   YieldReturn<dim>
   yield_return(const double                           eta_eff,

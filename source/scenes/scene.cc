@@ -259,8 +259,8 @@ namespace strata::Scenes
                                                      0.},
                                                     state)
                                     .value,
-                                  m.minimum_viscosity,
-                                  m.maximum_viscosity,
+                                  m.minimum_viscosity[k],
+                                  m.maximum_viscosity[k],
                                   Rheology::BoundsForm::clip)
           .value;
       if (eta > 0 && std::isfinite(eta))

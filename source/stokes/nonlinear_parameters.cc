@@ -61,6 +61,15 @@ namespace strata::Stokes
                       "the nonlinear residual is 0.9 (|R_k| / |R_k-1|)^2, "
                       "safeguarded, between 'Stokes solver/Relative "
                       "tolerance' and 0.1 (Eisenstat and Walker 1996, choice 2).");
+    prm.declare_entry("Newton pressure derivative",
+                      "false",
+                      Bool(),
+                      "Include the pressure's part of the tangent at yielding "
+                      "Drucker-Prager points, 2 (d eta / d p) eps(u) in the "
+                      "velocity-pressure block: the exact Newton matrix, no "
+                      "longer a saddle point with B^T above B. Off by "
+                      "default: on the notch benchmark its linear systems "
+                      "defeat the block preconditioner (doc/nonlinear.md).");
     prm.declare_entry("On nonconvergence",
                       "stop",
                       Selection("stop|warn"),
@@ -91,6 +100,7 @@ namespace strata::Stokes
     newton_switch_tolerance       = prm.get_double("Newton switch tolerance");
     max_line_search_steps         = prm.get_integer("Maximum line search steps");
     eisenstat_walker              = prm.get_bool("Eisenstat-Walker forcing");
+    pressure_derivative           = prm.get_bool("Newton pressure derivative");
     stop_on_failure               = prm.get("On nonconvergence") == "stop";
     prm.leave_subsection();
   }

@@ -62,9 +62,10 @@ namespace strata::Stokes
       h << (history.empty() ? "" : ";") << value;
       history += h.str();
     };
-    AssemblyInputs<dim> in = inputs;
-    in.newton              = nonlinear && parameters.scheme == NonlinearScheme::newton;
-    const auto assemble    = [&]()
+    AssemblyInputs<dim> in        = inputs;
+    in.newton                     = nonlinear && parameters.scheme == NonlinearScheme::newton;
+    in.newton_pressure_derivative = parameters.pressure_derivative;
+    const auto assemble           = [&]()
     {
       dealii::Timer assembly_timer;
       if (before_assembly)

@@ -105,7 +105,7 @@ namespace strata::Stokes
       local_matrix(cell, system, data);
       body_force(in, data);
       if (in.newton)
-        newton_block(data);
+        newton_block(system.pressure_scaling, in.newton_pressure_derivative, data);
 
       dofs.constraints().distribute_local_to_global(data.matrix,
                                                     data.rhs,
@@ -337,7 +337,9 @@ namespace strata::Stokes
 
   template <int dim>
   void
-  StokesAssembler<dim>::newton_block(CellData &data)
+  StokesAssembler<dim>::newton_block(const double pressure_scaling,
+                                     const bool   pressure_derivative,
+                                     CellData    &data)
   {
     // tau = 2 eta(edot) eps(u), edot = |D|, D = dev eps(u): the derivative
     // along du is 2 eta eps(du) + (eta' / edot) (D : eps(du)) eps(u), so
@@ -352,7 +354,10 @@ namespace strata::Stokes
     // block with D on both sides is positive definite if eta + alpha eta'
     // edot > 0: alpha = 1 where that holds with a margin of 10% of eta,
     // else the largest alpha that keeps the margin (a yielding point has
-    // eta' edot = -eta; doc/method.md section 9).
+    // eta' edot = -eta; doc/method.md section 9). A Drucker-Prager point
+    // adds the pressure's part 2 alpha (d eta / d p) (eps(u) : eps_i) psi_j
+    // in the pressure columns (the unknown there is p / s, s the pressure
+    // scaling), which makes the velocity-pressure block differ from B^T.
     const auto &u_shape = shapes.dofs();
     const auto &points  = data.points;
     const auto &out     = data.material_out;
@@ -377,14 +382,18 @@ namespace strata::Stokes
         G += out.tangent_shift[q];
         H += out.tangent_shift[q];
       }
-      const double edot = std::sqrt(0.5 * (G * G));
-      if (d_eta == 0 || !(edot > 0))
+      const double edot    = std::sqrt(0.5 * (G * G));
+      const double d_eta_p = out.viscosity_pressure_derivative.empty() || !pressure_derivative ?
+                               0. :
+                               out.viscosity_pressure_derivative[q];
+      if ((d_eta == 0 && d_eta_p == 0) || !(edot > 0))
         continue;
       constexpr double margin = 0.1;
       double           alpha  = 1;
       if (d_eta < 0 && eta + d_eta * edot < margin * eta)
         alpha = (1 - margin) * eta / (-d_eta * edot);
-      const double c = alpha * d_eta / edot * points.JxW[q];
+      const double c   = alpha * d_eta / edot * points.JxW[q];
+      const double c_p = 2 * alpha * d_eta_p * pressure_scaling * points.JxW[q];
       for (unsigned int a = 0; a < u_shape.size(); ++a)
       {
         const auto &ga = shapes.gradient(u_shape[a].scalar, q);
@@ -400,10 +409,18 @@ namespace strata::Stokes
       for (unsigned int a = 0; a < u_shape.size(); ++a)
         for (unsigned int b = 0; b < u_shape.size(); ++b)
           N(u_shape[a].system_index, u_shape[b].system_index) += c * e_eps[a] * d_eps[b];
+      if (c_p != 0)
+        for (unsigned int a = 0; a < u_shape.size(); ++a)
+          for (unsigned int k = 0; k < pressure_shapes.n_dofs(); ++k)
+            N(u_shape[a].system_index, pressure_shapes.system_index(k)) +=
+              c_p * e_eps[a] * pressure_shapes.value(k, q);
     }
     data.matrix.add(1., N);
-    // The right-hand side F + N u, with u the cell's values of the
-    // current solution (read by evaluate_material).
+    // The right-hand side F + N x, with x the cell's values of the
+    // current solution (read by evaluate_material) in the unknowns of the
+    // system: the pressure divided by s.
+    for (unsigned int k = 0; k < pressure_shapes.n_dofs(); ++k)
+      data.solution_values[pressure_shapes.system_index(k)] /= pressure_scaling;
     for (unsigned int i = 0; i < N.m(); ++i)
     {
       double sum = 0;

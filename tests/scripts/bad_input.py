@@ -145,6 +145,12 @@ CASES = [
      "subsection Materials\n  set Rheology = dislocation\n  set Dislocation prefactor = 1\n"
      "  set Dislocation stress exponent = 0.5\nend\n", [],
      ["bad.prm:4:", "'Materials/Dislocation stress exponent'", "at least 1"]),
+    ("negative viscosity bound of one material",
+     "subsection Materials\n  set Names = a, b\n  set Minimum viscosity = b: -1\nend\n", [],
+     ["bad.prm:3:", "'Materials/Minimum viscosity'", "material 'b'"]),
+    ("minimum viscosity above the maximum",
+     "subsection Materials\n  set Minimum viscosity = 10\n  set Maximum viscosity = 1\nend\n", [],
+     ["bad.prm:3:", "'Materials/Maximum viscosity'", "must exceed 'Minimum viscosity'"]),
     ("a law without a creep mechanism",
      "subsection Materials\n  set Rheology = elastic\n  set Shear modulus = 1\nend\n", [],
      ["bad.prm:2:", "'Materials/Rheology'", "needs a creep mechanism"]),

@@ -95,7 +95,9 @@ namespace
   double
   viscosity_at(const CompositeMaterials<2> &materials,
                const double                 edot,
-               const bool                   derivative = false)
+               const bool                   derivative  = false,
+               const double                 pressure    = 3e9,
+               const bool                   by_pressure = false)
   {
     MaterialInputs<2> in;
     in.position = {dealii::Point<2>(0.5, 0.5)};
@@ -105,12 +107,14 @@ namespace
     D[1][1]            = -edot;
     in.strain_rate     = {D};
     in.spin            = {dealii::Tensor<2, 2>()};
-    in.pressure        = {3e9};
+    in.pressure        = {pressure};
     in.temperature     = {1600.};
     in.history         = {nullptr};
     in.want_derivative = derivative;
     MaterialOutputs<2> out;
     materials.evaluate(in, out);
+    if (derivative && by_pressure)
+      return out.viscosity_pressure_derivative[0];
     return derivative ? out.viscosity_derivative[0] : out.viscosity[0];
   }
 
@@ -257,8 +261,8 @@ main()
                    1e-14);
 
     auto bounded_parameters              = one_material(false, false, true, false);
-    bounded_parameters.maximum_viscosity = 1e22;
-    bounded_parameters.minimum_viscosity = 1e18;
+    bounded_parameters.maximum_viscosity = {1e22};
+    bounded_parameters.minimum_viscosity = {1e18};
     bounded_parameters.bounds_form       = BoundsForm::smooth;
     const CompositeMaterials<2> bounded(bounded_parameters, HistorySlots());
     const double raw = creep_viscosity(olivine_dislocation(), mantle_state(1e-18)).value;
@@ -266,6 +270,23 @@ main()
     check_derivative("d eta / d edot: yielding", plastic, fast);
     check_derivative("d eta / d edot: below yield", plastic, 1e-17);
     check_derivative("d eta / d edot: smooth bounds", bounded, 1e-18);
+    // Drucker-Prager (phi = 30 degrees) yielding within smooth bounds:
+    // d eta / d p = b'(eta_p) sin(phi) / (2 edot); below yield, 0.
+    // A viscous 1e21 Pa s law yields above edot = 2.9e-15 (tau_y = 5.9 MPa).
+    auto friction_parameters                    = one_material(true, false, false, true);
+    friction_parameters.maximum_viscosity       = {1e22};
+    friction_parameters.minimum_viscosity       = {1e18};
+    friction_parameters.bounds_form             = BoundsForm::smooth;
+    friction_parameters.yield[0].friction_angle = dealii::numbers::PI / 6;
+    const CompositeMaterials<2> friction(friction_parameters, HistorySlots());
+    for (const double edot : {1e-14, 1e-12})
+      check_relative(std::string("d eta / d p: Drucker-Prager yielding at edot = ") +
+                       (edot < 1e-13 ? "1e-14" : "1e-12"),
+                     viscosity_at(friction, edot, true, 1e7, true),
+                     derivative([&](double p) { return viscosity_at(friction, edot, false, p); },
+                                1e7),
+                     1e-7);
+    check_true("d eta / d p: below yield", viscosity_at(friction, 1e-16, true, 1e7, true) == 0);
     check_relative("smooth bounds on the creep law",
                    viscosity_at(bounded, 1e-18),
                    1e18 + 1 / (1 / raw + 1e-22),

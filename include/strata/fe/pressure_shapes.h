@@ -25,6 +25,27 @@ namespace strata::FE
     double
     pressure(unsigned int q, const std::vector<double> &cell_values) const;
 
+    /** The number of pressure DoFs of a cell. */
+    unsigned int
+    n_dofs() const
+    {
+      return dofs.size();
+    }
+
+    /** The cell's system DoF index of pressure DoF @p k. */
+    unsigned int
+    system_index(unsigned int k) const
+    {
+      return dofs[k].first;
+    }
+
+    /** Pressure shape function @p k at point @p q. */
+    double
+    value(unsigned int k, unsigned int q) const
+    {
+      return values[q * dofs.size() + k];
+    }
+
   private:
     const dealii::FiniteElement<dim>                  &base;
     std::vector<std::pair<unsigned int, unsigned int>> dofs; // system, base

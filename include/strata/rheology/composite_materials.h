@@ -87,6 +87,8 @@ namespace strata::Rheology
       double derivative = 0;
       /** MaterialOutputs::tangent_shift. */
       dealii::SymmetricTensor<2, dim> shift;
+      /** d viscosity / d p (MaterialOutputs::viscosity_pressure_derivative). */
+      double pressure_derivative = 0;
     };
 
     PointLaw

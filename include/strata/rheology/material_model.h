@@ -51,6 +51,10 @@ namespace strata::Rheology
      * of the law (doc/method.md section 9); filled only if asked
      * (MaterialInputs::want_derivative), else empty. */
     std::vector<double> viscosity_derivative;
+    /** d eta / d p (Pa s / Pa), the pressure's part of the tangent (a
+     * yielding Drucker-Prager point: sin(phi) / (2 edot)); filled with
+     * viscosity_derivative, else empty. */
+    std::vector<double> viscosity_pressure_derivative;
     /** Where a yielding point has a memory S: the shift S / (2 eta_eff) of
      * the strain rate whose invariant its viscosity depends on, so that
      * viscosity_derivative is d eta / d |D + shift| and the stress changes

@@ -68,10 +68,10 @@ namespace strata::Rheology
     /** Per material: bulk viscosity zeta (Pa s) of compressible materials,
      * 0 for incompressible ones. */
     std::vector<double> bulk_viscosity;
-    /** Bounds on every effective viscosity (Pa s); 0: none. */
-    double       minimum_viscosity = 0, maximum_viscosity = 0;
-    BoundsForm   bounds_form   = BoundsForm::clip;
-    StressUpdate stress_update = StressUpdate::exponential;
+    /** Per material: bounds on the effective viscosity (Pa s); 0: none. */
+    std::vector<double> minimum_viscosity{0.}, maximum_viscosity{0.};
+    BoundsForm          bounds_form   = BoundsForm::clip;
+    StressUpdate        stress_update = StressUpdate::exponential;
     /** The elastic time step dte (s); 0: the advection time step. */
     double elastic_time_step = 0;
     /** Expressions of the initial deviatoric stress components (xx; yy; xy

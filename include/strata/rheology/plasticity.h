@@ -34,6 +34,17 @@ namespace strata::Rheology
   double
   yield_stress(const YieldParameters &yield, double p, double plastic_strain, double floor);
 
+  /**
+   * d tau_y / d p of yield_stress() at the same arguments: sin(phi) on the
+   * Drucker-Prager surface, 1 on the tension cut-off, 0 at the floor (the
+   * pressure's part of the Newton tangent, doc/method.md section 9).
+   */
+  double
+  yield_stress_pressure_derivative(const YieldParameters &yield,
+                                   double                 p,
+                                   double                 plastic_strain,
+                                   double                 floor);
+
   /** The outcome of limiting a viscoelastic stress prediction by yield. */
   template <int dim>
   struct YieldReturn

@@ -36,6 +36,8 @@ namespace strata::Stokes
     /** Eisenstat-Walker forcing: the linear tolerance of a Newton solve
      * relative to the nonlinear residual it starts from. */
     bool eisenstat_walker = true;
+    /** Newton's tangent includes d eta / d p of Drucker-Prager points. */
+    bool pressure_derivative = false;
     /** Stop when |R(u_k)| / |R(u_0)| is at most this (R: the residual of
      * the Stokes system assembled at u). */
     double residual_tolerance = 1e-6;

@@ -52,6 +52,10 @@ namespace strata::Stokes
      * right-hand side F + N(u) u, whose solution is the Newton iterate
      * (doc/method.md section 9). Needs Averaging::none. */
     bool newton = false;
+    /** With newton: add the pressure's part of the tangent at
+     * Drucker-Prager points (MaterialOutputs::viscosity_pressure_derivative)
+     * to the velocity-pressure block. */
+    bool newton_pressure_derivative = false;
   };
 
   /** Per-cell material summaries for output (indexed by active cell). */
@@ -198,10 +202,13 @@ namespace strata::Stokes
     void
     viscous_block(CellData &data) const;
 
-    /** Newton's part N of the viscous block at the integration points,
-     * added to the matrix, and N u to the right-hand side. */
+    /** Newton's part N of the viscous block at the integration points
+     * (and, with @p pressure_derivative, of the velocity-pressure block at
+     * Drucker-Prager points), added to the matrix, and N x to the
+     * right-hand side; @p pressure_scaling is the system's s. Leaves the
+     * cell's solution values in the system's unknowns (pressure / s). */
     void
-    newton_block(CellData &data);
+    newton_block(double pressure_scaling, bool pressure_derivative, CellData &data);
 
     /** The body force (and stress memory) at the integration points. */
     void
