@@ -489,6 +489,16 @@ strata_script_test(rheology/newton_drucker_prager_agrees LABELS "rheology;fast"
   SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/drucker-prager-inclusion.prm
   --scene-set "Nonlinear solver/Scheme=picard"
   --close vrms max_velocity --tolerance 1e-6)
+# The notch benchmark of Spiegelman et al. (2016) on 32 x 8 cells at
+# 12.5 mm/yr: Picard then Newton reached 1e-5 in 27 solves (Picard had not
+# after 80): at most 35 (doc/nonlinear.md).
+strata_script_test(rheology/newton_wedge LABELS "rheology;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/spiegelman-wedge.prm --timeout 120
+  --set "Geometry/Global refinement=3" --set "Materials/Constants=U0=3.9610e-10"
+  --set "Nonlinear solver/Scheme=picard then newton" --set "Nonlinear solver/Residual tolerance=1e-5"
+  --set "Output/Write fields=false"
+  --check "last['nonlinear_iterations'] <= 35" "last['nonlinear_residual'] <= 1e-5"
+          "last['newton_iterations'] >= 10" "last['yielding_fraction'] > 0.5")
 # Solves that cannot converge stop early and say why (issue 14): a
 # viscosity contrast of 1e20 inside cells used to run 5 million inner
 # iterations (13 minutes on 770 DoFs) before stopping; with harmonic

@@ -254,16 +254,13 @@ namespace strata::Rheology
     maximum_viscosity      = values("Maximum viscosity", 0.);
     for (unsigned int m = 0; m < n; ++m)
     {
-      for (const auto *key : {"Minimum viscosity", "Maximum viscosity"})
-      {
-        const double v =
-          std::string(key) == "Minimum viscosity" ? minimum_viscosity[m] : maximum_viscosity[m];
-        if (!(v >= 0) || !std::isfinite(v))
+      for (const auto &[key, bound] : {std::pair{"Minimum viscosity", &minimum_viscosity},
+                                       std::pair{"Maximum viscosity", &maximum_viscosity}})
+        if (!((*bound)[m] >= 0) || !std::isfinite((*bound)[m]))
           Core::throw_input_error(reader,
                                   std::string("Materials/") + key,
                                   "must be 0 (no bound) or positive (material '" + names[m] +
-                                    "' has " + Core::format_number(v) + ")");
-      }
+                                    "' has " + Core::format_number((*bound)[m]) + ")");
       if (minimum_viscosity[m] > 0 && maximum_viscosity[m] > 0 &&
           !(minimum_viscosity[m] < maximum_viscosity[m]))
         Core::throw_input_error(reader,
