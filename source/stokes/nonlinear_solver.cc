@@ -39,6 +39,90 @@ namespace strata::Stokes
     return std::min(gamma * ratio * ratio, largest);
   }
 
+  namespace
+  {
+    /** Append @p value to the ';'-separated @p history (3 digits). */
+    void
+    append(std::string &history, const double value)
+    {
+      std::ostringstream h;
+      h.precision(3);
+      h << (history.empty() ? "" : ";") << value;
+      history += h.str();
+    }
+
+    /**
+     * Record an accepted iterate in @p report: its residual @p residual
+     * (the first one, before any solve, is the reference), and after
+     * @p solves > 0 solves its velocity change against @p previous and which
+     * test it meets. Returns whether one is met (never before a solve).
+     */
+    bool
+    record_iterate(const NonlinearParameters                   &parameters,
+                   const double                                 residual,
+                   const dealii::TrilinosWrappers::MPI::Vector &velocity,
+                   const dealii::TrilinosWrappers::MPI::Vector &previous,
+                   const unsigned int                           solves,
+                   NonlinearReport                             &report)
+    {
+      bool change_met = false;
+      if (solves == 0)
+        report.initial_nonlinear_residual = residual;
+      else
+      {
+        dealii::TrilinosWrappers::MPI::Vector change = velocity;
+        change -= previous;
+        const double norm       = velocity.l2_norm();
+        report.nonlinear_change = norm > 0 ? change.l2_norm() / norm : 0.;
+        append(report.nonlinear_change_history, report.nonlinear_change);
+        change_met = parameters.tolerance > 0 && report.nonlinear_change < parameters.tolerance;
+      }
+      const double r0           = report.initial_nonlinear_residual;
+      report.nonlinear_residual = r0 > 0 ? residual / r0 : 0.;
+      append(report.nonlinear_history, report.nonlinear_residual);
+      if (solves == 0)
+        return false;
+      // A linear solve that had nothing to do (its start already met the
+      // linear tolerance relative to the right-hand side) leaves a fixed
+      // point: a step that starts converged (the residual cannot fall
+      // relative to its own small start) ends there too.
+      if ((parameters.residual_tolerance > 0 &&
+           report.nonlinear_residual <= parameters.residual_tolerance) ||
+          report.linear.outer_iterations == 0)
+        report.nonlinear_criterion = "residual";
+      else if (change_met)
+        report.nonlinear_criterion = "velocity change";
+      report.nonlinear_converged = !report.nonlinear_criterion.empty();
+      return report.nonlinear_converged;
+    }
+
+    /** Stop the run, naming where, if the solution of a solve (or its
+     * residual) is not finite. */
+    template <int dim>
+    void
+    stop_if_not_finite(const dealii::DoFHandler<dim>                    &dof_handler,
+                       const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
+                       const SolveReport                                &linear,
+                       const unsigned int                                step,
+                       const double                                      time)
+    {
+      const auto bad = FE::find_non_finite(dof_handler, ghosted_solution);
+      if (!bad.found && std::isfinite(linear.relative_residual))
+        return;
+      std::ostringstream message;
+      message << "the Stokes solution of step " << step << " (t = " << time << ") has a "
+              << "NaN or Inf value";
+      if (bad.found)
+        message << " in the " << (bad.component < dim ? "velocity" : "pressure")
+                << ", in the cell centred at (" << bad.location << ")";
+      message << "; check the material properties (a viscosity that is not positive or "
+                 "not finite there, e.g. a creep law at a strain rate near 0 without "
+                 "'Materials/Maximum viscosity'), the boundary conditions and the "
+                 "expressions there. The output of the previous step is kept";
+      throw Core::RunError(message.str());
+    }
+  } // namespace
+
   template <int dim>
   NonlinearReport
   NonlinearSolver<dim>::solve(const AssemblyInputs<dim>                  &inputs,
@@ -52,16 +136,8 @@ namespace strata::Stokes
                               const std::function<void()>                &before_assembly,
                               const std::function<void()>                &after_assembly) const
   {
-    const unsigned int max_iterations = nonlinear ? parameters.max_iterations : 1;
-    NonlinearReport    report;
-    bool               change_met = false;
-    const auto         append     = [](std::string &history, const double value)
-    {
-      std::ostringstream h;
-      h.precision(3);
-      h << (history.empty() ? "" : ";") << value;
-      history += h.str();
-    };
+    const unsigned int  max_iterations = nonlinear ? parameters.max_iterations : 1;
+    NonlinearReport     report;
     AssemblyInputs<dim> in        = inputs;
     in.newton                     = nonlinear && parameters.scheme == NonlinearScheme::newton;
     in.newton_pressure_derivative = parameters.pressure_derivative;
@@ -116,36 +192,10 @@ namespace strata::Stokes
           assemble();
         }
         searching = false;
-        if (solves == 0)
-          report.initial_nonlinear_residual = residual;
-        else
-        {
-          dealii::TrilinosWrappers::MPI::Vector change = solution.block(0);
-          change -= previous;
-          const double norm       = solution.block(0).l2_norm();
-          report.nonlinear_change = norm > 0 ? change.l2_norm() / norm : 0.;
-          append(report.nonlinear_change_history, report.nonlinear_change);
-          change_met = parameters.tolerance > 0 && report.nonlinear_change < parameters.tolerance;
-        }
-        const double r0           = report.initial_nonlinear_residual;
-        report.nonlinear_residual = r0 > 0 ? residual / r0 : 0.;
-        append(report.nonlinear_history, report.nonlinear_residual);
-        if (solves > 0)
-        {
-          // A linear solve that had nothing to do (its start already met
-          // the linear tolerance relative to the right-hand side) leaves a
-          // fixed point: a step that starts converged (the residual cannot
-          // fall relative to its own small start) ends there too.
-          if ((parameters.residual_tolerance > 0 &&
-               report.nonlinear_residual <= parameters.residual_tolerance) ||
-              report.linear.outer_iterations == 0)
-            report.nonlinear_criterion = "residual";
-          else if (change_met)
-            report.nonlinear_criterion = "velocity change";
-          report.nonlinear_converged = !report.nonlinear_criterion.empty();
-          if (report.nonlinear_converged || solves >= max_iterations)
-            break;
-        }
+        const bool met =
+          record_iterate(parameters, residual, solution.block(0), previous, solves, report);
+        if (solves > 0 && (met || solves >= max_iterations))
+          break;
         if (!in.newton && !newton_failed &&
             parameters.scheme == NonlinearScheme::picard_then_newton &&
             report.nonlinear_residual <= parameters.newton_switch_tolerance)
@@ -154,7 +204,8 @@ namespace strata::Stokes
           in.newton = true;
           assemble();
         }
-        if (in.newton && parameters.eisenstat_walker)
+        if (const double r0 = report.initial_nonlinear_residual;
+            in.newton && parameters.eisenstat_walker)
           forcing = newton_forcing(report.nonlinear_residual,
                                    accepted_residual > 0 && r0 > 0 ? accepted_residual / r0 : 0.,
                                    forcing);
@@ -185,21 +236,7 @@ namespace strata::Stokes
       report.cg_fallbacks += report.linear.cg_fallback ? 1 : 0;
       ghosted_solution = solution;
 
-      if (const auto bad = FE::find_non_finite(dofs.dof_handler(), ghosted_solution);
-          bad.found || !std::isfinite(report.linear.relative_residual))
-      {
-        std::ostringstream message;
-        message << "the Stokes solution of step " << step << " (t = " << time << ") has a "
-                << "NaN or Inf value";
-        if (bad.found)
-          message << " in the " << (bad.component < dim ? "velocity" : "pressure")
-                  << ", in the cell centred at (" << bad.location << ")";
-        message << "; check the material properties (a viscosity that is not positive or "
-                   "not finite there, e.g. a creep law at a strain rate near 0 without "
-                   "'Materials/Maximum viscosity'), the boundary conditions and the "
-                   "expressions there. The output of the previous step is kept";
-        throw Core::RunError(message.str());
-      }
+      stop_if_not_finite(dofs.dof_handler(), ghosted_solution, report.linear, step, time);
       if (!nonlinear)
         break;
       if (in.newton)
