@@ -40,6 +40,89 @@ namespace strata::Scenes
                                       "this setting or set 'Name = none'");
       }
     }
+    /** The mean of log(eta) of a viscosity expression over a grid of 9
+     * points per direction of the box [@p lower, @p upper] (at t = 0, T =
+     * 0, p = 0, edot = 1) where it is positive and finite, and how many
+     * points counted. */
+    template <int dim>
+    std::pair<double, unsigned int>
+    mean_log_over_box(const std::string                                 &expression,
+                      const std::vector<std::pair<std::string, double>> &constants,
+                      const dealii::Point<dim>                          &lower,
+                      const dealii::Point<dim>                          &upper)
+    {
+      const Rheology::PropertyExpression eta(expression, dim, constants);
+      double                             log_sum  = 0;
+      unsigned int                       n_points = 0;
+      const unsigned int                 n_grid   = dim == 2 ? 81 : 729;
+      for (unsigned int i = 0; i < n_grid; ++i)
+      {
+        Rheology::PropertyPoint point;
+        point.edot   = 1;
+        double *x[3] = {&point.x, &point.y, &point.z};
+        for (unsigned int d = 0, j = i; d < dim; ++d, j /= 9)
+          *x[d] = lower[d] + (upper[d] - lower[d]) * (j % 9) / 8.;
+        if (const double v = eta.value(point); v > 0 && std::isfinite(v))
+        {
+          log_sum += std::log(v);
+          ++n_points;
+        }
+      }
+      return {n_points > 0 ? log_sum / n_points : 0., n_points};
+    }
+
+    /**
+     * The viscosity of the pressure scale (s = eta_ref / h): the geometric
+     * mean of the materials' viscosities; an expression counts with
+     * mean_log_over_box(), a creep law with its value at the reference
+     * strain rate, p = 0 and the reference temperature, within the
+     * material's viscosity bounds. 1 if no material counts.
+     */
+    template <int dim>
+    double
+    reference_viscosity(const Rheology::MaterialParameters &m,
+                        const dealii::Point<dim>           &lower,
+                        const dealii::Point<dim>           &upper)
+    {
+      double       log_sum = 0;
+      unsigned int n_terms = 0;
+      for (unsigned int k = 0; k < m.viscosity.size(); ++k)
+      {
+        double log_viscous = 0;
+        bool   has_viscous = m.viscous[k];
+        if (has_viscous && m.viscosity_expression[k].empty())
+          log_viscous = std::log(m.viscosity[k]);
+        else if (has_viscous)
+        {
+          const auto [mean, n_points] =
+            mean_log_over_box<dim>(m.viscosity_expression[k], m.constants, lower, upper);
+          log_viscous = mean;
+          has_viscous = n_points > 0;
+        }
+        double log_eta = log_viscous;
+        if (m.has_creep_law(k))
+        {
+          Rheology::CreepState state;
+          state.temperature = m.scale_temperature;
+          const double viscous =
+            has_viscous ? std::exp(log_viscous) : std::numeric_limits<double>::infinity();
+          const double eta =
+            Rheology::bound_viscosity(m.creep_viscosity(k, {viscous, 0.}, state).value,
+                                      m.minimum_viscosity[k],
+                                      m.maximum_viscosity[k],
+                                      Rheology::BoundsForm::clip)
+              .value;
+          has_viscous = eta > 0 && std::isfinite(eta);
+          log_eta     = has_viscous ? std::log(eta) : 0.;
+        }
+        if (has_viscous)
+        {
+          log_sum += log_eta;
+          ++n_terms;
+        }
+      }
+      return n_terms > 0 ? std::exp(log_sum / n_terms) : 1.;
+    }
   } // namespace
 
   std::vector<Swarm::PropertyField>
@@ -204,72 +287,7 @@ namespace strata::Scenes
     scene.material_at = [layout](const dealii::Point<dim> &x) { return layout->material_at(x); };
     scene.gravity[dim - 1] = -p.gravity.magnitude;
 
-    // The scale of the pressure (s = eta_ref / h): the geometric mean of the
-    // materials' viscosities; an expression counts with the geometric mean
-    // of its values on a grid of 9 points per direction over the box (at
-    // t = 0, T = 0, p = 0, edot = 1), where they are positive; a creep law
-    // with its value at the reference strain rate, p = 0 and the reference
-    // temperature, within the viscosity bounds.
-    double       log_sum = 0;
-    unsigned int n_terms = 0;
-    for (unsigned int k = 0; k < m.viscosity.size(); ++k)
-    {
-      double log_viscous = 0;
-      bool   has_viscous = m.viscous[k];
-      if (has_viscous && m.viscosity_expression[k].empty())
-        log_viscous = std::log(m.viscosity[k]);
-      else if (has_viscous)
-      {
-        const Rheology::PropertyExpression eta(m.viscosity_expression[k], dim, m.constants);
-        unsigned int                       n_points = 0;
-        const unsigned int                 n_grid   = dim == 2 ? 81 : 729;
-        for (unsigned int i = 0; i < n_grid; ++i)
-        {
-          Rheology::PropertyPoint point;
-          point.edot   = 1;
-          double *x[3] = {&point.x, &point.y, &point.z};
-          for (unsigned int d = 0, j = i; d < dim; ++d, j /= 9)
-            *x[d] = lower[d] + (upper[d] - lower[d]) * (j % 9) / 8.;
-          if (const double v = eta.value(point); v > 0 && std::isfinite(v))
-          {
-            log_viscous += std::log(v);
-            ++n_points;
-          }
-        }
-        has_viscous = n_points > 0;
-        if (has_viscous)
-          log_viscous /= n_points;
-      }
-      if (!m.has_creep_law(k))
-      {
-        if (has_viscous)
-        {
-          log_sum += log_viscous;
-          ++n_terms;
-        }
-        continue;
-      }
-      Rheology::CreepState state;
-      state.temperature = m.scale_temperature;
-      const double eta =
-        Rheology::bound_viscosity(m.creep_viscosity(k,
-                                                    {has_viscous ?
-                                                       std::exp(log_viscous) :
-                                                       std::numeric_limits<double>::infinity(),
-                                                     0.},
-                                                    state)
-                                    .value,
-                                  m.minimum_viscosity[k],
-                                  m.maximum_viscosity[k],
-                                  Rheology::BoundsForm::clip)
-          .value;
-      if (eta > 0 && std::isfinite(eta))
-      {
-        log_sum += std::log(eta);
-        ++n_terms;
-      }
-    }
-    scene.reference_viscosity = n_terms > 0 ? std::exp(log_sum / n_terms) : 1.;
+    scene.reference_viscosity = reference_viscosity(m, lower, upper);
 
     for (unsigned int id = 0; id < 2 * dim; ++id)
     {
