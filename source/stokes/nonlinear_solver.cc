@@ -171,8 +171,10 @@ namespace strata::Stokes
       if (nonlinear)
       {
         const double residual = solver.residual_norm(system, null_space, solution);
-        if (searching && residual > (1 - 1e-4 * lambda) * accepted_residual &&
-            halvings < parameters.max_line_search_steps)
+        // A Newton step without sufficient decrease is halved, up to the
+        // limit.
+        const bool too_little = searching && residual > (1 - 1e-4 * lambda) * accepted_residual;
+        if (too_little && halvings < parameters.max_line_search_steps)
         {
           lambda /= 2;
           ++halvings;
@@ -185,7 +187,7 @@ namespace strata::Stokes
         // A Newton step that the halvings could not make decrease the
         // residual: Newton does not help from here, and the rest of the
         // step is Picard's (re-assembled in its form).
-        if (searching && residual > (1 - 1e-4 * lambda) * accepted_residual)
+        if (too_little)
         {
           newton_failed = true;
           in.newton     = false;

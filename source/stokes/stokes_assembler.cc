@@ -362,15 +362,14 @@ namespace strata::Stokes
     const auto &points  = data.points;
     const auto &out     = data.material_out;
     const auto &in      = data.material_in;
-    auto       &N       = data.newton;
-    if (N.m() != data.matrix.m())
-      N.reinit(data.matrix.m(), data.matrix.n());
-    N = 0;
-    std::vector<double> d_eps(u_shape.size()), e_eps(u_shape.size());
+    auto       &trial   = data.newton_trial;
+    auto       &test    = data.newton_test;
+    trial.resize(u_shape.size());
+    test.resize(u_shape.size());
+    if (in.strain_rate.empty() || out.viscosity_derivative.empty())
+      return;
     for (unsigned int q = 0; q < points.size(); ++q)
     {
-      if (in.strain_rate.empty() || out.viscosity_derivative.empty())
-        break;
       const double eta = out.viscosity[q], d_eta = out.viscosity_derivative[q];
       // The strain rate the viscosity depends on (G) and the one that
       // carries the stress change (H), shifted at yielding points with a
@@ -393,7 +392,7 @@ namespace strata::Stokes
       if (d_eta < 0 && eta + d_eta * edot < margin * eta)
         alpha = (1 - margin) * eta / (-d_eta * edot);
       const double c   = alpha * d_eta / edot * points.JxW[q];
-      const double c_p = 2 * alpha * d_eta_p * pressure_scaling * points.JxW[q];
+      const double c_p = 2 * alpha * d_eta_p * points.JxW[q];
       for (unsigned int a = 0; a < u_shape.size(); ++a)
       {
         const auto &ga = shapes.gradient(u_shape[a].scalar, q);
@@ -403,30 +402,25 @@ namespace strata::Stokes
           g += G[u_shape[a].component][j] * ga[j];
           h += H[u_shape[a].component][j] * ga[j];
         }
-        d_eps[a] = g;
-        e_eps[a] = h;
+        trial[a] = g; // G : eps_a
+        test[a]  = h; // H : eps_a
       }
+      // N x at the point, with x the current solution (pressure p / s in
+      // the system's unknowns): sum_b (G : eps_b) x_b = G : eps(u), and the
+      // pressure columns give c_p s (p / s).
+      const double N_x = c * (G * in.strain_rate[q]) + c_p * in.pressure[q];
       for (unsigned int a = 0; a < u_shape.size(); ++a)
+      {
+        const unsigned int i = u_shape[a].system_index;
         for (unsigned int b = 0; b < u_shape.size(); ++b)
-          N(u_shape[a].system_index, u_shape[b].system_index) += c * e_eps[a] * d_eps[b];
-      if (c_p != 0)
-        for (unsigned int a = 0; a < u_shape.size(); ++a)
+          data.matrix(i, u_shape[b].system_index) += c * test[a] * trial[b];
+        if (c_p != 0)
           for (unsigned int k = 0; k < pressure_shapes.n_dofs(); ++k)
-            N(u_shape[a].system_index, pressure_shapes.system_index(k)) +=
-              c_p * e_eps[a] * pressure_shapes.value(k, q);
-    }
-    data.matrix.add(1., N);
-    // The right-hand side F + N x, with x the cell's values of the
-    // current solution (read by evaluate_material) in the unknowns of the
-    // system: the pressure divided by s.
-    for (unsigned int k = 0; k < pressure_shapes.n_dofs(); ++k)
-      data.solution_values[pressure_shapes.system_index(k)] /= pressure_scaling;
-    for (unsigned int i = 0; i < N.m(); ++i)
-    {
-      double sum = 0;
-      for (unsigned int j = 0; j < N.n(); ++j)
-        sum += N(i, j) * data.solution_values[j];
-      data.rhs(i) += sum;
+            data.matrix(i, pressure_shapes.system_index(k)) +=
+              c_p * pressure_scaling * test[a] * pressure_shapes.value(k, q);
+        // The right-hand side F + N x.
+        data.rhs(i) += test[a] * N_x;
+      }
     }
   }
 

@@ -152,8 +152,9 @@ namespace strata::Stokes
       dealii::FullMatrix<double>                   mass, compressibility;
       std::vector<dealii::types::global_dof_index> dof_indices, pressure_indices;
       std::vector<double>                          solution_values;
-      /** Newton's part N of the viscous block. */
-      dealii::FullMatrix<double> newton;
+      /** Newton's work space: G : eps(phi_a) and H : eps(phi_a) of the
+       * velocity shape functions at a point (newton_block). */
+      std::vector<double> newton_trial, newton_test;
     };
 
     /** The material law at the cell's points, averaged if asked. */
@@ -205,8 +206,8 @@ namespace strata::Stokes
     /** Newton's part N of the viscous block at the integration points
      * (and, with @p pressure_derivative, of the velocity-pressure block at
      * Drucker-Prager points), added to the matrix, and N x to the
-     * right-hand side; @p pressure_scaling is the system's s. Leaves the
-     * cell's solution values in the system's unknowns (pressure / s). */
+     * right-hand side (x the current solution, at the points: G : eps(u)
+     * and p); @p pressure_scaling is the system's s. */
     void
     newton_block(double pressure_scaling, bool pressure_derivative, CellData &data);
 
