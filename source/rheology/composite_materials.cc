@@ -186,7 +186,7 @@ namespace strata::Rheology
         const double edot_eff = second_invariant<dim>(D + shift);
         d_plastic             = edot_eff > 0 ? -r.viscosity / edot_eff : 0.;
         d_pressure =
-          edot_eff > 0 ?
+          in.want_derivative && edot_eff > 0 ?
             yield_stress_pressure_derivative(p.yield[m], pressure, plastic_strain, floor) /
               (2. * edot_eff) :
             0.;
