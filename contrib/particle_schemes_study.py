@@ -16,7 +16,8 @@ import tempfile
 from strata_tools import ROOT, options, run, statistics
 
 ELEMENTS = {"Q1-P0": [4, 5, 6, 7], "Q2-P1disc": [3, 4, 5, 6]}
-SCHEMES = ["none", "gauss", "fixed", "constant", "linear", "quadratic", "bilinear", "bicubic"]
+SCHEMES = ["none", "gauss", "fixed", "constant", "linear", "quadratic", "bilinear", "bicubic",
+           "reduced-bicubic"]
 
 
 def main():

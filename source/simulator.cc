@@ -262,7 +262,7 @@ namespace strata
     {
       // The weights are fitted before each assembly (only where the
       // particles or the mesh changed); the assembly only reads them.
-      lagrangian->points().reset_counters();
+      // Their time counts from the particles' move (reset there).
       before_assembly = [this]() { lagrangian->points().fit_all(); };
       after_assembly  = [this, step]()
       { lagrangian->warn_about_fallback_cells(step, pcout.get_stream(), pcout.is_active()); };

@@ -222,6 +222,13 @@ strata_script_test(particles/solkz_q2_bicubic_random LABELS "particles;fast"
   --set "Particles/Particles per cell=16" --set "Particles/Weights=bicubic" --set ${_random}
   --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
+# The default for Q2 (reduced-bicubic, 13 moments): measured u_L2 4.58e-9,
+# p_L2 8.72e-5 at refinement 6, rates 2.96 / 1.98, 20.0 particles per cell.
+strata_script_test(particles/solkz_q2_reduced_random LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
+  --set "Particles/Particles per cell=16" --set ${_random}
+  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
 strata_script_test(particles/solkz_q2_quadratic_regular LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
   --set "Particles/Particles per cell=16" --set "Particles/Weights=quadratic"
@@ -252,14 +259,23 @@ strata_script_test(particles/manufactured_3d_q2_quadratic LABELS "particles;fast
   --set "Particles/Weights=quadratic"
   --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=9.4e-4@3 --max-error p_L2=8.7e-2@3 --max-ratio u_L2/u_L2_interpolant=1.45)
-# The same with the default bicubic weights (64 monomials in 3D, so 64 per
-# cell; 50 s of CPU, hence validation): the errors of Gauss points to 0.1%
-# (measured at refinement 3: u_L2 5.186e-4, p_L2 4.01e-2; rates 2.97, 2.71).
+# The same with bicubic weights (64 monomials in 3D, so 64 per cell; 50 s
+# of CPU, hence validation): the errors of Gauss points to 0.1% (measured
+# at refinement 3: u_L2 5.186e-4, p_L2 4.01e-2; rates 2.97, 2.71).
 strata_script_test(particles/manufactured_3d_q2_bicubic LABELS "particles;validation"
   SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
   --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=64"
+  --set "Particles/Weights=bicubic"
   --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=7.8e-4@3 --max-error p_L2=6.0e-2@3)
+# And with the default reduced-bicubic (51 monomials): measured at
+# refinement 3 u_L2 5.181e-4, p_L2 4.371e-2, rates 2.97, 2.73 (regular);
+# 5.283e-4, 4.882e-2, rates 2.97, 2.40 with 64 random particles.
+strata_script_test(particles/manufactured_3d_q2_reduced LABELS "particles;validation"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=64"
+  --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=7.8e-4@3 --max-error p_L2=6.6e-2@3)
 # SolCx from particles: on cell faces (x = 1/2) the material of every cell
 # is pure, so the full rates stay; inside cells (x = 1/3, harmonic
 # averaging) the rates drop to about 1 (velocity) and 1/2 (pressure).
@@ -306,7 +322,7 @@ foreach(_w fixed constant linear bilinear quadratic gauss)
     --set "Particles/Particles per cell=16" --set "Particles/Weights=${_w}" --set ${_random}
     ${_rates} --rate-tolerance 0.15)
 endforeach()
-strata_script_test(particles/solcx_inside_q2_bicubic LABELS "particles;fast"
+strata_script_test(particles/solcx_inside_q2 LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_cx} --refinements 3 4 5 6
   --set "Benchmark/SolCx/Jump position=0.3333333333333333"
   --set "Materials/Viscosity averaging=harmonic"
@@ -314,7 +330,8 @@ strata_script_test(particles/solcx_inside_q2_bicubic LABELS "particles;fast"
   --fit-rate u_L2=1 --fit-rate p_L2=0.5 --rate-tolerance 0.15
   --max-error u_L2=6.8e-6@6 --max-error p_L2=2.3e-3@6)
 # Hydrostatic balance: round-off velocity when the weights integrate the
-# element's shape functions exactly (Q1: bilinear; Q2: bicubic).
+# element's shape functions exactly (Q1: bilinear; Q2: bicubic and
+# reduced-bicubic, which both contain Q2).
 strata_script_test(particles/hydrostatic_q1 LABELS "particles;fast"
   SCRIPT hydrostatic.py ARGS --prm ${STRATA_PRM}/hydrostatic.prm --element Q1-P0
   --set "Materials/Layout=dense: y < 0.5"
@@ -322,7 +339,7 @@ strata_script_test(particles/hydrostatic_q1 LABELS "particles;fast"
 strata_script_test(particles/hydrostatic_q2 LABELS "particles;fast"
   SCRIPT hydrostatic.py ARGS --prm ${STRATA_PRM}/hydrostatic.prm --element Q2-P1disc
   --set "Materials/Layout=dense: y < 0.5"
-  --exact none bicubic gauss --report fixed linear quadratic)
+  --exact none bicubic reduced-bicubic gauss --report fixed linear quadratic)
 # The paper's driven cavity, shortened: 24 x 24 against 96 x 96, 100 steps.
 strata_script_test(particles/driven_cavity_short LABELS "particles;fast"
   SCRIPT ../../contrib/driven_cavity_study.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
@@ -330,10 +347,20 @@ strata_script_test(particles/driven_cavity_short LABELS "particles;fast"
   --out ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short
   --work ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short/runs --check 1.1)
 # Particles leave through an open outlet and are refilled at the inlet; no
-# cell ever drops below the minimum.
+# cell ever drops below the minimum (13: the moments of Q2's default
+# reduced-bicubic weights, more than half of the 16 per cell).
 strata_script_test(particles/channel_census_np2 NP 2 LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/channel.prm
-  --min-per-cell 16 --expect-lost --expect-added)
+  --min-per-cell 13 --expect-lost --expect-added)
+# Q2's default weights over 200 steps of the sinking block (256 cells, 16
+# per cell): the mean count stays within 1.5 times the initial one
+# (measured 23.33 at most; 500 steps at 1024 cells: 23.27 at most, 22.46 at
+# the end). With bicubic and the earlier bound 4n it rose to 39 in 52 steps.
+strata_script_test(particles/sinking_block_population LABELS "particles;fast"
+  SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --set "Geometry/Global refinement=4" --set "Time/End time=1e9"
+  --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
+  --min-per-cell 13 --max-mean-per-cell 24)
 strata_script_test(particles/driven_cavity_census LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
   --set "Geometry/Cells per direction=24" --set "Time/Maximum number of steps=100"
@@ -850,7 +877,8 @@ foreach(_e Q2-P1disc Q1-P0)
 endforeach()
 # A Courant number far too large. With particles: refused at the start.
 # A fixed step 1e6 (the flow crosses a cell in about 145): capped at one
-# cell, said so; no particle lost, no cell emptied. Without particles
+# cell, said so; no particle lost, no cell below the minimum (13, the
+# moments of Q2's default weights). Without particles
 # (Blankenbach 1a, 16 x 16, Courant number 100): capped at a quarter of the
 # box, said so, and the same steady state as the shipped Courant number 8
 # (Nu and Vrms within the bounds of energy/blankenbach_1a_short; uncapped,
@@ -861,7 +889,7 @@ strata_extreme(courant_5_particles FAST ARGS --prm ${_sb} --set "Time/Courant nu
 strata_extreme(fixed_step_1e6_particles FAST ARGS --prm ${_sb}
   --set "Time/Fixed time step=1e6" --set "Time/End time=0" --set "Time/Maximum number of steps=10"
   --set "Output/Write fields=false" --expect-output "steps are capped"
-  --check "last['capped_time_steps'] == 10" "min(col('particles_min_per_cell')) >= 16"
+  --check "last['capped_time_steps'] == 10" "min(col('particles_min_per_cell')) >= 13"
           "sum(col('particles_lost')) == 0")
 strata_extreme(courant_100_temperature FAST ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
   --set "Geometry/Global refinement=4" --set "Time/Courant number=100" --set "Time/End time=2"

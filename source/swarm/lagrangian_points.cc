@@ -30,6 +30,7 @@ namespace strata::Swarm
   LagrangianPoints<dim>::generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper)
   {
     particles.generate(layout, initial_history);
+    integration_points->reset_counters();
     integration_points->particles_changed();
     // A random layout can leave clustered cells that the weights cannot
     // integrate: the population control guarantees them from the start.
@@ -49,6 +50,9 @@ namespace strata::Swarm
     const MPI_Comm comm = particles.triangulation().get_communicator();
     dealii::Timer  timer;
     particles.take_sort_seconds();
+    // The fits of the feasibility tests count as weight fitting, the rest
+    // of the population control as control.
+    integration_points->reset_counters();
     integration_points->particles_changed();
     advector.advect(particles, solution, dt, lower, upper);
     if (move_mesh)
@@ -62,10 +66,11 @@ namespace strata::Swarm
     timer.restart();
     const auto feasible = [this](const auto &cell)
     { return integration_points->weights_feasible(cell); };
-    Census census          = population.apply(particles, feasible, lower, upper);
-    census.control_seconds = dealii::Utilities::MPI::max(timer.wall_time(), comm);
-    census.advect_seconds  = dealii::Utilities::MPI::max(advect - sort, comm);
-    census.sort_seconds    = dealii::Utilities::MPI::max(sort, comm);
+    Census census = population.apply(particles, feasible, lower, upper);
+    census.control_seconds =
+      dealii::Utilities::MPI::max(timer.wall_time() - integration_points->fit_seconds(), comm);
+    census.advect_seconds = dealii::Utilities::MPI::max(advect - sort, comm);
+    census.sort_seconds   = dealii::Utilities::MPI::max(sort, comm);
     return census;
   }
 

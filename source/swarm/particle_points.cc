@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <boost/container/small_vector.hpp>
+#include <chrono>
+#include <cmath>
 #include <deal.II/base/timer.h>
 #include <limits>
 #include <strata/swarm/particle_points.h>
@@ -8,12 +10,15 @@ namespace strata::Swarm
 {
   namespace
   {
-    /** Centre and size of a cell for local coordinates (x - c) / h. */
+    /** Centre c and scale h of a cell for local coordinates (x - c) / h:
+     * h is half the edge of a square or cube of the cell's diameter, so
+     * such a cell maps to [-1, 1]^dim, where the Legendre basis of the
+     * moments is well conditioned. */
     template <int dim>
     std::pair<dealii::Point<dim>, double>
     local_frame(const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
     {
-      return {cell->center(), cell->diameter()};
+      return {cell->center(), cell->diameter() / (2 * std::sqrt(static_cast<double>(dim)))};
     }
   } // namespace
 
@@ -108,7 +113,7 @@ namespace strata::Swarm
       const dealii::Point<dim> xi((geometry->quadrature_point(q) - c) / h);
       volume += geometry->JxW(q);
       for (unsigned int k = 0; k < exponents.size(); ++k)
-        m[k] += monomial<dim>(xi, exponents[k]) * geometry->JxW(q);
+        m[k] += basis_function<dim>(xi, exponents[k]) * geometry->JxW(q);
     }
     for (double &v : m)
       v /= volume;
@@ -117,17 +122,27 @@ namespace strata::Swarm
 
   namespace
   {
-    /** Whether particle @p a lies before @p b in the lexicographic order
-     * of their positions. */
-    template <typename Iterator>
-    bool
-    before(const Iterator &a, const Iterator &b)
+    /**
+     * The particles of @p range with their positions, in the lexicographic
+     * order of the positions (ties: never, for distinct particles), into
+     * @p out: the same order on any number of ranks.
+     */
+    template <int dim, typename Range, typename Container>
+    void
+    sort_by_position(const Range &range, Container &out)
     {
-      const auto x = a->get_location(), y = b->get_location();
-      for (unsigned int d = 0; d < x.dimension; ++d)
-        if (x[d] != y[d])
-          return x[d] < y[d];
-      return false;
+      out.clear();
+      for (auto p = range.begin(); p != range.end(); ++p)
+        out.emplace_back(p->get_location(), p);
+      std::sort(out.begin(),
+                out.end(),
+                [](const auto &a, const auto &b)
+                {
+                  for (unsigned int d = 0; d < dim; ++d)
+                    if (a.first[d] != b.first[d])
+                      return a.first[d] < b.first[d];
+                  return false;
+                });
     }
   } // namespace
 
@@ -143,19 +158,15 @@ namespace strata::Swarm
     // In the order of their positions, so that the arithmetic (and any
     // borderline decision) does not depend on how particles are stored,
     // which differs with the number of MPI ranks.
-    order.clear();
-    for (auto p = range.begin(); p != range.end(); ++p)
-      order.push_back(p);
-    using Iterator = typename dealii::Particles::ParticleHandler<dim>::particle_iterator;
-    std::sort(order.begin(), order.end(), before<Iterator>);
+    sort_by_position<dim>(range, order);
 
     local.clear();
     w0.clear();
     double sum0 = 0;
-    for (const auto &particle : order)
+    for (const auto &[x, particle] : order)
     {
       w0.push_back(particle->get_properties()[layout.reference_weight.first]);
-      local.emplace_back((particle->get_location() - c) / h);
+      local.emplace_back((x - c) / h);
       sum0 += w0.back();
     }
     return sum0;
@@ -167,7 +178,7 @@ namespace strata::Swarm
   {
     const unsigned int slot = swarm.layout().weight.first;
     for (unsigned int i = 0; i < order.size(); ++i)
-      order[i]->get_properties()[slot] = weights[i] * scale;
+      order[i].second->get_properties()[slot] = weights[i] * scale;
   }
 
   template <int dim>
@@ -180,7 +191,8 @@ namespace strata::Swarm
     if (scheme == WeightScheme::fixed || scheme == WeightScheme::constant ||
         scheme == WeightScheme::gauss)
       return true;
-    const double sum0 = collect(cell);
+    const auto   start = std::chrono::steady_clock::now();
+    const double sum0  = collect(cell);
     for (double &v : w0)
       v /= sum0;
     const bool feasible = fit_weights<dim>(local, w0, exponents, cell_moments(cell), w, false);
@@ -193,6 +205,7 @@ namespace strata::Swarm
         fits.assign(n_cells, Fit::stale);
       fits[cell->active_cell_index()] = Fit::exact;
     }
+    fitting_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return feasible;
   }
 
@@ -296,16 +309,14 @@ namespace strata::Swarm
                                    "change"));
     // The sorted order, without allocation for the usual counts.
     using Iterator = typename dealii::Particles::ParticleHandler<dim>::particle_iterator;
-    boost::container::small_vector<Iterator, 128> sorted;
-    for (auto p = range.begin(); p != range.end(); ++p)
-      sorted.push_back(p);
-    std::sort(sorted.begin(), sorted.end(), before<Iterator>);
+    boost::container::small_vector<std::pair<dealii::Point<dim>, Iterator>, 128> sorted;
+    sort_by_position<dim>(range, sorted);
     points.resize(n);
     for (unsigned int i = 0; i < n; ++i)
     {
-      const auto props     = sorted[i]->get_properties();
-      points.reference[i]  = sorted[i]->get_reference_location();
-      points.position[i]   = sorted[i]->get_location();
+      const auto props     = sorted[i].second->get_properties();
+      points.reference[i]  = sorted[i].second->get_reference_location();
+      points.position[i]   = sorted[i].first;
       points.material[i]   = static_cast<unsigned int>(props[layout.material.first]);
       points.properties[i] = props.data();
       points.JxW[i]        = props[layout.weight.first];

@@ -33,6 +33,12 @@ namespace strata::Swarm
   }
 
   template <int dim>
+  PopulationControl<dim>::~PopulationControl()
+  {
+    mesh_changed.disconnect();
+  }
+
+  template <int dim>
   unsigned long
   PopulationControl<dim>::split(ParticleSet<dim>         &swarm,
                                 const dealii::Point<dim> &lower,
@@ -71,6 +77,10 @@ namespace strata::Swarm
       for (unsigned int i = 0; i < dim; ++i)
         for (unsigned int j = 0; j < dim; ++j)
           F[i][j] = props[layout.deformation.first + i * dim + j];
+      // lambda_max(F F^T) <= |F|^2 (Frobenius): most particles are not
+      // stretched enough to need the eigenvectors.
+      if (F.norm_square() <= threshold * threshold)
+        continue;
       const auto   eigen   = dealii::eigenvectors(dealii::symmetrize(F * dealii::transpose(F)));
       const double stretch = std::sqrt(eigen[0].first);
       if (!(stretch > threshold))
@@ -111,14 +121,20 @@ namespace strata::Swarm
   {
     const auto        &layout  = swarm.layout();
     const unsigned int maximum = swarm.parameters().max_per_cell;
+    const unsigned int slot    = layout.reference_weight.first;
     auto              &handler = swarm.handler();
-    std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> doomed;
+    using Iterator = typename dealii::Particles::ParticleHandler<dim>::particle_iterator;
+    std::vector<Iterator>           doomed, p;
+    std::vector<dealii::Point<dim>> x;
+    std::vector<double>             distance; // to the nearest living particle
+    std::vector<unsigned int>       nearest;
+    std::vector<bool>               alive;
 
     for (const auto &cell : swarm.triangulation().active_cell_iterators())
     {
       if (!cell->is_locally_owned() || handler.n_particles_in_cell(cell) <= maximum)
         continue;
-      std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> p;
+      p.clear();
       const auto range = handler.particles_in_cell(cell);
       for (auto it = range.begin(); it != range.end(); ++it)
         p.push_back(it);
@@ -126,30 +142,43 @@ namespace strata::Swarm
                 p.end(),
                 [](const auto &a, const auto &b)
                 { return before(a->get_location(), b->get_location()); });
-      std::vector<bool> alive(p.size(), true);
-      for (unsigned int n = p.size(); n > maximum; --n)
+      const unsigned int n = p.size();
+      x.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        x[i] = p[i]->get_location();
+      alive.assign(n, true);
+      distance.resize(n);
+      nearest.resize(n);
+      const auto find_nearest = [&](const unsigned int i)
       {
-        double       best = std::numeric_limits<double>::max();
-        unsigned int bi = 0, bj = 0;
-        for (unsigned int i = 0; i < p.size(); ++i)
-          for (unsigned int j = i + 1; alive[i] && j < p.size(); ++j)
-            if (alive[j])
-            {
-              const double d = p[i]->get_location().distance_square(p[j]->get_location());
-              if (d < best)
-              {
-                best = d;
-                bi   = i;
-                bj   = j;
-              }
-            }
-        const auto slot = layout.reference_weight.first;
+        distance[i] = std::numeric_limits<double>::max();
+        for (unsigned int j = 0; j < n; ++j)
+          if (j != i && alive[j] && x[i].distance_square(x[j]) < distance[i])
+          {
+            distance[i] = x[i].distance_square(x[j]);
+            nearest[i]  = j;
+          }
+      };
+      for (unsigned int i = 0; i < n; ++i)
+        find_nearest(i);
+      // The closest pair is a particle and its nearest neighbour: O(n) per
+      // removal, plus a new search for the particles that lose theirs.
+      for (unsigned int left = n; left > maximum; --left)
+      {
+        unsigned int i = n;
+        for (unsigned int k = 0; k < n; ++k)
+          if (alive[k] && (i == n || distance[k] < distance[i]))
+            i = k;
+        unsigned int j = nearest[i];
         // Remove the lighter one; its weight goes to the survivor.
-        if (p[bj]->get_properties()[slot] < p[bi]->get_properties()[slot])
-          std::swap(bi, bj);
-        p[bj]->get_properties()[slot] += p[bi]->get_properties()[slot];
-        alive[bi] = false;
-        doomed.push_back(p[bi]);
+        if (p[j]->get_properties()[slot] < p[i]->get_properties()[slot])
+          std::swap(i, j);
+        p[j]->get_properties()[slot] += p[i]->get_properties()[slot];
+        alive[i] = false;
+        doomed.push_back(p[i]);
+        for (unsigned int k = 0; k < n; ++k)
+          if (alive[k] && nearest[k] == i)
+            find_nearest(k);
       }
     }
     handler.remove_particles(doomed);
@@ -173,11 +202,15 @@ namespace strata::Swarm
       if (cell->is_locally_owned() && handler.n_particles_in_cell(cell) == 0)
         any_empty = true;
     any_empty = dealii::Utilities::MPI::logical_or(any_empty, comm);
-    std::vector<std::set<typename dealii::Triangulation<dim>::active_cell_iterator>> vertex_cells;
     if (any_empty)
     {
       handler.exchange_ghost_particles();
-      vertex_cells = dealii::GridTools::vertex_to_cell_map(tria);
+      if (vertex_cells.empty())
+      {
+        vertex_cells = dealii::GridTools::vertex_to_cell_map(tria);
+        if (!mesh_changed.connected())
+          mesh_changed = tria.signals.any_change.connect([this]() { vertex_cells.clear(); });
+      }
     }
 
     const unsigned int n_candidates_1d =
@@ -202,7 +235,7 @@ namespace strata::Swarm
         if (n_new == 0)
           break;
         n_added += n_new;
-        add_particles(swarm, cell, n_new, n_candidates_1d, vertex_cells, from_layout);
+        add_particles(swarm, cell, n_new, n_candidates_1d, from_layout);
       }
     }
     return n_added;
@@ -215,9 +248,7 @@ namespace strata::Swarm
     const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
     const unsigned int                                               n_new,
     const unsigned int                                               n_candidates_1d,
-    const std::vector<std::set<typename dealii::Triangulation<dim>::active_cell_iterator>>
-                  &vertex_cells,
-    unsigned long &from_layout)
+    unsigned long                                                   &from_layout)
   {
     const auto &layout  = swarm.layout();
     auto       &handler = swarm.handler();

@@ -24,19 +24,21 @@ namespace strata::Swarm
                       "in each cell, reproducible from 'Random seed' and "
                       "independent of the number of MPI ranks.");
     prm.declare_entry("Random seed", "1", Integer(0), "Seed of the random layout.");
-    prm.declare_entry("Weights",
-                      "automatic",
-                      Selection("automatic|fixed|constant|linear|quadratic|bilinear|bicubic|gauss"),
-                      "Integration weights of the particles of a cell, all w >= 0. fixed: "
-                      "the initial local volume, kept (mass conserving); constant: rescaled "
-                      "to sum to the cell volume; linear: volume and first moments exact "
-                      "(the paper's scheme); quadratic: also the second moments; bilinear: "
-                      "every monomial of Q1 exact (1, x, y, xy; 8 in 3D); bicubic: every "
-                      "monomial of Q3 exact (16 in 2D, 64 in 3D); gauss: Gauss points with "
-                      "the material of the nearest particle. automatic: bilinear for Q1-P0 "
-                      "and bicubic for Q2-P1disc, the exactness of a k-point Gauss rule per "
-                      "direction that Q_k elements need for their optimal rates and for an "
-                      "exact hydrostatic balance (doc/particles.md).");
+    prm.declare_entry(
+      "Weights",
+      "automatic",
+      Selection("automatic|fixed|constant|linear|quadratic|bilinear|bicubic|reduced-bicubic|gauss"),
+      "Integration weights of the particles of a cell, all w >= 0. fixed: "
+      "the initial local volume, kept (mass conserving); constant: rescaled "
+      "to sum to the cell volume; linear: volume and first moments exact "
+      "(the paper's scheme); quadratic: also the second moments; bilinear: "
+      "every monomial of Q1 exact (1, x, y, xy; 8 in 3D); bicubic: every "
+      "monomial of Q3 exact (16 in 2D, 64 in 3D); reduced-bicubic: the "
+      "monomials of Q3 that Q2 elements need (13 in 2D, 51 in 3D); gauss: "
+      "Gauss points with the material of the nearest particle. automatic: "
+      "bilinear for Q1-P0 and reduced-bicubic for Q2-P1disc, the cheapest "
+      "schemes that keep the elements' optimal rates and an exact "
+      "hydrostatic balance (doc/particles.md).");
     prm.declare_entry("Minimum particles per cell",
                       "0",
                       Integer(0),
@@ -45,13 +47,17 @@ namespace strata::Swarm
                       "particles the weights cannot integrate get more. 0: "
                       "automatic, half of 'Particles per cell' but at least "
                       "the number of moments of the weight scheme (dim + 1 "
-                      "for linear, 2^dim for bilinear, 4^dim for bicubic).");
+                      "for linear, 2^dim for bilinear, 13 or 51 for "
+                      "reduced-bicubic, 4^dim for bicubic).");
     prm.declare_entry("Maximum particles per cell",
                       "0",
                       Integer(0),
                       "Cells with more particles lose the most crowded ones "
                       "(their weight goes to the nearest neighbour). 0: "
-                      "automatic, four times 'Particles per cell'.");
+                      "automatic: for bicubic and reduced-bicubic weights 1.5 "
+                      "times 'Particles per cell' (rounded up), which bounds "
+                      "the particles added to cells those weights cannot "
+                      "integrate; for the other schemes four times.");
     prm.declare_entry("Split stretch",
                       "0",
                       Double(0),
@@ -102,12 +108,12 @@ namespace strata::Swarm
     advection = a == "Euler" ? AdvectionScheme::euler :
                 a == "RK4"   ? AdvectionScheme::rk4 :
                                AdvectionScheme::rk2;
-    // The moments a k-point Gauss rule per direction integrates exactly
-    // (tensor-product Q_{2k-1}), which is what Q_k elements need
-    // (doc/particles.md has the measurements).
+    // The moments that Q_k elements need for their optimal rates and for
+    // a hydrostatic balance to round-off (doc/method.md section 3;
+    // doc/particles.md has the measurements).
     weights = w != "automatic"                    ? parse_weight_scheme(w) :
               element == FE::StokesElement::q1_p0 ? WeightScheme::bilinear :
-                                                    WeightScheme::bicubic;
+                                                    WeightScheme::reduced_bicubic;
     if (!enabled())
     {
       // Every other parameter of the subsection acts on particles only.
@@ -173,8 +179,15 @@ namespace strata::Swarm
                               "is " + std::to_string(particles_per_cell) + ", but '" +
                                 to_string(weights) + "' weights need at least " +
                                 std::to_string(needed) + " in " + std::to_string(dim) + "D");
+    // The Q3 schemes' cells often need particles added before their
+    // weights are feasible; a bound close to the initial count keeps those
+    // from accumulating (doc/particles.md, population control). The other
+    // schemes rarely add and keep a wide band, so less is thinned.
+    const bool q3_moments =
+      weights == WeightScheme::bicubic || weights == WeightScheme::reduced_bicubic;
     if (max_per_cell == 0)
-      max_per_cell = 4 * particles_per_cell;
+      max_per_cell = q3_moments ? std::max(min_per_cell + 1, (3 * particles_per_cell + 1) / 2) :
+                                  4 * particles_per_cell;
     if (max_per_cell < min_per_cell + 1)
       Core::throw_input_error(reader,
                               "Particles/Maximum particles per cell",

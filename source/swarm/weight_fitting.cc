@@ -121,6 +121,8 @@ namespace strata::Swarm
       return WeightScheme::bilinear;
     if (name == "bicubic")
       return WeightScheme::bicubic;
+    if (name == "reduced-bicubic")
+      return WeightScheme::reduced_bicubic;
     Assert(name == "linear", dealii::ExcMessage("unknown weight scheme " + name));
     return WeightScheme::linear;
   }
@@ -144,9 +146,52 @@ namespace strata::Swarm
         return "bilinear";
       case WeightScheme::bicubic:
         return "bicubic";
+      case WeightScheme::reduced_bicubic:
+        return "reduced-bicubic";
     }
     return "";
   }
+
+  namespace
+  {
+    /** Whether x^alpha lies in the tensor-product space Q_k. */
+    template <int dim>
+    bool
+    in_tensor_space(const std::array<unsigned int, dim> &alpha, const unsigned int k)
+    {
+      return std::all_of(alpha.begin(), alpha.end(), [k](const unsigned int a) { return a <= k; });
+    }
+
+    /**
+     * Whether x^alpha is needed by Q2 (doc/method.md section 3): it lies in
+     * Q2, or it is x_j times (or 1 times) a monomial of d Q2 / d x_i, which
+     * has degree <= 1 in x_i and <= 2 in the other directions.
+     */
+    template <int dim>
+    bool
+    needed_by_q2(const std::array<unsigned int, dim> &alpha)
+    {
+      if (in_tensor_space<dim>(alpha, 2))
+        return true;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j <= dim; ++j) // j == dim: the factor 1
+        {
+          auto psi = alpha;
+          if (j < dim)
+          {
+            if (psi[j] == 0)
+              continue;
+            --psi[j];
+          }
+          bool in_derivative = true;
+          for (unsigned int d = 0; d < dim; ++d)
+            in_derivative = in_derivative && psi[d] <= (d == i ? 1u : 2u);
+          if (in_derivative)
+            return true;
+        }
+      return false;
+    }
+  } // namespace
 
   template <int dim>
   std::vector<std::array<unsigned int, dim>>
@@ -154,9 +199,11 @@ namespace strata::Swarm
   {
     std::vector<std::array<unsigned int, dim>> out;
     std::array<unsigned int, dim>              alpha{};
-    if (scheme == WeightScheme::bilinear || scheme == WeightScheme::bicubic)
+    if (scheme == WeightScheme::bilinear || scheme == WeightScheme::bicubic ||
+        scheme == WeightScheme::reduced_bicubic)
     {
-      // Tensor-product space: every exponent up to the degree.
+      // Tensor-product space: every exponent up to the degree (of those
+      // Q2 needs, for reduced-bicubic).
       const unsigned int n = scheme == WeightScheme::bilinear ? 2 : 4;
       for (unsigned int i = 0; i < std::pow(n, dim); ++i)
       {
@@ -166,7 +213,8 @@ namespace strata::Swarm
           alpha[d] = index % n;
           index /= n;
         }
-        out.push_back(alpha);
+        if (scheme != WeightScheme::reduced_bicubic || needed_by_q2<dim>(alpha))
+          out.push_back(alpha);
       }
       return out;
     }
@@ -196,14 +244,33 @@ namespace strata::Swarm
     return dim == 2 ? moment_exponents<2>(scheme).size() : moment_exponents<3>(scheme).size();
   }
 
+  namespace
+  {
+    /** P_0(x), ..., P_degree(x) (Legendre) into @p values, by Bonnet's
+     * recursion (j + 1) P_{j+1} = (2j + 1) x P_j - j P_{j-1}. */
+    void
+    legendre_values(const double x, const unsigned int degree, double *values)
+    {
+      values[0] = 1;
+      if (degree > 0)
+        values[1] = x;
+      for (unsigned int j = 1; j < degree; ++j)
+        values[j + 1] = ((2 * j + 1) * x * values[j] - j * values[j - 1]) / (j + 1);
+    }
+  } // namespace
+
   template <int dim>
   double
-  monomial(const dealii::Point<dim> &x, const std::array<unsigned int, dim> &alpha)
+  basis_function(const dealii::Point<dim> &x, const std::array<unsigned int, dim> &alpha)
   {
     double v = 1;
     for (unsigned int d = 0; d < dim; ++d)
-      for (unsigned int k = 0; k < alpha[d]; ++k)
-        v *= x[d];
+    {
+      std::array<double, 8> values;
+      Assert(alpha[d] < values.size(), dealii::ExcInternalError());
+      legendre_values(x[d], alpha[d], values.data());
+      v *= values[alpha[d]];
+    }
     return v;
   }
 
@@ -218,12 +285,31 @@ namespace strata::Swarm
   {
     const unsigned int N = positions.size(), M = exponents.size();
     AssertDimension(targets.size(), M);
-    // Scratch reused between calls (one set per thread).
-    thread_local std::vector<double> A, lambda, delta, r, G, v, trial;
+    // Scratch reused between calls (one set per thread): no allocation once
+    // the largest cell has been seen.
+    thread_local std::vector<double> A, lambda, delta, r, G, L, trial, trial_w, trial_r;
+    thread_local std::vector<bool>   active;
+    thread_local std::vector<double> legendre;
+    unsigned int                     degree = 0;
+    for (const auto &alpha : exponents)
+      for (const unsigned int a : alpha)
+        degree = std::max(degree, a);
+    // P_j(x_d) for j <= degree, then every basis function as a product of
+    // dim of them (the same values as basis_function()).
+    legendre.resize(dim * (degree + 1));
     A.resize(N * M);
     for (unsigned int p = 0; p < N; ++p)
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        legendre_values(positions[p][d], degree, &legendre[d * (degree + 1)]);
       for (unsigned int k = 0; k < M; ++k)
-        A[p * M + k] = monomial<dim>(positions[p], exponents[k]);
+      {
+        double v = legendre[exponents[k][0]];
+        for (unsigned int d = 1; d < dim; ++d)
+          v *= legendre[d * (degree + 1) + exponents[k][d]];
+        A[p * M + k] = v;
+      }
+    }
     double target_norm = 0;
     for (const double b : targets)
       target_norm += b * b;
@@ -233,7 +319,7 @@ namespace strata::Swarm
     // w = max(0, w0 + A^T lambda), where lambda minimises the convex dual
     // theta(lambda) = |max(0, w0 + A^T lambda)|^2 / 2 - b . lambda, whose
     // gradient is -(b - A w) = -r. Semismooth Newton on lambda with an
-    // Armijo line search on theta.
+    // Armijo line search on theta (doc/method.md section 3).
     const auto evaluate = [&](const std::vector<double> &l,
                               std::vector<double>       &w,
                               std::vector<double>       &residual,
@@ -246,13 +332,16 @@ namespace strata::Swarm
         theta -= targets[k] * l[k];
       for (unsigned int p = 0; p < N; ++p)
       {
-        double value = w0[p];
+        const double *a     = &A[p * M];
+        double        value = w0[p];
         for (unsigned int k = 0; k < M; ++k)
-          value += A[p * M + k] * l[k];
+          value += a[k] * l[k];
         w[p] = std::max(value, 0.);
+        if (w[p] == 0)
+          continue;
         theta += 0.5 * w[p] * w[p];
         for (unsigned int k = 0; k < M; ++k)
-          residual[k] -= A[p * M + k] * w[p];
+          residual[k] -= a[k] * w[p];
       }
       norm = 0;
       for (const double x : residual)
@@ -260,44 +349,56 @@ namespace strata::Swarm
       norm = std::sqrt(norm);
       return theta;
     };
+    // The generalised Hessian A_P A_P^T over the particles P with w > 0
+    // (lower triangle), kept between iterations: only the particles that
+    // enter or leave P change it.
+    const auto update_hessian = [&](const std::vector<double> &w)
+    {
+      for (unsigned int p = 0; p < N; ++p)
+        if ((w[p] > 0) != active[p])
+        {
+          const double  sign = active[p] ? -1. : 1.;
+          const double *a    = &A[p * M];
+          for (unsigned int k = 0; k < M; ++k)
+            for (unsigned int l = 0; l <= k; ++l)
+              G[k * M + l] += sign * a[k] * a[l];
+          active[p] = !active[p];
+        }
+    };
 
     lambda.assign(M, 0.);
+    G.assign(M * M, 0.);
+    active.assign(N, false);
     double residual = 0, trial_residual = 0;
     double theta = evaluate(lambda, weights, r, residual);
     for (unsigned int iteration = 0; iteration < 50 && N >= M; ++iteration)
     {
       if (residual <= 1e-13 * target_norm)
         return true;
-      // Generalised Hessian A_P A_P^T over the particles with w > 0.
-      G.assign(M * M, 0.);
-      for (unsigned int p = 0; p < N; ++p)
-        if (weights[p] > 0)
-          for (unsigned int k = 0; k < M; ++k)
-            for (unsigned int l = 0; l <= k; ++l)
-              G[k * M + l] += A[p * M + k] * A[p * M + l];
+      update_hessian(weights);
+      L.resize(M * M);
       for (unsigned int k = 0; k < M; ++k)
-        for (unsigned int l = 0; l < k; ++l)
-          G[l * M + k] = G[k * M + l];
+        for (unsigned int l = 0; l <= k; ++l)
+          L[k * M + l] = L[l * M + k] = G[k * M + l];
       delta = r;
-      if (!Core::cholesky_solve(G, delta, M))
+      if (!Core::cholesky_solve(L, delta, M))
         break; // too few particles with positive weight
       double slope = 0;
       for (unsigned int k = 0; k < M; ++k)
         slope += delta[k] * r[k];
       double step     = 1;
       bool   improved = false;
+      trial.resize(M);
       for (unsigned int halving = 0; halving < 20; ++halving, step *= 0.5)
       {
-        trial = lambda;
         for (unsigned int k = 0; k < M; ++k)
-          trial[k] += step * delta[k];
-        std::vector<double> trial_r;
-        const double        trial_theta = evaluate(trial, v, trial_r, trial_residual);
+          trial[k] = lambda[k] + step * delta[k];
+        const double trial_theta = evaluate(trial, trial_w, trial_r, trial_residual);
         if (trial_theta <= theta - 1e-4 * step * slope)
         {
-          lambda   = trial;
-          weights  = v;
-          r        = trial_r;
+          lambda.swap(trial);
+          weights = trial_w;
+          r.swap(trial_r);
           theta    = trial_theta;
           residual = trial_residual;
           improved = true;
@@ -315,8 +416,6 @@ namespace strata::Swarm
       return true;
     if (!best_effort)
       return false;
-    if (residual <= 1e-13 * target_norm)
-      return true;
 
     // Infeasible (or Newton stalled): the best moments with w >= 0, from
     // non-negative least squares.
@@ -349,9 +448,9 @@ namespace strata::Swarm
   template std::vector<std::array<unsigned int, 2>> moment_exponents<2>(WeightScheme);
   template std::vector<std::array<unsigned int, 3>> moment_exponents<3>(WeightScheme);
   template double
-  monomial<2>(const dealii::Point<2> &, const std::array<unsigned int, 2> &);
+  basis_function<2>(const dealii::Point<2> &, const std::array<unsigned int, 2> &);
   template double
-  monomial<3>(const dealii::Point<3> &, const std::array<unsigned int, 3> &);
+  basis_function<3>(const dealii::Point<3> &, const std::array<unsigned int, 3> &);
   template bool
   fit_weights<2>(const std::vector<dealii::Point<2>> &,
                  const std::vector<double> &,

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Run a particle scene and check its census in statistics.csv at every
 step: no cell below a minimum count, and (optionally) that particles left
-through open faces and that cells were refilled."""
+through open faces, that cells were refilled, and that the mean count per
+cell stayed below a bound (the population does not ratchet up)."""
 
 import os
 import sys
@@ -16,6 +17,8 @@ def main():
     ap.add_argument("--min-per-cell", type=int, required=True)
     ap.add_argument("--expect-lost", action="store_true")
     ap.add_argument("--expect-added", action="store_true")
+    ap.add_argument("--max-mean-per-cell", type=float,
+                    help="the mean particles per cell at every step at most this")
     a = ap.parse_args()
     c = checks.Checks()
     with tempfile.TemporaryDirectory() as tmp:
@@ -33,6 +36,10 @@ def main():
         c.check(lost > 0, "%d particles left through open faces" % lost)
     if a.expect_added:
         c.check(added > 0, "%d particles were added" % added)
+    if a.max_mean_per_cell is not None:
+        mean = max(r["particles_mean_per_cell"] for r in rows)
+        c.check(mean <= a.max_mean_per_cell, "largest mean per cell over %d steps: %.2f (at most %g)"
+                % (len(rows), mean, a.max_mean_per_cell))
     return c.finish()
 
 

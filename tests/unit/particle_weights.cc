@@ -57,17 +57,45 @@ main(int argc, char **argv)
   const dealii::MappingQ1<2> mapping;
   const auto                 cell = tria.begin_active();
 
-  for (const auto scheme :
-       {Swarm::WeightScheme::linear, Swarm::WeightScheme::quadratic, Swarm::WeightScheme::bicubic})
+  // The moments Q2 needs (doc/method.md section 3): in 2D x^a y^b with
+  // a, b <= 3 and a + b <= 4; in 3D Q2 and, with one exponent 3, the other
+  // two not both 2.
   {
-    const std::string      tag = " (" + Swarm::to_string(scheme) + ")";
+    const auto two      = Swarm::moment_exponents<2>(Swarm::WeightScheme::reduced_bicubic);
+    bool       as_in_2d = two.size() == 13;
+    for (const auto &a : two)
+      as_in_2d = as_in_2d && a[0] <= 3 && a[1] <= 3 && a[0] + a[1] <= 4;
+    check_true("reduced-bicubic: the 13 monomials of Q3 with total degree <= 4 in 2D", as_in_2d);
+    const auto three    = Swarm::moment_exponents<3>(Swarm::WeightScheme::reduced_bicubic);
+    bool       as_in_3d = three.size() == 51;
+    for (const auto &a : three)
+    {
+      const unsigned int n3 = (a[0] == 3) + (a[1] == 3) + (a[2] == 3);
+      const unsigned int n2 = (a[0] == 2) + (a[1] == 2) + (a[2] == 2);
+      as_in_3d =
+        as_in_3d && a[0] <= 3 && a[1] <= 3 && a[2] <= 3 && n3 <= 1 && !(n3 == 1 && n2 == 2);
+    }
+    check_true("reduced-bicubic: 51 monomials in 3D", as_in_3d);
+    check_near("reduced-bicubic needs 13 particles in 2D",
+               Swarm::required_particles(Swarm::WeightScheme::reduced_bicubic, 2),
+               13,
+               0);
+  }
+
+  for (const auto scheme : {Swarm::WeightScheme::linear,
+                            Swarm::WeightScheme::quadratic,
+                            Swarm::WeightScheme::bicubic,
+                            Swarm::WeightScheme::reduced_bicubic})
+  {
+    const std::string tag = " (" + Swarm::to_string(scheme) + ")";
+    const bool        tensor3 =
+      scheme == Swarm::WeightScheme::bicubic || scheme == Swarm::WeightScheme::reduced_bicubic;
     Swarm::SwarmParameters parameters;
-    parameters.particles_per_cell = scheme == Swarm::WeightScheme::bicubic ? 36 : 16;
-    // Random for the low-order schemes; the 16 moments of bicubic need
-    // the particles spread over the whole cell, as population control
-    // ensures in a run.
-    parameters.layout    = scheme == Swarm::WeightScheme::bicubic ? Swarm::InitialLayout::regular :
-                                                                    Swarm::InitialLayout::random;
+    parameters.particles_per_cell = tensor3 ? 36 : 16;
+    // Random for the low-order schemes; the moments of Q3 need the
+    // particles spread over the whole cell, as population control ensures
+    // in a run.
+    parameters.layout    = tensor3 ? Swarm::InitialLayout::regular : Swarm::InitialLayout::random;
     parameters.weights   = scheme;
     parameters.advection = Swarm::AdvectionScheme::euler;
     Swarm::ParticleSet<2> swarm(tria,
@@ -129,6 +157,17 @@ main(int argc, char **argv)
       check_relative("a Q3 function is integrated exactly" + tag,
                      sum(cubic),
                      integral(cell, mapping, cubic),
+                     1e-11);
+    // What Q2 needs: Q2 and x^3 y, x y^3 (total degree <= 4).
+    const auto needed = [](const dealii::Point<2> &x)
+    {
+      return 0.3 + x[0] * x[0] * x[1] * x[1] - 0.6 * x[0] * x[1] * x[1] * x[1] +
+             0.9 * x[0] * x[0] * x[0] * x[1] + 0.2 * x[1] * x[1] * x[1];
+    };
+    if (tensor3)
+      check_relative("x^a y^b with a, b <= 3, a + b <= 4 is integrated exactly" + tag,
+                     sum(needed),
+                     integral(cell, mapping, needed),
                      1e-11);
     double min_w = 1;
     for (const double w : cell_points.JxW)
@@ -196,8 +235,9 @@ main(int argc, char **argv)
     std::vector<dealii::Point<2>> x;
     for (unsigned int i = 0; i < 25; ++i)
       x.emplace_back(-0.4 + 0.2 * (i % 5) + 0.01 * (i % 3), -0.4 + 0.2 * (i / 5));
-    std::vector<double>       w0(25, 1. / 25), w;
-    const std::vector<double> targets{1., 0., 0., 1. / 12, 0., 1. / 12};
+    std::vector<double> w0(25, 1. / 25), w;
+    // Means of 1, x, y, P2(x), xy, P2(y) over the centred unit square.
+    const std::vector<double> targets{1., 0., 0., -0.375, 0., -0.375};
     dealii::Timer             timer;
     const unsigned int        n = 20000;
     for (unsigned int i = 0; i < n; ++i)

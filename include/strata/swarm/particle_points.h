@@ -105,7 +105,7 @@ namespace strata::Swarm
     double
     collect(const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
 
-    /** int_K m_k((x - c)/h) dx / |K| for the scheme's monomials. */
+    /** int_K m_k((x - c)/h) dx / |K| for the scheme's basis functions. */
     const std::vector<double> &
     cell_moments(const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
 
@@ -136,8 +136,10 @@ namespace strata::Swarm
     double                          fitting_time = 0;
     std::vector<dealii::Point<dim>> fallback_centres;
     // Scratch of the fitting.
-    std::vector<dealii::Point<dim>>                                                  local;
-    std::vector<double>                                                              w0, w;
-    std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> order;
+    std::vector<dealii::Point<dim>> local;
+    std::vector<double>             w0, w;
+    std::vector<std::pair<dealii::Point<dim>,
+                          typename dealii::Particles::ParticleHandler<dim>::particle_iterator>>
+      order;
   };
 } // namespace strata::Swarm

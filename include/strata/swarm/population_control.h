@@ -1,5 +1,6 @@
 #pragma once
 
+#include <boost/signals2/connection.hpp>
 #include <deal.II/base/point.h>
 #include <functional>
 #include <set>
@@ -58,6 +59,14 @@ namespace strata::Swarm
     PopulationControl(std::function<unsigned int(const dealii::Point<dim> &)> layout,
                       std::vector<bool>                                       open_faces);
 
+    ~PopulationControl();
+
+    /** Not copyable: the cached vertex-to-cell map is cleared by a
+     * triangulation signal bound to this object. */
+    PopulationControl(const PopulationControl &) = delete;
+    PopulationControl &
+    operator=(const PopulationControl &) = delete;
+
     /**
      * Split, thin out and fill (also cells whose particles the weight scheme
      * cannot integrate, per @p feasible); returns the census after it.
@@ -86,16 +95,19 @@ namespace strata::Swarm
 
     /** Add @p n_new particles to @p cell where it is emptiest. */
     void
-    add_particles(
-      ParticleSet<dim>                                                &swarm,
-      const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
-      unsigned int                                                     n_new,
-      unsigned int                                                     n_candidates_1d,
-      const std::vector<std::set<typename dealii::Triangulation<dim>::active_cell_iterator>>
-                    &vertex_cells,
-      unsigned long &from_layout);
+    add_particles(ParticleSet<dim>                                                &swarm,
+                  const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+                  unsigned int                                                     n_new,
+                  unsigned int                                                     n_candidates_1d,
+                  unsigned long                                                   &from_layout);
 
     std::function<unsigned int(const dealii::Point<dim> &)> material_layout;
     std::vector<bool>                                       open;
+    /** The cells around each vertex, for empty cells that take properties
+     * from their neighbours: built when first needed, kept until the
+     * triangulation changes (refinement, repartitioning; not mesh motion,
+     * which keeps the topology). */
+    std::vector<std::set<typename dealii::Triangulation<dim>::active_cell_iterator>> vertex_cells;
+    boost::signals2::connection                                                      mesh_changed;
   };
 } // namespace strata::Swarm

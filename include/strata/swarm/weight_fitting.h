@@ -30,6 +30,12 @@ namespace strata::Swarm
      * 3D), w >= 0: the exactness of a 2-point Gauss rule per direction, which
      * Q2 elements need for their optimal rates with irregular particles. */
     bicubic,
+    /** The monomials of Q3 that Q2 elements need, exact, w >= 0: Q2 itself
+     * (body force, hydrostatic balance) and x_j times a monomial of a
+     * derivative of Q2 (viscous and pressure blocks); 13 in 2D (x^a y^b,
+     * a, b <= 3, a + b <= 4), 51 in 3D. The same rates as bicubic with
+     * fewer particles (doc/particles.md). */
+    reduced_bicubic,
     /** Not particle weights: Gauss points carrying the material of the
      * nearest particle of the cell. */
     gauss
@@ -41,7 +47,8 @@ namespace strata::Swarm
   std::string
   to_string(WeightScheme scheme);
 
-  /** Exponents of the monomials whose integrals a scheme makes exact. */
+  /** Exponents of the monomials whose integrals a scheme makes exact
+   * (each set contains, with an exponent, every smaller one). */
   template <int dim>
   std::vector<std::array<unsigned int, dim>>
   moment_exponents(WeightScheme scheme);
@@ -50,16 +57,22 @@ namespace strata::Swarm
   unsigned int
   required_particles(WeightScheme scheme, unsigned int dim);
 
-  /** x^alpha = prod_d x_d^alpha_d. */
+  /**
+   * prod_d P_{alpha_d}(x_d), with P_j the Legendre polynomial of degree j.
+   * For an exponent set that contains every smaller exponent with each
+   * one, these span the same space as the monomials x^alpha, and on
+   * [-1, 1]^dim they are far better conditioned (doc/method.md section 3).
+   */
   template <int dim>
   double
-  monomial(const dealii::Point<dim> &x, const std::array<unsigned int, dim> &alpha);
+  basis_function(const dealii::Point<dim> &x, const std::array<unsigned int, dim> &alpha);
 
   /**
    * Fit weights to moment constraints: minimise sum_p (w_p - w0_p)^2
-   * subject to sum_p w_p m_k(x_p) = b_k for every monomial m_k, and
-   * w_p >= 0. Positions should be local, scaled coordinates (O(1)), with the
-   * targets b_k = int_K m_k over the cell in the same coordinates.
+   * subject to sum_p w_p m_k(x_p) = b_k for every basis function
+   * m_k = basis_function(., exponents[k]), and w_p >= 0. Positions should be
+   * local coordinates in about [-1, 1]^dim, with the targets
+   * b_k = int_K m_k over the cell in the same coordinates.
    *
    * Solved through the dual: w = max(0, w0 + A^T lambda), with lambda from a
    * semismooth Newton iteration on the convex dual function. If the constraints
