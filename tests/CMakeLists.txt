@@ -354,7 +354,7 @@ strata_script_test(particles/channel_census_np2 NP 2 LABELS "particles;fast"
   --min-per-cell 13 --expect-lost --expect-added)
 # Q2's default weights over 200 steps of the sinking block (256 cells, 16
 # per cell): the mean count stays within 1.5 times the initial one
-# (measured 23.33 at most; 500 steps at 1024 cells: 23.27 at most, 22.46 at
+# (measured 23.39 at most; 500 steps at 1024 cells: 23.32 at most, 22.54 at
 # the end). With bicubic and the earlier bound 4n it rose to 39 in 52 steps.
 strata_script_test(particles/sinking_block_population LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/sinking-block.prm

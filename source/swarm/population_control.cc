@@ -192,6 +192,7 @@ namespace strata::Swarm
                                unsigned long     &from_layout)
   {
     const unsigned int minimum = swarm.parameters().min_per_cell;
+    const unsigned int maximum = swarm.parameters().max_per_cell;
     auto              &handler = swarm.handler();
     const auto        &tria    = swarm.triangulation();
     const MPI_Comm     comm    = tria.get_communicator();
@@ -222,8 +223,11 @@ namespace strata::Swarm
     {
       if (!cell->is_locally_owned())
         continue;
-      // Up to the minimum, then one at a time while the moments cannot be
-      // met with w >= 0.
+      // Up to the minimum, then while the moments cannot be met with
+      // w >= 0: one particle, then twice as many each round (up to the
+      // maximum, beyond it one), so that a cell far from feasible costs a
+      // few fits, not one per particle.
+      unsigned int batch = 1;
       for (unsigned int round = 0; round < 2 * extra + 1; ++round)
       {
         const unsigned int n     = handler.n_particles_in_cell(cell);
@@ -231,7 +235,10 @@ namespace strata::Swarm
         if (n < minimum)
           n_new = minimum - n;
         else if (!feasible(cell))
-          n_new = 1;
+        {
+          n_new = n + batch <= maximum ? batch : std::max(1u, maximum > n ? maximum - n : 1u);
+          batch *= 2;
+        }
         if (n_new == 0)
           break;
         n_added += n_new;
