@@ -365,11 +365,17 @@ strata_script_test(particles/driven_cavity_census LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
   --set "Geometry/Cells per direction=24" --set "Time/Maximum number of steps=100"
   --set "Particles/Particles per cell=4" --min-per-cell 3)
-# 1 and 2 ranks: the same particle census, the same statistics.
+# 1 and 2 ranks: the same particle census, the same statistics. The
+# population control's decisions are functions of the positions only, but
+# the positions differ between rank counts by the Stokes solve's tolerance;
+# at the default 1e-8 a feasibility test on the edge flipped at step 15
+# (one cell added 3 particles on one rank count, 1 on the other). At 1e-12
+# the census agrees over 40 steps, so the test runs there.
 strata_script_test(particles/ranks_agree NP 2 LABELS "particles;fast"
   SCRIPT compare_ranks.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
   --set "Geometry/Global refinement=4" --set "Particles/Particles per cell=16"
   --set "Time/Maximum number of steps=20" --set "Time/End time=0"
+  --set "Stokes solver/Relative tolerance=1e-12"
   --exact particles particles_added particles_removed particles_split
           particles_min_per_cell particles_max_per_cell
   --close vrms time --tolerance 1e-6)

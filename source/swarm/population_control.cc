@@ -296,7 +296,10 @@ namespace strata::Swarm
         double nearest = std::numeric_limits<double>::max();
         for (const auto &r : reference)
           nearest = std::min(nearest, xi.distance_square(r));
-        if (nearest > best)
+        // Candidates of a regular grid are often equally far (a symmetric
+        // layout): a tie up to round-off in the particles' positions (which
+        // differs with the number of ranks) goes to the first candidate.
+        if (nearest > best * (1 + 1e-9))
         {
           best       = nearest;
           best_point = xi;
