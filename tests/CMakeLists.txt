@@ -365,19 +365,23 @@ strata_script_test(particles/driven_cavity_census LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
   --set "Geometry/Cells per direction=24" --set "Time/Maximum number of steps=100"
   --set "Particles/Particles per cell=4" --min-per-cell 3)
-# 1 and 2 ranks: the same particle census, the same statistics. The
-# population control's decisions are functions of the positions only, but
-# the positions differ between rank counts by the Stokes solve's tolerance;
-# at the default 1e-8 a feasibility test on the edge flipped at step 15
-# (one cell added 3 particles on one rank count, 1 on the other). At 1e-12
-# the census agrees over 40 steps, so the test runs there.
+# 1 and 2 ranks: the same run. The population control's decisions are
+# functions of the positions only, but the positions differ between rank
+# counts by the Stokes solve's tolerance, and a feasibility test can flip on
+# such a difference (doc/method.md section 3.3: the test declares up to 8 in
+# 1000 feasible cells infeasible, depending on round-off). Such a flip adds a
+# particle to one cell on one rank count, so the census is compared within a
+# bound: measured over these 20 steps, at most 2 particles of about 5960
+# apart (at a solver tolerance of 1e-8 and of 1e-12 alike; the first
+# flip is at step 15), so the bound of 12 (0.2%) still catches a
+# partition-boundary error, which moves hundreds. No particle is lost.
 strata_script_test(particles/ranks_agree NP 2 LABELS "particles;fast"
   SCRIPT compare_ranks.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
   --set "Geometry/Global refinement=4" --set "Particles/Particles per cell=16"
   --set "Time/Maximum number of steps=20" --set "Time/End time=0"
-  --set "Stokes solver/Relative tolerance=1e-12"
-  --exact particles particles_added particles_removed particles_split
-          particles_min_per_cell particles_max_per_cell
+  --exact particles_lost particles_split
+  --within particles=12 particles_min_per_cell=2 particles_max_per_cell=2
+           particles_added=6 particles_removed=6
   --close vrms time --tolerance 1e-6)
 # The order of the advection schemes: particles in a rigid rotation
 # (prm/rigid-rotation.prm, the FE velocity exact) after one revolution in

@@ -287,7 +287,7 @@ namespace strata::Swarm
     AssertDimension(targets.size(), M);
     // Scratch reused between calls (one set per thread): no allocation once
     // the largest cell has been seen.
-    thread_local std::vector<double> A, lambda, delta, r, G, L, trial, trial_w, trial_r;
+    thread_local std::vector<double> A, At, masked, lambda, delta, r, G, L, trial, trial_w, trial_r;
     thread_local std::vector<bool>   active;
     thread_local std::vector<double> legendre;
     unsigned int                     degree = 0;
@@ -296,8 +296,12 @@ namespace strata::Swarm
         degree = std::max(degree, a);
     // P_j(x_d) for j <= degree, then every basis function as a product of
     // dim of them (the same values as basis_function()).
+    // A by particles (A[p * M + k], for the residual and the Hessian) and
+    // by moments (At[k * N + p], for A^T lambda): each loop then runs over
+    // contiguous, independent entries.
     legendre.resize(dim * (degree + 1));
     A.resize(N * M);
+    At.resize(M * N);
     for (unsigned int p = 0; p < N; ++p)
     {
       for (unsigned int d = 0; d < dim; ++d)
@@ -307,7 +311,8 @@ namespace strata::Swarm
         double v = legendre[exponents[k][0]];
         for (unsigned int d = 1; d < dim; ++d)
           v *= legendre[d * (degree + 1) + exponents[k][d]];
-        A[p * M + k] = v;
+        A[p * M + k]  = v;
+        At[k * N + p] = v;
       }
     }
     double target_norm = 0;
@@ -325,21 +330,24 @@ namespace strata::Swarm
                               std::vector<double>       &residual,
                               double                    &norm)
     {
-      w.resize(N);
+      w.assign(w0.begin(), w0.end());
       residual     = targets;
       double theta = 0;
       for (unsigned int k = 0; k < M; ++k)
+      {
         theta -= targets[k] * l[k];
+        const double *column = &At[k * N];
+        const double  lk     = l[k];
+        for (unsigned int p = 0; p < N; ++p)
+          w[p] += column[p] * lk;
+      }
       for (unsigned int p = 0; p < N; ++p)
       {
-        const double *a     = &A[p * M];
-        double        value = w0[p];
-        for (unsigned int k = 0; k < M; ++k)
-          value += a[k] * l[k];
-        w[p] = std::max(value, 0.);
+        w[p] = std::max(w[p], 0.);
         if (w[p] == 0)
           continue;
         theta += 0.5 * w[p] * w[p];
+        const double *a = &A[p * M];
         for (unsigned int k = 0; k < M; ++k)
           residual[k] -= a[k] * w[p];
       }
@@ -354,6 +362,24 @@ namespace strata::Swarm
     // enter or leave P change it.
     const auto update_hessian = [&](const std::vector<double> &w)
     {
+      unsigned int changes = 0;
+      for (unsigned int p = 0; p < N; ++p)
+        changes += (w[p] > 0) != active[p];
+      if (2 * changes > N)
+      {
+        // Most of P changed (always at the first iteration): rebuild from
+        // the rows of A^T restricted to P, by dot products.
+        masked.resize(M * N);
+        for (unsigned int p = 0; p < N; ++p)
+          active[p] = w[p] > 0;
+        for (unsigned int k = 0; k < M; ++k)
+          for (unsigned int p = 0; p < N; ++p)
+            masked[k * N + p] = active[p] ? At[k * N + p] : 0.;
+        for (unsigned int k = 0; k < M; ++k)
+          for (unsigned int l = 0; l <= k; ++l)
+            G[k * M + l] = Core::dot(&masked[k * N], &At[l * N], N);
+        return;
+      }
       for (unsigned int p = 0; p < N; ++p)
         if ((w[p] > 0) != active[p])
         {

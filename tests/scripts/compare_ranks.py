@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Run a prm on 1 and on N ranks and compare statistics.csv step by step:
-integer columns (particle census) exactly, the others to a relative
+some columns exactly, some within an absolute bound (--within, for a
+census whose decisions can flip on round-off), the others to a relative
 tolerance."""
 
 import os
@@ -14,6 +15,8 @@ from strata_tools import checks, options, run  # noqa: E402
 def main():
     ap = options.parser(__doc__, np=2)
     ap.add_argument("--exact", nargs="*", default=[], help="columns that must agree exactly")
+    ap.add_argument("--within", nargs="*", default=[], metavar="COLUMN=LIMIT",
+                    help="columns whose difference may be at most LIMIT (absolute)")
     ap.add_argument("--close", nargs="*", default=[], help="columns compared with --tolerance")
     ap.add_argument("--tolerance", type=float, default=1e-6)
     a = ap.parse_args()
@@ -26,14 +29,18 @@ def main():
     if len(one) != len(many):
         print("FAIL %d steps on 1 rank, %d on %d ranks" % (len(one), len(many), a.np))
         return 1
-    for column in a.exact + a.close:
+    within = {}
+    for item in a.within:
+        column, _, limit = item.partition("=")
+        within[column] = float(limit)
+    for column in a.exact + list(within) + a.close:
         worst = 0.0
         for r1, rn in zip(one, many):
-            if column in a.exact:
+            if column in a.exact or column in within:
                 worst = max(worst, abs(r1[column] - rn[column]))
             else:
                 worst = max(worst, abs(r1[column] - rn[column]) / max(abs(r1[column]), 1e-300))
-        limit = 0 if column in a.exact else a.tolerance
+        limit = 0 if column in a.exact else within.get(column, a.tolerance)
         c.check(worst <= limit, "%-26s largest difference over %d steps %.3e (limit %.0e)"
                 % (column, len(one), worst, limit))
     return c.finish()

@@ -49,6 +49,23 @@ namespace strata::Core
     return x;
   }
 
+  /** sum_k a[k] b[k] over two accumulators: two independent chains of
+   * additions, which the processor overlaps. */
+  inline double
+  dot(const double *a, const double *b, const unsigned int m)
+  {
+    double       s0 = 0, s1 = 0;
+    unsigned int k = 0;
+    for (; k + 1 < m; k += 2)
+    {
+      s0 += a[k] * b[k];
+      s1 += a[k + 1] * b[k + 1];
+    }
+    if (k < m)
+      s0 += a[k] * b[k];
+    return s0 + s1;
+  }
+
   /**
    * Solve the symmetric positive semi-definite system G y = r (n x n,
    * row-major) by Cholesky; false if G is singular to working precision.
