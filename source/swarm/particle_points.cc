@@ -5,6 +5,7 @@
 #include <deal.II/base/timer.h>
 #include <limits>
 #include <strata/swarm/particle_points.h>
+#include <strata/swarm/position_order.h>
 
 namespace strata::Swarm
 {
@@ -137,12 +138,7 @@ namespace strata::Swarm
       std::sort(out.begin(),
                 out.end(),
                 [](const auto &a, const auto &b)
-                {
-                  for (unsigned int d = 0; d < dim; ++d)
-                    if (a.first[d] != b.first[d])
-                      return a.first[d] < b.first[d];
-                  return false;
-                });
+                { return lexicographically_before<dim>(a.first, b.first); });
     }
   } // namespace
 

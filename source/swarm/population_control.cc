@@ -5,24 +5,11 @@
 #include <deal.II/grid/grid_tools.h>
 #include <limits>
 #include <strata/swarm/population_control.h>
+#include <strata/swarm/position_order.h>
 #include <strata/swarm/weight_fitting.h>
 
 namespace strata::Swarm
 {
-  namespace
-  {
-    /** Lexicographic order of points: a rank-independent tie-break. */
-    template <int dim>
-    bool
-    before(const dealii::Point<dim> &a, const dealii::Point<dim> &b)
-    {
-      for (unsigned int d = 0; d < dim; ++d)
-        if (a[d] != b[d])
-          return a[d] < b[d];
-      return false;
-    }
-  } // namespace
-
   template <int dim>
   PopulationControl<dim>::PopulationControl(
     std::function<unsigned int(const dealii::Point<dim> &)> layout,
@@ -141,7 +128,7 @@ namespace strata::Swarm
       std::sort(p.begin(),
                 p.end(),
                 [](const auto &a, const auto &b)
-                { return before(a->get_location(), b->get_location()); });
+                { return lexicographically_before(a->get_location(), b->get_location()); });
       const unsigned int n = p.size();
       x.resize(n);
       for (unsigned int i = 0; i < n; ++i)
