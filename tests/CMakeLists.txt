@@ -383,6 +383,14 @@ strata_script_test(particles/ranks_agree NP 2 LABELS "particles;fast"
   --within particles=12 particles_min_per_cell=2 particles_max_per_cell=2
            particles_added=6 particles_removed=6
   --close vrms time --tolerance 1e-6)
+# 'Measure floor' (the benchmark aid that times deal.II's plain Euler step
+# and sort on a copy of the particles) must not change the run: the same
+# census and flow to the last digit, on 2 ranks.
+strata_script_test(particles/floor_probe_untouched NP 2 LABELS "particles;fast"
+  SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --set "Geometry/Global refinement=4" --set "Time/Maximum number of steps=5"
+  --set "Time/End time=0" --scene-set "Particles/Measure floor=true"
+  --close vrms time particles particles_added particles_removed --tolerance 0)
 # The order of the advection schemes: particles in a rigid rotation
 # (prm/rigid-rotation.prm, the FE velocity exact) after one revolution in
 # N = 64 and 128 steps; the distance from their start is the time

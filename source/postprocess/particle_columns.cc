@@ -35,6 +35,11 @@ namespace strata::Postprocess
         s.set("particle_advect_seconds", census.advect_seconds);
         s.set("particle_sort_seconds", census.sort_seconds);
         s.set("particle_control_seconds", census.control_seconds);
+        if (census.floor_measured)
+        {
+          s.set("particle_floor_euler_seconds", census.floor_euler_seconds);
+          s.set("particle_floor_sort_seconds", census.floor_sort_seconds);
+        }
         s.set("particle_weights_seconds",
               dealii::Utilities::MPI::max(lagrangian.points().fit_seconds(), comm));
         s.set("cells_inexact_weights",

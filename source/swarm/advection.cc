@@ -1,11 +1,53 @@
 #include <algorithm>
 #include <cmath>
+#include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/grid_tools_cache.h>
 #include <strata/swarm/advection.h>
 
 namespace strata::Swarm
 {
+  namespace
+  {
+    /** Whether @p cell is a box with faces normal to the axes (to
+     * round-off): then a multilinear map is x = lower + xi * (upper - lower)
+     * per direction. */
+    template <int dim, typename Cell>
+    bool
+    axis_aligned_box(const Cell &cell, dealii::Point<dim> &lower, dealii::Point<dim> &upper)
+    {
+      constexpr unsigned int n = dealii::GeometryInfo<dim>::vertices_per_cell;
+      lower                    = cell->vertex(0);
+      upper                    = cell->vertex(n - 1);
+      const double tolerance   = 1e-12 * lower.distance(upper);
+      for (unsigned int v = 1; v < n - 1; ++v)
+      {
+        const dealii::Point<dim> &y = cell->vertex(v);
+        for (unsigned int d = 0; d < dim; ++d)
+          if (std::abs(y[d] - ((v >> d) & 1 ? upper[d] : lower[d])) > tolerance)
+            return false;
+      }
+      return true;
+    }
+  } // namespace
+
+  template <int dim>
+  void
+  Advector<dim>::to_unit_cell(const cell_iterator                        &cell,
+                              dealii::ArrayView<const dealii::Point<dim>> points,
+                              dealii::ArrayView<dealii::Point<dim>>       unit_points) const
+  {
+    dealii::Point<dim> lower, upper;
+    if (multilinear && axis_aligned_box<dim>(cell, lower, upper))
+    {
+      for (unsigned int i = 0; i < points.size(); ++i)
+        for (unsigned int d = 0; d < dim; ++d)
+          unit_points[i][d] = (points[i][d] - lower[d]) / (upper[d] - lower[d]);
+      return;
+    }
+    mapping.transform_points_real_to_unit_cell(cell, points, unit_points);
+  }
+
   template <int dim>
   Advector<dim>::Advector(const dealii::Mapping<dim>    &mapping,
                           const dealii::DoFHandler<dim> &dof_handler,
@@ -17,6 +59,8 @@ namespace strata::Swarm
                                                                    mapping))
       , open(std::move(open_faces))
   {
+    const auto *q = dynamic_cast<const dealii::MappingQ<dim> *>(&mapping);
+    multilinear   = q != nullptr && q->get_degree() == 1;
     // The cache follows refinement by itself, but not moved vertices.
     mesh_moved = dof_handler.get_triangulation().signals.mesh_movement.connect(
       [this] { cache->mark_for_update(); });
@@ -65,10 +109,9 @@ namespace strata::Swarm
       {
         const cell_iterator neighbour = cell->neighbor(face);
         dealii::Point<dim>  xi;
-        mapping.transform_points_real_to_unit_cell(neighbour,
-                                                   dealii::ArrayView<const dealii::Point<dim>>(&x,
-                                                                                               1),
-                                                   dealii::ArrayView<dealii::Point<dim>>(&xi, 1));
+        to_unit_cell(neighbour,
+                     dealii::ArrayView<const dealii::Point<dim>>(&x, 1),
+                     dealii::ArrayView<dealii::Point<dim>>(&xi, 1));
         if (std::isfinite(xi[0]) && dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
           return {neighbour, xi};
       }
@@ -94,28 +137,24 @@ namespace strata::Swarm
   void
   Advector<dim>::evaluate(const cell_iterator                              &cell,
                           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                          const unsigned int                                first,
-                          const unsigned int                                last,
                           const std::vector<dealii::Point<dim>>            *known,
                           const bool                                        gradients)
   {
     // Unit-cell coordinates in the particle's cell (not finite where the
     // mapping cannot invert); the points inside are evaluated together, the
     // others one by one in the cell that holds them.
-    unit.resize(last - first);
+    const unsigned int n = x.size();
+    unit.resize(n);
     if (known)
-      std::copy(known->begin() + first, known->begin() + last, unit.begin());
+      std::copy(known->begin(), known->end(), unit.begin());
     else
-      mapping.transform_points_real_to_unit_cell(
-        cell,
-        dealii::ArrayView<const dealii::Point<dim>>(x.data() + first, last - first),
-        dealii::make_array_view(unit));
+      to_unit_cell(cell, dealii::make_array_view(x), dealii::make_array_view(unit));
     inside_unit.clear();
     inside.clear();
     outside.clear();
-    for (unsigned int i = first; i < last; ++i)
+    for (unsigned int i = 0; i < n; ++i)
     {
-      const auto &xi = unit[i - first];
+      const auto &xi = unit[i];
       if (std::isfinite(xi[0]) && dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
       {
         inside_unit.push_back(xi);
@@ -136,7 +175,7 @@ namespace strata::Swarm
     }
     for (const unsigned int i : outside)
     {
-      const auto [c, xi] = locate(cell, x[i], unit[i - first]);
+      const auto [c, xi] = locate(cell, x[i], unit[i]);
       velocity.evaluate(c,
                         dealii::ArrayView<const dealii::Point<dim>>(&xi, 1),
                         solution,
@@ -160,95 +199,94 @@ namespace strata::Swarm
     box_lower           = lower;
     box_upper           = upper;
 
-    // The particles of this rank in cell order, with their cells.
-    std::vector<cell_iterator>                                                       cells;
-    std::vector<unsigned int>                                                        start{0};
-    std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> particles;
-    std::vector<dealii::Point<dim>>                                                  x0, xi0;
+    // Cell by cell: the stages of a particle need the velocity only, not
+    // other particles, so the scratch arrays hold one cell's particles (no
+    // arrays over all particles of the rank: doc/memory.md).
+    const bool gradients = layout.deformation.present();
+    const auto scheme    = swarm.parameters().advection;
     for (const auto &cell : dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      const auto range = handler.particles_in_cell(cell);
+      if (range.begin() == range.end())
+        continue;
+      particles.clear();
+      x0.clear();
+      xi0.clear();
+      for (auto p = range.begin(); p != range.end(); ++p)
       {
-        const auto range = handler.particles_in_cell(cell);
-        if (range.begin() == range.end())
-          continue;
-        for (auto p = range.begin(); p != range.end(); ++p)
-        {
-          particles.push_back(p);
-          x0.push_back(p->get_location());
-          xi0.push_back(p->get_reference_location());
-        }
-        cells.push_back(cell);
-        start.push_back(particles.size());
+        particles.push_back(p);
+        x0.push_back(p->get_location());
+        xi0.push_back(p->get_reference_location());
       }
-    const unsigned int n         = particles.size();
-    const bool         gradients = layout.deformation.present();
-    u.resize(n);
-    grad_u.resize(gradients ? n : 0);
-
-    const auto stage = [&](const double h, const std::vector<dealii::Tensor<1, dim>> *k)
-    {
+      const unsigned int n = particles.size();
+      u.resize(n);
+      grad_u.resize(gradients ? n : 0);
       x.resize(n);
-      for (unsigned int i = 0; i < n; ++i)
-        x[i] = k ? x0[i] + h * (*k)[i] : x0[i];
-      for (unsigned int c = 0; c < cells.size(); ++c)
-        evaluate(cells[c], solution, start[c], start[c + 1], k ? nullptr : &xi0, gradients);
-    };
+      step.resize(n);
 
-    std::vector<dealii::Tensor<1, dim>> step(n), k;
-    switch (swarm.parameters().advection)
-    {
-      case AdvectionScheme::euler:
-        stage(0, nullptr);
-        step = u;
-        break;
-      case AdvectionScheme::rk2:
-        stage(0, nullptr);
-        k = u;
-        stage(0.5 * dt, &k);
-        step = u;
-        break;
-      case AdvectionScheme::rk4:
+      const auto stage = [&](const double h, const bool at_start)
       {
-        stage(0, nullptr);
-        k = u;
         for (unsigned int i = 0; i < n; ++i)
-          step[i] = u[i] / 6.;
-        const double h[3] = {0.5 * dt, 0.5 * dt, dt}, w[3] = {1. / 3, 1. / 3, 1. / 6};
-        for (unsigned int s = 0; s < 3; ++s)
+          x[i] = at_start ? x0[i] : x0[i] + h * k[i];
+        evaluate(cell, solution, at_start ? &xi0 : nullptr, gradients);
+      };
+      switch (scheme)
+      {
+        case AdvectionScheme::euler:
+          stage(0, true);
+          step = u;
+          break;
+        case AdvectionScheme::rk2:
+          stage(0, true);
+          k = u;
+          stage(0.5 * dt, false);
+          step = u;
+          break;
+        case AdvectionScheme::rk4:
         {
-          stage(h[s], &k);
+          stage(0, true);
           k = u;
           for (unsigned int i = 0; i < n; ++i)
-            step[i] += w[s] * u[i];
+            step[i] = u[i] / 6.;
+          const double h[3] = {0.5 * dt, 0.5 * dt, dt}, w[3] = {1. / 3, 1. / 3, 1. / 6};
+          for (unsigned int s = 0; s < 3; ++s)
+          {
+            stage(h[s], false);
+            k = u;
+            for (unsigned int i = 0; i < n; ++i)
+              step[i] += w[s] * u[i];
+          }
+          break;
         }
-        break;
       }
-    }
 
-    for (unsigned int i = 0; i < n; ++i)
-    {
-      dealii::Point<dim> y = x0[i] + dt * step[i];
-      for (unsigned int d = 0; d < dim; ++d)
+      for (unsigned int i = 0; i < n; ++i)
       {
-        // Closed faces keep particles a hair inside the box.
-        const double margin = 1e-10 * (upper[d] - lower[d]);
-        if (y[d] < lower[d] && !open[2 * d])
-          y[d] = lower[d] + margin;
-        if (y[d] > upper[d] && !open[2 * d + 1])
-          y[d] = upper[d] - margin;
-      }
-      particles[i]->set_location(y);
-      if (gradients)
-      {
-        auto                   props = particles[i]->get_properties();
-        dealii::Tensor<2, dim> F;
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = 0; b < dim; ++b)
-            F[a][b] = props[layout.deformation.first + a * dim + b];
-        const dealii::Tensor<2, dim> G = F + dt * grad_u[i] * F;
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = 0; b < dim; ++b)
-            props[layout.deformation.first + a * dim + b] = G[a][b];
+        dealii::Point<dim> y = x0[i] + dt * step[i];
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          // Closed faces keep particles a hair inside the box.
+          const double margin = 1e-10 * (upper[d] - lower[d]);
+          if (y[d] < lower[d] && !open[2 * d])
+            y[d] = lower[d] + margin;
+          if (y[d] > upper[d] && !open[2 * d + 1])
+            y[d] = upper[d] - margin;
+        }
+        particles[i]->set_location(y);
+        if (gradients)
+        {
+          auto                   props = particles[i]->get_properties();
+          dealii::Tensor<2, dim> F;
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              F[a][b] = props[layout.deformation.first + a * dim + b];
+          const dealii::Tensor<2, dim> G = F + dt * grad_u[i] * F;
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              props[layout.deformation.first + a * dim + b] = G[a][b];
+        }
       }
     }
   }

@@ -17,6 +17,7 @@ namespace strata::Swarm
     typename ParticleSet<dim>::Initializer                   initial_history)
       : layout(layout)
       , initial_history(std::move(initial_history))
+      , dof_handler(dof_handler)
       , particles(triangulation, mapping, parameters, std::move(properties))
       , integration_points(
           std::make_unique<ParticlePoints<dim>>(particles, parameters.weights, n_gauss_1d, layout))
@@ -48,7 +49,17 @@ namespace strata::Swarm
                               const std::function<void()>                      &move_mesh)
   {
     const MPI_Comm comm = particles.triangulation().get_communicator();
-    dealii::Timer  timer;
+    FloorTimes     floor;
+    if (particles.parameters().measure_floor)
+    {
+      if (!floor_probe)
+        floor_probe =
+          std::make_unique<FloorProbe<dim>>(particles.triangulation(),
+                                            particles.mapping(),
+                                            particles.handler().n_properties_per_particle());
+      floor = floor_probe->time_plain_step(particles.handler(), dof_handler, solution, dt);
+    }
+    dealii::Timer timer;
     particles.take_sort_seconds();
     // The fits of the feasibility tests count as weight fitting, the rest
     // of the population control as control.
@@ -71,6 +82,12 @@ namespace strata::Swarm
       dealii::Utilities::MPI::max(timer.wall_time() - integration_points->fit_seconds(), comm);
     census.advect_seconds = dealii::Utilities::MPI::max(advect - sort, comm);
     census.sort_seconds   = dealii::Utilities::MPI::max(sort, comm);
+    if (particles.parameters().measure_floor)
+    {
+      census.floor_measured      = true;
+      census.floor_euler_seconds = dealii::Utilities::MPI::max(floor.euler_seconds, comm);
+      census.floor_sort_seconds  = dealii::Utilities::MPI::max(floor.sort_seconds, comm);
+    }
     return census;
   }
 

@@ -83,6 +83,17 @@ namespace strata::Swarm
                       Double(0),
                       "The work of one particle relative to one cell, for "
                       "load balancing (dimensionless).");
+    prm.declare_entry("Measure floor",
+                      "false",
+                      Bool(),
+                      "A benchmark aid: before every move, time on a copy of the "
+                      "particles a plain forward Euler step with deal.II's "
+                      "FEPointEvaluation and deal.II's sort into cells, the least "
+                      "a code on deal.II spends per particle (statistics columns "
+                      "particle_floor_euler_seconds and particle_floor_sort_seconds; "
+                      "contrib/benchmark_particles.py). It costs about a step's "
+                      "particle work and a copy of the particles; the run itself is "
+                      "unchanged.");
     prm.leave_subsection();
   }
 
@@ -103,6 +114,7 @@ namespace strata::Swarm
     const std::string a  = prm.get("Advection scheme");
     repartition_interval = prm.get_integer("Repartition interval");
     particle_cost        = prm.get_double("Particle cost");
+    measure_floor        = prm.get_bool("Measure floor");
     prm.leave_subsection();
 
     advection = a == "Euler" ? AdvectionScheme::euler :

@@ -59,17 +59,25 @@ namespace strata::Swarm
     using cell_iterator = typename dealii::DoFHandler<dim>::active_cell_iterator;
 
     /**
-     * u and grad u at the points x[first..last), which start in @p cell;
+     * u and grad u at the points x (the scratch of one cell's particles),
+     * which start in @p cell;
      * @p known: their unit-cell coordinates there (the particles' own), or
      * nullptr to compute them; grad u only if @p gradients.
      */
     void
     evaluate(const cell_iterator                              &cell,
              const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-             unsigned int                                      first,
-             unsigned int                                      last,
              const std::vector<dealii::Point<dim>>            *known,
              bool                                              gradients);
+
+    /** Unit-cell coordinates of @p points in @p cell (not finite where
+     * the mapping cannot invert). On an axis-aligned box cell with a
+     * multilinear mapping, directly: Newton's inversion of MappingQ1 costs
+     * about 40 ns per point, a third of the advection (doc/particles.md). */
+    void
+    to_unit_cell(const cell_iterator                        &cell,
+                 dealii::ArrayView<const dealii::Point<dim>> points,
+                 dealii::ArrayView<dealii::Point<dim>>       unit_points) const;
 
     /**
      * The cell (owned or ghost) that holds @p x and the unit-cell point
@@ -82,7 +90,9 @@ namespace strata::Swarm
     std::pair<cell_iterator, dealii::Point<dim>>
     locate(const cell_iterator &cell, const dealii::Point<dim> &x, dealii::Point<dim> unit) const;
 
-    const dealii::Mapping<dim>                         &mapping;
+    const dealii::Mapping<dim> &mapping;
+    /** The mapping is MappingQ of degree 1 (box cells map directly). */
+    bool                                                multilinear = false;
     const dealii::DoFHandler<dim>                      &dof_handler;
     FE::PointVelocity<dim>                              velocity;
     std::unique_ptr<dealii::GridTools::Cache<dim, dim>> cache;
@@ -90,11 +100,13 @@ namespace strata::Swarm
     std::vector<bool>                                   open;
     dealii::Point<dim>                                  box_lower, box_upper;
 
-    // Per particle of this rank, in cell order.
-    std::vector<dealii::Point<dim>>     x;
-    std::vector<dealii::Tensor<1, dim>> u;
-    std::vector<dealii::Tensor<2, dim>> grad_u;
-    std::vector<dealii::Point<dim>>     unit, inside_unit;
-    std::vector<unsigned int>           inside, outside;
+    // Scratch per particle of the cell being moved (kept between cells and
+    // steps: no allocation once the fullest cell has been seen).
+    std::vector<typename dealii::Particles::ParticleHandler<dim>::particle_iterator> particles;
+    std::vector<dealii::Point<dim>>                                                  x0, xi0, x;
+    std::vector<dealii::Tensor<1, dim>>                                              u, k, step;
+    std::vector<dealii::Tensor<2, dim>>                                              grad_u;
+    std::vector<dealii::Point<dim>> unit, inside_unit;
+    std::vector<unsigned int>       inside, outside;
   };
 } // namespace strata::Swarm

@@ -5,6 +5,7 @@
 #include <memory>
 #include <ostream>
 #include <strata/swarm/advection.h>
+#include <strata/swarm/floor_probe.h>
 #include <strata/swarm/particle_points.h>
 #include <strata/swarm/particle_set.h>
 #include <strata/swarm/population_control.h>
@@ -79,9 +80,11 @@ namespace strata::Swarm
   private:
     std::function<unsigned int(const dealii::Point<dim> &)> layout;
     typename ParticleSet<dim>::Initializer                  initial_history;
+    const dealii::DoFHandler<dim>                          &dof_handler;
     ParticleSet<dim>                                        particles;
     std::unique_ptr<ParticlePoints<dim>>                    integration_points;
     Advector<dim>                                           advector;
     PopulationControl<dim>                                  population;
+    std::unique_ptr<FloorProbe<dim>>                        floor_probe;
   };
 } // namespace strata::Swarm

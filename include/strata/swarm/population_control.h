@@ -30,6 +30,11 @@ namespace strata::Swarm
     double advect_seconds  = 0;
     double sort_seconds    = 0;
     double control_seconds = 0;
+    /** With `Measure floor`: wall seconds (largest over the ranks)
+     * of deal.II's plain Euler step and sort on the same particles. */
+    bool   floor_measured      = false;
+    double floor_euler_seconds = 0;
+    double floor_sort_seconds  = 0;
   };
 
   /**

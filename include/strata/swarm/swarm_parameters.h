@@ -41,6 +41,9 @@ namespace strata::Swarm
     unsigned int repartition_interval = 10;
     /** Cost of one particle relative to one cell, for load balancing. */
     double particle_cost = 0.05;
+    /** A benchmark aid: time deal.II's plain Euler step and sort on a copy
+     * of the particles every step (Swarm::time_plain_step). */
+    bool measure_floor = false;
 
     bool
     enabled() const
