@@ -734,6 +734,15 @@ strata_script_test(folding/growth_rate_r1000 LABELS "folding;validation"
 strata_script_test(folding/folding_scene_start NP 2 LABELS "folding;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/folding.prm
   --set "Time/End time=0.1" --set "Output/Write fields=false" --min-per-cell 16)
+# The 3D folding scene (prm/folding-3d.prm: Q1-P0, 27 random particles per
+# cell carrying the layer's elastic stress, moving right side and top) on a
+# mesh a quarter as fine per direction, 2 ranks, 3 steps: no cell falls
+# below its minimum of 14 particles (half of 27, rounded up), none is lost
+# through the closed faces. The full-size run: doc/particles.md, "3D".
+strata_script_test(folding/folding_3d_start NP 2 LABELS "folding;particles;fast"
+  SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/folding-3d.prm
+  --set "Geometry/Cells per direction=16, 4, 5" --set "Time/End time=0.06"
+  --set "Output/Write fields=false" --min-per-cell 14)
 
 # Stability at extreme parameters (doc/extremes.md): each case converges to
 # the expected answer or stops with a message naming the cause; no NaN in

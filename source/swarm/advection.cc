@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <cmath>
+#include <deal.II/base/mpi.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/grid_tools_cache.h>
+#include <limits>
 #include <strata/swarm/advection.h>
 
 namespace strata::Swarm
@@ -72,9 +74,24 @@ namespace strata::Swarm
   template <int dim>
   std::pair<typename Advector<dim>::cell_iterator, dealii::Point<dim>>
   Advector<dim>::locate(const cell_iterator      &cell,
-                        const dealii::Point<dim> &x,
+                        const dealii::Point<dim> &point,
                         dealii::Point<dim>        unit) const
   {
+    // A stage point outside the box (beyond a face, as near a face that
+    // moves outwards) takes the velocity at the nearest point of the box.
+    // Clamped first: a search for a point outside the mesh fails only after
+    // visiting many cells (hundreds of microseconds in 3D).
+    dealii::Point<dim> x = point;
+    for (unsigned int d = 0; d < dim; ++d)
+      x[d] = std::clamp(x[d], box_lower[d], box_upper[d]);
+    if (x != point)
+    {
+      to_unit_cell(cell,
+                   dealii::ArrayView<const dealii::Point<dim>>(&x, 1),
+                   dealii::ArrayView<dealii::Point<dim>>(&unit, 1));
+      if (std::isfinite(unit[0]) && dealii::GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-12))
+        return {cell, unit};
+    }
     const auto search =
       [&](const dealii::Point<dim> &y, std::pair<cell_iterator, dealii::Point<dim>> &result)
     {
@@ -95,36 +112,59 @@ namespace strata::Swarm
         return false; // not found
       }
     };
-    // Most stage points that leave the cell are in the face neighbour
-    // across the face they crossed: try it before the general search.
-    if (std::isfinite(unit[0]))
+    // Most stage points that leave the cell are a face, edge or corner
+    // neighbour away: walk across the face of the largest excursion, at
+    // most 2 dim times, before the general search (which costs about a
+    // millisecond in 3D on a mesh that moved, where its caches are rebuilt).
+    // Across a refined neighbour, into its child on that face that the point
+    // is least outside of.
+    const auto excursion = [](const dealii::Point<dim> &xi)
     {
+      double e = 0;
+      for (unsigned int d = 0; d < dim; ++d)
+        e = std::max(e, std::max(-xi[d], xi[d] - 1));
+      return e;
+    };
+    cell_iterator      current = cell;
+    dealii::Point<dim> xi      = unit;
+    for (unsigned int walk = 0; walk < 2 * dim && std::isfinite(xi[0]); ++walk)
+    {
+      if (dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
+        return {current, xi};
       unsigned int direction = 0;
       for (unsigned int d = 1; d < dim; ++d)
-        if (std::max(-unit[d], unit[d] - 1) > std::max(-unit[direction], unit[direction] - 1))
+        if (std::max(-xi[d], xi[d] - 1) > std::max(-xi[direction], xi[direction] - 1))
           direction = d;
-      const unsigned int face = 2 * direction + (unit[direction] > 1 ? 1 : 0);
-      if (!cell->at_boundary(face) && cell->neighbor(face)->is_active() &&
-          !cell->neighbor(face)->is_artificial())
+      const unsigned int face = 2 * direction + (xi[direction] > 1 ? 1 : 0);
+      if (current->at_boundary(face))
+        break;
+      std::vector<cell_iterator> candidates;
+      if (current->neighbor(face)->is_active())
+        candidates.push_back(current->neighbor(face));
+      else
+        for (unsigned int c = 0; c < current->face(face)->n_children(); ++c)
+          candidates.push_back(current->neighbor_child_on_subface(face, c));
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto &candidate : candidates)
       {
-        const cell_iterator neighbour = cell->neighbor(face);
-        dealii::Point<dim>  xi;
-        to_unit_cell(neighbour,
+        if (candidate->is_artificial())
+          continue;
+        dealii::Point<dim> eta;
+        to_unit_cell(candidate,
                      dealii::ArrayView<const dealii::Point<dim>>(&x, 1),
-                     dealii::ArrayView<dealii::Point<dim>>(&xi, 1));
-        if (std::isfinite(xi[0]) && dealii::GeometryInfo<dim>::is_inside_unit_cell(xi, 1e-12))
-          return {neighbour, xi};
+                     dealii::ArrayView<dealii::Point<dim>>(&eta, 1));
+        if (std::isfinite(eta[0]) && excursion(eta) < best)
+        {
+          best    = excursion(eta);
+          current = candidate;
+          xi      = eta;
+        }
       }
+      if (!(best < std::numeric_limits<double>::infinity()))
+        break;
     }
     std::pair<cell_iterator, dealii::Point<dim>> result;
     if (search(x, result))
-      return result;
-    // Outside the box (a stage point beyond a face): the nearest point of
-    // the box, if this rank sees the cell there.
-    dealii::Point<dim> y = x;
-    for (unsigned int d = 0; d < dim; ++d)
-      y[d] = std::clamp(y[d], box_lower[d], box_upper[d]);
-    if (y != x && search(y, result))
       return result;
     // Beyond the ghost layer: the nearest point of the particle's own cell.
     const bool inverted = std::isfinite(unit[0]);
@@ -196,8 +236,31 @@ namespace strata::Swarm
   {
     auto       &handler = swarm.handler();
     const auto &layout  = swarm.layout();
-    box_lower           = lower;
-    box_upper           = upper;
+    // The stage points are clamped to the mesh as it is now, which is not
+    // the box at the end of the step when the faces move.
+    const auto &tria = dof_handler.get_triangulation();
+    {
+      const auto &vertices = tria.get_vertices();
+      const auto &used     = tria.get_used_vertices();
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        box_lower[d] = std::numeric_limits<double>::infinity();
+        box_upper[d] = -std::numeric_limits<double>::infinity();
+      }
+      for (unsigned int v = 0; v < vertices.size(); ++v)
+        if (used[v])
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            box_lower[d] = std::min(box_lower[d], vertices[v][d]);
+            box_upper[d] = std::max(box_upper[d], vertices[v][d]);
+          }
+      const MPI_Comm comm = tria.get_communicator();
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        box_lower[d] = dealii::Utilities::MPI::min(box_lower[d], comm);
+        box_upper[d] = dealii::Utilities::MPI::max(box_upper[d], comm);
+      }
+    }
 
     // Cell by cell: the stages of a particle need the velocity only, not
     // other particles, so the scratch arrays hold one cell's particles (no

@@ -80,15 +80,18 @@ namespace strata::Swarm
                  dealii::ArrayView<dealii::Point<dim>>       unit_points) const;
 
     /**
-     * The cell (owned or ghost) that holds @p x and the unit-cell point
-     * there; for a point outside the box, the cell that holds the nearest
-     * point of the box; if none does, @p cell and the point of it nearest to @p unit
-     * (x's unit-cell coordinates in @p cell, possibly outside [0, 1]; the
-     * cell's centre if they are not finite, where the mapping could not
-     * invert).
+     * The cell (owned or ghost) that holds @p point and the unit-cell
+     * point there; for a point outside the box, the cell that holds the
+     * nearest point of the box (@p cell itself when it does, without a
+     * search); if none does, @p cell and the point of it nearest to
+     * @p unit (the point's unit-cell coordinates in @p cell, possibly
+     * outside [0, 1]; the cell's centre if they are not finite, where the
+     * mapping could not invert).
      */
     std::pair<cell_iterator, dealii::Point<dim>>
-    locate(const cell_iterator &cell, const dealii::Point<dim> &x, dealii::Point<dim> unit) const;
+    locate(const cell_iterator      &cell,
+           const dealii::Point<dim> &point,
+           dealii::Point<dim>        unit) const;
 
     const dealii::Mapping<dim> &mapping;
     /** The mapping is MappingQ of degree 1 (box cells map directly). */
@@ -98,7 +101,8 @@ namespace strata::Swarm
     std::unique_ptr<dealii::GridTools::Cache<dim, dim>> cache;
     boost::signals2::scoped_connection                  mesh_moved;
     std::vector<bool>                                   open;
-    dealii::Point<dim>                                  box_lower, box_upper;
+    // The corners of the mesh as it is during the stages (before it moves).
+    dealii::Point<dim> box_lower, box_upper;
 
     // Scratch per particle of the cell being moved (kept between cells and
     // steps: no allocation once the fullest cell has been seen).
