@@ -10,6 +10,7 @@
 //   build/contrib/bench/bench_weight_fitting
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -34,15 +35,29 @@ namespace
     return points;
   }
 
-  /** The moments of [-1, 1]^dim per unit volume in the Legendre basis. */
+  /** A scheme's moments on [-1, 1]^dim (per unit volume, in the Legendre
+   * basis only the constant has a non-zero mean) and equal reference
+   * weights for n particles. */
   template <int dim>
-  std::vector<double>
-  square_targets(const WeightScheme scheme)
+  struct Problem
   {
-    std::vector<double> targets(moment_exponents<dim>(scheme).size(), 0.);
-    targets[0] = 1;
-    return targets;
-  }
+    Problem(const WeightScheme scheme, const unsigned int n)
+        : exponents(moment_exponents<dim>(scheme))
+        , targets(exponents.size(), 0.)
+        , w0(n, 1. / n)
+    {
+      targets[0] = 1;
+    }
+
+    bool
+    fit(const std::vector<dealii::Point<dim>> &points, const bool best_effort)
+    {
+      return fit_weights<dim>(points, w0, exponents, targets, w, best_effort);
+    }
+
+    std::vector<std::array<unsigned int, dim>> exponents;
+    std::vector<double>                        targets, w0, w;
+  };
 
   /** Best of 5 rounds, microseconds per fit, over sets the cheap test finds
    * feasible (the common case in a run: one fit per cell and step). */
@@ -50,15 +65,13 @@ namespace
   void
   time_feasible(const WeightScheme scheme, const unsigned int n, const unsigned int repetitions)
   {
-    const auto                                   exponents = moment_exponents<dim>(scheme);
-    const auto                                   targets   = square_targets<dim>(scheme);
-    std::vector<double>                          w0(n, 1. / n), w;
+    Problem<dim>                                 problem(scheme, n);
     std::mt19937                                 generator(1);
     std::vector<std::vector<dealii::Point<dim>>> sets;
     for (unsigned int tries = 0; sets.size() < 200 && tries < 100000; ++tries)
     {
       auto points = random_points<dim>(generator, n);
-      if (fit_weights<dim>(points, w0, exponents, targets, w, false))
+      if (problem.fit(points, false))
         sets.push_back(points);
     }
     if (sets.empty())
@@ -69,8 +82,8 @@ namespace
       const auto start = std::chrono::steady_clock::now();
       for (unsigned int r = 0; r < repetitions; ++r)
       {
-        fit_weights<dim>(sets[r % sets.size()], w0, exponents, targets, w, false);
-        sink = sink + w[0];
+        problem.fit(sets[r % sets.size()], false);
+        sink = sink + problem.w[0];
       }
       best =
         std::min(best,
@@ -87,16 +100,14 @@ namespace
   void
   agreement(const WeightScheme scheme, const unsigned int n, const unsigned int sets)
   {
-    const auto          exponents = moment_exponents<dim>(scheme);
-    const auto          targets   = square_targets<dim>(scheme);
-    std::vector<double> w0(n, 1. / n), w;
-    std::mt19937        generator(2);
-    unsigned int        feasible = 0, false_infeasible = 0, false_feasible = 0;
+    Problem<dim> problem(scheme, n);
+    std::mt19937 generator(2);
+    unsigned int feasible = 0, false_infeasible = 0, false_feasible = 0;
     for (unsigned int s = 0; s < sets; ++s)
     {
       const auto points = random_points<dim>(generator, n);
-      const bool cheap  = fit_weights<dim>(points, w0, exponents, targets, w, false);
-      const bool exact  = fit_weights<dim>(points, w0, exponents, targets, w, true);
+      const bool cheap  = problem.fit(points, false);
+      const bool exact  = problem.fit(points, true);
       feasible += exact;
       false_infeasible += exact && !cheap;
       false_feasible += cheap && !exact;
