@@ -338,7 +338,8 @@ namespace strata
     if (box->moves())
       move_mesh = [&, lower = lower, upper = upper]()
       { box->move_to(triangulation, lower, upper); };
-    census = lagrangian->move(ghosted_solution, dt, lower, upper, move_mesh);
+    census =
+      lagrangian->move(ghosted_solution, dt, box->lower(), box->upper(), lower, upper, move_mesh);
     take_initial_guess();
 
     const unsigned int interval = parameters.swarm.repartition_interval;

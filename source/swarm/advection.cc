@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <deal.II/base/mpi.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/grid_tools_cache.h>
@@ -138,17 +137,13 @@ namespace strata::Swarm
       const unsigned int face = 2 * direction + (xi[direction] > 1 ? 1 : 0);
       if (current->at_boundary(face))
         break;
-      std::vector<cell_iterator> candidates;
-      if (current->neighbor(face)->is_active())
-        candidates.push_back(current->neighbor(face));
-      else
-        for (unsigned int c = 0; c < current->face(face)->n_children(); ++c)
-          candidates.push_back(current->neighbor_child_on_subface(face, c));
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto &candidate : candidates)
+      // The neighbour, or its children on that face; no allocation.
+      const cell_iterator from     = current;
+      double              best     = std::numeric_limits<double>::infinity();
+      const auto          consider = [&](const cell_iterator &candidate)
       {
         if (candidate->is_artificial())
-          continue;
+          return;
         dealii::Point<dim> eta;
         to_unit_cell(candidate,
                      dealii::ArrayView<const dealii::Point<dim>>(&x, 1),
@@ -159,7 +154,12 @@ namespace strata::Swarm
           current = candidate;
           xi      = eta;
         }
-      }
+      };
+      if (from->neighbor(face)->is_active())
+        consider(from->neighbor(face));
+      else
+        for (unsigned int c = 0; c < from->face(face)->n_children(); ++c)
+          consider(from->neighbor_child_on_subface(face, c));
       if (!(best < std::numeric_limits<double>::infinity()))
         break;
     }
@@ -231,36 +231,15 @@ namespace strata::Swarm
   Advector<dim>::advect(ParticleSet<dim>                                 &swarm,
                         const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                         const double                                      dt,
+                        const dealii::Point<dim>                         &mesh_lower,
+                        const dealii::Point<dim>                         &mesh_upper,
                         const dealii::Point<dim>                         &lower,
                         const dealii::Point<dim>                         &upper)
   {
     auto       &handler = swarm.handler();
     const auto &layout  = swarm.layout();
-    // The stage points are clamped to the mesh as it is now, which is not
-    // the box at the end of the step when the faces move.
-    const auto &tria = dof_handler.get_triangulation();
-    {
-      const auto &vertices = tria.get_vertices();
-      const auto &used     = tria.get_used_vertices();
-      for (unsigned int d = 0; d < dim; ++d)
-      {
-        box_lower[d] = std::numeric_limits<double>::infinity();
-        box_upper[d] = -std::numeric_limits<double>::infinity();
-      }
-      for (unsigned int v = 0; v < vertices.size(); ++v)
-        if (used[v])
-          for (unsigned int d = 0; d < dim; ++d)
-          {
-            box_lower[d] = std::min(box_lower[d], vertices[v][d]);
-            box_upper[d] = std::max(box_upper[d], vertices[v][d]);
-          }
-      const MPI_Comm comm = tria.get_communicator();
-      for (unsigned int d = 0; d < dim; ++d)
-      {
-        box_lower[d] = dealii::Utilities::MPI::min(box_lower[d], comm);
-        box_upper[d] = dealii::Utilities::MPI::max(box_upper[d], comm);
-      }
-    }
+    box_lower           = mesh_lower;
+    box_upper           = mesh_upper;
 
     // Cell by cell: the stages of a particle need the velocity only, not
     // other particles, so the scratch arrays hold one cell's particles (no

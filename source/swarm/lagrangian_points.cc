@@ -44,6 +44,8 @@ namespace strata::Swarm
   Census
   LagrangianPoints<dim>::move(const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                               const double                                      dt,
+                              const dealii::Point<dim>                         &mesh_lower,
+                              const dealii::Point<dim>                         &mesh_upper,
                               const dealii::Point<dim>                         &lower,
                               const dealii::Point<dim>                         &upper,
                               const std::function<void()>                      &move_mesh)
@@ -65,7 +67,7 @@ namespace strata::Swarm
     // of the population control as control.
     integration_points->reset_counters();
     integration_points->particles_changed();
-    advector.advect(particles, solution, dt, lower, upper);
+    advector.advect(particles, solution, dt, mesh_lower, mesh_upper, lower, upper);
     if (move_mesh)
     {
       move_mesh();

@@ -47,11 +47,15 @@ namespace strata::Swarm
              std::vector<bool>              open_faces);
     ~Advector();
 
-    /** Advance every particle by @p dt within the box [@p lower, @p upper]. */
+    /** Advance every particle by @p dt within the box [@p lower, @p upper]
+     * of the end of the step; the stage points stay in the mesh as it is,
+     * [@p mesh_lower, @p mesh_upper] (different when faces move). */
     void
     advect(ParticleSet<dim>                                 &swarm,
            const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
            double                                            dt,
+           const dealii::Point<dim>                         &mesh_lower,
+           const dealii::Point<dim>                         &mesh_upper,
            const dealii::Point<dim>                         &lower,
            const dealii::Point<dim>                         &upper);
 

@@ -43,13 +43,16 @@ namespace strata::Swarm
     generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
 
     /**
-     * Advect by @p dt within the box [@p lower, @p upper] of the end of the
-     * step, call @p move_mesh (if given: the mesh follows moving faces),
+     * Advect by @p dt from the mesh [@p mesh_lower, @p mesh_upper] as it is
+     * into the box [@p lower, @p upper] of the end of the step, call
+     * @p move_mesh (if given: the mesh follows moving faces),
      * sort, then split, thin out and fill; returns the census.
      */
     Census
     move(const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
          double                                            dt,
+         const dealii::Point<dim>                         &mesh_lower,
+         const dealii::Point<dim>                         &mesh_upper,
          const dealii::Point<dim>                         &lower,
          const dealii::Point<dim>                         &upper,
          const std::function<void()>                      &move_mesh = {});
