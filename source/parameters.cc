@@ -21,6 +21,7 @@ namespace strata
     Output::OutputParameters::declare_parameters(prm);
     Postprocess::PostprocessParameters::declare_parameters(prm);
     Checkpoint::CheckpointParameters::declare_parameters(prm);
+    Mesh::AdaptivityParameters::declare_parameters(prm);
   }
 
   void
@@ -100,5 +101,20 @@ namespace strata
     output.parse_parameters(prm);
     postprocess.parse_parameters(prm, reader, dim);
     checkpoint.parse_parameters(prm, reader);
+    adaptivity.parse_parameters(prm, reader, scene.box.global_refinement);
+    if (adaptivity.enabled())
+    {
+      if (adaptivity.uses(Mesh::RefinementCriterion::temperature) && !temperature.enabled)
+        Core::throw_input_error(reader,
+                                "Adaptivity/Criteria",
+                                "has 'temperature', but the scene has none; set "
+                                "'Temperature/Model temperature = true'");
+      if (adaptivity.uses(Mesh::RefinementCriterion::material_interface) && m.names.size() < 2 &&
+          !scene.benchmark.defines_scene())
+        Core::throw_input_error(reader,
+                                "Adaptivity/Criteria",
+                                "has 'material interface', but 'Materials/Names' has one "
+                                "material only");
+    }
   }
 } // namespace strata

@@ -140,6 +140,18 @@ namespace strata
   {
     Mesh::create_box<dim>(parameters.scene.box, triangulation, scene.refinement_levels);
     setup_modules(true);
+    for (unsigned int k = 0; k < parameters.adaptivity.initial_steps; ++k)
+    {
+      adapt(0., true);
+      // The initial temperature on the new cells, not its interpolation.
+      if (temperature)
+        temperature->initialize();
+      pcout << "Initial adaptation " << k + 1 << ": " << adaptation.cells_after << " cells ("
+            << adaptation.refined << " refined, " << adaptation.coarsened << " coarsened)";
+      pcout << std::endl;
+    }
+    if (lagrangian && parameters.adaptivity.initial_steps > 0)
+      census = lagrangian->generate(box->lower(), box->upper());
   }
 
   template <int dim>
@@ -342,8 +354,10 @@ namespace strata
       lagrangian->move(ghosted_solution, dt, box->lower(), box->upper(), lower, upper, move_mesh);
     take_initial_guess();
 
+    // An adaptation at the next step repartitions too (and its viscosity
+    // criterion reads the cells of the last assembly).
     const unsigned int interval = parameters.swarm.repartition_interval;
-    if (interval > 0 && (step + 1) % interval == 0)
+    if (interval > 0 && (step + 1) % interval == 0 && !adaptation_due(step + 1))
       repartition(time + dt);
     return dt;
   }
@@ -407,6 +421,10 @@ namespace strata
       time += dt;
       ++step;
       Checkpoint::StopSignal::set_step(step);
+      adaptation    = Mesh::AdaptationReport();
+      adapt_seconds = 0;
+      if (adaptation_due(step))
+        adapt(time);
 
       // Checkpoints after a complete step; the triggers agree on all ranks.
       const auto due = checkpoint_schedule.after_step(step, wall_clock.wall_time());

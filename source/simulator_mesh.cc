@@ -44,6 +44,9 @@ namespace strata
     ghosted_solution = solution;
     if (lagrangian)
       lagrangian->points().geometry_changed();
+    // The cells' material fields belong to the old cells until the next
+    // assembly.
+    cell_fields.reinit(0);
     triangulation.signals.mesh_movement();
   }
 

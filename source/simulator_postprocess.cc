@@ -76,7 +76,12 @@ namespace strata
     sources.wall_clock    = &wall_clock;
     sources.wall_offset   = &wall_offset;
     sources.setup_seconds = &setup_seconds;
-    postprocessors        = Postprocess::make_postprocessors(sources);
+    if (parameters.adaptivity.enabled())
+    {
+      sources.adaptation    = &adaptation;
+      sources.adapt_seconds = &adapt_seconds;
+    }
+    postprocessors = Postprocess::make_postprocessors(sources);
   }
 
   template <int dim>

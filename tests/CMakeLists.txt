@@ -361,6 +361,22 @@ strata_script_test(particles/sinking_block_population LABELS "particles;fast"
   --set "Geometry/Global refinement=4" --set "Time/End time=1e9"
   --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
   --min-per-cell 13 --max-mean-per-cell 24)
+# Adaptivity (doc/adaptivity.md): the sinking block on 16 x 16 cells, adapted
+# twice before the first solve and every 5 steps of 30 between levels 3 and
+# 6 by the material interface. Cells are refined and coarsened, and every
+# particle is accounted for at every step (the count is the last step's plus
+# added and split minus removed and lost: none lost or duplicated through
+# the adaptations), on 1 and 2 ranks (2: repartitioned at every adaptation).
+foreach(_np 1 2)
+  strata_script_test(adaptivity/sinking_block_census_np${_np} NP ${_np}
+    LABELS "adaptivity;particles;fast"
+    SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+    --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=5"
+    --set "Adaptivity/Initial adaptation steps=2"
+    --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
+    --set "Time/Maximum number of steps=30" --set "Time/End time=1e9"
+    --min-per-cell 13 --min-adaptations 7)
+endforeach()
 strata_script_test(particles/driven_cavity_census LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
   --set "Geometry/Cells per direction=24" --set "Time/Maximum number of steps=100"

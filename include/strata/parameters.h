@@ -6,6 +6,7 @@
 #include <strata/core/run_parameters.h>
 #include <strata/energy/temperature_parameters.h>
 #include <strata/fe/stokes_element.h>
+#include <strata/mesh/adaptivity.h>
 #include <strata/output/output_parameters.h>
 #include <strata/postprocess/postprocess_parameters.h>
 #include <strata/scenes/scene.h>
@@ -31,6 +32,7 @@ namespace strata
     Output::OutputParameters           output;
     Postprocess::PostprocessParameters postprocess;
     Checkpoint::CheckpointParameters   checkpoint;
+    Mesh::AdaptivityParameters         adaptivity;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -146,6 +146,17 @@ namespace strata
     void
     change_mesh(const std::function<void()> &change, double time);
 
+    /** Whether the mesh adapts at the start of step @p step. */
+    bool
+    adaptation_due(unsigned int step) const;
+
+    /** Refine and coarsen the mesh by the scene's criteria at @p time and
+     * carry the particles, the temperature and the solution across
+     * (simulator_adaptivity.cc, doc/adaptivity.md); @p from_layout: the
+     * material interface from the initial layout, not the particles. */
+    void
+    adapt(double time, bool from_layout = false);
+
     /** Switch to the materials of the timed changes due at @p time. */
     void
     apply_timed_changes(double time);
@@ -218,6 +229,9 @@ namespace strata
     Output::FieldWriter<dim> fields;
     Output::PvdSeries        pvd;
     double                   setup_seconds = 0, assembly_seconds = 0;
+    /** The adaptation at the start of this step (zero if none). */
+    Mesh::AdaptationReport adaptation;
+    double                 adapt_seconds = 0;
     /** Wall seconds of the run before its checkpoint (a resumed run). */
     double                      wall_offset = 0;
     Checkpoint::CheckpointStore checkpoints;

@@ -13,6 +13,8 @@ namespace strata::Postprocess
     { list.push_back(std::move(p)); };
     add(make_solver_columns(s));
     add(make_flow_columns<dim>());
+    if (s.adaptation)
+      add(make_adaptivity_columns(s));
     if (s.box && s.box->moves())
       add(make_box_columns(s));
     if (s.lagrangian)

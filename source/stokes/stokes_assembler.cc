@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values_extractors.h>
 #include <strata/core/fingerprint.h>
@@ -290,6 +291,11 @@ namespace strata::Stokes
     // Viscosity and stress memory averaged together, as the history update
     // does (Rheology::average_law_in_place).
     auto &out = data.material_out;
+    if (!out.viscosity.empty())
+    {
+      const auto [lo, hi]     = std::minmax_element(out.viscosity.begin(), out.viscosity.end());
+      data.viscosity_contrast = std::log10(*hi / *lo);
+    }
     Rheology::average_law_in_place(in.averaging, points.JxW, out.viscosity, out.stress_memory);
     data.eta_cell =
       Rheology::weighted_mean(Rheology::Averaging::harmonic, points.JxW, out.viscosity);
@@ -548,9 +554,10 @@ namespace strata::Stokes
         best   = points.material[q];
       }
     }
-    fields.viscosity[c] = data.eta_cell;
-    fields.density[c]   = rho / w_sum;
-    fields.material[c]  = best;
+    fields.viscosity[c]          = data.eta_cell;
+    fields.density[c]            = rho / w_sum;
+    fields.material[c]           = best;
+    fields.viscosity_contrast[c] = data.viscosity_contrast;
   }
 
   template class StokesAssembler<2>;

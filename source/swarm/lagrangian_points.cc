@@ -30,11 +30,26 @@ namespace strata::Swarm
   Census
   LagrangianPoints<dim>::generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper)
   {
+    // Anew (after the initial adaptations: the layout is sampled on the
+    // adapted mesh, not carried over from the coarse one).
+    particles.handler().clear_particles();
     particles.generate(layout, initial_history);
     integration_points->reset_counters();
     integration_points->particles_changed();
     // A random layout can leave clustered cells that the weights cannot
     // integrate: the population control guarantees them from the start.
+    const auto feasible = [this](const auto &cell)
+    { return integration_points->weights_feasible(cell); };
+    return population.apply(particles, feasible, lower, upper);
+  }
+
+  template <int dim>
+  Census
+  LagrangianPoints<dim>::after_adaptation(const dealii::Point<dim> &lower,
+                                          const dealii::Point<dim> &upper)
+  {
+    integration_points->geometry_changed();
+    integration_points->particles_changed();
     const auto feasible = [this](const auto &cell)
     { return integration_points->weights_feasible(cell); };
     return population.apply(particles, feasible, lower, upper);

@@ -232,6 +232,20 @@ CASES = [
      "SET Dimension = 2\n", [], ["bad.prm:1:", "keywords are lower case", "did you mean 'set'?"]),
     ("keyword capitalised",
      "Subsection Geometry\nend\n", [], ["bad.prm:1:", "did you mean 'subsection'?"]),
+    ("adaptivity without a maximum level",
+     "subsection Adaptivity\n  set Interval = 5\nend\n", [],
+     ["'Adaptivity/Maximum refinement level' (default value)", "below 'Geometry/Global refinement' (4)"]),
+    ("unknown refinement criterion",
+     LAYOUT + "end\nsubsection Adaptivity\n  set Interval = 5\n  set Maximum refinement level = 5\n"
+     "  set Criteria = material interface, strain rates\nend\n", [],
+     ["bad.prm:8:", "has 'strain rates'; expected 'material interface', 'viscosity', 'strain rate' or 'temperature'"]),
+    ("adaptivity options without adaptation",
+     "subsection Adaptivity\n  set Maximum refinement level = 6\nend\n", [],
+     ["'Adaptivity/Interval' (default value)", "'Adaptivity/Maximum refinement level' would have no effect"]),
+    ("temperature criterion without a temperature",
+     "subsection Adaptivity\n  set Interval = 5\n  set Maximum refinement level = 6\n"
+     "  set Criteria = temperature\nend\n", [],
+     ["bad.prm:4:", "has 'temperature', but the scene has none"]),
 ]
 
 # Input that runs, but not as the user may think: exit status 0 and one
@@ -250,6 +264,10 @@ WARNING_CASES = [
      "  set Initial layout = random\nend\n", [],
      ["bad.prm:2: 'Particles/Particles per cell'", "is 0: no particles",
       "'Particles/Initial layout', 'Particles/Split stretch' have no effect"]),
+    ("adaptivity options with the interval 0 written out",
+     "subsection Adaptivity\n  set Interval = 0\n  set Maximum refinement level = 6\nend\n", [],
+     ["bad.prm:2: 'Adaptivity/Interval'", "the mesh does not adapt",
+      "'Adaptivity/Maximum refinement level' has no effect"]),
 ]
 
 FORBIDDEN = ["Stacktrace", "stacktrace", "terminate called", "MPI_ABORT", "Aborted",

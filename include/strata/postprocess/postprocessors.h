@@ -5,6 +5,7 @@
 #include <memory>
 #include <strata/core/steady_state.h>
 #include <strata/core/time_stepper.h>
+#include <strata/mesh/adaptivity.h>
 #include <strata/mesh/moving_box.h>
 #include <strata/output/field_writer.h>
 #include <strata/output/pvd_series.h>
@@ -55,6 +56,10 @@ namespace strata::Postprocess
     const dealii::Timer *wall_clock    = nullptr;
     const double        *wall_offset   = nullptr;
     const double        *setup_seconds = nullptr;
+    /** The adaptation at the start of the step and its seconds (null: the
+     * mesh does not adapt). */
+    const Mesh::AdaptationReport *adaptation    = nullptr;
+    const double                 *adapt_seconds = nullptr;
   };
 
   /**
@@ -75,6 +80,10 @@ namespace strata::Postprocess
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
   make_flow_columns();
+  template <int dim>
+  std::unique_ptr<Postprocessor<dim>>
+  make_adaptivity_columns(const Sources<dim> &sources);
+
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
   make_box_columns(const Sources<dim> &sources);

@@ -64,6 +64,9 @@ namespace strata::Stokes
     dealii::Vector<float> viscosity; // weighted harmonic mean
     dealii::Vector<float> density;   // weighted arithmetic mean
     dealii::Vector<float> material;  // material of the largest weight
+    /** log10(largest / smallest viscosity) over the cell's integration
+     * points, before any averaging (the adaptivity's viscosity criterion). */
+    dealii::Vector<float> viscosity_contrast;
 
     /** Zeroed, for @p n_cells active cells. */
     void
@@ -72,6 +75,7 @@ namespace strata::Stokes
       viscosity.reinit(n_cells);
       density.reinit(n_cells);
       material.reinit(n_cells);
+      viscosity_contrast.reinit(n_cells);
     }
   };
 
@@ -141,6 +145,8 @@ namespace strata::Stokes
       Rheology::MaterialOutputs<dim> material_out;
       /** The harmonic mean of the points' viscosities (Schur complement). */
       double eta_cell = 0;
+      /** log10(max / min) of the points' viscosity before averaging. */
+      double viscosity_contrast = 0;
       /** 1 / bulk viscosity of the cell, 0 where incompressible. */
       double                     inverse_bulk = 0;
       dealii::FullMatrix<double> matrix;

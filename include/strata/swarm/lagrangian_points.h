@@ -37,10 +37,19 @@ namespace strata::Swarm
                      PropertyLayout                                           properties,
                      typename ParticleSet<dim>::Initializer                   initial_history);
 
-    /** Create the initial particles (and fill cells that the weights
-     * cannot integrate); returns their census. */
+    /** Create the initial particles, replacing any (and fill cells that
+     * the weights cannot integrate); returns their census. */
     Census
     generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
+
+    /**
+     * After the mesh was refined or coarsened (the particles already in
+     * their new cells): fit the weights again and split, thin out and fill
+     * as after a move (sparse children are filled, merged cells thinned);
+     * returns the census, its time columns zero.
+     */
+    Census
+    after_adaptation(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
 
     /**
      * Advect by @p dt from the mesh [@p mesh_lower, @p mesh_upper] as it is
