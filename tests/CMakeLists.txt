@@ -377,6 +377,17 @@ foreach(_np 1 2)
     --set "Time/Maximum number of steps=30" --set "Time/End time=1e9"
     --min-per-cell 13 --min-adaptations 7)
 endforeach()
+# 3D: the sinking sphere (Q1-P0, 4^3 cells, 8 particles per cell), two
+# initial adaptations and one per step for 8 steps between levels 2 and 4,
+# on 2 ranks: the same accounting.
+strata_script_test(adaptivity/sinking_sphere_3d_census NP 2 LABELS "adaptivity;particles;fast"
+  SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
+  --set "Discretization/Stokes element=Q1-P0" --set "Geometry/Global refinement=2"
+  --set "Particles/Particles per cell=8" --set "Adaptivity/Interval=1"
+  --set "Adaptivity/Initial adaptation steps=2"
+  --set "Adaptivity/Minimum refinement level=2" --set "Adaptivity/Maximum refinement level=4"
+  --set "Time/Maximum number of steps=8" --set "Time/End time=1e9"
+  --min-per-cell 8 --min-adaptations 3)
 strata_script_test(particles/driven_cavity_census LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
   --set "Geometry/Cells per direction=24" --set "Time/Maximum number of steps=100"
@@ -1040,6 +1051,23 @@ foreach(_np 1 2)
     --set "Geometry/Global refinement=3" --set "Time/Maximum number of steps=30"
     --set "Temperature/Stabilization=entropy viscosity" --set "Output/Interval=5"
     --every 10 --stop-at 15 --mode stop)
+endforeach()
+# An adapted mesh: the sinking block adapted twice at the start and every 4
+# steps (levels 3 to 6), checkpoints every 5 steps, stopped at step 12 and
+# resumed from step 10 (two adaptations before, two after): the census
+# exactly, the flow to 1e-6. Not bit for bit: deal.II numbers the cells of an
+# adapted mesh in the order of its history and those of the loaded mesh in
+# the order of its tree, so sums over cells run in another order (measured:
+# time and the solver's last residual differ from the tenth digit on).
+foreach(_np 1 2)
+  strata_script_test(restart/adaptivity_np${_np} NP ${_np} LABELS "restart;adaptivity;fast"
+    SCRIPT restart.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+    --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=4"
+    --set "Adaptivity/Initial adaptation steps=2"
+    --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
+    --set "Time/Maximum number of steps=20" --set "Time/End time=1e9" --set "Output/Interval=5"
+    --every 5 --stop-at 12 --mode stop --round-off
+    --close vrms max_velocity time dt block_volume block_mean_height)
 endforeach()
 strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)

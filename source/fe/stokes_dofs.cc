@@ -19,6 +19,10 @@ namespace strata::FE
   StokesDofs<dim>::distribute()
   {
     handler.distribute_dofs(*fe_system);
+    // In the order of the cells' hierarchy, not of the vertex and line
+    // indices, which differ between an adapted mesh and the same mesh
+    // loaded from a checkpoint: the same numbering either way.
+    dealii::DoFRenumbering::hierarchical(handler);
 
     std::vector<unsigned int> block_component(dim + 1, 0);
     block_component[dim] = 1;

@@ -133,8 +133,19 @@ def compare_output(reference, resumed, exact, tolerance):
         a = f.read()
     with open(os.path.join(resumed, "solution.pvd")) as f:
         b = f.read()
-    if a != b:
+    if exact and a != b:
         failures.append("solution.pvd differs from the reference")
+    if not exact:
+        # The same files, at times that agree to the tolerance.
+        import re
+        pattern = re.compile(r'timestep="([^"]*)"(.*?)file="([^"]*)"')
+        ta, tb = pattern.findall(a), pattern.findall(b)
+        if [(x[1], x[2]) for x in ta] != [(x[1], x[2]) for x in tb]:
+            failures.append("solution.pvd lists other files than the reference")
+        elif any(abs(float(x[0]) - float(y[0])) > tolerance * max(abs(float(x[0])), 1e-300)
+                 for x, y in zip(ta, tb)):
+            failures.append("solution.pvd times differ from the reference's by more than %g"
+                            % tolerance)
     for kind in ("solution", "particles"):
         name_a, ta = last_output(reference, kind)
         name_b, tb = last_output(resumed, kind)
@@ -216,10 +227,15 @@ def main():
                     help="on another number of ranks: the columns (or their endings) compared "
                          "to --tolerance; quantities that are round-off, such as a shear "
                          "stress that is 0, are left out")
+    ap.add_argument("--round-off", action="store_true",
+                    help="compare as across rank counts even on the same ranks: an adapted "
+                         "mesh numbers its cells in the order of its history, the mesh loaded "
+                         "from a checkpoint in the order of its tree, so the sums over cells "
+                         "run in another order (doc/adaptivity.md)")
     ap.add_argument("--keep", help="keep the run folders here")
     a = ap.parse_args()
     resume_np = a.resume_np or a.np
-    exact = resume_np == a.np
+    exact = resume_np == a.np and not a.round_off
     tmp = a.keep or tempfile.mkdtemp()
     if a.keep and os.path.exists(tmp):
         shutil.rmtree(tmp)
