@@ -8,7 +8,8 @@ from a base of --base levels lower, adapting every --interval steps after
 two initial adaptations; the finest uniform mesh is the reference. Prints,
 per run: cells (mean over the steps), steps, wall seconds, the block's mean
 height and vrms at the end with their differences from the reference, and
-the share of the adaptations in the run's wall time.
+the share of the adaptations in the run's wall time and the largest share
+of an adaptation in the wall time of the step it happens in.
 
   /usr/bin/python3 contrib/adaptivity_sinking_block.py [--end-time 1000]
         [--uniform 5 6 7] [--adaptive 6 7] [--base 3] [--interval 5]
@@ -62,13 +63,17 @@ def main():
         last = s[-1]
         cells = sum(r.get("cells", 4 ** high) for r in s) / len(s)
         adapt = sum(r.get("adapt_seconds", 0.0) for r in s)
+        # The adaptation against the step it happens in (its wall time).
+        shares = [r["adapt_seconds"] / (r["wall_seconds"] - q["wall_seconds"])
+                  for q, r in zip(s, s[1:]) if r.get("adapt_seconds", 0.0) > 0]
         rows.append({
             "mesh": kind, "levels": "%d" % high if kind == "uniform" else "%d-%d" % (low, high),
             "cells": cells, "steps": len(s) - 1, "wall_s": last["wall_seconds"],
             "height": last["block_mean_height"], "vrms": last["vrms"],
             "height_error": abs(last["block_mean_height"] - reference["block_mean_height"]),
             "vrms_error": abs(last["vrms"] - reference["vrms"]) / reference["vrms"],
-            "adapt_share": adapt / last["wall_seconds"]})
+            "adapt_share": adapt / last["wall_seconds"],
+            "adapt_step_share": max(shares) if shares else 0.0})
         print(", ".join("%s %s" % (k, ("%.4g" % v) if isinstance(v, float) else v)
                         for k, v in rows[-1].items()), flush=True)
     os.makedirs(a.out, exist_ok=True)
@@ -76,10 +81,12 @@ def main():
     statistics.write_markdown(
         os.path.join(a.out, "adaptivity-sinking-block-table.md"),
         ["mesh", "levels", "cells (mean)", "steps", "wall s", "block mean height",
-         "difference from the finest uniform", "vrms", "relative difference", "adaptation share"],
+         "difference from the finest uniform", "vrms", "relative difference", "adaptation share",
+         "largest share of its step"],
         [[r["mesh"], r["levels"], "%.0f" % r["cells"], "%d" % r["steps"], "%.1f" % r["wall_s"],
           "%.6f" % r["height"], "%.1e" % r["height_error"], "%.5e" % r["vrms"],
-          "%.1e" % r["vrms_error"], "%.1f%%" % (100 * r["adapt_share"])] for r in rows])
+          "%.1e" % r["vrms_error"], "%.1f%%" % (100 * r["adapt_share"]),
+          "%.0f%%" % (100 * r["adapt_step_share"])] for r in rows])
     print("wrote", os.path.join(a.out, "adaptivity-sinking-block-table.md"))
 
 

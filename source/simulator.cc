@@ -350,8 +350,19 @@ namespace strata
     if (box->moves())
       move_mesh = [&, lower = lower, upper = upper]()
       { box->move_to(triangulation, lower, upper); };
-    census =
-      lagrangian->move(ghosted_solution, dt, box->lower(), box->upper(), lower, upper, move_mesh);
+    // An adaptation due at the next step comes between the particles'
+    // sorting and their population control, which then serves the new cells.
+    std::function<void()> change_mesh;
+    if (adaptation_due(step + 1))
+      change_mesh = [this, t = time + dt]() { adapt(t); };
+    census = lagrangian->move(ghosted_solution,
+                              dt,
+                              box->lower(),
+                              box->upper(),
+                              lower,
+                              upper,
+                              move_mesh,
+                              change_mesh);
     take_initial_guess();
 
     // An adaptation at the next step repartitions too (and its viscosity
@@ -417,13 +428,14 @@ namespace strata
       }
 
       // The step size needs this step's velocity (set by postprocess).
-      dt = advance(step, time, time_step(time));
+      adaptation    = Mesh::AdaptationReport();
+      adapt_seconds = 0;
+      dt            = advance(step, time, time_step(time));
       time += dt;
       ++step;
       Checkpoint::StopSignal::set_step(step);
-      adaptation    = Mesh::AdaptationReport();
-      adapt_seconds = 0;
-      if (adaptation_due(step))
+      // With particles the adaptation was part of their move (advance()).
+      if (!lagrangian && adaptation_due(step))
         adapt(time);
 
       // Checkpoints after a complete step; the triggers agree on all ranks.

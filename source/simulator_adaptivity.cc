@@ -83,23 +83,15 @@ namespace strata
 
     if (lagrangian)
     {
-      // The transfer keeps every particle; the population control then
-      // fills sparse children and thins merged cells.
+      // The transfer keeps every particle; the population control that
+      // follows (that of the move, doc/adaptivity.md) fills sparse
+      // children, thins merged cells and fits the weights.
       const unsigned long long moved = lagrangian->swarm().handler().n_global_particles();
       AssertThrow(moved == n_particles,
                   dealii::ExcMessage("the mesh adaptation at t = " + Core::format_number(time) +
                                      " changed the number of particles from " +
                                      std::to_string(n_particles) + " to " + std::to_string(moved) +
                                      " (an internal error)"));
-      const Swarm::Census after = lagrangian->after_adaptation(box->lower(), box->upper());
-      census.n_particles        = after.n_particles;
-      census.min_per_cell       = after.min_per_cell;
-      census.max_per_cell       = after.max_per_cell;
-      census.mean_per_cell      = after.mean_per_cell;
-      census.added += after.added;
-      census.split += after.split;
-      census.removed += after.removed;
-      census.from_layout += after.from_layout;
     }
     adapt_seconds = dealii::Utilities::MPI::max(timer.wall_time(), comm);
   }

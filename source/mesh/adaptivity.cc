@@ -204,6 +204,29 @@ namespace strata::Mesh
                                 "; together they can flag at most all cells (1)");
   }
 
+  namespace
+  {
+    /**
+     * For a test that holds at @p lo and, once it fails, fails for every
+     * larger value: the largest value in [lo, hi] where it holds, by
+     * bisection to the resolution of double (the values tested are the
+     * thresholds of the marking, each one MPI sum).
+     */
+    template <typename Test>
+    double
+    last_passing(double lo, double hi, const Test &passes)
+    {
+      for (unsigned int i = 0; i < 64 && lo < hi; ++i)
+      {
+        const double t = 0.5 * (lo + hi);
+        if (t <= lo || t >= hi)
+          break;
+        (passes(t) ? lo : hi) = t;
+      }
+      return passes(hi) ? hi : lo;
+    }
+  } // namespace
+
   template <int dim>
   AdaptationReport
   mark_cells(dealii::parallel::distributed::Triangulation<dim>                     &triangulation,
@@ -252,30 +275,19 @@ namespace strata::Mesh
     const unsigned long long n_coarsen = std::llround(parameters.coarsen_fraction * n);
     double                   refine_at = std::numeric_limits<double>::max();
     if (n_refine > 0)
-    {
-      double lo = lowest, hi = highest;
-      for (unsigned int i = 0; i < 64 && lo < hi; ++i)
-      {
-        const double t = 0.5 * (lo + hi);
-        if (t <= lo || t >= hi)
-          break;
-        (count([t](const float v) { return v >= t; }) >= n_refine ? lo : hi) = t;
-      }
-      refine_at = count([hi](const float v) { return v >= hi; }) >= n_refine ? hi : lo;
-    }
+      refine_at = last_passing(lowest,
+                               highest,
+                               [&](const double t) {
+                                 return count([t](const float v) { return v >= t; }) >= n_refine;
+                               });
+    // The same on -t: the smallest t with n_coarsen cells at or below it.
     double coarsen_at = -std::numeric_limits<double>::max();
     if (n_coarsen > 0)
-    {
-      double lo = lowest, hi = highest;
-      for (unsigned int i = 0; i < 64 && lo < hi; ++i)
-      {
-        const double t = 0.5 * (lo + hi);
-        if (t <= lo || t >= hi)
-          break;
-        (count([t](const float v) { return v <= t; }) >= n_coarsen ? hi : lo) = t;
-      }
-      coarsen_at = count([lo](const float v) { return v <= lo; }) >= n_coarsen ? lo : hi;
-    }
+      coarsen_at =
+        -last_passing(-highest,
+                      -lowest,
+                      [&](const double t)
+                      { return count([t](const float v) { return v <= -t; }) >= n_coarsen; });
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
       {

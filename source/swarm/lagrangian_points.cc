@@ -45,25 +45,14 @@ namespace strata::Swarm
 
   template <int dim>
   Census
-  LagrangianPoints<dim>::after_adaptation(const dealii::Point<dim> &lower,
-                                          const dealii::Point<dim> &upper)
-  {
-    integration_points->geometry_changed();
-    integration_points->particles_changed();
-    const auto feasible = [this](const auto &cell)
-    { return integration_points->weights_feasible(cell); };
-    return population.apply(particles, feasible, lower, upper);
-  }
-
-  template <int dim>
-  Census
   LagrangianPoints<dim>::move(const dealii::TrilinosWrappers::MPI::BlockVector &solution,
                               const double                                      dt,
                               const dealii::Point<dim>                         &mesh_lower,
                               const dealii::Point<dim>                         &mesh_upper,
                               const dealii::Point<dim>                         &lower,
                               const dealii::Point<dim>                         &upper,
-                              const std::function<void()>                      &move_mesh)
+                              const std::function<void()>                      &move_mesh,
+                              const std::function<void()>                      &change_mesh)
   {
     const MPI_Comm comm = particles.triangulation().get_communicator();
     FloorTimes     floor;
@@ -91,6 +80,14 @@ namespace strata::Swarm
     particles.sort();
     const double advect = timer.wall_time();
     const double sort   = particles.take_sort_seconds();
+    if (change_mesh)
+    {
+      // The population control below serves the new cells too: the fits
+      // and moments of the old ones are void.
+      change_mesh();
+      integration_points->geometry_changed();
+      integration_points->particles_changed();
+    }
     timer.restart();
     const auto feasible = [this](const auto &cell)
     { return integration_points->weights_feasible(cell); };

@@ -43,19 +43,12 @@ namespace strata::Swarm
     generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
 
     /**
-     * After the mesh was refined or coarsened (the particles already in
-     * their new cells): fit the weights again and split, thin out and fill
-     * as after a move (sparse children are filled, merged cells thinned);
-     * returns the census, its time columns zero.
-     */
-    Census
-    after_adaptation(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
-
-    /**
      * Advect by @p dt from the mesh [@p mesh_lower, @p mesh_upper] as it is
      * into the box [@p lower, @p upper] of the end of the step, call
      * @p move_mesh (if given: the mesh follows moving faces),
-     * sort, then split, thin out and fill; returns the census.
+     * sort, call @p change_mesh (if given: the mesh adapts, the particles
+     * moving with their cells), then split, thin out and fill; returns the
+     * census (its times without those of @p change_mesh).
      */
     Census
     move(const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
@@ -64,7 +57,8 @@ namespace strata::Swarm
          const dealii::Point<dim>                         &mesh_upper,
          const dealii::Point<dim>                         &lower,
          const dealii::Point<dim>                         &upper,
-         const std::function<void()>                      &move_mesh = {});
+         const std::function<void()>                      &move_mesh   = {},
+         const std::function<void()>                      &change_mesh = {});
 
     /** The integration points for the Stokes assembly. */
     ParticlePoints<dim> &
