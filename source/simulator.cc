@@ -147,8 +147,8 @@ namespace strata
       if (temperature)
         temperature->initialize();
       pcout << "Initial adaptation " << k + 1 << ": " << adaptation.cells_after << " cells ("
-            << adaptation.refined << " refined, " << adaptation.coarsened << " coarsened)";
-      pcout << std::endl;
+            << adaptation.refined << " refined, " << adaptation.coarsened << " coarsened)"
+            << std::endl;
     }
     if (lagrangian && parameters.adaptivity.initial_steps > 0)
       census = lagrangian->generate(box->lower(), box->upper());
