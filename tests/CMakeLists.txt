@@ -362,20 +362,48 @@ strata_script_test(particles/sinking_block_population LABELS "particles;fast"
   --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
   --min-per-cell 13 --max-mean-per-cell 24)
 # Adaptivity (doc/adaptivity.md): the sinking block on 16 x 16 cells, adapted
-# twice before the first solve and every 5 steps of 30 between levels 3 and
-# 6 by the material interface. Cells are refined and coarsened, and every
-# particle is accounted for at every step (the count is the last step's plus
-# added and split minus removed and lost: none lost or duplicated through
-# the adaptations), on 1 and 2 ranks (2: repartitioned at every adaptation).
-foreach(_np 1 2)
-  strata_script_test(adaptivity/sinking_block_census_np${_np} NP ${_np}
-    LABELS "adaptivity;particles;fast"
+# twice before the first solve and then at every step of 100 (1 rank; every
+# one changes the mesh) or every 5 steps of 30 (2 ranks: repartitioned at
+# each adaptation), between levels 3 and 6 by the material interface. Cells
+# are refined and coarsened, and every particle is accounted for at every
+# step (the count is the last step's plus added and split minus removed and
+# lost: none lost or duplicated through the adaptations); no cell below the
+# minimum of 13 or above 30 particles (the maximum, 24, gives way where the
+# weights need more: the uniform mesh reaches 30 too).
+strata_script_test(adaptivity/sinking_block_census_np1 LABELS "adaptivity;particles;fast"
+  SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=1"
+  --set "Adaptivity/Initial adaptation steps=2"
+  --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
+  --set "Time/Maximum number of steps=100" --set "Time/End time=1e9"
+  --min-per-cell 13 --max-per-cell 30 --min-adaptations 100)
+strata_script_test(adaptivity/sinking_block_census_np2 NP 2 LABELS "adaptivity;particles;fast"
+  SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=5"
+  --set "Adaptivity/Initial adaptation steps=2"
+  --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
+  --set "Time/Maximum number of steps=30" --set "Time/End time=1e9"
+  --min-per-cell 13 --max-per-cell 30 --min-adaptations 7)
+# Each other criterion adapts the mesh (measured: every adaptation changed
+# it): Kelly on the temperature in Blankenbach 1a (8 x 8 cells, levels 3 to
+# 5, no particles: the mesh adapts at the start of the step; the test of
+# this criterion found the estimator restricted to one material id), and the
+# strain rate and the viscosity contrast at the particles in the sinking block.
+strata_script_test(adaptivity/blankenbach_temperature LABELS "adaptivity;energy;fast"
+  SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
+  --set "Geometry/Global refinement=3" --set "Adaptivity/Interval=5"
+  --set "Adaptivity/Initial adaptation steps=2" --set "Adaptivity/Criteria=temperature"
+  --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=5"
+  --set "Time/Maximum number of steps=40" --min-adaptations 9)
+foreach(_criterion "strain rate" "viscosity")
+  string(REPLACE " " "_" _name "${_criterion}")
+  strata_script_test(adaptivity/sinking_block_${_name} LABELS "adaptivity;particles;fast"
     SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
-    --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=5"
-    --set "Adaptivity/Initial adaptation steps=2"
+    --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=2"
+    --set "Adaptivity/Criteria=${_criterion}"
     --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
-    --set "Time/Maximum number of steps=30" --set "Time/End time=1e9"
-    --min-per-cell 13 --min-adaptations 7)
+    --set "Time/Maximum number of steps=20" --set "Time/End time=1e9"
+    --min-per-cell 13 --max-per-cell 30 --min-adaptations 10)
 endforeach()
 # 3D: the sinking sphere (Q1-P0, 4^3 cells, 8 particles per cell), two
 # initial adaptations and one per step for 8 steps between levels 2 and 4,

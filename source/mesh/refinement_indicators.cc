@@ -128,7 +128,6 @@ namespace strata::Mesh
       dealii::ComponentMask(),
       nullptr,
       dealii::numbers::invalid_unsigned_int,
-      dealii::numbers::invalid_subdomain_id,
       temperature_dofs.get_triangulation().locally_owned_subdomain());
     return indicator;
   }
