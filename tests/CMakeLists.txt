@@ -405,6 +405,19 @@ foreach(_criterion "strain rate" "viscosity")
     --set "Time/Maximum number of steps=20" --set "Time/End time=1e9"
     --min-per-cell 13 --max-per-cell 30 --min-adaptations 10)
 endforeach()
+# SolCx with the jump inside cells (x = 1/3, harmonic averaging, 16 random
+# particles per cell): two initial adaptations by the material interface
+# from 32^2 to level 7 give the errors of the uniform 128^2 mesh (measured:
+# u_L2 1.2e-4, p_L2 4.0e-3 apart) with 11.5% of its cells.
+strata_script_test(adaptivity/solcx_inside_initial LABELS "adaptivity;particles;fast"
+  SCRIPT adaptive_vs_uniform.py ARGS --prm ${_cx}
+  --set "Benchmark/SolCx/Jump position=0.3333333333333333"
+  --set "Materials/Viscosity averaging=harmonic" --set "Particles/Particles per cell=16"
+  --set "Particles/Initial layout=random"
+  --uniform "Geometry/Global refinement=7"
+  --adaptive "Geometry/Global refinement=5" "Adaptivity/Initial adaptation steps=2"
+  "Adaptivity/Minimum refinement level=5" "Adaptivity/Maximum refinement level=7"
+  --column u_L2 p_L2 --tolerance 0.01 --max-cell-fraction 0.15 --uniform-cells 16384)
 # 3D: the sinking sphere (Q1-P0, 4^3 cells, 8 particles per cell), two
 # initial adaptations and one per step for 8 steps between levels 2 and 4,
 # on 2 ranks: the same accounting.
