@@ -68,12 +68,7 @@ namespace strata
       floor_level;
     if (scene.refinement_levels)
       floor_level = [this, global](const auto &cell)
-      {
-        unsigned int levels = scene.refinement_levels(cell->center());
-        for (const unsigned int v : cell->vertex_indices())
-          levels = std::max(levels, scene.refinement_levels(cell->vertex(v)));
-        return global + levels;
-      };
+      { return Mesh::region_level<dim>(cell, global, scene.refinement_levels); };
     adaptation = Mesh::mark_cells<dim>(triangulation, indicator, prm, floor_level);
 
     const unsigned long long n_particles =

@@ -50,6 +50,15 @@ namespace strata::Core
   }
 
   std::string
+  quoted_list(const std::vector<std::string> &items)
+  {
+    std::string list;
+    for (const auto &item : items)
+      list += (list.empty() ? "'" : ", '") + item + "'";
+    return list;
+  }
+
+  std::string
   format_number(const double value)
   {
     std::ostringstream s;

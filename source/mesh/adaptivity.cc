@@ -40,8 +40,8 @@ namespace strata::Mesh
                       "Adapt the mesh (refine and coarsen) after every this many time "
                       "steps; 0: never during the run. Particles, the temperature and the "
                       "Stokes solution (the next solve's initial guess) move to the new "
-                      "cells; the weights of changed cells are fitted again and the "
-                      "population control fills sparse children and thins merged cells "
+                      "cells; the population control then fills sparse children, thins "
+                      "merged cells and fits the weights of every cell "
                       "(doc/adaptivity.md).");
     prm.declare_entry("Initial adaptation steps",
                       "0",
@@ -154,17 +154,14 @@ namespace strata::Mesh
     if (!enabled())
     {
       // Every other parameter of the subsection acts on adaptations only.
-      std::string  list;
-      unsigned int n_unused = 0;
+      std::vector<std::string> unused;
       for (const auto &path : reader.set_paths_under("Adaptivity/"))
         if (path != "Adaptivity/Interval" && path != "Adaptivity/Initial adaptation steps")
-        {
-          list += (list.empty() ? "'" : ", '") + path + "'";
-          ++n_unused;
-        }
-      if (n_unused == 0)
+          unused.push_back(path);
+      if (unused.empty())
         return;
-      const std::string verb = n_unused == 1 ? " has" : " have";
+      const std::string list = Core::quoted_list(unused);
+      const std::string verb = unused.size() == 1 ? " has" : " have";
       if (reader.is_set("Adaptivity/Interval"))
         reader.warn("Adaptivity/Interval",
                     "is 0 and there are no initial adaptation steps: the mesh does not "
@@ -238,7 +235,6 @@ namespace strata::Mesh
     AdaptationReport report;
     const MPI_Comm   comm = triangulation.get_communicator();
     const auto       n    = triangulation.n_global_active_cells();
-    report.cells_before   = n;
 
     // The owned cells' values, and how many of all ranks' pass a test.
     std::vector<float> values;
@@ -288,35 +284,24 @@ namespace strata::Mesh
                       -lowest,
                       [&](const double t)
                       { return count([t](const float v) { return v <= -t; }) >= n_coarsen; });
-    for (const auto &cell : triangulation.active_cell_iterators())
-      if (cell->is_locally_owned())
-      {
-        cell->clear_refine_flag();
-        cell->clear_coarsen_flag();
-        const double v = indicator[cell->active_cell_index()];
-        // A cell with nothing to resolve is never refined.
-        if (v >= refine_at && v > 0)
-          cell->set_refine_flag();
-        else if (v <= coarsen_at)
-          cell->set_coarsen_flag();
-      }
-
+    // Then the limits: a cell below its floor is refined; none above the
+    // maximum level, none coarsened at or below its floor.
     for (const auto &cell : triangulation.active_cell_iterators())
     {
       if (!cell->is_locally_owned())
         continue;
+      cell->clear_refine_flag();
+      cell->clear_coarsen_flag();
+      const double       v     = indicator[cell->active_cell_index()];
       const unsigned int level = cell->level();
       const unsigned int floor =
         std::max(parameters.min_level, floor_level ? floor_level(cell) : 0u);
-      if (level >= parameters.max_level)
-        cell->clear_refine_flag();
-      if (level <= floor)
-        cell->clear_coarsen_flag();
-      if (level < std::min(floor, parameters.max_level))
-      {
-        cell->clear_coarsen_flag();
+      // A cell with nothing to resolve (0) is refined only to its floor.
+      const bool wanted = v >= refine_at && v > 0;
+      if (level < std::min(floor, parameters.max_level) || (wanted && level < parameters.max_level))
         cell->set_refine_flag();
-      }
+      else if (!wanted && v <= coarsen_at && level > floor)
+        cell->set_coarsen_flag();
     }
     triangulation.prepare_coarsening_and_refinement();
     unsigned long long refined = 0, coarsened = 0;

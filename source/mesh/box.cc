@@ -175,6 +175,18 @@ namespace strata::Mesh
   }
 
   template <int dim>
+  unsigned int
+  region_level(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+               const unsigned int                                               global_refinement,
+               const std::function<unsigned int(const dealii::Point<dim> &)>   &extra_levels)
+  {
+    unsigned int levels = extra_levels(cell->center());
+    for (const unsigned int v : cell->vertex_indices())
+      levels = std::max(levels, extra_levels(cell->vertex(v)));
+    return global_refinement + levels;
+  }
+
+  template <int dim>
   void
   create_box(const BoxParameters                                           &parameters,
              dealii::parallel::distributed::Triangulation<dim>             &triangulation,
@@ -192,10 +204,7 @@ namespace strata::Mesh
       {
         if (!cell->is_locally_owned())
           continue;
-        unsigned int wanted = extra_levels(cell->center());
-        for (unsigned int v = 0; v < cell->n_vertices(); ++v)
-          wanted = std::max(wanted, extra_levels(cell->vertex(v)));
-        if (static_cast<unsigned int>(cell->level()) < base + wanted)
+        if (static_cast<unsigned int>(cell->level()) < region_level<dim>(cell, base, extra_levels))
         {
           cell->set_refine_flag();
           any = true;
@@ -228,6 +237,14 @@ namespace strata::Mesh
   box_corners<2>(const BoxParameters &);
   template std::pair<dealii::Point<3>, dealii::Point<3>>
   box_corners<3>(const BoxParameters &);
+  template unsigned int
+  region_level<2>(const typename dealii::Triangulation<2>::active_cell_iterator &,
+                  unsigned int,
+                  const std::function<unsigned int(const dealii::Point<2> &)> &);
+  template unsigned int
+  region_level<3>(const typename dealii::Triangulation<3>::active_cell_iterator &,
+                  unsigned int,
+                  const std::function<unsigned int(const dealii::Point<3> &)> &);
   template void
   create_box<2>(const BoxParameters &,
                 dealii::parallel::distributed::Triangulation<2> &,

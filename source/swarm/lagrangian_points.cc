@@ -80,14 +80,11 @@ namespace strata::Swarm
     particles.sort();
     const double advect = timer.wall_time();
     const double sort   = particles.take_sort_seconds();
+    // The population control below then serves the new cells (the
+    // callback has told the integration points: their fits and moments of
+    // the old cells are void).
     if (change_mesh)
-    {
-      // The population control below serves the new cells too: the fits
-      // and moments of the old ones are void.
       change_mesh();
-      integration_points->geometry_changed();
-      integration_points->particles_changed();
-    }
     timer.restart();
     const auto feasible = [this](const auto &cell)
     { return integration_points->weights_feasible(cell); };

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
 #include <strata/swarm/swarm_parameters.h>
 
 namespace strata::Swarm
@@ -135,9 +136,7 @@ namespace strata::Swarm
           unused.push_back(path);
       if (unused.empty())
         return;
-      std::string list;
-      for (const auto &path : unused)
-        list += (list.empty() ? "'" : ", '") + path + "'";
+      const std::string list = Core::quoted_list(unused);
       // 'Particles per cell = 0' written out (in a file, a resolved
       // parameters.prm or with --set) switches the particles off on
       // purpose, e.g. for a Gauss-point run to compare with: say what it

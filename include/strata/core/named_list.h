@@ -104,6 +104,10 @@ namespace strata::Core
   std::string
   abbreviate(const std::string &text, std::size_t max_length);
 
+  /** The items quoted and separated by commas: 'a', 'b' (for messages). */
+  std::string
+  quoted_list(const std::vector<std::string> &items);
+
   /** A number as a user would write it (shortest form, e.g. 1e+21, -1). */
   std::string
   format_number(double value);

@@ -70,8 +70,7 @@ namespace strata::Mesh
   /** What one adaptation did (global counts). */
   struct AdaptationReport
   {
-    unsigned long long cells_before = 0;
-    unsigned long long cells_after  = 0;
+    unsigned long long cells_after = 0;
     /** Cells flagged for refinement and for coarsening after the limits. */
     unsigned long long refined   = 0;
     unsigned long long coarsened = 0;
@@ -79,13 +78,15 @@ namespace strata::Mesh
 
   /**
    * Flag the locally owned cells of @p triangulation: the `Refine fraction`
-   * of the cells with the largest @p indicator for refinement and the
-   * `Coarsen fraction` with the smallest for coarsening (deal.II's fixed
-   * number strategy, capped at `Maximum number of cells`), then no cell
-   * above `Maximum refinement level` or coarsened below `Minimum
-   * refinement level` or below @p floor_level (the refinement regions'
-   * level of the cell). A cell below its floor level is refined. Then
-   * prepare_coarsening_and_refinement(): the flags are final.
+   * of the cells with the largest @p indicator for refinement (fewer where
+   * the mesh would exceed `Maximum number of cells`; never a cell whose
+   * indicator is 0) and the `Coarsen fraction` with the smallest for
+   * coarsening, cells of equal indicator together (doc/adaptivity.md,
+   * "Marking"); then no cell above `Maximum refinement level` or coarsened
+   * below `Minimum refinement level` or below @p floor_level (the
+   * refinement regions' level of the cell), and a cell below its floor
+   * level is refined. Then prepare_coarsening_and_refinement(): the flags
+   * are final.
    */
   template <int dim>
   AdaptationReport

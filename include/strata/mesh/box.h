@@ -67,6 +67,17 @@ namespace strata::Mesh
   }
 
   /**
+   * The level the refinement regions ask of @p cell: the global refinement
+   * plus the most extra levels @p extra_levels gives at any of its vertices
+   * or its centre.
+   */
+  template <int dim>
+  unsigned int
+  region_level(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+               unsigned int                                                     global_refinement,
+               const std::function<unsigned int(const dealii::Point<dim> &)>   &extra_levels);
+
+  /**
    * Create the refined box on a distributed triangulation. With
    * @p extra_levels, a cell is then refined again while it has fewer extra
    * levels than the function gives at any of its vertices or its centre

@@ -47,8 +47,9 @@ namespace strata::Swarm
      * into the box [@p lower, @p upper] of the end of the step, call
      * @p move_mesh (if given: the mesh follows moving faces),
      * sort, call @p change_mesh (if given: the mesh adapts, the particles
-     * moving with their cells), then split, thin out and fill; returns the
-     * census (its times without those of @p change_mesh).
+     * moving with their cells; it calls points().geometry_changed(), as
+     * Simulator::change_mesh does), then split, thin out and fill; returns
+     * the census (its times without those of @p change_mesh).
      */
     Census
     move(const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
