@@ -53,6 +53,10 @@ namespace strata
           indicators.push_back(
             Mesh::strain_rate_indicator<dim>(dofs.dof_handler(), mapping, ghosted_solution));
           break;
+        case Mesh::RefinementCriterion::velocity:
+          indicators.push_back(
+            Mesh::velocity_indicator<dim>(dofs.dof_handler(), mapping, ghosted_solution));
+          break;
         case Mesh::RefinementCriterion::temperature:
           indicators.push_back(Mesh::temperature_indicator<dim>(temperature->dof_handler(),
                                                                 mapping,

@@ -395,7 +395,7 @@ strata_script_test(adaptivity/blankenbach_temperature LABELS "adaptivity;energy;
   --set "Adaptivity/Initial adaptation steps=2" --set "Adaptivity/Criteria=temperature"
   --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=5"
   --set "Time/Maximum number of steps=40" --min-adaptations 9)
-foreach(_criterion "strain rate" "viscosity")
+foreach(_criterion "strain rate" "viscosity" "velocity")
   string(REPLACE " " "_" _name "${_criterion}")
   strata_script_test(adaptivity/sinking_block_${_name} LABELS "adaptivity;particles;fast"
     SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/sinking-block.prm

@@ -18,6 +18,8 @@ namespace strata::Mesh
         return "viscosity";
       case RefinementCriterion::strain_rate:
         return "strain rate";
+      case RefinementCriterion::velocity:
+        return "velocity";
       case RefinementCriterion::temperature:
         return "temperature";
     }
@@ -83,7 +85,8 @@ namespace strata::Mesh
                       "their face neighbours), 'viscosity' (log10 of the largest over the "
                       "smallest viscosity at the cell's integration points in the last "
                       "solve: a jump inside the cell), 'strain rate' (cell diameter times the "
-                      "second invariant of the strain rate at the centre), 'temperature' "
+                      "second invariant of the strain rate at the centre), 'velocity' "
+                      "(Kelly's estimator on the velocity, an error indicator), 'temperature' "
                       "(Kelly's estimator on T). Each is divided by its largest value, "
                       "then they are summed with 'Criterion weights'.");
     prm.declare_entry("Criterion weights",
@@ -117,6 +120,7 @@ namespace strata::Mesh
       for (const auto c : {RefinementCriterion::material_interface,
                            RefinementCriterion::viscosity,
                            RefinementCriterion::strain_rate,
+                           RefinementCriterion::velocity,
                            RefinementCriterion::temperature})
         if (name == to_string(c))
         {
@@ -130,7 +134,7 @@ namespace strata::Mesh
                                 "Adaptivity/Criteria",
                                 "has '" + name +
                                   "'; expected 'material interface', 'viscosity', 'strain "
-                                  "rate' or 'temperature'");
+                                  "rate', 'velocity' or 'temperature'");
     }
     weights.assign(criteria.size(), 1.);
     const auto w = Core::split_list(weight_list);

@@ -113,6 +113,31 @@ namespace strata::Mesh
 
   template <int dim>
   dealii::Vector<float>
+  velocity_indicator(const dealii::DoFHandler<dim, dim>               &stokes_dofs,
+                     const dealii::Mapping<dim, dim>                  &mapping,
+                     const dealii::TrilinosWrappers::MPI::BlockVector &solution)
+  {
+    const auto       &fe = stokes_dofs.get_fe();
+    std::vector<bool> velocity(fe.n_components(), false);
+    for (unsigned int d = 0; d < dim; ++d)
+      velocity[d] = true;
+    dealii::Vector<float> indicator(stokes_dofs.get_triangulation().n_active_cells());
+    dealii::KellyErrorEstimator<dim>::estimate(
+      mapping,
+      stokes_dofs,
+      dealii::QGauss<dim - 1>(fe.degree + 1),
+      {},
+      solution,
+      indicator,
+      dealii::ComponentMask(velocity),
+      nullptr,
+      dealii::numbers::invalid_unsigned_int,
+      stokes_dofs.get_triangulation().locally_owned_subdomain());
+    return indicator;
+  }
+
+  template <int dim>
+  dealii::Vector<float>
   temperature_indicator(const dealii::DoFHandler<dim, dim>          &temperature_dofs,
                         const dealii::Mapping<dim, dim>             &mapping,
                         const dealii::TrilinosWrappers::MPI::Vector &T)
@@ -163,6 +188,10 @@ namespace strata::Mesh
                            const dealii::Mapping<2, 2> &,
                            const dealii::TrilinosWrappers::MPI::BlockVector &);
   template dealii::Vector<float>
+  velocity_indicator<2>(const dealii::DoFHandler<2, 2> &,
+                        const dealii::Mapping<2, 2> &,
+                        const dealii::TrilinosWrappers::MPI::BlockVector &);
+  template dealii::Vector<float>
   temperature_indicator<2>(const dealii::DoFHandler<2, 2> &,
                            const dealii::Mapping<2, 2> &,
                            const dealii::TrilinosWrappers::MPI::Vector &);
@@ -179,6 +208,10 @@ namespace strata::Mesh
   strain_rate_indicator<3>(const dealii::DoFHandler<3, 3> &,
                            const dealii::Mapping<3, 3> &,
                            const dealii::TrilinosWrappers::MPI::BlockVector &);
+  template dealii::Vector<float>
+  velocity_indicator<3>(const dealii::DoFHandler<3, 3> &,
+                        const dealii::Mapping<3, 3> &,
+                        const dealii::TrilinosWrappers::MPI::BlockVector &);
   template dealii::Vector<float>
   temperature_indicator<3>(const dealii::DoFHandler<3, 3> &,
                            const dealii::Mapping<3, 3> &,

@@ -238,7 +238,7 @@ CASES = [
     ("unknown refinement criterion",
      LAYOUT + "end\nsubsection Adaptivity\n  set Interval = 5\n  set Maximum refinement level = 5\n"
      "  set Criteria = material interface, strain rates\nend\n", [],
-     ["bad.prm:8:", "has 'strain rates'; expected 'material interface', 'viscosity', 'strain rate' or 'temperature'"]),
+     ["bad.prm:8:", "has 'strain rates'; expected 'material interface', 'viscosity', 'strain rate', 'velocity' or 'temperature'"]),
     ("adaptivity options without adaptation",
      "subsection Adaptivity\n  set Maximum refinement level = 6\nend\n", [],
      ["'Adaptivity/Interval' (default value)", "'Adaptivity/Maximum refinement level' would have no effect"]),

@@ -23,6 +23,9 @@ namespace strata::Mesh
     /** h |edot|: the cell's diameter times the second invariant of the
      * strain rate at its centre (shear bands). */
     strain_rate,
+    /** Kelly's estimator on the velocity: the jumps of its normal
+     * derivative across the cell's faces (an error indicator). */
+    velocity,
     /** Kelly's estimator on the temperature. */
     temperature
   };

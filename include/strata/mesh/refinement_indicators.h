@@ -56,6 +56,14 @@ namespace strata::Mesh
                         const dealii::Mapping<dim, dim>                  &mapping,
                         const dealii::TrilinosWrappers::MPI::BlockVector &solution);
 
+  /** Kelly's estimator of the velocity (block 0) of the ghosted Stokes
+   * @p solution, on the locally owned cells. */
+  template <int dim>
+  dealii::Vector<float>
+  velocity_indicator(const dealii::DoFHandler<dim, dim>               &stokes_dofs,
+                     const dealii::Mapping<dim, dim>                  &mapping,
+                     const dealii::TrilinosWrappers::MPI::BlockVector &solution);
+
   /** Kelly's estimator of the ghosted temperature @p T. */
   template <int dim>
   dealii::Vector<float>
