@@ -75,6 +75,22 @@ namespace strata
                               "'Materials/Viscosity averaging' averages the viscosity over "
                               "each cell; set the averaging to none or the scheme to picard");
     temperature.parse_parameters(prm, reader, dim);
+    if (swarm.enabled() && swarm.advection_velocity == Swarm::AdvectionVelocity::extrapolated)
+    {
+      if (swarm.advection == Swarm::AdvectionScheme::euler)
+        Core::throw_input_error(reader,
+                                "Particles/Advection velocity",
+                                "is extrapolated, but the Euler scheme has only the stage at "
+                                "the start of the step, where nothing is extrapolated; set "
+                                "'Particles/Advection scheme' to RK2 or RK4");
+      if (temperature.enabled && temperature.coupling_iterations > 1)
+        Core::throw_input_error(reader,
+                                "Particles/Advection velocity",
+                                "is extrapolated from the last two solves, but with "
+                                "'Temperature/Coupling iterations' above 1 a step's solve "
+                                "starts from the coupling's velocity of the step's end; use "
+                                "one or the other");
+    }
     for (const double b : m.temperature_factor)
       if (b != 0 && !temperature.enabled)
         Core::throw_input_error(reader,

@@ -100,7 +100,7 @@ namespace strata
   }
 
   template <int dim>
-  void
+  bool
   Simulator<dim>::apply_timed_changes(const double time)
   {
     const auto &changes = parameters.scene.timed.changes;
@@ -111,6 +111,7 @@ namespace strata
       scene.material_model =
         Scenes::make_material_model<dim>(changes[due.back()].materials,
                                          parameters.swarm.enabled() ? &properties : nullptr);
+    return !due.empty();
   }
 
   template <int dim>
@@ -355,14 +356,12 @@ namespace strata
     std::function<void()> change_mesh;
     if (adaptation_due(step + 1))
       change_mesh = [this, t = time + dt]() { adapt(t); };
-    census = lagrangian->move(ghosted_solution,
-                              dt,
-                              box->lower(),
-                              box->upper(),
-                              lower,
-                              upper,
-                              move_mesh,
-                              change_mesh);
+    Swarm::StageVelocity velocity =
+      last_dt > 0 ? Swarm::StageVelocity(ghosted_solution, solution, last_solution, last_dt) :
+                    Swarm::StageVelocity(ghosted_solution);
+    census =
+      lagrangian
+        ->move(velocity, dt, box->lower(), box->upper(), lower, upper, move_mesh, change_mesh);
     take_initial_guess();
 
     // An adaptation at the next step repartitions too (and its viscosity
@@ -371,6 +370,24 @@ namespace strata
     if (interval > 0 && (step + 1) % interval == 0 && !adaptation_due(step + 1))
       repartition(time + dt);
     return dt;
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::keep_last_velocity(const unsigned int step, const double dt, const bool changed)
+  {
+    last_dt = 0;
+    if (!lagrangian ||
+        parameters.swarm.advection_velocity != Swarm::AdvectionVelocity::extrapolated ||
+        step == 0 || dt <= 0 || changed)
+      return;
+    // The solution before the solve is what a checkpoint keeps (written
+    // after the step, with dt), so that a resumed run extrapolates from
+    // the same velocity. It is on the mesh of this step's solve (changed
+    // meshes carried it along).
+    last_solution.reinit(solution, true);
+    last_solution = solution;
+    last_dt       = dt;
   }
 
   template <int dim>
@@ -395,7 +412,8 @@ namespace strata
     while (true)
     {
       Checkpoint::StopSignal::set_step(step);
-      apply_timed_changes(time);
+      const bool changed = apply_timed_changes(time);
+      keep_last_velocity(step, dt, changed);
       const StepReport report = solve_or_checkpoint(step, time, dt);
 
       const bool finished = time_stepper.finished(step, time);

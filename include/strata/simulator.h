@@ -132,6 +132,13 @@ namespace strata
     double
     advance(unsigned int step, double time, double dt);
 
+    /** With `Particles/Advection velocity = extrapolated`: keep the
+     * solution before step @p step's solve (the last solve's, @p dt
+     * before), for the particles' stages of this step; none at the first
+     * step and where a timed change (@p changed) makes the velocity jump. */
+    void
+    keep_last_velocity(unsigned int step, double dt, bool changed);
+
     /** Rebalance cells and particles over the ranks; rebuild the DoFs. */
     void
     repartition(double time);
@@ -157,8 +164,9 @@ namespace strata
     void
     adapt(double time, bool from_layout = false);
 
-    /** Switch to the materials of the timed changes due at @p time. */
-    void
+    /** Switch to the materials of the timed changes due at @p time;
+     * whether any was. */
+    bool
     apply_timed_changes(double time);
 
 
@@ -209,11 +217,15 @@ namespace strata
     std::unique_ptr<FE::GaussPoints<dim>>             gauss_points;
     std::unique_ptr<Swarm::LagrangianPoints<dim>>     lagrangian;
     /** gauss_points, or the particles of lagrangian. */
-    FE::IntegrationPointSource<dim>                     *points = nullptr;
-    std::unique_ptr<Stokes::StokesAssembler<dim>>        assembler;
-    std::unique_ptr<Stokes::StokesSolver<dim>>           solver;
-    std::unique_ptr<Stokes::NonlinearSolver<dim>>        nonlinear_solver;
-    dealii::TrilinosWrappers::MPI::BlockVector           solution, ghosted_solution;
+    FE::IntegrationPointSource<dim>              *points = nullptr;
+    std::unique_ptr<Stokes::StokesAssembler<dim>> assembler;
+    std::unique_ptr<Stokes::StokesSolver<dim>>    solver;
+    std::unique_ptr<Stokes::NonlinearSolver<dim>> nonlinear_solver;
+    dealii::TrilinosWrappers::MPI::BlockVector    solution, ghosted_solution;
+    /** The last solve's solution and the step since (keep_last_velocity;
+     * last_dt = 0: none). */
+    dealii::TrilinosWrappers::MPI::BlockVector           last_solution;
+    double                                               last_dt = 0;
     Stokes::CellMaterialFields                           cell_fields;
     Swarm::Census                                        census;
     std::unique_ptr<Postprocess::ReferenceVelocity<dim>> reference_velocity;

@@ -228,13 +228,13 @@ namespace strata::Swarm
 
   template <int dim>
   void
-  Advector<dim>::advect(ParticleSet<dim>                                 &swarm,
-                        const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                        const double                                      dt,
-                        const dealii::Point<dim>                         &mesh_lower,
-                        const dealii::Point<dim>                         &mesh_upper,
-                        const dealii::Point<dim>                         &lower,
-                        const dealii::Point<dim>                         &upper)
+  Advector<dim>::advect(ParticleSet<dim>         &swarm,
+                        StageVelocity            &velocity_in_time,
+                        const double              dt,
+                        const dealii::Point<dim> &mesh_lower,
+                        const dealii::Point<dim> &mesh_upper,
+                        const dealii::Point<dim> &lower,
+                        const dealii::Point<dim> &upper)
   {
     auto       &handler = swarm.handler();
     const auto &layout  = swarm.layout();
@@ -246,6 +246,10 @@ namespace strata::Swarm
     // arrays over all particles of the rank: doc/memory.md).
     const bool gradients = layout.deformation.present();
     const auto scheme    = swarm.parameters().advection;
+    // A stage at x0 + h k lies at the time h into the step.
+    velocity_in_time.prepare(scheme == AdvectionScheme::euler ? std::vector<double>{} :
+                             scheme == AdvectionScheme::rk2   ? std::vector<double>{0.5 * dt} :
+                                                                std::vector<double>{0.5 * dt, dt});
     for (const auto &cell : dof_handler.active_cell_iterators())
     {
       if (!cell->is_locally_owned())
@@ -272,7 +276,7 @@ namespace strata::Swarm
       {
         for (unsigned int i = 0; i < n; ++i)
           x[i] = at_start ? x0[i] : x0[i] + h * k[i];
-        evaluate(cell, solution, at_start ? &xi0 : nullptr, gradients);
+        evaluate(cell, velocity_in_time.at(h), at_start ? &xi0 : nullptr, gradients);
       };
       switch (scheme)
       {

@@ -45,14 +45,14 @@ namespace strata::Swarm
 
   template <int dim>
   Census
-  LagrangianPoints<dim>::move(const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                              const double                                      dt,
-                              const dealii::Point<dim>                         &mesh_lower,
-                              const dealii::Point<dim>                         &mesh_upper,
-                              const dealii::Point<dim>                         &lower,
-                              const dealii::Point<dim>                         &upper,
-                              const std::function<void()>                      &move_mesh,
-                              const std::function<void()>                      &change_mesh)
+  LagrangianPoints<dim>::move(StageVelocity               &velocity,
+                              const double                 dt,
+                              const dealii::Point<dim>    &mesh_lower,
+                              const dealii::Point<dim>    &mesh_upper,
+                              const dealii::Point<dim>    &lower,
+                              const dealii::Point<dim>    &upper,
+                              const std::function<void()> &move_mesh,
+                              const std::function<void()> &change_mesh)
   {
     const MPI_Comm comm = particles.triangulation().get_communicator();
     FloorTimes     floor;
@@ -63,7 +63,7 @@ namespace strata::Swarm
           std::make_unique<FloorProbe<dim>>(particles.triangulation(),
                                             particles.mapping(),
                                             particles.handler().n_properties_per_particle());
-      floor = floor_probe->time_plain_step(particles.handler(), dof_handler, solution, dt);
+      floor = floor_probe->time_plain_step(particles.handler(), dof_handler, velocity.at(0), dt);
     }
     dealii::Timer timer;
     particles.take_sort_seconds();
@@ -71,7 +71,7 @@ namespace strata::Swarm
     // of the population control as control.
     integration_points->reset_counters();
     integration_points->particles_changed();
-    advector.advect(particles, solution, dt, mesh_lower, mesh_upper, lower, upper);
+    advector.advect(particles, velocity, dt, mesh_lower, mesh_upper, lower, upper);
     if (move_mesh)
     {
       move_mesh();

@@ -73,6 +73,16 @@ namespace strata::Swarm
                       "evaluated from the finite element solution at every "
                       "stage, wherever the stage point lies. RK2 is the "
                       "midpoint rule.");
+    prm.declare_entry("Advection velocity",
+                      "start of step",
+                      Selection("start of step|extrapolated"),
+                      "The velocity the stages of a step see. 'start of step': the "
+                      "step's solution, held fixed (the paper's explicit coupling, "
+                      "first order in time however high the scheme). 'extrapolated': "
+                      "a stage at time t_n + h sees u_n + h (u_n - u_(n-1)) / dt_(n-1), "
+                      "from the last two solves, which makes RK2 and RK4 second order "
+                      "in time at no extra solve (doc/method.md section 4). The first "
+                      "step uses the start of step.");
     prm.declare_entry("Repartition interval",
                       "10",
                       Integer(0),
@@ -113,6 +123,9 @@ namespace strata::Swarm
     max_per_cell         = prm.get_integer("Maximum particles per cell");
     split_stretch        = prm.get_double("Split stretch");
     const std::string a  = prm.get("Advection scheme");
+    advection_velocity   = prm.get("Advection velocity") == "extrapolated" ?
+                             AdvectionVelocity::extrapolated :
+                             AdvectionVelocity::start_of_step;
     repartition_interval = prm.get_integer("Repartition interval");
     particle_cost        = prm.get_double("Particle cost");
     measure_floor        = prm.get_bool("Measure floor");

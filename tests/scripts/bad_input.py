@@ -246,6 +246,16 @@ CASES = [
      "subsection Adaptivity\n  set Interval = 5\n  set Maximum refinement level = 6\n"
      "  set Criteria = temperature\nend\n", [],
      ["bad.prm:4:", "has 'temperature', but the scene has none"]),
+    ("extrapolated particle velocity with Euler",
+     "subsection Particles\n  set Particles per cell = 16\n  set Advection scheme = Euler\n"
+     "  set Advection velocity = extrapolated\nend\n", [],
+     ["bad.prm:4: 'Particles/Advection velocity'", "the Euler scheme has only the stage",
+      "set 'Particles/Advection scheme' to RK2 or RK4"]),
+    ("extrapolated particle velocity with coupling iterations",
+     "subsection Particles\n  set Particles per cell = 16\n  set Advection velocity = extrapolated\nend\n"
+     "subsection Temperature\n  set Model temperature = true\n  set Coupling iterations = 3\nend\n", [],
+     ["bad.prm:3: 'Particles/Advection velocity'", "'Temperature/Coupling iterations' above 1",
+      "use one or the other"]),
 ]
 
 # Input that runs, but not as the user may think: exit status 0 and one

@@ -8,6 +8,7 @@
 #include <memory>
 #include <strata/fe/point_velocity.h>
 #include <strata/swarm/particle_set.h>
+#include <strata/swarm/stage_velocity.h>
 #include <vector>
 
 namespace dealii::GridTools
@@ -48,16 +49,17 @@ namespace strata::Swarm
     ~Advector();
 
     /** Advance every particle by @p dt within the box [@p lower, @p upper]
-     * of the end of the step; the stage points stay in the mesh as it is,
+     * of the end of the step, each stage with the velocity @p velocity
+     * gives for its time; the stage points stay in the mesh as it is,
      * [@p mesh_lower, @p mesh_upper] (different when faces move). */
     void
-    advect(ParticleSet<dim>                                 &swarm,
-           const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
-           double                                            dt,
-           const dealii::Point<dim>                         &mesh_lower,
-           const dealii::Point<dim>                         &mesh_upper,
-           const dealii::Point<dim>                         &lower,
-           const dealii::Point<dim>                         &upper);
+    advect(ParticleSet<dim>         &swarm,
+           StageVelocity            &velocity,
+           double                    dt,
+           const dealii::Point<dim> &mesh_lower,
+           const dealii::Point<dim> &mesh_upper,
+           const dealii::Point<dim> &lower,
+           const dealii::Point<dim> &upper);
 
   private:
     using cell_iterator = typename dealii::DoFHandler<dim>::active_cell_iterator;

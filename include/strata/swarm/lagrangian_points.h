@@ -43,8 +43,9 @@ namespace strata::Swarm
     generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
 
     /**
-     * Advect by @p dt from the mesh [@p mesh_lower, @p mesh_upper] as it is
-     * into the box [@p lower, @p upper] of the end of the step, call
+     * Advect by @p dt, with the velocity of each stage from @p velocity, from the mesh [@p
+     * mesh_lower, @p mesh_upper] as it is into the box [@p lower, @p upper] of the end of the step,
+     * call
      * @p move_mesh (if given: the mesh follows moving faces),
      * sort, call @p change_mesh (if given: the mesh adapts, the particles
      * moving with their cells; it calls points().geometry_changed(), as
@@ -52,14 +53,14 @@ namespace strata::Swarm
      * the census (its times without those of @p change_mesh).
      */
     Census
-    move(const dealii::TrilinosWrappers::MPI::BlockVector &ghosted_solution,
-         double                                            dt,
-         const dealii::Point<dim>                         &mesh_lower,
-         const dealii::Point<dim>                         &mesh_upper,
-         const dealii::Point<dim>                         &lower,
-         const dealii::Point<dim>                         &upper,
-         const std::function<void()>                      &move_mesh   = {},
-         const std::function<void()>                      &change_mesh = {});
+    move(StageVelocity               &velocity,
+         double                       dt,
+         const dealii::Point<dim>    &mesh_lower,
+         const dealii::Point<dim>    &mesh_upper,
+         const dealii::Point<dim>    &lower,
+         const dealii::Point<dim>    &upper,
+         const std::function<void()> &move_mesh   = {},
+         const std::function<void()> &change_mesh = {});
 
     /** The integration points for the Stokes assembly. */
     ParticlePoints<dim> &

@@ -15,6 +15,16 @@ namespace strata::Swarm
     rk4
   };
 
+  /** The velocity of the stages of a particle step in time (Swarm::StageVelocity). */
+  enum class AdvectionVelocity
+  {
+    /** The step's solution, held fixed (the paper's; first order in time). */
+    start_of_step,
+    /** Extrapolated linearly in time from the last two solves (second
+     * order in time). */
+    extrapolated
+  };
+
   /** Initial particle positions in each cell. */
   enum class InitialLayout
   {
@@ -35,8 +45,9 @@ namespace strata::Swarm
     unsigned int  max_per_cell       = 0;
     /** Principal stretch of a particle's local volume beyond which it is
      * split in two; 0: no splitting (and no deformation stored). */
-    double          split_stretch = 0;
-    AdvectionScheme advection     = AdvectionScheme::rk2;
+    double            split_stretch      = 0;
+    AdvectionScheme   advection          = AdvectionScheme::rk2;
+    AdvectionVelocity advection_velocity = AdvectionVelocity::start_of_step;
     /** Steps between repartitionings that balance particles (0: never). */
     unsigned int repartition_interval = 10;
     /** Cost of one particle relative to one cell, for load balancing. */
