@@ -20,7 +20,8 @@ names (contrib/strata_tools/statistics.py, evaluate):
   col(name)     one column as a list (rows without it left out)
   s      the run's settings (as in --where)
   math   and the modules given with --import (looked up in contrib/studies/
-         and contrib/)
+         and contrib/; a dotted name such as strata_tools.rayleigh_taylor
+         is known by its last part)
 
 A finished run leaves WORK/<values>/result.json; run the same command again
 and finished runs are read, not repeated (resume after an interrupt, or add
@@ -165,7 +166,7 @@ def pareto(results):
 
 
 # The committed studies (contrib/studies/<name>.py, results in doc/studies/).
-PRESETS = ["solcx-particles", "driven-cavity", "maxwell-buildup", "blankenbach-1a"]
+PRESETS = ["solcx-particles", "driven-cavity", "maxwell-buildup", "blankenbach-1a", "rayleigh-taylor"]
 
 COLUMNS = ["error", "cost_seconds", "cpu_seconds", "wall_seconds", "peak_memory_MB", "steps", "outer_iterations",
            "outer_per_solve", "inner_iterations", "dofs", "particles", "pareto", "status",
@@ -314,7 +315,7 @@ def main(argv=None):
         raise SystemExit("no strata executable at %s (build it, or give --strata)" % a.strata)
     sweeps = [parse_sweep(s) for s in a.sweep]
     swept = [name for name, _ in sweeps]
-    modules = {m: importlib.import_module(m) for m in a.modules}
+    modules = {m.rsplit(".", 1)[-1]: importlib.import_module(m) for m in a.modules}
     combos = []
     for values in itertools.product(*[v for _, v in sweeps]):
         settings = dict(zip(swept, values))

@@ -217,6 +217,15 @@ set(_random "Particles/Initial layout=random")
 # measured (Q2 at refinement 6: bicubic random u_L2 4.54e-9, p_L2 8.69e-5;
 # quadratic regular 4.54e-9, 8.67e-5; Q1 at 7: linear 3.31e-8, 1.39e-3;
 # bilinear 3.30e-8, 1.26e-3).
+# The particles' velocity in time (doc/method.md section 4) on the
+# Rayleigh-Taylor scene, uniform Q1-P0 32^2: at Courant number 1 the
+# extrapolated velocity's time of the first vrms maximum and its vrms at
+# t = 200 differ from those at Courant number 1/8 by at most 0.3 times as
+# much as the start-of-step velocity's (measured 0.14 and 0.18).
+strata_script_test(particles/advection_velocity_in_time LABELS "particles;fast"
+  SCRIPT rayleigh_taylor.py ARGS --prm ${STRATA_PRM}/rayleigh-taylor.prm
+  --set "Time/End time=250" --set "Adaptivity/Interval=0"
+  --set "Adaptivity/Initial adaptation steps=0" --courant 1 0.125 --ratio 0.3)
 strata_script_test(particles/solkz_q2_bicubic_random LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
   --set "Particles/Particles per cell=16" --set "Particles/Weights=bicubic" --set ${_random}
@@ -418,6 +427,21 @@ strata_script_test(adaptivity/solcx_inside_initial LABELS "adaptivity;particles;
   --adaptive "Geometry/Global refinement=5" "Adaptivity/Initial adaptation steps=2"
   "Adaptivity/Minimum refinement level=5" "Adaptivity/Maximum refinement level=7"
   --column u_L2 p_L2 --tolerance 0.01 --max-cell-fraction 0.15 --uniform-cells 16384)
+# The isoviscous Rayleigh-Taylor benchmark of van Keken et al. (1997) as
+# shipped (Q1-P0, 32^2 refined along the interface to level 7, the particles'
+# velocity extrapolated in time): the first maximum of vrms within 1% of the
+# published one in value and in time (measured -0.91% and +0.67%).
+set(_rt ${STRATA_PRM}/rayleigh-taylor.prm)
+strata_script_test(adaptivity/rayleigh_taylor LABELS "adaptivity;particles;fast"
+  SCRIPT rayleigh_taylor.py ARGS --prm ${_rt} --set "Time/End time=250"
+  --vrms-tolerance 0.01 --time-tolerance 0.01)
+# The uniform mesh that reaches the same accuracy, 128^2 (measured -0.04%,
+# -0.57%), in 8 times the adaptive run's time.
+strata_script_test(adaptivity/rayleigh_taylor_uniform_128 LABELS "adaptivity;particles;validation"
+  SCRIPT rayleigh_taylor.py ARGS --prm ${_rt} --set "Time/End time=250"
+  --set "Geometry/Global refinement=7" --set "Adaptivity/Interval=0"
+  --set "Adaptivity/Initial adaptation steps=0" --set "Adaptivity/Minimum refinement level=7"
+  --vrms-tolerance 0.01 --time-tolerance 0.01)
 # 3D: the sinking sphere (Q1-P0, 4^3 cells, 8 particles per cell), two
 # initial adaptations and one per step for 8 steps between levels 2 and 4,
 # on 2 ranks: the same accounting.
@@ -1109,6 +1133,17 @@ foreach(_np 1 2)
     --set "Time/Maximum number of steps=20" --set "Time/End time=1e9" --set "Output/Interval=5"
     --every 5 --stop-at 12 --mode stop --round-off
     --close vrms max_velocity time dt block_volume block_mean_height)
+endforeach()
+# The particles' velocity extrapolated from the last two solves: the last
+# solve's velocity is the checkpoint's solution, so a resumed run
+# extrapolates alike, bit for bit (the Rayleigh-Taylor scene, uniform 32^2,
+# stopped at step 15 of 30, resumed from step 10).
+foreach(_np 1 2)
+  strata_script_test(restart/extrapolated_velocity_np${_np} NP ${_np} LABELS "restart;particles;fast"
+    SCRIPT restart.py ARGS --prm ${STRATA_PRM}/rayleigh-taylor.prm
+    --set "Adaptivity/Interval=0" --set "Adaptivity/Initial adaptation steps=0"
+    --set "Time/Maximum number of steps=30" --set "Time/End time=1e9" --set "Output/Interval=5"
+    --every 10 --stop-at 15 --mode stop)
 endforeach()
 strata_script_test(restart/corrupt_np1 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode corrupt --stop-at 25)
