@@ -427,6 +427,15 @@ strata_script_test(adaptivity/solcx_inside_initial LABELS "adaptivity;particles;
   --adaptive "Geometry/Global refinement=5" "Adaptivity/Initial adaptation steps=2"
   "Adaptivity/Minimum refinement level=5" "Adaptivity/Maximum refinement level=7"
   --column u_L2 p_L2 --tolerance 0.01 --max-cell-fraction 0.15 --uniform-cells 16384)
+# The folding growth rate (doc/folding.md) with the layer's interfaces
+# refined by five initial adaptations (material interface) instead of the
+# prm's refinement regions: at five wavelengths within 2% of the thick-plate
+# theory (measured -1.17% to +0.30%, the regions' values to 1e-4), the
+# wavelength of maximal growth within 2% (measured -0.03%).
+strata_script_test(adaptivity/folding_growth_r100 LABELS "adaptivity;folding;particles;fast"
+  SCRIPT folding_growth.py ARGS --prm ${STRATA_PRM}/folding-growth.prm --ratio 100
+  --tolerance 0.02 --set "Geometry/Refinement regions="
+  --set "Adaptivity/Initial adaptation steps=5" --set "Adaptivity/Maximum refinement level=5")
 # The isoviscous Rayleigh-Taylor benchmark of van Keken et al. (1997) as
 # shipped (Q1-P0, 32^2 refined along the interface to level 7, the particles'
 # velocity extrapolated in time): the first maximum of vrms within 1% of the

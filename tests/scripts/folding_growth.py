@@ -14,9 +14,10 @@ vertical velocity along the two interfaces (from tracers, trapezoidal rule
 over the half wavelength), divided by the amplitude A and the shortening
 rate 1/L. Checks:
   - q within --tolerance of the thick-plate q of the same box, every run;
-  - the wavelength of maximal q, from a least-squares parabola through
-    (ln lambda, q) (less the same parabola's bias on the theory's values),
-    within --tolerance of the theory's lambda_d.
+  - with three multiples or more, the wavelength of maximal q, from a
+    least-squares parabola through (ln lambda, q) (less the same
+    parabola's bias on the theory's values), within --tolerance of the
+    theory's lambda_d.
 Prints a table (and writes it to --csv); exit status 1 if a check fails."""
 
 import math
@@ -80,7 +81,7 @@ def parabola_vertex(x, y):
 
 
 def main():
-    ap = options.parser(__doc__, sets=False)
+    ap = options.parser(__doc__)
     ap.add_argument("--ratio", type=float, required=True)
     ap.add_argument("--multiples", type=float, nargs="+", default=[0.75, 0.87, 1, 1.15, 1.33])
     ap.add_argument("--tolerance", type=float, default=0.05)
@@ -110,24 +111,27 @@ def main():
                          2 * math.pi / lam, R),
                      "q_thin": q_thin, "relative_error": error,
                      "outer_iterations": stats.get("outer_iterations"),
+                     "dofs": stats.get("dofs"), "particles": stats.get("particles"),
+                     "cells": stats.get("cells"),
                      "wall_seconds": stats.get("wall_seconds")})
         print("%9.3f %10.4f %10.4f %10.4f %+7.2f%% %10.2e %8s %7s%s" % (
             lam, q, q_thick, q_thin, 100 * error, spread,
             stats.get("outer_iterations"), stats.get("dofs"), "  FAIL" if bad else ""),
             flush=True)
-    x = [math.log(r["lambda_over_h"]) for r in rows]
-    # The parabola is not the curve: its vertex through the theory's own
-    # values at the same wavelengths is off lambda_d by a bias that is
-    # taken out of Strata's vertex.
-    lam_fit = math.exp(parabola_vertex(x, [r["q_strata"] for r in rows]))
-    lam_fit_theory = math.exp(parabola_vertex(x, [r["q_thick"] for r in rows]))
-    lam_max = lam_fit * lam_d / lam_fit_theory
-    error = lam_max / lam_d - 1
-    bad = not (abs(error) <= a.tolerance)
-    failed |= bad
-    print("wavelength of maximal growth / h: Strata %.3f, theory %.3f: %+.2f%% (parabola "
-          "vertices through Strata's and the theory's values: %.3f and %.3f)%s"
-          % (lam_max, lam_d, 100 * error, lam_fit, lam_fit_theory, "  FAIL" if bad else ""))
+    if len(rows) >= 3:
+        x = [math.log(r["lambda_over_h"]) for r in rows]
+        # The parabola is not the curve: its vertex through the theory's own
+        # values at the same wavelengths is off lambda_d by a bias that is
+        # taken out of Strata's vertex.
+        lam_fit = math.exp(parabola_vertex(x, [r["q_strata"] for r in rows]))
+        lam_fit_theory = math.exp(parabola_vertex(x, [r["q_thick"] for r in rows]))
+        lam_max = lam_fit * lam_d / lam_fit_theory
+        error = lam_max / lam_d - 1
+        bad = not (abs(error) <= a.tolerance)
+        failed |= bad
+        print("wavelength of maximal growth / h: Strata %.3f, theory %.3f: %+.2f%% (parabola "
+              "vertices through Strata's and the theory's values: %.3f and %.3f)%s"
+              % (lam_max, lam_d, 100 * error, lam_fit, lam_fit_theory, "  FAIL" if bad else ""))
     if a.csv:
         statistics.write_csv(a.csv, rows)
     if failed:
