@@ -132,5 +132,19 @@ namespace strata
                                 "has 'material interface', but 'Materials/Names' has one "
                                 "material only");
     }
+    // Q1-P0 is poor next to hanging faces (doc/adaptivity.md, "Q1-P0 and
+    // hanging nodes"): said, not refused, since where the flow is smooth
+    // across the level changes it agrees with the uniform mesh.
+    if (element.element == FE::StokesElement::q1_p0 &&
+        (adaptivity.enabled() || !scene.box.refinement_regions.empty()))
+      reader.warn("Discretization/Stokes element",
+                  "is Q1-P0 on a mesh with hanging nodes (" +
+                    std::string(adaptivity.enabled() ? "Adaptivity" :
+                                                       "Geometry/Refinement regions") +
+                    "), where its P0 pressure is poorly controlled: measured, the SolKz "
+                    "pressure error twice that of the coarser uniform mesh, a sinking block "
+                    "14% and a 3D sinking sphere 2.4 to 2.7 times too fast (doc/adaptivity.md); "
+                    "Q2-P1disc has no such error. Compare with a uniform mesh before trusting "
+                    "the result");
   }
 } // namespace strata

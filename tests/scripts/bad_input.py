@@ -274,6 +274,11 @@ WARNING_CASES = [
      "  set Initial layout = random\nend\n", [],
      ["bad.prm:2: 'Particles/Particles per cell'", "is 0: no particles",
       "'Particles/Initial layout', 'Particles/Split stretch' have no effect"]),
+    ("Q1-P0 on a mesh with hanging nodes",
+     "subsection Discretization\n  set Stokes element = Q1-P0\nend\n"
+     "subsection Geometry\n  set Refinement regions = 1: x < 0.5\nend\n", [],
+     ["bad.prm:2: 'Discretization/Stokes element'", "is Q1-P0 on a mesh with hanging nodes "
+      "(Geometry/Refinement regions)", "Q2-P1disc has no such error"]),
     ("adaptivity options with the interval 0 written out",
      "subsection Adaptivity\n  set Interval = 0\n  set Maximum refinement level = 6\nend\n", [],
      ["bad.prm:2: 'Adaptivity/Interval'", "the mesh does not adapt",
