@@ -451,6 +451,16 @@ strata_script_test(adaptivity/rayleigh_taylor_uniform_128 LABELS "adaptivity;par
   --set "Geometry/Global refinement=7" --set "Adaptivity/Interval=0"
   --set "Adaptivity/Initial adaptation steps=0" --set "Adaptivity/Minimum refinement level=7"
   --vrms-tolerance 0.01 --time-tolerance 0.01)
+# 3D, Q2-P1disc, the sphere at the Gauss points: one initial adaptation
+# of 8^3 at the sphere's surface gives the vrms of the uniform 16^3 mesh
+# (measured 3.6129e-5 against 3.6164e-5) with 18% of its cells, in 17% of
+# its time.
+strata_script_test(adaptivity/sinking_sphere_3d_q2 LABELS "adaptivity;fast"
+  SCRIPT adaptive_vs_uniform.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
+  --uniform "Geometry/Global refinement=4"
+  --adaptive "Geometry/Global refinement=3" "Adaptivity/Initial adaptation steps=1"
+  "Adaptivity/Minimum refinement level=3" "Adaptivity/Maximum refinement level=4"
+  --column vrms --tolerance 0.005 --max-cell-fraction 0.2 --uniform-cells 4096)
 # 3D: the sinking sphere (Q1-P0, 4^3 cells, 8 particles per cell), two
 # initial adaptations and one per step for 8 steps between levels 2 and 4,
 # on 2 ranks: the same accounting.
