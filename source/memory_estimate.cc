@@ -157,6 +157,23 @@ namespace strata
                                                                      FE::velocity_degree(element));
     if (parameters.swarm.enabled())
       e.particles = parameters.swarm.particles_per_cell * e.cells;
+    // An adaptive mesh: counted at 'Maximum number of cells' where that
+    // exceeds the initial mesh (the DoFs and particles with the cells),
+    // else at the initial mesh, which the start-up line then says.
+    const auto &adaptivity = parameters.adaptivity;
+    if (adaptivity.enabled())
+    {
+      e.adapts = true;
+      if (adaptivity.max_cells > 0)
+      {
+        e.at_cell_limit     = true;
+        const double growth = std::max(1., static_cast<double>(adaptivity.max_cells) / e.cells);
+        e.cells *= growth;
+        e.stokes_dofs *= growth;
+        e.temperature_dofs *= growth;
+        e.particles *= growth;
+      }
+    }
 
     const Factors &f = dim == 2 ? factors_2d : factors_3d;
     e.mesh_bytes     = e.stokes_dofs * (q1 ? f.per_stokes_dof_q1 : f.per_stokes_dof) +
@@ -201,14 +218,17 @@ namespace strata
     if (!(e.bytes_per_rank > available_memory.bytes))
       return;
 
-    // Name what drives the estimate: the particles, or of the mesh's two
-    // factors the larger, coarse cells or refinement.
+    // Name what drives the estimate: an adaptive mesh's cell limit, the
+    // particles, or of the mesh's two factors the larger, coarse cells or
+    // refinement.
     const auto &box          = parameters.scene.box;
     double      coarse_cells = 1;
     for (unsigned int d = 0; d < dim; ++d)
       coarse_cells *= box.cells[d];
     std::string path = "Geometry/Global refinement";
-    if (e.particle_bytes > e.mesh_bytes)
+    if (e.at_cell_limit)
+      path = "Adaptivity/Maximum number of cells";
+    else if (e.particle_bytes > e.mesh_bytes)
       path = "Particles/Particles per cell";
     else if (coarse_cells > std::pow(2., dim * box.global_refinement))
       path = "Geometry/Cells per direction";

@@ -114,7 +114,13 @@ namespace strata
                   ", estimated memory %.3g GB of %.3g GB available per rank",
                   memory_estimate.bytes_per_rank / 1e9,
                   available_memory.bytes / 1e9);
-    pcout << memory << std::endl;
+    pcout << memory;
+    if (memory_estimate.adapts)
+      pcout << (memory_estimate.at_cell_limit ?
+                  " (at 'Adaptivity/Maximum number of cells')" :
+                  " (of the initial mesh; the mesh adapts: 'Adaptivity/Maximum number of cells' "
+                  "bounds it)");
+    pcout << std::endl;
   }
 
   template class Simulator<2>;

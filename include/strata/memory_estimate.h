@@ -18,7 +18,8 @@ namespace strata
    * 2^(dim levels) where refinement regions refine (their conditions
    * sampled on the mesh, see estimate_memory()); Stokes and temperature
    * DoFs from the element's nodes on that mesh; particles = particles per
-   * cell times cells. Bytes: a fixed part per rank plus measured factors per
+   * cell times cells; an adaptive mesh at 'Adaptivity/Maximum number of
+   * cells' if that is more. Bytes: a fixed part per rank plus measured factors per
    * Stokes DoF, per temperature DoF and per particle (by its number of
    * properties), for 2D and 3D (doc/memory.md gives the measurements).
    */
@@ -36,6 +37,10 @@ namespace strata
      * mesh's (Stokes and temperature DoFs). */
     double particle_bytes = 0;
     double mesh_bytes     = 0;
+    /** The mesh adapts (Adaptivity); its counts are those at 'Maximum
+     * number of cells' (@p at_cell_limit) or of the initial mesh. */
+    bool adapts        = false;
+    bool at_cell_limit = false;
   };
 
   /**

@@ -246,6 +246,11 @@ CASES = [
      "subsection Adaptivity\n  set Interval = 5\n  set Maximum refinement level = 6\n"
      "  set Criteria = temperature\nend\n", [],
      ["bad.prm:4:", "has 'temperature', but the scene has none"]),
+    ("adaptive mesh whose cell limit is too large for the machine",
+     "subsection Adaptivity\n  set Interval = 5\n  set Maximum refinement level = 12\n"
+     "  set Maximum number of cells = 1000000000\n  set Criteria = strain rate\nend\n", [],
+     ["bad.prm:4: 'Adaptivity/Maximum number of cells'", "gives a run too large for this machine",
+      "about 1e+09 cells"]),
     ("extrapolated particle velocity with Euler",
      "subsection Particles\n  set Particles per cell = 16\n  set Advection scheme = Euler\n"
      "  set Advection velocity = extrapolated\nend\n", [],
