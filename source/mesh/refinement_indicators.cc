@@ -9,6 +9,33 @@
 
 namespace strata::Mesh
 {
+  namespace
+  {
+    /** Kelly's estimator of the components @p mask of the ghosted
+     * @p vector on the locally owned cells. */
+    template <int dim, typename VectorType>
+    dealii::Vector<float>
+    kelly(const dealii::DoFHandler<dim, dim> &dofs,
+          const dealii::Mapping<dim, dim>    &mapping,
+          const VectorType                   &vector,
+          const dealii::ComponentMask        &mask)
+    {
+      dealii::Vector<float> indicator(dofs.get_triangulation().n_active_cells());
+      dealii::KellyErrorEstimator<dim>::estimate(
+        mapping,
+        dofs,
+        dealii::QGauss<dim - 1>(dofs.get_fe().degree + 1),
+        {},
+        vector,
+        indicator,
+        mask,
+        nullptr,
+        dealii::numbers::invalid_unsigned_int,
+        dofs.get_triangulation().locally_owned_subdomain());
+      return indicator;
+    }
+  } // namespace
+
   template <int dim>
   std::vector<bool>
   mixed_cells(const dealii::Particles::ParticleHandler<dim, dim> &particles,
@@ -117,23 +144,10 @@ namespace strata::Mesh
                      const dealii::Mapping<dim, dim>                  &mapping,
                      const dealii::TrilinosWrappers::MPI::BlockVector &solution)
   {
-    const auto       &fe = stokes_dofs.get_fe();
-    std::vector<bool> velocity(fe.n_components(), false);
+    std::vector<bool> velocity(stokes_dofs.get_fe().n_components(), false);
     for (unsigned int d = 0; d < dim; ++d)
       velocity[d] = true;
-    dealii::Vector<float> indicator(stokes_dofs.get_triangulation().n_active_cells());
-    dealii::KellyErrorEstimator<dim>::estimate(
-      mapping,
-      stokes_dofs,
-      dealii::QGauss<dim - 1>(fe.degree + 1),
-      {},
-      solution,
-      indicator,
-      dealii::ComponentMask(velocity),
-      nullptr,
-      dealii::numbers::invalid_unsigned_int,
-      stokes_dofs.get_triangulation().locally_owned_subdomain());
-    return indicator;
+    return kelly(stokes_dofs, mapping, solution, dealii::ComponentMask(velocity));
   }
 
   template <int dim>
@@ -142,19 +156,7 @@ namespace strata::Mesh
                         const dealii::Mapping<dim, dim>             &mapping,
                         const dealii::TrilinosWrappers::MPI::Vector &T)
   {
-    dealii::Vector<float> indicator(temperature_dofs.get_triangulation().n_active_cells());
-    dealii::KellyErrorEstimator<dim>::estimate(
-      mapping,
-      temperature_dofs,
-      dealii::QGauss<dim - 1>(temperature_dofs.get_fe().degree + 1),
-      {},
-      T,
-      indicator,
-      dealii::ComponentMask(),
-      nullptr,
-      dealii::numbers::invalid_unsigned_int,
-      temperature_dofs.get_triangulation().locally_owned_subdomain());
-    return indicator;
+    return kelly(temperature_dofs, mapping, T, dealii::ComponentMask());
   }
 
   dealii::Vector<float>
