@@ -43,11 +43,11 @@ namespace strata::Swarm
     generate(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper);
 
     /**
-     * Advect by @p dt, with the velocity of each stage from @p velocity, from the mesh [@p
-     * mesh_lower, @p mesh_upper] as it is into the box [@p lower, @p upper] of the end of the step,
-     * call
-     * @p move_mesh (if given: the mesh follows moving faces),
-     * sort, call @p change_mesh (if given: the mesh adapts, the particles
+     * Advect by @p dt, each stage with the velocity @p velocity gives for
+     * its time, from the mesh [@p mesh_lower, @p mesh_upper] as it is into
+     * the box [@p lower, @p upper] of the end of the step, call
+     * @p move_mesh (if given: the mesh follows moving faces), sort, call
+     * @p change_mesh (if given: the mesh adapts, the particles
      * moving with their cells; it calls points().geometry_changed(), as
      * Simulator::change_mesh does), then split, thin out and fill; returns
      * the census (its times without those of @p change_mesh).
