@@ -166,7 +166,8 @@ def pareto(results):
 
 
 # The committed studies (contrib/studies/<name>.py, results in doc/studies/).
-PRESETS = ["solcx-particles", "driven-cavity", "maxwell-buildup", "blankenbach-1a", "rayleigh-taylor"]
+PRESETS = ["solcx-particles", "driven-cavity", "maxwell-buildup", "blankenbach-1a", "rayleigh-taylor",
+           "adaptivity-solcx", "adaptivity-sinking-block"]
 
 COLUMNS = ["error", "cost_seconds", "cpu_seconds", "wall_seconds", "peak_memory_MB", "steps", "outer_iterations",
            "outer_per_solve", "inner_iterations", "dofs", "particles", "pareto", "status",
