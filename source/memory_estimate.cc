@@ -161,18 +161,14 @@ namespace strata
     // exceeds the initial mesh (the DoFs and particles with the cells),
     // else at the initial mesh, which the start-up line then says.
     const auto &adaptivity = parameters.adaptivity;
-    if (adaptivity.enabled())
+    if (adaptivity.enabled() && adaptivity.max_cells > 0)
     {
-      e.adapts = true;
-      if (adaptivity.max_cells > 0)
-      {
-        e.at_cell_limit     = true;
-        const double growth = std::max(1., static_cast<double>(adaptivity.max_cells) / e.cells);
-        e.cells *= growth;
-        e.stokes_dofs *= growth;
-        e.temperature_dofs *= growth;
-        e.particles *= growth;
-      }
+      e.at_cell_limit     = true;
+      const double growth = std::max(1., static_cast<double>(adaptivity.max_cells) / e.cells);
+      e.cells *= growth;
+      e.stokes_dofs *= growth;
+      e.temperature_dofs *= growth;
+      e.particles *= growth;
     }
 
     const Factors &f = dim == 2 ? factors_2d : factors_3d;

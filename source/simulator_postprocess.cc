@@ -115,7 +115,7 @@ namespace strata
                   memory_estimate.bytes_per_rank / 1e9,
                   available_memory.bytes / 1e9);
     pcout << memory;
-    if (memory_estimate.adapts)
+    if (parameters.adaptivity.enabled())
       pcout << (memory_estimate.at_cell_limit ?
                   " (at 'Adaptivity/Maximum number of cells')" :
                   " (of the initial mesh; the mesh adapts: 'Adaptivity/Maximum number of cells' "

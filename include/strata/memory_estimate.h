@@ -37,9 +37,8 @@ namespace strata
      * mesh's (Stokes and temperature DoFs). */
     double particle_bytes = 0;
     double mesh_bytes     = 0;
-    /** The mesh adapts (Adaptivity); its counts are those at 'Maximum
-     * number of cells' (@p at_cell_limit) or of the initial mesh. */
-    bool adapts        = false;
+    /** An adaptive mesh counted at 'Adaptivity/Maximum number of cells'
+     * (else, if the mesh adapts, at the initial mesh). */
     bool at_cell_limit = false;
   };
 

@@ -144,10 +144,10 @@ namespace strata::Mesh
                      const dealii::Mapping<dim, dim>                  &mapping,
                      const dealii::TrilinosWrappers::MPI::BlockVector &solution)
   {
-    std::vector<bool> velocity(stokes_dofs.get_fe().n_components(), false);
-    for (unsigned int d = 0; d < dim; ++d)
-      velocity[d] = true;
-    return kelly(stokes_dofs, mapping, solution, dealii::ComponentMask(velocity));
+    return kelly(stokes_dofs,
+                 mapping,
+                 solution,
+                 stokes_dofs.get_fe().component_mask(dealii::FEValuesExtractors::Vector(0)));
   }
 
   template <int dim>
