@@ -22,6 +22,7 @@ namespace strata
     Postprocess::PostprocessParameters::declare_parameters(prm);
     Checkpoint::CheckpointParameters::declare_parameters(prm);
     Mesh::AdaptivityParameters::declare_parameters(prm);
+    Mesh::FreeSurfaceParameters::declare_parameters(prm);
   }
 
   void
@@ -118,6 +119,32 @@ namespace strata
     postprocess.parse_parameters(prm, reader, dim);
     checkpoint.parse_parameters(prm, reader);
     adaptivity.parse_parameters(prm, reader, scene.box.global_refinement);
+    free_surface.parse_parameters(prm, reader);
+    bool any_free_surface = false;
+    for (const auto kind : scene.boundary.kind)
+      any_free_surface = any_free_surface || kind == FE::BoundaryKind::free_surface;
+    if (!any_free_surface)
+      for (const char *key : {"Surface motion", "Stabilisation theta", "Initial topography"})
+        if (const std::string path = std::string("Free surface/") + key; reader.is_changed(path))
+          Core::throw_input_error(reader,
+                                  path,
+                                  "is set, but no face of 'Boundary conditions' is a free "
+                                  "surface (set 'Top = free surface')");
+    if (any_free_surface)
+    {
+      if (temperature.enabled)
+        Core::throw_input_error(reader,
+                                "Temperature/Model temperature",
+                                "is true in a scene with a free surface; the temperature on a "
+                                "moving mesh needs the mesh velocity in its advection term, "
+                                "which Strata does not have yet");
+      for (const auto kind : scene.boundary.kind)
+        if (kind == FE::BoundaryKind::normal_velocity)
+          Core::throw_input_error(reader,
+                                  "Boundary conditions/Top",
+                                  "is 'free surface' while another face moves ('normal "
+                                  "velocity'); Strata does not combine the two mesh motions yet");
+    }
     if (adaptivity.enabled())
     {
       if (adaptivity.uses(Mesh::RefinementCriterion::temperature) && !temperature.enabled)

@@ -1,7 +1,10 @@
 #include <deal.II/base/mpi.h>
 #include <limits>
+#include <sstream>
 #include <strata/checkpoint/stop_signal.h>
 #include <strata/core/input_error.h>
+#include <strata/core/named_list.h>
+#include <strata/core/parsed_function.h>
 #include <strata/fe/gauss_points.h>
 #include <strata/run_output.h>
 #include <strata/scenes/moving_faces.h>
@@ -73,6 +76,25 @@ namespace strata
                               "is true in a scene whose box faces move; the temperature "
                               "on a moving mesh needs the mesh velocity in its advection "
                               "term, which Strata does not have yet");
+    std::vector<bool> free_faces(2 * dim, false);
+    bool              any_free = false;
+    for (unsigned int id = 0; id < 2 * dim; ++id)
+      if (parameters.scene.boundary.kind[id] == FE::BoundaryKind::free_surface)
+        free_faces[id] = any_free = true;
+    if (any_free)
+    {
+      free_surface              = std::make_unique<Mesh::FreeSurface<dim>>(triangulation,
+                                                              parameters.free_surface,
+                                                              free_faces);
+      const auto [lower, upper] = Mesh::box_corners<dim>(parameters.scene.box);
+      initial_topography =
+        Core::make_parsed_function<dim>(parameters.free_surface.initial_topography,
+                                        1,
+                                        parameters.scene.materials.constants,
+                                        reader,
+                                        "Free surface/Initial topography",
+                                        upper);
+    }
     if (parameters.temperature.enabled && parameters.temperature.coupling_iterations > 1)
       time_stepper.iterate_coupling();
     if (parameters.temperature.enabled)
@@ -140,6 +162,15 @@ namespace strata
   Simulator<dim>::setup()
   {
     Mesh::create_box<dim>(parameters.scene.box, triangulation, scene.refinement_levels);
+    if (free_surface)
+    {
+      const auto [lower, upper] = Mesh::box_corners<dim>(parameters.scene.box);
+      free_surface->raise_initial_topography([this](const dealii::Point<dim> &x)
+                                             { return initial_topography->value(x); },
+                                             lower[dim - 1],
+                                             upper[dim - 1]);
+      free_surface->setup();
+    }
     setup_modules(true);
     for (unsigned int k = 0; k < parameters.adaptivity.initial_steps; ++k)
     {
@@ -173,9 +204,14 @@ namespace strata
     const unsigned int n_gauss = FE::velocity_degree(dofs.element()) + 1;
     if (parameters.swarm.enabled())
     {
-      std::vector<bool> open(2 * dim);
+      // Particles are held in the box except at open faces and free
+      // surfaces (where they are held below the moved surface).
+      std::vector<bool> open(2 * dim), surface(2 * dim);
       for (unsigned int id = 0; id < 2 * dim; ++id)
-        open[id] = scene.boundary.kind[id] == FE::BoundaryKind::open;
+      {
+        surface[id] = scene.boundary.kind[id] == FE::BoundaryKind::free_surface;
+        open[id]    = scene.boundary.kind[id] == FE::BoundaryKind::open || surface[id];
+      }
       lagrangian = std::make_unique<Swarm::LagrangianPoints<dim>>(triangulation,
                                                                   mapping,
                                                                   dofs.dof_handler(),
@@ -183,6 +219,7 @@ namespace strata
                                                                   n_gauss,
                                                                   scene.material_at,
                                                                   open,
+                                                                  surface,
                                                                   properties,
                                                                   scene.initial_history);
       if (fresh_start)
@@ -268,6 +305,12 @@ namespace strata
                             parameters.temperature.reference_density,
                             parameters.temperature.reference_temperature};
 
+    if (free_surface && parameters.free_surface.theta > 0)
+    {
+      in.surface.faces    = free_surface->faces();
+      in.surface.theta_dt = parameters.free_surface.theta * surface_step_length();
+    }
+
     const bool null_space =
       !scene.boundary.has_open_boundary() && !scene.material_model->is_compressible();
     std::function<void()> before_assembly, after_assembly;
@@ -303,6 +346,23 @@ namespace strata
 
   template <int dim>
   double
+  Simulator<dim>::surface_step_length() const
+  {
+    return parameters.run.fixed_time_step > 0 ? parameters.run.fixed_time_step : surface_step;
+  }
+
+  template <int dim>
+  std::pair<dealii::Point<dim>, dealii::Point<dim>>
+  Simulator<dim>::mesh_extent() const
+  {
+    dealii::Point<dim> lower = box->lower(), upper = box->upper();
+    if (free_surface)
+      upper[dim - 1] = std::max(upper[dim - 1], free_surface->height_range().second);
+    return {lower, upper};
+  }
+
+  template <int dim>
+  double
   Simulator<dim>::shortest_box_side() const
   {
     double side = std::numeric_limits<double>::max();
@@ -330,6 +390,22 @@ namespace strata
       ghosted_solution = solution;
       next_initial_guess.reset();
     };
+    // The free surface moves with the velocity at the start of the step.
+    if (free_surface)
+    {
+      free_surface->compute_velocity(dofs.dof_handler(), ghosted_solution);
+      surface_step = dt;
+      if (free_surface->oscillating())
+        throw Core::RunError(
+          "the free surface became unstable before step " + std::to_string(step) +
+          " (t = " + Core::format_number(time) + ", dt = " + Core::format_number(dt) +
+          "): its velocity reversed direction and grew at each of the last three steps, "
+          "the instability of a surface load that lags behind the surface (Kaus et al. 2010)" +
+          (parameters.free_surface.theta == 0 ?
+             std::string("; set 'Free surface/Stabilisation theta' (0.5 is the default) or "
+                         "shorten 'Time/Fixed time step'") :
+             std::string("; shorten 'Time/Fixed time step' or 'Time/Maximum time step'")));
+    }
     if (!lagrangian)
     {
       if (box->moves())
@@ -337,6 +413,8 @@ namespace strata
         const auto [lower, upper] = box->next(time, dt);
         box->move_to(triangulation, lower, upper);
       }
+      if (free_surface)
+        move_free_surface(step, time, dt);
       take_initial_guess();
       return dt;
     }
@@ -346,11 +424,20 @@ namespace strata
                                     *scene.material_model,
                                     history_inputs(time),
                                     dt);
-    const auto [lower, upper] = box->next(time, dt);
+    auto [lower, upper]           = box->next(time, dt);
+    auto [mesh_lower, mesh_upper] = mesh_extent();
     std::function<void()> move_mesh;
     if (box->moves())
       move_mesh = [&, lower = lower, upper = upper]()
       { box->move_to(triangulation, lower, upper); };
+    if (free_surface)
+    {
+      // The stage points may reach the highest point of the surface; the
+      // particles are not held below the box top (the free face counts
+      // as open to the advection) but put back under the moved surface.
+      upper[dim - 1] = mesh_upper[dim - 1];
+      move_mesh      = [this, step, time, dt]() { move_free_surface(step, time, dt); };
+    }
     // An adaptation due at the next step comes between the particles'
     // sorting and their population control, which then serves the new cells.
     std::function<void()> change_mesh;
@@ -360,8 +447,7 @@ namespace strata
       last_dt > 0 ? Swarm::StageVelocity(ghosted_solution, solution, last_solution, last_dt) :
                     Swarm::StageVelocity(ghosted_solution);
     census =
-      lagrangian
-        ->move(velocity, dt, box->lower(), box->upper(), lower, upper, move_mesh, change_mesh);
+      lagrangian->move(velocity, dt, mesh_lower, mesh_upper, lower, upper, move_mesh, change_mesh);
     take_initial_guess();
 
     // An adaptation at the next step repartitions too (and its viscosity
@@ -370,6 +456,27 @@ namespace strata
     if (interval > 0 && (step + 1) % interval == 0 && !adaptation_due(step + 1))
       repartition(time + dt);
     return dt;
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::move_free_surface(const unsigned int step, const double time, const double dt)
+  {
+    const unsigned long long inverted = free_surface->move(dt);
+    if (inverted == 0)
+      return;
+    std::ostringstream message;
+    message << "the free surface's move by the step " << step << " of length dt = " << dt
+            << " from t = " << time << " inverted " << inverted
+            << " cell(s): the surface was unstable at this step length";
+    if (parameters.free_surface.theta == 0)
+      message << " (an explicit surface is unstable for steps longer than its relaxation "
+                 "time: set 'Free surface/Stabilisation theta' (0.5 is the default) or a shorter "
+                 "'Time/Fixed time step')";
+    else
+      message << " (shorten 'Time/Fixed time step', 'Time/Maximum time step' or the "
+                 "'Time/Courant number')";
+    throw Core::RunError(message.str());
   }
 
   template <int dim>

@@ -5,6 +5,7 @@
 
 #include <deal.II/base/timer.h>
 #include <strata/checkpoint/stop_signal.h>
+#include <strata/core/input_error.h>
 #include <strata/run_output.h>
 #include <strata/simulator.h>
 
@@ -58,6 +59,15 @@ namespace strata
                                        FE::to_string(dofs.element()),
                                        comm,
                                        pcout);
+    const unsigned int            n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    if (free_surface && from.ranks() != n_ranks)
+      Core::throw_input_error(reader,
+                              "Boundary conditions/Top",
+                              "is a free surface, whose moved vertices a checkpoint keeps rank "
+                              "by rank: resume on the " +
+                                std::to_string(from.ranks()) +
+                                " rank(s) that wrote it (this run has " + std::to_string(n_ranks) +
+                                ")");
     // Accepted: only now is anything written into the output directory.
     prepare_output(parameters, reader, resolved, checkpoints, tracers != nullptr, true, comm);
     step        = from.step;
@@ -70,6 +80,11 @@ namespace strata
         Scenes::make_material_model<dim>(parameters.scene.timed.changes[applied - 1].materials,
                                          parameters.swarm.enabled() ? &properties : nullptr);
     from.restore_mesh(parameters.scene.box, run_state());
+    if (free_surface)
+    {
+      free_surface->setup();
+      surface_step = dt;
+    }
     setup_modules(false);
     from.restore_fields(run_state(), parameters.output.write_fields);
     pcout << from.summary(timer.wall_time()) << std::endl;

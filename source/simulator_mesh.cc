@@ -11,7 +11,8 @@ namespace strata
   {
     if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
       // The coarse-mesh vertices moved with the rest, so the cells p4est
-      // rebuilds are already in the moved geometry.
+      // rebuilds are already in the moved box; a free surface writes its
+      // vertices back (change_mesh()).
       change_mesh([this]() { triangulation.repartition(); }, time);
   }
 
@@ -29,7 +30,13 @@ namespace strata
     dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::BlockVector>
       stokes(dofs.dof_handler());
     stokes.prepare_for_coarsening_and_refinement(ghosted_solution);
+    if (free_surface)
+      free_surface->prepare_for_change();
     change();
+    // The vertices of a free surface first: the particles find their new
+    // cells in the moved geometry.
+    if (free_surface)
+      free_surface->finish_change();
     if (handler)
       handler->unpack_after_coarsening_and_refinement();
     if (temperature)

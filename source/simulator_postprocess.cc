@@ -55,6 +55,7 @@ namespace strata
     sources.time_stepper     = &time_stepper;
     sources.steady_state     = &steady_state;
     sources.box              = box.get();
+    sources.free_surface     = free_surface.get();
     sources.lagrangian       = lagrangian.get();
     sources.tracers          = tracers.get();
     sources.reference        = reference_velocity.get();

@@ -7,6 +7,7 @@
 #include <strata/energy/temperature_parameters.h>
 #include <strata/fe/stokes_element.h>
 #include <strata/mesh/adaptivity.h>
+#include <strata/mesh/free_surface_parameters.h>
 #include <strata/output/output_parameters.h>
 #include <strata/postprocess/postprocess_parameters.h>
 #include <strata/scenes/scene.h>
@@ -33,6 +34,7 @@ namespace strata
     Postprocess::PostprocessParameters postprocess;
     Checkpoint::CheckpointParameters   checkpoint;
     Mesh::AdaptivityParameters         adaptivity;
+    Mesh::FreeSurfaceParameters        free_surface;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -19,6 +19,7 @@
 #include <strata/fe/integration_points.h>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/memory_estimate.h>
+#include <strata/mesh/free_surface.h>
 #include <strata/mesh/moving_box.h>
 #include <strata/output/field_writer.h>
 #include <strata/output/pvd_series.h>
@@ -122,6 +123,16 @@ namespace strata
     double
     time_step(double time);
 
+    /** The step the free surface takes after the next solve, for its
+     * stabilisation: the fixed step, else the last step taken. */
+    double
+    surface_step_length() const;
+
+    /** The corners of the region the mesh covers now: the box, up to
+     * the highest point of a free surface. */
+    std::pair<dealii::Point<dim>, dealii::Point<dim>>
+    mesh_extent() const;
+
     /** The shortest side of the box now. */
     double
     shortest_box_side() const;
@@ -131,6 +142,11 @@ namespace strata
      * asked for it, a shorter step: returns the step taken. */
     double
     advance(unsigned int step, double time, double dt);
+
+    /** Move the free surface by step @p step (from @p time, of length
+     * @p dt); a RunError naming the step if that inverted cells. */
+    void
+    move_free_surface(unsigned int step, double time, double dt);
 
     /** With `Particles/Advection velocity = extrapolated`: keep the
      * solution before step @p step's solve (the last solve's, @p dt
@@ -214,8 +230,13 @@ namespace strata
     FE::StokesDofs<dim>                               dofs;
     Stokes::StokesSystem<dim>                         system;
     std::unique_ptr<Mesh::MovingBox<dim>>             box;
-    std::unique_ptr<FE::GaussPoints<dim>>             gauss_points;
-    std::unique_ptr<Swarm::LagrangianPoints<dim>>     lagrangian;
+    /** The free surface, when a face is one (null otherwise), its initial
+     * topography and the step it takes next (the stabilisation's). */
+    std::unique_ptr<Mesh::FreeSurface<dim>>       free_surface;
+    std::unique_ptr<dealii::Function<dim>>        initial_topography;
+    double                                        surface_step = 0;
+    std::unique_ptr<FE::GaussPoints<dim>>         gauss_points;
+    std::unique_ptr<Swarm::LagrangianPoints<dim>> lagrangian;
     /** gauss_points, or the particles of lagrangian. */
     FE::IntegrationPointSource<dim>              *points = nullptr;
     std::unique_ptr<Stokes::StokesAssembler<dim>> assembler;

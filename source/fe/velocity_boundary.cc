@@ -82,6 +82,8 @@ namespace strata::FE
         return "normal velocity";
       case BoundaryKind::open:
         return "open";
+      case BoundaryKind::free_surface:
+        return "free surface";
     }
     return "";
   }
@@ -99,7 +101,7 @@ namespace strata::FE
   VelocityBoundary<dim>::has_open_boundary() const
   {
     for (const auto k : kind)
-      if (k == BoundaryKind::open)
+      if (k == BoundaryKind::open || k == BoundaryKind::free_surface)
         return true;
     return false;
   }
@@ -177,6 +179,7 @@ namespace strata::FE
                                                              mask);
             break;
           case BoundaryKind::open:
+          case BoundaryKind::free_surface:
             break;
         }
       }

@@ -17,6 +17,8 @@ namespace strata::Postprocess
       add(make_adaptivity_columns(s));
     if (s.box && s.box->moves())
       add(make_box_columns(s));
+    if (s.free_surface)
+      add(make_surface_columns(s));
     if (s.lagrangian)
     {
       add(make_particle_columns(s));

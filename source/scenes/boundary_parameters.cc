@@ -29,6 +29,8 @@ namespace strata::Scenes
         return FE::BoundaryKind::normal_velocity;
       if (s == "open")
         return FE::BoundaryKind::open;
+      if (s == "free surface")
+        return FE::BoundaryKind::free_surface;
       return FE::BoundaryKind::free_slip;
     }
   } // namespace
@@ -43,7 +45,7 @@ namespace strata::Scenes
       prm.declare_entry(face,
                         "free slip",
                         dealii::Patterns::Selection("free slip|no slip|velocity|normal "
-                                                    "velocity|open"),
+                                                    "velocity|open|free surface"),
                         "Velocity condition on the " + face +
                           " face of the box (Front and Back exist in 3D only; the last "
                           "coordinate is vertical). free slip: zero normal velocity and "
@@ -52,7 +54,11 @@ namespace strata::Scenes
                           face +
                           " velocity'; normal velocity: the outward normal velocity "
                           "given by '" +
-                          face + " velocity', tangential traction free; open: zero traction.");
+                          face +
+                          " velocity', tangential traction free; open: zero traction (particles "
+                          "may leave); free surface: zero traction, and the face moves with "
+                          "the flow (Top only; subsection 'Free surface', "
+                          "doc/free-surface.md).");
       prm.declare_entry(face + " velocity",
                         "",
                         dealii::Patterns::Anything(),
@@ -96,7 +102,13 @@ namespace strata::Scenes
                                       "(faces: Left, Right, Bottom, Top)");
         continue;
       }
-      kind[id]       = parse_kind(prm.get(face));
+      kind[id] = parse_kind(prm.get(face));
+      if (kind[id] == FE::BoundaryKind::free_surface && id != 2 * dim - 1)
+        Core::throw_input_error(reader,
+                                path,
+                                "is 'free surface', but only the Top face can be one (its "
+                                "vertices move vertically or along the normal, the other "
+                                "faces' vertices along their faces)");
       expression[id] = prm.get(face + " velocity");
       region[id]     = prm.get(face + " velocity region");
       if (!region[id].empty() && kind[id] != FE::BoundaryKind::velocity)

@@ -50,6 +50,13 @@ namespace strata::Stokes
                                               gauss,
                                               dealii::update_values | dealii::update_gradients |
                                                 dealii::update_JxW_values);
+    face_values =
+      std::make_unique<dealii::FEFaceValues<dim>>(mapping,
+                                                  dofs.fe(),
+                                                  dealii::QGauss<dim - 1>(dofs.fe().degree + 1),
+                                                  dealii::update_values |
+                                                    dealii::update_normal_vectors |
+                                                    dealii::update_JxW_values);
   }
 
   template <int dim>
@@ -60,17 +67,18 @@ namespace strata::Stokes
   {
     const MPI_Comm comm = dofs.dof_handler().get_communicator();
     // Every rank takes the same branch: the passes end in collective calls.
-    // Newton's matrix depends on more than the viscosities: never kept,
-    // and the next assembly does not keep it either.
-    const bool may_keep =
-      reuse_matrix && !in.newton && !cell_inputs.empty() && global_inputs(system) == assembled_for;
+    // Newton's matrix depends on more than the viscosities, the surface
+    // stabilisation's on the densities and the step: never kept, and the
+    // next assembly does not keep it either.
+    const bool may_keep = reuse_matrix && !in.newton && !in.surface.active() &&
+                          !cell_inputs.empty() && global_inputs(system) == assembled_for;
     kept = dealii::Utilities::MPI::min(may_keep ? 1u : 0u, comm) == 1;
     if (kept)
       kept =
         dealii::Utilities::MPI::min(assemble_rhs_only(in, system, fields) ? 1u : 0u, comm) == 1;
     if (!kept)
       assemble_all(in, system, fields);
-    if (in.newton)
+    if (in.newton || in.surface.active())
       cell_inputs.clear();
   }
 
@@ -104,6 +112,8 @@ namespace strata::Stokes
       if (reuse_matrix)
         cell_inputs[cell->active_cell_index()] = matrix_inputs(data);
       local_matrix(cell, system, data);
+      if (in.surface.active())
+        surface_stabilisation(cell, in, data);
       body_force(in, data);
       if (in.newton)
         newton_block(system.pressure_scaling, in.newton_pressure_derivative, data);
@@ -218,6 +228,47 @@ namespace strata::Stokes
       augment(system.augmentation, data);
     if (data.inverse_bulk > 0)
       add_compressibility(data);
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::surface_stabilisation(
+    const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+    const AssemblyInputs<dim>                                    &in,
+    CellData                                                     &data)
+  {
+    const SurfaceStabilisation &surface = in.surface;
+    if (!cell->at_boundary())
+      return;
+    double rho = 0, volume = 0;
+    for (unsigned int q = 0; q < data.points.size(); ++q)
+    {
+      rho += data.points.JxW[q] * data.material_out.density[q];
+      volume += data.points.JxW[q];
+    }
+    rho /= volume;
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const unsigned int                       n = data.dof_indices.size();
+    std::vector<double>                      normal_part(n);
+    for (const unsigned int f : cell->face_indices())
+    {
+      const auto face = cell->face(f);
+      if (!face->at_boundary() || face->boundary_id() >= surface.faces.size() ||
+          !surface.faces[face->boundary_id()])
+        continue;
+      face_values->reinit(cell, f);
+      const auto &fv = *face_values;
+      for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+      {
+        const auto  &normal = fv.normal_vector(q);
+        const double factor = -surface.theta_dt * rho * (in.gravity * normal) * fv.JxW(q);
+        for (unsigned int i = 0; i < n; ++i)
+          normal_part[i] = fv[velocities].value(i, q) * normal;
+        for (const unsigned int i : u_dofs)
+          for (const unsigned int j : u_dofs)
+            data.matrix(i, j) += factor * normal_part[i] * normal_part[j];
+      }
+    }
   }
 
   template <int dim>

@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
+#include <strata/swarm/free_surface_particles.h>
 #include <strata/swarm/lagrangian_points.h>
 
 namespace strata::Swarm
@@ -13,6 +15,7 @@ namespace strata::Swarm
     const unsigned int                                       n_gauss_1d,
     std::function<unsigned int(const dealii::Point<dim> &)>  layout,
     std::vector<bool>                                        open_faces,
+    std::vector<bool>                                        surface_faces,
     PropertyLayout                                           properties,
     typename ParticleSet<dim>::Initializer                   initial_history)
       : layout(layout)
@@ -23,6 +26,9 @@ namespace strata::Swarm
           std::make_unique<ParticlePoints<dim>>(particles, parameters.weights, n_gauss_1d, layout))
       , advector(mapping, dof_handler, open_faces)
       , population(layout, open_faces)
+      , surface_faces(std::move(surface_faces))
+      , any_surface(std::find(this->surface_faces.begin(), this->surface_faces.end(), true) !=
+                    this->surface_faces.end())
   {
   }
 
@@ -76,6 +82,8 @@ namespace strata::Swarm
     {
       move_mesh();
       integration_points->geometry_changed();
+      if (any_surface)
+        keep_below_free_surface(particles, surface_faces);
     }
     particles.sort();
     const double advect = timer.wall_time();

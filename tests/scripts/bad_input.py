@@ -261,6 +261,25 @@ CASES = [
      "subsection Temperature\n  set Model temperature = true\n  set Coupling iterations = 3\nend\n", [],
      ["bad.prm:3: 'Particles/Advection velocity'", "'Temperature/Coupling iterations' above 1",
       "use one or the other"]),
+    ("free surface on a face other than the top",
+     "subsection Boundary conditions\n  set Left = free surface\nend\n", [],
+     ["bad.prm:2: 'Boundary conditions/Left'", "only the Top face can be one"]),
+    ("free-surface options without a free surface",
+     "subsection Free surface\n  set Stabilisation theta = 1\nend\n", [],
+     ["bad.prm:2: 'Free surface/Stabilisation theta'", "no face of 'Boundary conditions' is a free "
+      "surface"]),
+    ("free surface with a temperature",
+     "subsection Boundary conditions\n  set Top = free surface\nend\n"
+     "subsection Temperature\n  set Model temperature = true\nend\n", [],
+     ["bad.prm:5: 'Temperature/Model temperature'", "needs the mesh velocity in its advection"]),
+    ("free surface with a face that moves",
+     "subsection Boundary conditions\n  set Top = free surface\n  set Right = normal velocity\n"
+     "  set Right velocity = 1\nend\n", [],
+     ["bad.prm:2: 'Boundary conditions/Top'", "does not combine the two mesh motions"]),
+    ("initial topography that does not parse",
+     "subsection Boundary conditions\n  set Top = free surface\nend\n"
+     "subsection Free surface\n  set Initial topography = 0.1 * cos(\nend\n", [],
+     ["bad.prm:5: 'Free surface/Initial topography'"]),
 ]
 
 # Input that runs, but not as the user may think: exit status 0 and one

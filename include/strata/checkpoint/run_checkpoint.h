@@ -105,6 +105,13 @@ namespace strata::Checkpoint
     void
     restore_fields(const RunState<dim> &state, bool write_pvd) const;
 
+    /** The number of ranks that wrote the checkpoint. */
+    unsigned int
+    ranks() const
+    {
+      return saved_ranks;
+    }
+
     /** One line for the log: what was resumed and how long it took. */
     std::string
     summary(double seconds) const;

@@ -24,7 +24,9 @@ namespace strata::FE
      * zero tangential traction. */
     normal_velocity,
     /** Zero traction: (2 eta D - p I) n = 0. */
-    open
+    open,
+    /** Zero traction, and the face moves with the flow (Mesh::FreeSurface). */
+    free_surface
   };
 
   /**
@@ -65,7 +67,8 @@ namespace strata::FE
      */
     std::vector<std::shared_ptr<dealii::Function<dim>>> region;
 
-    /** Whether some face has zero traction (the pressure is then unique). */
+    /** Whether some face has zero traction, open or free surface (the
+     * pressure is then unique). */
     bool
     has_open_boundary() const;
 

@@ -6,6 +6,7 @@
 #include <strata/core/steady_state.h>
 #include <strata/core/time_stepper.h>
 #include <strata/mesh/adaptivity.h>
+#include <strata/mesh/free_surface.h>
 #include <strata/mesh/moving_box.h>
 #include <strata/output/field_writer.h>
 #include <strata/output/pvd_series.h>
@@ -33,6 +34,7 @@ namespace strata::Postprocess
     const Core::TimeStepper          *time_stepper     = nullptr;
     Core::SteadyState                *steady_state     = nullptr;
     const Mesh::MovingBox<dim>       *box              = nullptr;
+    const Mesh::FreeSurface<dim>     *free_surface     = nullptr;
     Swarm::LagrangianPoints<dim>     *lagrangian       = nullptr;
     Tracers<dim>                     *tracers          = nullptr;
     const ReferenceVelocity<dim>     *reference        = nullptr;
@@ -87,6 +89,9 @@ namespace strata::Postprocess
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
   make_box_columns(const Sources<dim> &sources);
+  template <int dim>
+  std::unique_ptr<Postprocessor<dim>>
+  make_surface_columns(const Sources<dim> &sources);
   template <int dim>
   std::unique_ptr<Postprocessor<dim>>
   make_particle_columns(const Sources<dim> &sources);

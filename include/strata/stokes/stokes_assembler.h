@@ -28,6 +28,27 @@ namespace strata::Stokes
     double reference_temperature = 0;
   };
 
+  /**
+   * The free-surface stabilisation of Kaus, Muehlhaus & May (2010): the
+   * surface load of the surface at t + theta dt, to first order in the
+   * surface motion: -theta dt int_F rho_K (g.n)(u.n)(v.n) added to the
+   * viscous block on the free faces F, rho_K the cell's mean density (the
+   * density jump to the void above); doc/free-surface.md.
+   */
+  struct SurfaceStabilisation
+  {
+    /** By boundary id, the free faces (empty: none). */
+    std::vector<bool> faces;
+    /** theta times the step the surface is about to take. */
+    double theta_dt = 0;
+
+    bool
+    active() const
+    {
+      return theta_dt > 0;
+    }
+  };
+
   /** Everything the assembly of one Stokes system depends on. */
   template <int dim>
   struct AssemblyInputs
@@ -56,6 +77,8 @@ namespace strata::Stokes
      * Drucker-Prager points (MaterialOutputs::viscosity_pressure_derivative)
      * to the velocity-pressure block. */
     bool newton_pressure_derivative = false;
+    /** The free-surface stabilisation (none by default). */
+    SurfaceStabilisation surface;
   };
 
   /** Per-cell material summaries for output (indexed by active cell). */
@@ -228,6 +251,13 @@ namespace strata::Stokes
                      double                                                        pressure_scaling,
                      CellData                                                     &data);
 
+    /** The free-surface stabilisation on the cell's free faces, added to
+     * the matrix. */
+    void
+    surface_stabilisation(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                          const AssemblyInputs<dim>                                    &in,
+                          CellData                                                     &data);
+
     /** A += gamma B_K^T W_K^{-1} B_K (incompressible cells). */
     void
     augment(double gamma, CellData &data) const;
@@ -247,6 +277,8 @@ namespace strata::Stokes
     const dealii::Mapping<dim>            &mapping;
     const dealii::QGauss<dim>              gauss;
     std::unique_ptr<dealii::FEValues<dim>> gauss_values_storage;
+    /** Velocity on the free faces (surface_stabilisation). */
+    std::unique_ptr<dealii::FEFaceValues<dim>> face_values;
     /** Velocity and pressure shape functions at the integration points. */
     FE::VelocityShapes<dim> shapes;
     FE::PressureShapes<dim> pressure_shapes;

@@ -25,7 +25,9 @@ namespace strata::Swarm
     /**
      * @p layout gives the initial material (and the last-resort material of
      * refilled cells); @p open_faces, by boundary id, where particles may
-     * leave the box.
+     * leave the box; @p surface_faces, by boundary id, the free surfaces
+     * (particles are not held below the box there but below the moved
+     * surface: keep_below_free_surface()).
      */
     LagrangianPoints(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
                      const dealii::Mapping<dim>                              &mapping,
@@ -34,6 +36,7 @@ namespace strata::Swarm
                      unsigned int                                             n_gauss_1d,
                      std::function<unsigned int(const dealii::Point<dim> &)>  layout,
                      std::vector<bool>                                        open_faces,
+                     std::vector<bool>                                        surface_faces,
                      PropertyLayout                                           properties,
                      typename ParticleSet<dim>::Initializer                   initial_history);
 
@@ -46,7 +49,9 @@ namespace strata::Swarm
      * Advect by @p dt, each stage with the velocity @p velocity gives for
      * its time, from the mesh [@p mesh_lower, @p mesh_upper] as it is into
      * the box [@p lower, @p upper] of the end of the step, call
-     * @p move_mesh (if given: the mesh follows moving faces), sort, call
+     * @p move_mesh (if given: the mesh follows moving faces or a free
+     * surface; the particles above a free surface are put back under it),
+     * sort, call
      * @p change_mesh (if given: the mesh adapts, the particles
      * moving with their cells; it calls points().geometry_changed(), as
      * Simulator::change_mesh does), then split, thin out and fill; returns
@@ -94,5 +99,7 @@ namespace strata::Swarm
     Advector<dim>                                           advector;
     PopulationControl<dim>                                  population;
     std::unique_ptr<FloorProbe<dim>>                        floor_probe;
+    std::vector<bool>                                       surface_faces;
+    bool                                                    any_surface = false;
   };
 } // namespace strata::Swarm

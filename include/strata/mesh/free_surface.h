@@ -1,0 +1,178 @@
+#pragma once
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/point.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <functional>
+#include <memory>
+#include <strata/mesh/free_surface_parameters.h>
+#include <utility>
+#include <vector>
+
+namespace dealii::parallel::distributed
+{
+  template <int dim, typename VectorType, int spacedim>
+  class SolutionTransfer;
+}
+
+namespace strata::Mesh
+{
+  /**
+   * A free surface on faces of the box (doc/free-surface.md): the vertices
+   * of those faces move with the flow, the interior ones by a Laplace
+   * smoothing of that motion, the other faces' vertices only along them.
+   *
+   * The mesh is moved by moving the triangulation's vertices, so that
+   * everything that reads the geometry (mapping, particles, cell search)
+   * sees the moved mesh. p4est keeps the refinement of the coarse cells,
+   * not vertices: the vertex positions are also kept as a continuous Q1
+   * field, which goes with the cells when the mesh changes (repartitioning,
+   * adaptation) and is written back into the vertices afterwards.
+   * Hanging vertices stay at the midpoints of their coarse edges (the
+   * field's hanging-node constraints), so cells stay conforming.
+   */
+  template <int dim>
+  class FreeSurface
+  {
+  public:
+    /** @p free_faces: by boundary id, the faces that are free surfaces. */
+    FreeSurface(dealii::parallel::distributed::Triangulation<dim> &triangulation,
+                const FreeSurfaceParameters                       &parameters,
+                std::vector<bool>                                  free_faces);
+    ~FreeSurface();
+
+    /** The faces that are free surfaces, by boundary id. */
+    const std::vector<bool> &
+    faces() const
+    {
+      return free;
+    }
+
+    const FreeSurfaceParameters &
+    parameters() const
+    {
+      return prm;
+    }
+
+    /**
+     * Raise the box top by @p height (a function of the horizontal
+     * coordinates; the vertical one of its argument is the box top): each
+     * vertex by height times its height above @p bottom over @p top -
+     * @p bottom. For a mesh not yet set up (before setup()).
+     */
+    void
+    raise_initial_topography(const std::function<double(const dealii::Point<dim> &)> &height,
+                             double                                                   bottom,
+                             double                                                   top);
+
+    /** The DoFs of the mesh motion on the mesh as it is, and the vertex
+     * positions read from it (after the mesh is built or restored). */
+    void
+    setup();
+
+    /**
+     * The mesh velocity for the Stokes velocity of @p solution (ghosted,
+     * block 0 the velocity) on @p stokes_dofs: on the free faces the
+     * surface motion (FreeSurfaceParameters::motion) of a lumped L2
+     * projection of u.n, inside the solution of a Laplace problem for each
+     * component with it as boundary value, zero normal motion on the
+     * other faces.
+     */
+    void
+    compute_velocity(const dealii::DoFHandler<dim>                    &stokes_dofs,
+                     const dealii::TrilinosWrappers::MPI::BlockVector &solution);
+
+    /** Move the vertices by @p dt times the last computed velocity and
+     * fire the triangulation's mesh_movement signal; returns the number
+     * of cells the move inverted (collective; inverted_cells()). */
+    unsigned long long
+    move(double dt);
+
+    /** The number of cells (over all ranks) with a corner whose Jacobian
+     * determinant is not positive: inverted or degenerate (collective). */
+    unsigned long long
+    inverted_cells() const;
+
+    /** Before the mesh changes: the vertex positions go with the cells. */
+    void
+    prepare_for_change();
+
+    /** After the mesh changed: the DoFs of the new mesh, the vertices
+     * written back from the positions carried along. */
+    void
+    finish_change();
+
+    /** Lowest and highest vertical coordinate of the free surface's
+     * vertices (collective). */
+    std::pair<double, double>
+    height_range() const;
+
+    /**
+     * Whether the surface shows the instability of a surface load lagging
+     * behind the surface (Kaus et al. 2010's "drunken sailor"): its
+     * velocity reversed direction and grew in each of the last three
+     * velocities computed (the cosine of the angle between successive
+     * surface velocities below -1/2 and the norm growing). A physical
+     * surface motion does not reverse at every step; a stable, over-
+     * stepped one reverses and decays.
+     */
+    bool
+    oscillating() const
+    {
+      return growing_reversals >= 3;
+    }
+
+    /** Iterations of the last Laplace solve. */
+    unsigned int
+    smoothing_iterations() const
+    {
+      return last_iterations;
+    }
+
+  private:
+    /** Whether @p face of a cell lies on a free surface. */
+    template <typename FaceIterator>
+    bool
+    on_free_face(const FaceIterator &face) const;
+
+    /** DoFs, constraints and vectors on the mesh as it is. */
+    void
+    distribute();
+
+    /** positions (owned entries) from the vertices of the owned cells. */
+    void
+    read_vertices();
+
+    /** The vertices of the owned and ghost cells from ghosted_positions. */
+    void
+    write_vertices();
+
+    /** Free-surface boundary values (ghosted) of the mesh velocity. */
+    dealii::TrilinosWrappers::MPI::Vector
+    surface_velocity(const dealii::DoFHandler<dim>                    &stokes_dofs,
+                     const dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
+
+    dealii::parallel::distributed::Triangulation<dim> &triangulation;
+    const FreeSurfaceParameters                        prm;
+    const std::vector<bool>                            free;
+    const dealii::FESystem<dim>                        fe;
+    dealii::DoFHandler<dim>                            dof_handler;
+    dealii::IndexSet                                   owned, relevant;
+    /** Hanging-node constraints of the positions. */
+    dealii::AffineConstraints<double>     hanging;
+    dealii::TrilinosWrappers::MPI::Vector positions, ghosted_positions, velocity;
+    std::unique_ptr<dealii::parallel::distributed::
+                      SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector, dim>>
+                 transfer;
+    unsigned int last_iterations = 0;
+    /** The surface velocity of the last step (owned entries; empty after
+     * a mesh change) and the number of successive growing reversals. */
+    dealii::TrilinosWrappers::MPI::Vector last_surface_velocity;
+    unsigned int                          growing_reversals = 0;
+  };
+} // namespace strata::Mesh

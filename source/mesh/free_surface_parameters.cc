@@ -1,0 +1,49 @@
+#include <strata/core/input_error.h>
+#include <strata/mesh/free_surface_parameters.h>
+
+namespace strata::Mesh
+{
+  void
+  FreeSurfaceParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii::Patterns;
+    prm.enter_subsection("Free surface");
+    prm.declare_entry("Surface motion",
+                      "vertical",
+                      Selection("vertical|normal"),
+                      "How the vertices of a face set to 'free surface' follow the flow. "
+                      "vertical: each moves vertically with the speed that carries the "
+                      "surface's normal flux, u.n / n_z, so that the surface stays a graph "
+                      "over the box and the side faces stay vertical; normal: each moves by "
+                      "(u.n) n. The interior vertices follow by a Laplace smoothing of the "
+                      "surface motion (doc/free-surface.md).");
+    prm.declare_entry("Stabilisation theta",
+                      "0.5",
+                      Double(0, 1),
+                      "The free-surface stabilisation of Kaus, Muehlhaus & May (2010): the "
+                      "surface load is that of the surface at t + theta dt, which adds "
+                      "-theta dt drho (g.n)(u.n)(v.n) on the surface to the viscous block. "
+                      "0: off (an explicit surface, stable only for steps shorter than the "
+                      "surface's relaxation time); 0.5: second order in the time step for a "
+                      "fixed step (doc/free-surface.md).");
+    prm.declare_entry("Initial topography",
+                      "0",
+                      Anything(),
+                      "muparser expression of x (2D) or x, y (3D), with the constants of "
+                      "'Materials/Constants': the height of the initial surface above the box "
+                      "top (m). The vertices below move with it, in proportion to their height "
+                      "above the box bottom.");
+    prm.leave_subsection();
+  }
+
+  void
+  FreeSurfaceParameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &)
+  {
+    prm.enter_subsection("Free surface");
+    motion =
+      prm.get("Surface motion") == "normal" ? SurfaceMotion::normal : SurfaceMotion::vertical;
+    theta              = prm.get_double("Stabilisation theta");
+    initial_topography = prm.get("Initial topography");
+    prm.leave_subsection();
+  }
+} // namespace strata::Mesh

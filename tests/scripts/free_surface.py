@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""The free surface (doc/free-surface.md) in three checks.
+
+--mode relaxation: one run of prm/benchmarks/topography-relaxation.prm
+(Crameri et al. 2012, case 1; the --set arguments); the relaxation time of
+its topography, the fit of ln(surface_max - top) over the run, within
+--tolerance (relative) of the linear solution
+(contrib/strata_tools/topography_relaxation.py). With --wavenumber K,
+--depth H, --viscosity ETA, --density RHO, --gravity G, --top Z and
+--bottom (no slip | free slip) for another uniform layer instead of case 1;
+with --particles-lost, also no particle lost at any step.
+
+--mode time-order: three runs with --steps DT DT/2 DT/4 (Time/Fixed time
+step) and the order of the time error from the final topographies,
+log2((h1 - h2) / (h2 - h3)), within [--min-order, --max-order].
+
+--mode stability: at --unstable DT a run must stop with exit status 3 and
+the message of the unstable surface naming the step, its statistics kept;
+at --stable DT (as many as given) a run must reach its end with no particle
+lost and, at its end, the surface's highest and lowest points within
+--agreement (relative to the largest topography) of those of a run at
+--reference DT. --unstable-set: a --set argument of the unstable run only
+(e.g. Free surface/Stabilisation theta=0).
+"""
+
+import math
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
+from strata_tools import checks, options, run, statistics  # noqa: E402
+from strata_tools import topography_relaxation as tr  # noqa: E402
+
+
+def final_height(rows, top):
+    return float(rows[-1]["surface_max"]) - top
+
+
+def lost(rows):
+    return sum(int(float(r["particles_lost"])) for r in rows if "particles_lost" in r)
+
+
+def main():
+    ap = options.parser(__doc__)
+    ap.add_argument("--mode", choices=["relaxation", "time-order", "stability"], required=True)
+    ap.add_argument("--tolerance", type=float)
+    ap.add_argument("--wavenumber", type=float)
+    ap.add_argument("--depth", type=float)
+    ap.add_argument("--viscosity", type=float, default=1)
+    ap.add_argument("--density", type=float, default=1)
+    ap.add_argument("--gravity", type=float, default=1)
+    ap.add_argument("--bottom", default="no slip")
+    ap.add_argument("--top", type=float)
+    ap.add_argument("--particles-lost", action="store_true")
+    ap.add_argument("--steps", type=float, nargs=3)
+    ap.add_argument("--min-order", type=float)
+    ap.add_argument("--max-order", type=float)
+    ap.add_argument("--unstable", type=float)
+    ap.add_argument("--stable", type=float, nargs="*", default=[])
+    ap.add_argument("--reference", type=float)
+    ap.add_argument("--agreement", type=float)
+    ap.add_argument("--unstable-set", action="append", default=[])
+    a = ap.parse_args()
+    c = checks.Checks()
+    strata = run.Strata.from_args(a)
+    with tempfile.TemporaryDirectory() as tmp:
+        if a.mode == "relaxation":
+            if a.wavenumber:
+                exact = tr.relaxation_time(a.wavenumber, [a.depth], [a.viscosity], a.density,
+                                           a.gravity, a.bottom)
+                top = a.top
+            else:
+                exact, top = tr.case_time(tr.CRAMERI_CASE_1), tr.CRAMERI_CASE_1["top"]
+            rows = strata.statistics(os.path.join(tmp, "run"), fields=False)
+            tau = tr.measured_time(rows, top)
+            c.check(abs(tau / exact - 1) <= a.tolerance,
+                    "relaxation time %.6g, linear solution %.6g: %+.2f%% (at most %g%%)"
+                    % (tau, exact, 100 * (tau / exact - 1), 100 * a.tolerance))
+            if a.particles_lost:
+                c.check(lost(rows) == 0, "%d particles lost over %d steps" % (lost(rows), len(rows) - 1))
+            return c.finish()
+
+        if a.mode == "time-order":
+            top = a.top if a.top is not None else tr.CRAMERI_CASE_1["top"]
+            h = []
+            for k, dt in enumerate(a.steps):
+                rows = strata.statistics(os.path.join(tmp, "dt%d" % k), ["Time/Fixed time step=%r" % dt],
+                                         fields=False)
+                h.append(final_height(rows, top))
+                print("dt %g: final topography %.9g at t = %g" % (dt, h[-1], float(rows[-1]["time"])))
+            order = math.log2(abs(h[0] - h[1]) / abs(h[1] - h[2]))
+            c.check(a.min_order <= order <= a.max_order,
+                    "order of the time error %.3f (within [%g, %g])" % (order, a.min_order, a.max_order))
+            return c.finish()
+
+        top = a.top if a.top is not None else 5e5
+        if a.unstable:
+            out = os.path.join(tmp, "unstable")
+            p = strata.run(["Time/Fixed time step=%r" % a.unstable, "Output directory=" + out,
+                            "Output/Write fields=false"] + a.unstable_set, check=False)
+            c.check(p.returncode == 3, "dt %g: exit status %d (3: the run stopped)" % (a.unstable, p.returncode))
+            tag = "strata: the run stopped: the free surface became unstable"
+            c.check(p.stderr.count(tag) == 1 and "step " in p.stderr,
+                    "dt %g: one message from rank 0 naming the step: %r"
+                    % (a.unstable, run.message(p.stderr)))
+            c.check("Traceback" not in p.stderr and "nan" not in p.stdout.lower(),
+                    "dt %g: no NaN and no backtrace in the output" % a.unstable)
+            rows = statistics.read(out)
+            c.check(len(rows) > 1, "dt %g: statistics.csv kept (%d steps)" % (a.unstable, len(rows) - 1))
+        def extremes(dt):
+            rows = strata.statistics(os.path.join(tmp, "dt%g" % dt), ["Time/Fixed time step=%r" % dt],
+                                     fields=False)
+            end = rows[-1]
+            return rows, (float(end["surface_max"]) - top, float(end["surface_min"]) - top)
+
+        if a.stable:
+            _, reference = extremes(a.reference)
+            scale = max(abs(x) for x in reference)
+            print("dt %g (reference): topography at the end %.5g m, %.5g m" % ((a.reference,) + reference))
+        for dt in a.stable:
+            rows, ends = extremes(dt)
+            c.check(lost(rows) == 0, "dt %g: %d steps to t = %g, %d particles lost"
+                    % (dt, len(rows) - 1, float(rows[-1]["time"]), lost(rows)))
+            worst = max(abs(x - y) for x, y in zip(ends, reference)) / scale
+            c.check(worst <= a.agreement,
+                    "dt %g: topography at the end %.5g m, %.5g m: within %.2f%% of the reference's "
+                    "largest (at most %g%%)" % (dt, ends[0], ends[1], 100 * worst, 100 * a.agreement))
+    return c.finish()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
