@@ -3,7 +3,8 @@
 
   /usr/bin/python3 contrib/free_surface.py relaxation OUTPUT_DIRECTORY [...]
       the relaxation time of prm/benchmarks/topography-relaxation.prm runs
-      (Crameri et al. 2012, case 1): the fit of ln(topography) over the run
+      (Crameri et al. 2012, case 1): the fit of ln(amplitude) over the run
+      (half the difference of the surface's highest and lowest points)
       against the linear solution, 14.81 kyr
   /usr/bin/python3 contrib/free_surface.py topography OUTPUT_DIRECTORY [...]
       the surface's highest and lowest point over time (km, Myr), e.g. of
@@ -25,7 +26,7 @@ def relaxation(runs):
     exact = tr.case_time(case)
     for d in runs:
         rows = statistics.read(d)
-        tau = tr.measured_time(rows, case["top"])
+        tau = tr.measured_time(rows)
         print("%s: tau %.4f kyr, linear solution %.4f kyr: %+.2f%% (%d steps, %.1f s)"
               % (d, tau / YEAR / 1e3, exact / YEAR / 1e3, 100 * (tau / exact - 1), len(rows) - 1,
                  rows[-1]["wall_seconds"]))

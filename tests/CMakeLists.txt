@@ -1255,3 +1255,77 @@ strata_script_test(restart/interrupt_sigterm_np1 LABELS "restart;fast"
 # an older slot whose newer slots are damaged keeps its new checkpoint.
 strata_script_test(restart/ownership_np1 LABELS "restart;fast"
   SCRIPT restart.py ARGS ${_restart} --mode ownership)
+# The free surface (issue 18, doc/free-surface.md). The relaxation of case
+# 1 of Crameri et al. (2012; prm/benchmarks/topography-relaxation.prm): the
+# relaxation time of the amplitude over its first three e-foldings against
+# the linear solution (contrib/strata_tools/topography_relaxation.py),
+# 14.81 kyr. Measured: +0.07% on 25 km cells, +0.05% on 12.5 km (as
+# shipped); with particles on 2 ranks repartitioned every 3 steps +0.32%
+# (over 20 kyr), adapted by the velocity between 50 and 12.5 km cells
+# +0.40%, none lost.
+set(_relax --prm ${STRATA_PRM}/benchmarks/topography-relaxation.prm)
+strata_script_test(free_surface/relaxation_crameri LABELS "free_surface;fast"
+  SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=2"
+  --set "Time/End time=1.57788e12" --mode relaxation --tolerance 2e-3)
+strata_script_test(free_surface/relaxation_crameri_12km LABELS "free_surface;validation"
+  SCRIPT free_surface.py ARGS ${_relax} --mode relaxation --tolerance 1e-3)
+strata_script_test(free_surface/relaxation_particles_np2 NP 2 LABELS "free_surface;particles;fast"
+  SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=2"
+  --set "Time/End time=6.31152e11" --set "Particles/Particles per cell=16"
+  --set "Particles/Repartition interval=3" --mode relaxation --tolerance 5e-3 --particles-lost)
+strata_script_test(free_surface/relaxation_adaptive_np2 NP 2 LABELS "free_surface;adaptivity;fast"
+  SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=2"
+  --set "Time/End time=9.46728e11" --set "Particles/Particles per cell=16"
+  --set "Adaptivity/Interval=5" --set "Adaptivity/Minimum refinement level=1"
+  --set "Adaptivity/Maximum refinement level=3" --set "Adaptivity/Criteria=velocity"
+  --mode relaxation --tolerance 6e-3 --particles-lost)
+# 3D: cos(k x) cos(k y) over a quarter of the wavelength's square (the free-
+# slip sides are its symmetry planes) on a uniform layer, 16 x 16 x 8
+# cells: +1.26% (+5.5% on half the resolution: second order, as the
+# piecewise linear surface allows).
+strata_script_test(free_surface/relaxation_3d LABELS "free_surface;fast"
+  SCRIPT free_surface.py ARGS ${_relax} --set "Dimension=3"
+  --set "Geometry/Box origin=0,0,0" --set "Geometry/Box extent=1.4e6,1.4e6,7e5"
+  --set "Geometry/Cells per direction=2,2,1" --set "Geometry/Global refinement=3"
+  --set "Materials/Viscosity=mantle: 1e21, lid: 1e21" --set "Materials/Layout=lid: z > 6e5"
+  --set "Free surface/Initial topography=7000*cos(2*pi*x/2.8e6)*cos(2*pi*y/2.8e6)"
+  --set "Time/End time=6.31152e11" --mode relaxation --tolerance 2e-2
+  --wavenumber 3.173487812970262e-06 --depth 7e5 --viscosity 1e21 --density 3300 --gravity 10)
+# The order in time of the surface motion (50 km cells, 30 kyr in steps of
+# 7.5, 3.75 and 1.875 kyr, tau = 14.8 kyr) at an amplitude of 7 m, where the
+# motion is linear: second order with the stabilisation at theta = 1/2
+# (measured 2.06), first without (1.06). At the benchmark's 7 km the slope
+# term of the kinematic condition (u_x dh/dx, explicit) adds a first-order
+# error of relative size k h0 (doc/free-surface.md).
+foreach(_theta 0.5 0)
+  if(_theta STREQUAL "0.5")
+    set(_order --min-order 1.8 --max-order 2.2)
+  else()
+    set(_order --min-order 0.9 --max-order 1.2)
+  endif()
+  strata_script_test(free_surface/time_order_theta_${_theta} LABELS "free_surface;fast"
+    SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=1"
+    --set "Time/End time=9.46728e11" --set "Free surface/Stabilisation theta=${_theta}"
+    --set "Free surface/Initial topography=7 * cos(2 * pi * x / 2.8e6)" --mode time-order --steps 2.36682e11 1.18341e11 5.91705e10 ${_order})
+endforeach()
+# The "drunken sailor" of Kaus et al. (2010;
+# prm/benchmarks/free-surface-rayleigh-taylor.prm, 32 x 32 cells, 3 Myr):
+# without stabilisation steps of 5 kyr make the surface slosh, and the run
+# stops with exit 3 naming the step (step 36), its statistics kept; with
+# theta = 1/2 steps of 50 and 100 kyr (10 and 20 times that) run to the
+# end, no particle lost, the topography at the end within 3.9% and 8.8% of
+# that of steps of 10 kyr.
+strata_script_test(free_surface/drunken_sailor LABELS "free_surface;particles;fast"
+  SCRIPT free_surface.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-rayleigh-taylor.prm
+  --set "Geometry/Global refinement=5" --set "Time/End time=9.46728e13" --mode stability
+  --unstable 1.57788e11 --unstable-set "Free surface/Stabilisation theta=0"
+  --stable 1.57788e12 3.15576e12 --reference 3.15576e11 --agreement 0.1)
+# Checkpoints of a free surface keep its vertices: bit for bit on the same
+# ranks (particles, repartitioned every 4 steps; stopped at step 12 of 20,
+# resumed from step 10).
+foreach(_np 1 2)
+  strata_script_test(restart/free_surface_np${_np} NP ${_np} LABELS "restart;free_surface;fast"
+    SCRIPT restart.py ARGS ${_relax} --set "Geometry/Global refinement=1"
+    --set "Particles/Particles per cell=16" --set "Particles/Repartition interval=4"
+    --set "Time/End time=6.31152e11" --set "Output/Interval=5" --every 5 --stop-at 12 --mode stop)
+endforeach()

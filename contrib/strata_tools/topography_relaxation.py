@@ -17,6 +17,8 @@ the kinematic condition dh/dt = v gives tau = h0 / (k f(H)).
   relaxation_time(k, thicknesses, viscosities, rho, g, bottom)
   half_space_time(k, eta, rho, g)   2 eta k / (rho g), the deep limit
   fit_relaxation_time(times, amplitudes)  tau of a least-squares fit of ln h
+  amplitudes(rows), measured_time(rows)   the same from a run's statistics
+  CRAMERI_CASE_1, case_time(case)         the benchmark's set-up and its tau
 """
 
 import math
@@ -123,9 +125,25 @@ def case_time(case):
                            case["bottom"])
 
 
-def measured_time(rows, top):
-    """tau of a run's statistics rows: the fit of ln(surface_max - top)
-    over its steps (the cosine's crest is the surface's highest point)."""
+def amplitudes(rows):
+    """The cosine's amplitude at each step of a run: half the difference of
+    the surface's highest and lowest points. The finite amplitude excites
+    the second harmonic (of order k h0^2 / 2, 55 m in case 1), which raises
+    crest and trough alike and so cancels, as does any change of the mean
+    level."""
+    return [(float(r["surface_max"]) - float(r["surface_min"])) / 2 for r in rows]
+
+
+def measured_time(rows, e_foldings=3.0):
+    """tau of a run's statistics rows: the fit of ln(amplitude) over the
+    steps of its first @p e_foldings e-foldings (amplitude at least
+    exp(-e_foldings) of the first). Later, whatever the higher harmonics
+    hold shows: with a stiff lid they decay far more slowly (case 1: 22.8,
+    74 and 195 kyr for 2, 3 and 4 times the wavenumber, against 14.8), and
+    the second and third harmonics of the finite amplitude and of the
+    piecewise linear surface then bend the curve (measured on 25 km cells:
+    tau 0.08% off over 50 kyr, 1.4% over 50 to 100 kyr)."""
     t = [float(r["time"]) for r in rows]
-    h = [float(r["surface_max"]) - top for r in rows]
-    return fit_relaxation_time(t, h)
+    a = amplitudes(rows)
+    keep = [i for i in range(len(a)) if a[i] >= a[0] * math.exp(-e_foldings)]
+    return fit_relaxation_time([t[i] for i in keep], [a[i] for i in keep])

@@ -301,7 +301,6 @@ namespace strata::Mesh
     matrix.compress(dealii::VectorOperation::add);
     rhs.compress(dealii::VectorOperation::add);
 
-    last_iterations   = 0;
     const double norm = rhs.l2_norm();
     if (norm > 0)
     {
@@ -312,7 +311,6 @@ namespace strata::Mesh
       dealii::SolverControl                                   control(1000, 1e-12 * norm);
       dealii::SolverCG<dealii::TrilinosWrappers::MPI::Vector> cg(control);
       cg.solve(matrix, x, rhs, amg);
-      last_iterations = control.last_step();
     }
     constraints.distribute(x);
     velocity = x;

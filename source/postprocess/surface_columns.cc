@@ -19,11 +19,10 @@ namespace strata::Postprocess
       execute(const StepState<dim> &, Output::StatisticsTable &s) override
       {
         // The vertical coordinate of the surface's lowest and highest
-        // vertices, and the iterations of the last mesh smoothing.
+        // vertices.
         const auto [low, high] = surface.height_range();
         s.set("surface_min", low);
         s.set("surface_max", high);
-        s.set("surface_smoothing_iterations", static_cast<double>(surface.smoothing_iterations()));
       }
 
     private:

@@ -3,16 +3,17 @@
 
 --mode relaxation: one run of prm/benchmarks/topography-relaxation.prm
 (Crameri et al. 2012, case 1; the --set arguments); the relaxation time of
-its topography, the fit of ln(surface_max - top) over the run, within
+its topography, the fit of ln(amplitude) over the run (half the difference
+of the surface's highest and lowest points), within
 --tolerance (relative) of the linear solution
 (contrib/strata_tools/topography_relaxation.py). With --wavenumber K,
---depth H, --viscosity ETA, --density RHO, --gravity G, --top Z and
---bottom (no slip | free slip) for another uniform layer instead of case 1;
+--depth H, --viscosity ETA, --density RHO, --gravity G and --bottom
+(no slip | free slip) for another uniform layer instead of case 1;
 with --particles-lost, also no particle lost at any step.
 
 --mode time-order: three runs with --steps DT DT/2 DT/4 (Time/Fixed time
-step) and the order of the time error from the final topographies,
-log2((h1 - h2) / (h2 - h3)), within [--min-order, --max-order].
+step) and the order of the time error from the final amplitudes,
+log2((A1 - A2) / (A2 - A3)) of the final amplitudes, within [--min-order, --max-order].
 
 --mode stability: at --unstable DT a run must stop with exit status 3 and
 the message of the unstable surface naming the step, its statistics kept;
@@ -33,10 +34,6 @@ from strata_tools import checks, options, run, statistics  # noqa: E402
 from strata_tools import topography_relaxation as tr  # noqa: E402
 
 
-def final_height(rows, top):
-    return float(rows[-1]["surface_max"]) - top
-
-
 def lost(rows):
     return sum(int(float(r["particles_lost"])) for r in rows if "particles_lost" in r)
 
@@ -51,7 +48,7 @@ def main():
     ap.add_argument("--density", type=float, default=1)
     ap.add_argument("--gravity", type=float, default=1)
     ap.add_argument("--bottom", default="no slip")
-    ap.add_argument("--top", type=float)
+    ap.add_argument("--top", type=float, help="the box top (m), for --mode stability; 5e5")
     ap.add_argument("--particles-lost", action="store_true")
     ap.add_argument("--steps", type=float, nargs=3)
     ap.add_argument("--min-order", type=float)
@@ -69,11 +66,10 @@ def main():
             if a.wavenumber:
                 exact = tr.relaxation_time(a.wavenumber, [a.depth], [a.viscosity], a.density,
                                            a.gravity, a.bottom)
-                top = a.top
             else:
-                exact, top = tr.case_time(tr.CRAMERI_CASE_1), tr.CRAMERI_CASE_1["top"]
+                exact = tr.case_time(tr.CRAMERI_CASE_1)
             rows = strata.statistics(os.path.join(tmp, "run"), fields=False)
-            tau = tr.measured_time(rows, top)
+            tau = tr.measured_time(rows)
             c.check(abs(tau / exact - 1) <= a.tolerance,
                     "relaxation time %.6g, linear solution %.6g: %+.2f%% (at most %g%%)"
                     % (tau, exact, 100 * (tau / exact - 1), 100 * a.tolerance))
@@ -82,13 +78,12 @@ def main():
             return c.finish()
 
         if a.mode == "time-order":
-            top = a.top if a.top is not None else tr.CRAMERI_CASE_1["top"]
             h = []
             for k, dt in enumerate(a.steps):
                 rows = strata.statistics(os.path.join(tmp, "dt%d" % k), ["Time/Fixed time step=%r" % dt],
                                          fields=False)
-                h.append(final_height(rows, top))
-                print("dt %g: final topography %.9g at t = %g" % (dt, h[-1], float(rows[-1]["time"])))
+                h.append(tr.amplitudes(rows)[-1])
+                print("dt %g: final amplitude %.9g at t = %g" % (dt, h[-1], float(rows[-1]["time"])))
             order = math.log2(abs(h[0] - h[1]) / abs(h[1] - h[2]))
             c.check(a.min_order <= order <= a.max_order,
                     "order of the time error %.3f (within [%g, %g])" % (order, a.min_order, a.max_order))

@@ -127,13 +127,6 @@ namespace strata::Mesh
       return growing_reversals >= 3;
     }
 
-    /** Iterations of the last Laplace solve. */
-    unsigned int
-    smoothing_iterations() const
-    {
-      return last_iterations;
-    }
-
   private:
     /** Whether @p face of a cell lies on a free surface. */
     template <typename FaceIterator>
@@ -168,8 +161,7 @@ namespace strata::Mesh
     dealii::TrilinosWrappers::MPI::Vector positions, ghosted_positions, velocity;
     std::unique_ptr<dealii::parallel::distributed::
                       SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector, dim>>
-                 transfer;
-    unsigned int last_iterations = 0;
+      transfer;
     /** The surface velocity of the last step (owned entries; empty after
      * a mesh change) and the number of successive growing reversals. */
     dealii::TrilinosWrappers::MPI::Vector last_surface_velocity;
