@@ -1259,16 +1259,16 @@ strata_script_test(restart/ownership_np1 LABELS "restart;fast"
 # 1 of Crameri et al. (2012; prm/benchmarks/topography-relaxation.prm): the
 # relaxation time of the amplitude over its first three e-foldings against
 # the linear solution (contrib/strata_tools/topography_relaxation.py),
-# 14.81 kyr. Measured: +0.07% on 25 km cells, +0.05% on 12.5 km (as
-# shipped); with particles on 2 ranks repartitioned every 3 steps +0.32%
+# 14.81 kyr. Measured: +0.07% on 25 km cells (as shipped), +0.07% on
+# 12.5 km with steps of 0.5 kyr; with particles on 2 ranks repartitioned every 3 steps +0.32%
 # (over 20 kyr), adapted by the velocity between 50 and 12.5 km cells
 # +0.40%, none lost.
 set(_relax --prm ${STRATA_PRM}/benchmarks/topography-relaxation.prm)
 strata_script_test(free_surface/relaxation_crameri LABELS "free_surface;fast"
-  SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=2"
-  --set "Time/End time=1.57788e12" --mode relaxation --tolerance 2e-3)
+  SCRIPT free_surface.py ARGS ${_relax} --mode relaxation --tolerance 2e-3)
 strata_script_test(free_surface/relaxation_crameri_12km LABELS "free_surface;validation"
-  SCRIPT free_surface.py ARGS ${_relax} --mode relaxation --tolerance 1e-3)
+  SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=3"
+  --set "Time/Fixed time step=1.57788e10" --mode relaxation --tolerance 1e-3)
 strata_script_test(free_surface/relaxation_particles_np2 NP 2 LABELS "free_surface;particles;fast"
   SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=2"
   --set "Time/End time=6.31152e11" --set "Particles/Particles per cell=16"
