@@ -50,8 +50,14 @@ def _traction(k, eta, rows):
     return eta * (f2 + k * k * f), (eta / k) * (f3 - 3 * k * k * f1)
 
 
-def relaxation_time(k, thicknesses, viscosities, rho, g, bottom="no slip"):
-    """tau of the mode of wavenumber k over the layers (bottom to top)."""
+def relaxation_time(k, thicknesses, viscosities, rho, g, bottom="no slip", air=None):
+    """tau of the mode of wavenumber k over the layers (bottom to top).
+    With @p air = (thickness, viscosity): a layer of density 0 ("sticky
+    air") above them, free slip at its top, instead of the free surface:
+    the load -rho g h0 is then the jump of sigma_yy at the rock's surface,
+    which moves with the flow (doc/free-surface.md, "Sticky air")."""
+    if air is not None:
+        return _sticky_air_time(k, list(thicknesses), list(viscosities), rho, g, bottom, air)
     n = len(thicknesses)
     size = 4 * n
     a = np.zeros((size, size))
@@ -90,6 +96,43 @@ def relaxation_time(k, thicknesses, viscosities, rho, g, bottom="no slip"):
     coefficients = np.linalg.solve(a, b)
     f_top = top[0] @ coefficients[lo : lo + 4]
     return 1.0 / (k * f_top)
+
+
+def _sticky_air_time(k, thicknesses, viscosities, rho, g, bottom, air):
+    thicknesses = thicknesses + [air[0]]
+    viscosities = viscosities + [air[1]]
+    n = len(thicknesses)
+    size = 4 * n
+    a = np.zeros((size, size))
+    b = np.zeros(size)
+    base = _basis(k, 0.0)
+    a[0, 0:4] = base[0]
+    a[1, 0:4] = base[1] if bottom == "no slip" else base[2]
+    row = 2
+    for j in range(n - 1):
+        top = _basis(k, thicknesses[j])
+        above = _basis(k, 0.0)
+        lo, hi = 4 * j, 4 * (j + 1)
+        for r in (0, 1):
+            a[row, lo : lo + 4] = top[r]
+            a[row, hi : hi + 4] = -above[r]
+            row += 1
+        sxy_l, syy_l = _traction(k, viscosities[j], top)
+        sxy_u, syy_u = _traction(k, viscosities[j + 1], above)
+        a[row, lo : lo + 4], a[row, hi : hi + 4] = sxy_l, -sxy_u
+        row += 1
+        a[row, lo : lo + 4], a[row, hi : hi + 4] = syy_l, -syy_u
+        if j == n - 2:
+            b[row] = -rho * g  # the rock's surface, h0 = 1
+        row += 1
+    # Free slip at the top of the air: v = 0, sigma_xy = 0.
+    top = _basis(k, thicknesses[-1])
+    lo = 4 * (n - 1)
+    a[row, lo : lo + 4] = top[0]
+    a[row + 1, lo : lo + 4] = top[2]
+    coefficients = np.linalg.solve(a, b)
+    surface = _basis(k, thicknesses[-2])[0] @ coefficients[4 * (n - 2) : 4 * (n - 1)]
+    return 1.0 / (k * surface)
 
 
 def half_space_time(k, eta, rho, g):
