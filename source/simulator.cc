@@ -1,3 +1,4 @@
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <limits>
 #include <sstream>
@@ -460,6 +461,50 @@ namespace strata
 
   template <int dim>
   void
+  Simulator<dim>::watch_velocity_reversals(const unsigned int step,
+                                           const double       time,
+                                           const double       dt,
+                                           const bool         restart)
+  {
+    if (!lagrangian || !parameters.scene.materials.any_elastic())
+      return;
+    const auto &u = solution.block(0);
+    if (restart || last_velocity.size() != u.size())
+    {
+      last_velocity = u;
+      last_velocity_change.clear();
+      velocity_reversals.reset();
+      return;
+    }
+    dealii::TrilinosWrappers::MPI::Vector change = u;
+    change -= last_velocity;
+    last_velocity = u;
+    if (last_velocity_change.size() == change.size())
+    {
+      const double norm = change.l2_norm();
+      const double rms  = norm / std::sqrt(static_cast<double>(change.size()));
+      if (norm > 1e-6 * u.l2_norm() && rms * dt > 1e-12 * shortest_box_side())
+        velocity_reversals.observe(change * last_velocity_change,
+                                   norm,
+                                   last_velocity_change.l2_norm());
+      else
+        velocity_reversals.reset();
+    }
+    last_velocity_change = change;
+    if (velocity_reversals.unstable())
+      throw Core::RunError(
+        "the velocity's change from step to step reversed direction and grew at each of the "
+        "last three steps (step " +
+        std::to_string(step) + ", t = " + Core::format_number(time) +
+        "): the stored elastic stress, carried from one step to the next, overshoots. It does "
+        "where materials are far weaker than the elastic ones' resistance over a step (shear "
+        "modulus times 'Materials/Elastic time step'): the extension scene is stable with "
+        "surroundings of viscosity 100 against 1000, not with 1 (doc/extension.md). Stiffen the "
+        "weakest materials or use a coarser mesh");
+  }
+
+  template <int dim>
+  void
   Simulator<dim>::move_free_surface(const unsigned int step, const double time, const double dt)
   {
     const unsigned long long inverted = free_surface->move(dt);
@@ -540,6 +585,7 @@ namespace strata
                             parameters.scene.materials.any_plastic(),
                             pcout.get_stream(),
                             pcout.is_active());
+      watch_velocity_reversals(step, time, dt, changed);
       if (last)
       {
         if (steady && !finished)

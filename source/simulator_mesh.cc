@@ -54,6 +54,8 @@ namespace strata
     // The cells' material fields belong to the old cells until the next
     // assembly.
     cell_fields.reinit(0);
+    // Velocities of another mesh are not compared.
+    last_velocity.clear();
     triangulation.signals.mesh_movement();
   }
 

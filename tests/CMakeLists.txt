@@ -1329,3 +1329,23 @@ foreach(_np 1 2)
     --set "Particles/Particles per cell=16" --set "Particles/Repartition interval=4"
     --set "Time/End time=6.31152e11" --set "Output/Interval=5" --every 5 --stop-at 12 --mode stop)
 endforeach()
+# The extension scene with surroundings of viscosity 1 (doc/extension.md):
+# the stored elastic stress of the layer, carried from step to step,
+# overshoots; the layer's mid line leaves y = 0.5 alternating in sign with
+# a factor of about -2 per step. The run stops at step 54 (the mid line
+# then 1.3e-9 off) with exit 3 naming the step, where before it ran on to
+# velocities 50 times the imposed one, particles lost, exit status 0. The
+# shipped scene (viscosity 100) runs to its end (checked by hand, 255 steps).
+foreach(_np 1 2)
+  strata_script_test(rheology/extension_weak_surroundings_stop_np${_np} NP ${_np}
+    LABELS "rheology;particles;fast"
+    SCRIPT run_failure.py ARGS --prm ${STRATA_PRM}/extension.prm
+    --set "Output/Write fields=false" --set "Time/End time=0.1"
+    --set "Materials/Viscosity=weak: 1, layer: 1e8"
+    --set "Materials/Bulk viscosity=weak: 1, layer: 0"
+    --expect "reversed direction and grew" "(step 5" "doc/extension.md")
+endforeach()
+# The linear relaxation solution checks itself (closed forms and limits).
+add_test(NAME free_surface/relaxation_theory
+  COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/topography_theory.py)
+set_tests_properties(free_surface/relaxation_theory PROPERTIES LABELS "free_surface;fast")

@@ -50,6 +50,36 @@ def _traction(k, eta, rows):
     return eta * (f2 + k * k * f), (eta / k) * (f3 - 3 * k * k * f1)
 
 
+def _layers(k, thicknesses, viscosities, bottom):
+    """The system of the layers (bottom to top) but for its last two rows:
+    the bottom condition and, between layers, f and f' and both tractions
+    continuous. Returns the matrix, the right-hand side and the first row
+    left for the top conditions."""
+    n = len(thicknesses)
+    a = np.zeros((4 * n, 4 * n))
+    b = np.zeros(4 * n)
+    base = _basis(k, 0.0)
+    if bottom == "no slip":
+        a[0, 0:4], a[1, 0:4] = base[0], base[1]
+    elif bottom == "free slip":
+        a[0, 0:4], a[1, 0:4] = base[0], base[2]
+    else:
+        raise ValueError("bottom must be 'no slip' or 'free slip'")
+    row = 2
+    for j in range(n - 1):
+        top = _basis(k, thicknesses[j])
+        lo, hi = 4 * j, 4 * (j + 1)
+        for r in (0, 1):
+            a[row, lo : lo + 4], a[row, hi : hi + 4] = top[r], -base[r]
+            row += 1
+        below = _traction(k, viscosities[j], top)
+        above = _traction(k, viscosities[j + 1], base)
+        for r in (0, 1):
+            a[row, lo : lo + 4], a[row, hi : hi + 4] = below[r], -above[r]
+            row += 1
+    return a, b, row
+
+
 def relaxation_time(k, thicknesses, viscosities, rho, g, bottom="no slip", air=None):
     """tau of the mode of wavenumber k over the layers (bottom to top).
     With @p air = (thickness, viscosity): a layer of density 0 ("sticky
@@ -57,82 +87,25 @@ def relaxation_time(k, thicknesses, viscosities, rho, g, bottom="no slip", air=N
     the load -rho g h0 is then the jump of sigma_yy at the rock's surface,
     which moves with the flow (doc/free-surface.md, "Sticky air")."""
     if air is not None:
-        return _sticky_air_time(k, list(thicknesses), list(viscosities), rho, g, bottom, air)
+        thicknesses = list(thicknesses) + [air[0]]
+        viscosities = list(viscosities) + [air[1]]
+    a, b, row = _layers(k, thicknesses, viscosities, bottom)
     n = len(thicknesses)
-    size = 4 * n
-    a = np.zeros((size, size))
-    b = np.zeros(size)
-    row = 0
-    base = _basis(k, 0.0)
-    if bottom == "no slip":
-        a[row, 0:4], a[row + 1, 0:4] = base[0], base[1]
-    elif bottom == "free slip":
-        a[row, 0:4], a[row + 1, 0:4] = base[0], base[2]
+    top = _basis(k, thicknesses[-1])
+    lo = 4 * (n - 1)
+    if air is None:
+        # The free surface: no shear, the load of the topography (h0 = 1).
+        a[row, lo : lo + 4], a[row + 1, lo : lo + 4] = _traction(k, viscosities[-1], top)
+        b[row + 1] = -rho * g
+        surface, coefficients = top, slice(lo, lo + 4)
     else:
-        raise ValueError("bottom must be 'no slip' or 'free slip'")
-    row += 2
-    for j in range(n - 1):
-        top = _basis(k, thicknesses[j])
-        above = _basis(k, 0.0)
-        lo, hi = 4 * j, 4 * (j + 1)
-        # f and f' continuous
-        for r in (0, 1):
-            a[row, lo : lo + 4] = top[r]
-            a[row, hi : hi + 4] = -above[r]
-            row += 1
-        sxy_l, syy_l = _traction(k, viscosities[j], top)
-        sxy_u, syy_u = _traction(k, viscosities[j + 1], above)
-        a[row, lo : lo + 4], a[row, hi : hi + 4] = sxy_l, -sxy_u
-        row += 1
-        a[row, lo : lo + 4], a[row, hi : hi + 4] = syy_l, -syy_u
-        row += 1
-    top = _basis(k, thicknesses[-1])
-    sxy, syy = _traction(k, viscosities[-1], top)
-    lo = 4 * (n - 1)
-    a[row, lo : lo + 4] = sxy
-    row += 1
-    a[row, lo : lo + 4] = syy
-    b[row] = -rho * g  # h0 = 1
-    coefficients = np.linalg.solve(a, b)
-    f_top = top[0] @ coefficients[lo : lo + 4]
-    return 1.0 / (k * f_top)
-
-
-def _sticky_air_time(k, thicknesses, viscosities, rho, g, bottom, air):
-    thicknesses = thicknesses + [air[0]]
-    viscosities = viscosities + [air[1]]
-    n = len(thicknesses)
-    size = 4 * n
-    a = np.zeros((size, size))
-    b = np.zeros(size)
-    base = _basis(k, 0.0)
-    a[0, 0:4] = base[0]
-    a[1, 0:4] = base[1] if bottom == "no slip" else base[2]
-    row = 2
-    for j in range(n - 1):
-        top = _basis(k, thicknesses[j])
-        above = _basis(k, 0.0)
-        lo, hi = 4 * j, 4 * (j + 1)
-        for r in (0, 1):
-            a[row, lo : lo + 4] = top[r]
-            a[row, hi : hi + 4] = -above[r]
-            row += 1
-        sxy_l, syy_l = _traction(k, viscosities[j], top)
-        sxy_u, syy_u = _traction(k, viscosities[j + 1], above)
-        a[row, lo : lo + 4], a[row, hi : hi + 4] = sxy_l, -sxy_u
-        row += 1
-        a[row, lo : lo + 4], a[row, hi : hi + 4] = syy_l, -syy_u
-        if j == n - 2:
-            b[row] = -rho * g  # the rock's surface, h0 = 1
-        row += 1
-    # Free slip at the top of the air: v = 0, sigma_xy = 0.
-    top = _basis(k, thicknesses[-1])
-    lo = 4 * (n - 1)
-    a[row, lo : lo + 4] = top[0]
-    a[row + 1, lo : lo + 4] = top[2]
-    coefficients = np.linalg.solve(a, b)
-    surface = _basis(k, thicknesses[-2])[0] @ coefficients[4 * (n - 2) : 4 * (n - 1)]
-    return 1.0 / (k * surface)
+        # The load at the rock's surface, the last interface's sigma_yy
+        # row; free slip at the top of the air (v = 0, sigma_xy = 0).
+        b[row - 1] = -rho * g
+        a[row, lo : lo + 4], a[row + 1, lo : lo + 4] = top[0], top[2]
+        surface, coefficients = _basis(k, thicknesses[-2]), slice(lo - 4, lo)
+    x = np.linalg.solve(a, b)
+    return 1.0 / (k * (surface[0] @ x[coefficients]))
 
 
 def half_space_time(k, eta, rho, g):

@@ -11,6 +11,7 @@
 #include <strata/checkpoint/run_checkpoint.h>
 #include <strata/checkpoint/schedule.h>
 #include <strata/core/prm_reader.h>
+#include <strata/core/reversal_monitor.h>
 #include <strata/core/steady_state.h>
 #include <strata/core/system_memory.h>
 #include <strata/core/time_stepper.h>
@@ -142,6 +143,19 @@ namespace strata
      * asked for it, a shorter step: returns the step taken. */
     double
     advance(unsigned int step, double time, double dt);
+
+    /**
+     * With elastic materials: stop (RunError naming step @p step, time
+     * @p time) when the velocity's change from step to step reversed and
+     * grew three steps running (Core::ReversalMonitor; a change counts
+     * above 1e-6 of the velocity and, over the step @p dt that led here,
+     * moving points by more than 1e-12 of the box on average, above
+     * round-off at rest): the explicit coupling of the stored stress
+     * overshooting (doc/extension.md). @p restart: no comparison across
+     * this step (a timed change of materials).
+     */
+    void
+    watch_velocity_reversals(unsigned int step, double time, double dt, bool restart);
 
     /** Move the free surface by step @p step (from @p time, of length
      * @p dt); a RunError naming the step if that inverted cells. */
@@ -277,6 +291,11 @@ namespace strata
     /** The velocity of the last iterations of the coupling, the initial
      * guess of the next solve (null without). */
     std::unique_ptr<dealii::TrilinosWrappers::MPI::BlockVector> next_initial_guess;
+    /** The velocity of the last solve and its change from the one before
+     * (watch_velocity_reversals(); empty: none, e.g. after a mesh
+     * change). */
+    dealii::TrilinosWrappers::MPI::Vector last_velocity, last_velocity_change;
+    Core::ReversalMonitor                 velocity_reversals;
     /** The postprocessors of the run (Postprocess::make_postprocessors). */
     std::vector<std::unique_ptr<Postprocess::Postprocessor<dim>>> postprocessors;
   };

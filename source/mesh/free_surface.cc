@@ -84,7 +84,7 @@ namespace strata::Mesh
     ghosted_positions.reinit(owned, relevant, comm);
     velocity.reinit(owned, relevant, comm);
     last_surface_velocity.clear();
-    growing_reversals = 0;
+    reversals.reset();
   }
 
   template <int dim>
@@ -218,12 +218,9 @@ namespace strata::Mesh
       dealii::TrilinosWrappers::MPI::Vector surface(owned, comm);
       surface = boundary;
       if (last_surface_velocity.size() == surface.size() && surface.size() > 0)
-      {
-        const double norm = surface.l2_norm(), last = last_surface_velocity.l2_norm();
-        const bool   reversed_and_grew =
-          norm > last && last > 0 && (surface * last_surface_velocity) < -0.5 * norm * last;
-        growing_reversals = reversed_and_grew ? growing_reversals + 1 : 0;
-      }
+        reversals.observe(surface * last_surface_velocity,
+                          surface.l2_norm(),
+                          last_surface_velocity.l2_norm());
       last_surface_velocity = surface;
     }
 

@@ -10,6 +10,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <functional>
 #include <memory>
+#include <strata/core/reversal_monitor.h>
 #include <strata/mesh/free_surface_parameters.h>
 #include <utility>
 #include <vector>
@@ -116,15 +117,12 @@ namespace strata::Mesh
      * Whether the surface shows the instability of a surface load lagging
      * behind the surface (Kaus et al. 2010's "drunken sailor"): its
      * velocity reversed direction and grew in each of the last three
-     * velocities computed (the cosine of the angle between successive
-     * surface velocities below -1/2 and the norm growing). A physical
-     * surface motion does not reverse at every step; a stable, over-
-     * stepped one reverses and decays.
+     * velocities computed (Core::ReversalMonitor).
      */
     bool
     oscillating() const
     {
-      return growing_reversals >= 3;
+      return reversals.unstable();
     }
 
   private:
@@ -163,8 +161,8 @@ namespace strata::Mesh
                       SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector, dim>>
       transfer;
     /** The surface velocity of the last step (owned entries; empty after
-     * a mesh change) and the number of successive growing reversals. */
+     * a mesh change) and the watch on its reversals. */
     dealii::TrilinosWrappers::MPI::Vector last_surface_velocity;
-    unsigned int                          growing_reversals = 0;
+    Core::ReversalMonitor                 reversals;
   };
 } // namespace strata::Mesh
