@@ -1,7 +1,6 @@
 #include <cmath>
 #include <deal.II/base/mpi.h>
 #include <limits>
-#include <sstream>
 #include <strata/checkpoint/stop_signal.h>
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
@@ -347,23 +346,6 @@ namespace strata
 
   template <int dim>
   double
-  Simulator<dim>::surface_step_length() const
-  {
-    return parameters.run.fixed_time_step > 0 ? parameters.run.fixed_time_step : surface_step;
-  }
-
-  template <int dim>
-  std::pair<dealii::Point<dim>, dealii::Point<dim>>
-  Simulator<dim>::mesh_extent() const
-  {
-    dealii::Point<dim> lower = box->lower(), upper = box->upper();
-    if (free_surface)
-      upper[dim - 1] = std::max(upper[dim - 1], free_surface->height_range().second);
-    return {lower, upper};
-  }
-
-  template <int dim>
-  double
   Simulator<dim>::shortest_box_side() const
   {
     double side = std::numeric_limits<double>::max();
@@ -393,20 +375,7 @@ namespace strata
     };
     // The free surface moves with the velocity at the start of the step.
     if (free_surface)
-    {
-      free_surface->compute_velocity(dofs.dof_handler(), ghosted_solution);
-      surface_step = dt;
-      if (free_surface->oscillating())
-        throw Core::RunError(
-          "the free surface became unstable before step " + std::to_string(step) +
-          " (t = " + Core::format_number(time) + ", dt = " + Core::format_number(dt) +
-          "): its velocity reversed direction and grew at each of the last three steps, "
-          "the instability of a surface load that lags behind the surface (Kaus et al. 2010)" +
-          (parameters.free_surface.theta == 0 ?
-             std::string("; set 'Free surface/Stabilisation theta' (0.5 is the default) or "
-                         "shorten 'Time/Fixed time step'") :
-             std::string("; shorten 'Time/Fixed time step' or 'Time/Maximum time step'")));
-    }
+      free_surface_velocity(step, time, dt);
     if (!lagrangian)
     {
       if (box->moves())
@@ -501,27 +470,6 @@ namespace strata
         "modulus times 'Materials/Elastic time step'): the extension scene is stable with "
         "surroundings of viscosity 100 against 1000, not with 1 (doc/extension.md). Stiffen the "
         "weakest materials or use a coarser mesh");
-  }
-
-  template <int dim>
-  void
-  Simulator<dim>::move_free_surface(const unsigned int step, const double time, const double dt)
-  {
-    const unsigned long long inverted = free_surface->move(dt);
-    if (inverted == 0)
-      return;
-    std::ostringstream message;
-    message << "the free surface's move by the step " << step << " of length dt = " << dt
-            << " from t = " << time << " inverted " << inverted
-            << " cell(s): the surface was unstable at this step length";
-    if (parameters.free_surface.theta == 0)
-      message << " (an explicit surface is unstable for steps longer than its relaxation "
-                 "time: set 'Free surface/Stabilisation theta' (0.5 is the default) or a shorter "
-                 "'Time/Fixed time step')";
-    else
-      message << " (shorten 'Time/Fixed time step', 'Time/Maximum time step' or the "
-                 "'Time/Courant number')";
-    throw Core::RunError(message.str());
   }
 
   template <int dim>

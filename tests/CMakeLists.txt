@@ -1320,6 +1320,18 @@ strata_script_test(free_surface/drunken_sailor LABELS "free_surface;particles;fa
   --set "Geometry/Global refinement=5" --set "Time/End time=9.46728e13" --mode stability
   --unstable 1.57788e11 --unstable-set "Free surface/Stabilisation theta=0"
   --stable 1.57788e12 3.15576e12 --reference 3.15576e11 --agreement 0.1)
+# The same scene on 2 ranks, repartitioned every 10 steps: no particle
+# lost at the free surface, and steps of 50 kyr agree with steps of 100 kyr
+# as on one rank (within 5%).
+strata_script_test(free_surface/drunken_sailor_np2 NP 2 LABELS "free_surface;particles;fast"
+  SCRIPT free_surface.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-rayleigh-taylor.prm
+  --set "Geometry/Global refinement=5" --set "Time/End time=9.46728e13" --mode stability
+  --stable 1.57788e12 --reference 3.15576e12 --agreement 0.1)
+# The surface moving along its normal instead of vertically: the same
+# relaxation time on 50 km cells (-0.20% both).
+strata_script_test(free_surface/relaxation_normal_motion LABELS "free_surface;fast"
+  SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=1"
+  --set "Free surface/Surface motion=normal" --mode relaxation --tolerance 5e-3)
 # Checkpoints of a free surface keep its vertices: bit for bit on the same
 # ranks (particles, repartitioned every 4 steps; stopped at step 12 of 20,
 # resumed from step 10).

@@ -157,6 +157,11 @@ namespace strata
     void
     watch_velocity_reversals(unsigned int step, double time, double dt, bool restart);
 
+    /** The free surface's velocity for step @p step (from @p time, of
+     * length @p dt); a RunError naming the step if the surface sloshes. */
+    void
+    free_surface_velocity(unsigned int step, double time, double dt);
+
     /** Move the free surface by step @p step (from @p time, of length
      * @p dt); a RunError naming the step if that inverted cells. */
     void
