@@ -244,7 +244,6 @@ namespace strata::Mesh
           for (const unsigned int v : cell->vertex_indices())
             for (unsigned int c = 0; c < vertical; ++c)
               constrain(cell->vertex_dof_index(v, c), 0.);
-    std::vector<dealii::types::global_dof_index> face_dofs(fe.n_dofs_per_face());
     for (const bool surface : {false, true})
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() || cell->is_ghost())
