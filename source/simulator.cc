@@ -467,9 +467,12 @@ namespace strata
         std::to_string(step) + ", t = " + Core::format_number(time) +
         "): the stored elastic stress, carried from one step to the next, overshoots. It does "
         "where materials are far weaker than the elastic ones' resistance over a step (shear "
-        "modulus times 'Materials/Elastic time step'): the extension scene is stable with "
-        "surroundings of viscosity 100 against 1000, not with 1 (doc/extension.md). Stiffen the "
-        "weakest materials or use a coarser mesh");
+        "modulus times 'Materials/Elastic time step'). Take advection steps shorter than the "
+        "elastic step ('Time/Fixed time step' or 'Time/Maximum time step' a quarter of "
+        "'Materials/Elastic time step' or less: each step then moves the stored stress by that "
+        "fraction of its change), stiffen the weakest materials, or use a coarser mesh; the "
+        "extension scene with surroundings of viscosity 1 is stable with a quarter, not with "
+        "equal steps (doc/extension.md)");
   }
 
   template <int dim>

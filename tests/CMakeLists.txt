@@ -1357,6 +1357,21 @@ foreach(_np 1 2)
     --set "Materials/Bulk viscosity=weak: 1, layer: 0"
     --expect "reversed direction and grew" "(step 5" "doc/extension.md")
 endforeach()
+# The remedy (doc/extension.md): advection steps a quarter of the elastic
+# step, so that each step moves the stored stress by a quarter of its
+# change (the paper's eq. 30). The same surroundings of viscosity 1 on
+# 96 x 32 cells then load elastically at the predicted rate and yield at
+# the predicted time (the stored stress then a quarter of the way to the
+# yield surface per step), with the mid line on y = 0.5 to 1e-3 before yield
+# (issue 18's target; measured 1.6e-9) and no particle lost.
+strata_script_test(rheology/extension_weak_surroundings_stable_np2 NP 2
+  LABELS "rheology;particles"
+  SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm
+  --set "Output/Write fields=false" --set "Time/End time=0.105"
+  --set "Time/Fixed time step=2.5e-4"
+  --set "Materials/Viscosity=weak: 1, layer: 1e8"
+  --set "Materials/Bulk viscosity=weak: 1, layer: 0"
+  --dt-over-dte 0.25 --max-midline-departure 1e-3)
 # The linear relaxation solution checks itself (closed forms and limits).
 add_test(NAME free_surface/relaxation_theory
   COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/topography_theory.py)

@@ -10,10 +10,15 @@ which this script integrates. Asserted, from tracers.csv and statistics.csv:
   * loading: every tracer's tau_II within --slope-tolerance (relative) of
     the prediction while the prediction is below 90% of the yield stress;
   * saturation: no tracer exceeds the yield stress (1e-6 relative), the
-    stress a yielding solve leaves (the next row's) is on it to 1e-6, and
+    stress a yielding solve leaves (the next row's) is on it to 1e-6 (with
+    --dt-over-dte r < 1: the fraction r of the way to it, eq. 30), and
     every tracer reaches it within --yield-time-tolerance of the predicted
     yield time;
-  * no particle lost at the moving face.
+  * no particle lost at the moving face;
+  * with --max-midline-departure D: no tracer (they start on the layer's
+    mid line y = 0.5) leaves it by more than D before the first tracer
+    yields (the explicit stress coupling's instability bends the layer,
+    doc/extension.md).
 Prints the predicted and measured yield times.
 
   extension.py --strata build/strata --prm prm/extension.prm [--np 2]
@@ -38,6 +43,10 @@ def main():
     ap.add_argument("--length", type=float, default=3.0)
     ap.add_argument("--slope-tolerance", type=float, default=5e-3)
     ap.add_argument("--yield-time-tolerance", type=float, default=0.05)
+    ap.add_argument("--dt-over-dte", type=float, default=1.0,
+                    help="advection step over elastic step (the stored stress's fraction per step)")
+    ap.add_argument("--max-midline-departure", type=float,
+                    help="largest |y - 0.5| of a tracer before yield")
     a = ap.parse_args()
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -78,7 +87,11 @@ def main():
         # that solve produces is stored by the step, so it is the stress of
         # the next row (a row's stress is the state at its time).
         after = [(r, nxt) for r, nxt in zip(rows, rows[1:]) if r.get(n + "_yielding") == 1]
-        on = [abs(nxt[n + "_stress_II"] / tau_y - 1) for r, nxt in after]
+        # With dt < dte the stored stress moves the fraction dt / dte of the
+        # way to the stress of the solve (the paper's eq. 30), which is on
+        # the yield surface: tau_next = tau + (dt / dte) (tau_y - tau).
+        on = [abs((nxt[n + "_stress_II"] - r[n + "_stress_II"])
+                  - a.dt_over_dte * (tau_y - r[n + "_stress_II"])) / tau_y for r, nxt in after]
         if on and max(on) > 1e-6:
             c.fail("tracer %s yields %.2e off the yield surface" % (n, max(on)))
         first = after[0][1]["time"] if after else None
@@ -89,6 +102,15 @@ def main():
                 c.fail("tracer %s never yields (predicted at t = %.4f)" % (n, t_yield))
             elif abs(first - t_yield) > a.yield_time_tolerance * t_yield:
                 c.fail("tracer %s yields at t = %.4f, predicted %.4f" % (n, first, t_yield))
+    if a.max_midline_departure is not None:
+        first_yield = next((r["time"] for r in rows
+                            if any(r.get(n + "_yielding") == 1 for n in names)), None)
+        before = [r for r in rows if first_yield is None or r["time"] < first_yield]
+        departure = max(abs(r[n + "_y"] - 0.5) for r in before for n in names)
+        print("mid line: largest departure before yield %.2e over %d rows (limit %.1e)"
+              % (departure, len(before), a.max_midline_departure))
+        if not before or departure > a.max_midline_departure:
+            c.fail("the layer's mid line departs by %.2e before yield" % departure)
     lost = sum(s.get("particles_lost", 0) for s in stats)
     print("particles lost: %d" % lost)
     if lost:
