@@ -124,7 +124,10 @@ namespace strata
     for (const auto kind : scene.boundary.kind)
       any_free_surface = any_free_surface || kind == FE::BoundaryKind::free_surface;
     if (!any_free_surface)
-      for (const char *key : {"Surface motion", "Stabilisation theta", "Initial topography"})
+      for (const char *key : {"Surface motion",
+                              "Stabilisation theta",
+                              "Initial topography",
+                              "Topography diffusivity"})
         if (const std::string path = std::string("Free surface/") + key; reader.is_changed(path))
           Core::throw_input_error(reader,
                                   path,

@@ -13,7 +13,7 @@ namespace strata
   void
   Simulator<dim>::free_surface_velocity(const unsigned int step, const double time, const double dt)
   {
-    free_surface->compute_velocity(dofs.dof_handler(), ghosted_solution);
+    free_surface->compute_velocity(dofs.dof_handler(), ghosted_solution, dt);
     surface_step = dt;
     if (!free_surface->oscillating())
       return;

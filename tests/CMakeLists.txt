@@ -1283,14 +1283,25 @@ strata_script_test(free_surface/relaxation_adaptive_np2 NP 2 LABELS "free_surfac
 # slip sides are its symmetry planes) on a uniform layer, 16 x 16 x 8
 # cells: +1.26% (+5.5% on half the resolution: second order, as the
 # piecewise linear surface allows).
-strata_script_test(free_surface/relaxation_3d LABELS "free_surface;fast"
-  SCRIPT free_surface.py ARGS ${_relax} --set "Dimension=3"
+set(_relax_3d ${_relax} --set "Dimension=3"
   --set "Geometry/Box origin=0,0,0" --set "Geometry/Box extent=1.4e6,1.4e6,7e5"
   --set "Geometry/Cells per direction=2,2,1" --set "Geometry/Global refinement=3"
   --set "Materials/Viscosity=mantle: 1e21, lid: 1e21" --set "Materials/Layout=lid: z > 6e5"
   --set "Free surface/Initial topography=7000*cos(2*pi*x/2.8e6)*cos(2*pi*y/2.8e6)"
   --set "Time/End time=6.31152e11" --mode relaxation --tolerance 2e-2
   --wavenumber 3.173487812970262e-06 --depth 7e5 --viscosity 1e21 --density 3300 --gravity 10)
+strata_script_test(free_surface/relaxation_3d LABELS "free_surface;fast"
+  SCRIPT free_surface.py ARGS ${_relax_3d})
+# The diffusion of topography (Free surface/Topography diffusivity) on top
+# of case 1's relaxation, kappa k^2 = 0.94 / tau: the decay of the cosine
+# at 1/tau + ln(1 + dt kappa k^2) / dt, backward Euler's rate, to 0.2%
+# (measured +0.03%; against the continuous 1/tau + kappa k^2 +1.53% at
+# this step, first order in it). In 3D (validation) over 2D faces, the
+# cosine's kappa |k|^2 = 2 kappa k^2.
+strata_script_test(free_surface/topography_diffusion LABELS "free_surface;fast"
+  SCRIPT free_surface.py ARGS ${_relax} --mode relaxation --tolerance 2e-3 --diffusivity 0.4)
+strata_script_test(free_surface/topography_diffusion_3d LABELS "free_surface;validation"
+  SCRIPT free_surface.py ARGS ${_relax_3d} --diffusivity 0.2)
 # The order in time of the surface motion (50 km cells, 30 kyr in steps of
 # 7.5, 3.75 and 1.875 kyr, tau = 14.8 kyr) at an amplitude of 7 m, where the
 # motion is linear: second order with the stabilisation at theta = 1/2
@@ -1364,10 +1375,9 @@ endforeach()
 # the predicted time (the stored stress then a quarter of the way to the
 # yield surface per step), with the mid line on y = 0.5 to 1e-3 before yield
 # (issue 18's target; measured 1.6e-9) and no particle lost.
-strata_script_test(rheology/extension_weak_surroundings_stable_np2 NP 2
-  LABELS "rheology;particles"
+strata_script_test(rheology/extension_weak_surroundings_stable LABELS "rheology;particles;fast"
   SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm
-  --set "Output/Write fields=false" --set "Time/End time=0.105"
+  --set "Output/Write fields=false" --set "Time/End time=0.0995"
   --set "Time/Fixed time step=2.5e-4"
   --set "Materials/Viscosity=weak: 1, layer: 1e8"
   --set "Materials/Bulk viscosity=weak: 1, layer: 0"

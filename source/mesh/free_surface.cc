@@ -210,10 +210,11 @@ namespace strata::Mesh
   template <int dim>
   void
   FreeSurface<dim>::compute_velocity(const dealii::DoFHandler<dim>                    &stokes_dofs,
-                                     const dealii::TrilinosWrappers::MPI::BlockVector &solution)
+                                     const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                                     const double                                      dt)
   {
     const MPI_Comm comm     = triangulation.get_communicator();
-    const auto     boundary = surface_velocity(stokes_dofs, solution);
+    auto           boundary = surface_velocity(stokes_dofs, solution);
     {
       dealii::TrilinosWrappers::MPI::Vector surface(owned, comm);
       surface = boundary;
@@ -223,6 +224,8 @@ namespace strata::Mesh
                           last_surface_velocity.l2_norm());
       last_surface_velocity = surface;
     }
+    if (prm.diffusivity > 0 && dt > 0)
+      boundary = diffuse(boundary, dt);
 
     // Constraints of the Laplace problem, the first one a DoF gets wins:
     // hanging nodes; the components that do not move (vertical motion:
@@ -261,6 +264,37 @@ namespace strata::Mesh
           }
     constraints.close();
 
+    const dealii::QGauss<dim> quadrature(2);
+    dealii::FEValues<dim>     values(fe,
+                                 quadrature,
+                                 dealii::update_gradients | dealii::update_JxW_values);
+    velocity =
+      solve(constraints,
+            [&](const auto &cell, dealii::FullMatrix<double> &local, dealii::Vector<double> &)
+            {
+              values.reinit(cell);
+              const unsigned int n = fe.n_dofs_per_cell();
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                  const unsigned int ci = fe.system_to_component_index(i).first;
+                  for (unsigned int j = 0; j < n; ++j)
+                    if (fe.system_to_component_index(j).first == ci)
+                      local(i, j) += values.shape_grad_component(i, q, ci) *
+                                     values.shape_grad_component(j, q, ci) * values.JxW(q);
+                }
+            });
+  }
+
+  template <int dim>
+  dealii::TrilinosWrappers::MPI::Vector
+  FreeSurface<dim>::solve(
+    const dealii::AffineConstraints<double>             &constraints,
+    const std::function<void(const typename dealii::DoFHandler<dim>::active_cell_iterator &,
+                             dealii::FullMatrix<double> &,
+                             dealii::Vector<double> &)> &assemble_cell) const
+  {
+    const MPI_Comm                 comm = triangulation.get_communicator();
     dealii::DynamicSparsityPattern pattern(relevant);
     dealii::DoFTools::make_sparsity_pattern(dof_handler, pattern, constraints, false);
     dealii::SparsityTools::distribute_sparsity_pattern(pattern, owned, comm, relevant);
@@ -268,10 +302,6 @@ namespace strata::Mesh
     matrix.reinit(owned, owned, pattern, comm);
     dealii::TrilinosWrappers::MPI::Vector rhs(owned, comm), x(owned, comm);
 
-    const dealii::QGauss<dim>                    quadrature(2);
-    dealii::FEValues<dim>                        values(fe,
-                                 quadrature,
-                                 dealii::update_gradients | dealii::update_JxW_values);
     const unsigned int                           n = fe.n_dofs_per_cell();
     dealii::FullMatrix<double>                   local(n, n);
     dealii::Vector<double>                       local_rhs(n);
@@ -280,17 +310,9 @@ namespace strata::Mesh
     {
       if (!cell->is_locally_owned())
         continue;
-      values.reinit(cell);
-      local = 0;
-      for (unsigned int q = 0; q < quadrature.size(); ++q)
-        for (unsigned int i = 0; i < n; ++i)
-        {
-          const unsigned int ci = fe.system_to_component_index(i).first;
-          for (unsigned int j = 0; j < n; ++j)
-            if (fe.system_to_component_index(j).first == ci)
-              local(i, j) += values.shape_grad_component(i, q, ci) *
-                             values.shape_grad_component(j, q, ci) * values.JxW(q);
-        }
+      local     = 0;
+      local_rhs = 0;
+      assemble_cell(cell, local, local_rhs);
       cell->get_dof_indices(dofs);
       constraints.distribute_local_to_global(local, local_rhs, dofs, matrix, rhs);
     }
@@ -309,7 +331,87 @@ namespace strata::Mesh
       cg.solve(matrix, x, rhs, amg);
     }
     constraints.distribute(x);
-    velocity = x;
+    return x;
+  }
+
+  template <int dim>
+  dealii::TrilinosWrappers::MPI::Vector
+  FreeSurface<dim>::diffuse(const dealii::TrilinosWrappers::MPI::Vector &motion,
+                            const double                                 dt) const
+  {
+    // The unknowns: the vertical components of the free faces' vertices;
+    // every other DoF is held at 0 (after the hanging-node constraints,
+    // so that hanging surface vertices follow their edges).
+    const unsigned int vertical = dim - 1;
+    const MPI_Comm     comm     = triangulation.get_communicator();
+    dealii::IndexSet   surface(dof_handler.n_dofs());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() || cell->is_ghost())
+        for (const unsigned int f : cell->face_indices())
+          if (on_free_face(cell->face(f)))
+            for (const unsigned int v : cell->face(f)->vertex_indices())
+              surface.add_index(cell->face(f)->vertex_dof_index(v, vertical));
+    surface.compress();
+    dealii::AffineConstraints<double> constraints(relevant);
+    dealii::DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+    for (const auto dof : relevant)
+      if (!surface.is_element(dof) && !constraints.is_constrained(dof))
+        constraints.add_line(dof);
+    constraints.close();
+
+    const double                                 kappa_dt = prm.diffusivity * dt;
+    const dealii::QGauss<dim - 1>                quadrature(2);
+    dealii::FEFaceValues<dim>                    values(fe,
+                                     quadrature,
+                                     dealii::update_values | dealii::update_gradients |
+                                       dealii::update_normal_vectors | dealii::update_JxW_values);
+    std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    std::vector<dealii::Tensor<1, dim>>          tangential(fe.n_dofs_per_cell());
+    const auto                                   height = solve(
+      constraints,
+      [&](const auto &cell, dealii::FullMatrix<double> &local, dealii::Vector<double> &local_rhs)
+      {
+        cell->get_dof_indices(dofs);
+        for (const unsigned int f : cell->face_indices())
+        {
+          if (!on_free_face(cell->face(f)))
+            continue;
+          values.reinit(cell, f);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            const auto &n = values.normal_vector(q);
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+              if (fe.system_to_component_index(i).first == vertical)
+              {
+                const auto g = values.shape_grad_component(i, q, vertical);
+                tangential[i] = g - (g * n) * n;
+              }
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            {
+              if (fe.system_to_component_index(i).first != vertical)
+                continue;
+              // Lumped mass: the row's integral on the diagonal, and on
+              // the right the nodal h + dt w.
+              const double m = values.shape_value_component(i, q, vertical) * values.JxW(q);
+              local(i, i) += m;
+              local_rhs(i) += m * (ghosted_positions[dofs[i]] + dt * motion[dofs[i]]);
+              for (unsigned int j = 0; j < fe.n_dofs_per_cell(); ++j)
+                if (fe.system_to_component_index(j).first == vertical)
+                  local(i, j) += kappa_dt * tangential[i] * tangential[j] * values.JxW(q);
+            }
+          }
+        }
+      });
+
+    dealii::TrilinosWrappers::MPI::Vector result(owned, comm);
+    result = motion;
+    for (const auto dof : owned)
+      if (surface.is_element(dof))
+        result[dof] = (height[dof] - positions[dof]) / dt;
+    result.compress(dealii::VectorOperation::insert);
+    dealii::TrilinosWrappers::MPI::Vector ghosted(owned, relevant, comm);
+    ghosted = result;
+    return ghosted;
   }
 
   template <int dim>

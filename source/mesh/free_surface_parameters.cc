@@ -33,6 +33,16 @@ namespace strata::Mesh
                       "'Materials/Constants': the height of the initial surface above the box "
                       "top (m). The vertices below move with it, in proportion to their height "
                       "above the box bottom.");
+    prm.declare_entry("Topography diffusivity",
+                      "0",
+                      Double(0),
+                      "kappa (m^2/s) of a diffusion of the surface's height, the usual model "
+                      "of hillslope erosion and deposition: each step the surface vertices "
+                      "move vertically by dt kappa lap_s h on top of the surface motion, with "
+                      "lap_s the surface's own Laplacian of the height h and the new height in "
+                      "it (backward Euler: stable at any step, first order in it). A cosine "
+                      "of wavenumber k decays at the rate kappa k^2 on top of its viscous "
+                      "relaxation (doc/free-surface.md). 0: no diffusion.");
     prm.leave_subsection();
   }
 
@@ -44,6 +54,7 @@ namespace strata::Mesh
       prm.get("Surface motion") == "normal" ? SurfaceMotion::normal : SurfaceMotion::vertical;
     theta              = prm.get_double("Stabilisation theta");
     initial_topography = prm.get("Initial topography");
+    diffusivity        = prm.get_double("Topography diffusivity");
     prm.leave_subsection();
   }
 } // namespace strata::Mesh

@@ -268,6 +268,14 @@ CASES = [
      "subsection Free surface\n  set Stabilisation theta = 1\nend\n", [],
      ["bad.prm:2: 'Free surface/Stabilisation theta'", "no face of 'Boundary conditions' is a free "
       "surface"]),
+    ("topography diffusion without a free surface",
+     "subsection Free surface\n  set Topography diffusivity = 1\nend\n", [],
+     ["bad.prm:2: 'Free surface/Topography diffusivity'", "no face of 'Boundary conditions' is a "
+      "free surface"]),
+    ("negative topography diffusivity",
+     "subsection Boundary conditions\n  set Top = free surface\nend\n"
+     "subsection Free surface\n  set Topography diffusivity = -1\nend\n", [],
+     ["bad.prm:5: invalid value '-1' for 'Free surface/Topography diffusivity'", "expected"]),
     ("free surface with a temperature",
      "subsection Boundary conditions\n  set Top = free surface\nend\n"
      "subsection Temperature\n  set Model temperature = true\nend\n", [],

@@ -9,7 +9,12 @@ of the surface's highest and lowest points), within
 (contrib/strata_tools/topography_relaxation.py). With --wavenumber K,
 --depth H, --viscosity ETA, --density RHO, --gravity G and --bottom
 (no slip | free slip) for another uniform layer instead of case 1;
-with --particles-lost, also no particle lost at any step.
+with --particles-lost, also no particle lost at any step. With
+--diffusivity KAPPA the surface's height also diffuses (Free surface/
+Topography diffusivity): the cosine then decays at 1/tau + kappa k^2, and
+the backward Euler step of the diffusion makes that, per step dt,
+1/tau + ln(1 + dt kappa k^2) / dt, which is what is asserted (the
+continuous rate is printed beside it).
 
 --mode time-order: three runs with --steps DT DT/2 DT/4 (Time/Fixed time
 step) and the order of the time error from the final amplitudes,
@@ -50,6 +55,7 @@ def main():
     ap.add_argument("--bottom", default="no slip")
     ap.add_argument("--top", type=float, help="the box top (m), for --mode stability; 5e5")
     ap.add_argument("--particles-lost", action="store_true")
+    ap.add_argument("--diffusivity", type=float, default=0.0)
     ap.add_argument("--steps", type=float, nargs=3)
     ap.add_argument("--min-order", type=float)
     ap.add_argument("--max-order", type=float)
@@ -64,12 +70,23 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         if a.mode == "relaxation":
             if a.wavenumber:
-                exact = tr.relaxation_time(a.wavenumber, [a.depth], [a.viscosity], a.density,
+                k = a.wavenumber
+                exact = tr.relaxation_time(k, [a.depth], [a.viscosity], a.density,
                                            a.gravity, a.bottom)
             else:
+                k = 2 * math.pi / tr.CRAMERI_CASE_1["wavelength"]
                 exact = tr.case_time(tr.CRAMERI_CASE_1)
-            rows = strata.statistics(os.path.join(tmp, "run"), fields=False)
+            extra = ["Free surface/Topography diffusivity=%r" % a.diffusivity] if a.diffusivity else []
+            rows = strata.statistics(os.path.join(tmp, "run"), extra, fields=False)
             tau = tr.measured_time(rows)
+            if a.diffusivity:
+                rate = a.diffusivity * k * k
+                dt = float(rows[1]["dt"])
+                continuous = 1 / (1 / exact + rate)
+                exact = 1 / (1 / exact + math.log1p(dt * rate) / dt)
+                print("with diffusion (kappa k^2 = %.4g /s, dt = %g s): continuous tau %.6g "
+                      "(measured %+.2f%%), backward Euler's %.6g"
+                      % (rate, dt, continuous, 100 * (tau / continuous - 1), exact))
             c.check(abs(tau / exact - 1) <= a.tolerance,
                     "relaxation time %.6g, linear solution %.6g: %+.2f%% (at most %g%%)"
                     % (tau, exact, 100 * (tau / exact - 1), 100 * a.tolerance))

@@ -6,8 +6,10 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
 #include <functional>
 #include <memory>
 #include <strata/core/reversal_monitor.h>
@@ -82,11 +84,14 @@ namespace strata::Mesh
      * surface motion (FreeSurfaceParameters::motion) of a lumped L2
      * projection of u.n, inside the solution of a Laplace problem for each
      * component with it as boundary value, zero normal motion on the
-     * other faces.
+     * other faces. With a topography diffusivity, the surface's vertical
+     * motion over the step @p dt that follows includes the diffusion of
+     * its height (diffuse()).
      */
     void
     compute_velocity(const dealii::DoFHandler<dim>                    &stokes_dofs,
-                     const dealii::TrilinosWrappers::MPI::BlockVector &solution);
+                     const dealii::TrilinosWrappers::MPI::BlockVector &solution,
+                     double                                            dt);
 
     /** Move the vertices by @p dt times the last computed velocity and
      * fire the triangulation's mesh_movement signal; returns the number
@@ -147,6 +152,28 @@ namespace strata::Mesh
     dealii::TrilinosWrappers::MPI::Vector
     surface_velocity(const dealii::DoFHandler<dim>                    &stokes_dofs,
                      const dealii::TrilinosWrappers::MPI::BlockVector &solution) const;
+
+    /**
+     * The surface motion @p motion (ghosted) with its vertical component
+     * on the free faces replaced by (h' - h) / dt, h the surface's height
+     * and h' the solution of the diffusion step
+     * (M + dt kappa K) h' = M (h + dt w), w that vertical component, M the
+     * lumped mass and K the stiffness of the surface's own Laplacian
+     * (tangential gradients) on the free faces.
+     */
+    dealii::TrilinosWrappers::MPI::Vector
+    diffuse(const dealii::TrilinosWrappers::MPI::Vector &motion, double dt) const;
+
+    /** The solution (owned entries, @p constraints distributed) of the
+     * symmetric positive definite problem that @p assemble_cell assembles
+     * cell by cell (its matrix and right-hand side zeroed before each
+     * cell) on the motion's DoFs, by CG with AMG to 1e-12 of the
+     * right-hand side. */
+    dealii::TrilinosWrappers::MPI::Vector
+    solve(const dealii::AffineConstraints<double>             &constraints,
+          const std::function<void(const typename dealii::DoFHandler<dim>::active_cell_iterator &,
+                                   dealii::FullMatrix<double> &,
+                                   dealii::Vector<double> &)> &assemble_cell) const;
 
     dealii::parallel::distributed::Triangulation<dim> &triangulation;
     const FreeSurfaceParameters                        prm;

@@ -30,6 +30,10 @@ namespace strata::Mesh
     /** muparser expression of the horizontal coordinates (x, or x and y in
      * 3D): the height of the initial surface above the box top. */
     std::string initial_topography = "0";
+    /** kappa (m^2/s) of the diffusion of the surface's height,
+     * dh/dt = (surface motion) + kappa lap_s h, implicit in each step;
+     * 0: none. */
+    double diffusivity = 0;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
