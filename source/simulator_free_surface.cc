@@ -6,9 +6,25 @@
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/simulator.h>
+#include <string>
 
 namespace strata
 {
+  namespace
+  {
+    /** What to change when a free surface became unstable. */
+    std::string
+    surface_step_advice(const double theta)
+    {
+      if (theta == 0)
+        return "an explicit surface is unstable for steps longer than its relaxation time: "
+               "set 'Free surface/Stabilisation theta' (0.5 is the default) or shorten "
+               "'Time/Fixed time step'";
+      return "shorten 'Time/Fixed time step', 'Time/Maximum time step' or the "
+             "'Time/Courant number'";
+    }
+  } // namespace
+
   template <int dim>
   void
   Simulator<dim>::free_surface_velocity(const unsigned int step, const double time, const double dt)
@@ -23,11 +39,7 @@ namespace strata
             << "): its velocity reversed direction and grew at each of the last three steps, "
                "the instability of a surface load that lags behind the surface (Kaus et al. "
                "2010)";
-    if (parameters.free_surface.theta == 0)
-      message << "; set 'Free surface/Stabilisation theta' (0.5 is the default) or shorten "
-                 "'Time/Fixed time step'";
-    else
-      message << "; shorten 'Time/Fixed time step' or 'Time/Maximum time step'";
+    message << "; " << surface_step_advice(parameters.free_surface.theta);
     throw Core::RunError(message.str());
   }
 
@@ -41,14 +53,8 @@ namespace strata
     std::ostringstream message;
     message << "the free surface's move by the step " << step << " of length dt = " << dt
             << " from t = " << time << " inverted " << inverted
-            << " cell(s): the surface was unstable at this step length";
-    if (parameters.free_surface.theta == 0)
-      message << " (an explicit surface is unstable for steps longer than its relaxation "
-                 "time: set 'Free surface/Stabilisation theta' (0.5 is the default) or a shorter "
-                 "'Time/Fixed time step')";
-    else
-      message << " (shorten 'Time/Fixed time step', 'Time/Maximum time step' or the "
-                 "'Time/Courant number')";
+            << " cell(s): the surface was unstable at this step length ("
+            << surface_step_advice(parameters.free_surface.theta) << ")";
     throw Core::RunError(message.str());
   }
 

@@ -56,12 +56,6 @@ namespace strata::Mesh
       return free;
     }
 
-    const FreeSurfaceParameters &
-    parameters() const
-    {
-      return prm;
-    }
-
     /**
      * Raise the box top by @p height (a function of the horizontal
      * coordinates; the vertical one of its argument is the box top): each
@@ -99,11 +93,6 @@ namespace strata::Mesh
     unsigned long long
     move(double dt);
 
-    /** The number of cells (over all ranks) with a corner whose Jacobian
-     * determinant is not positive: inverted or degenerate (collective). */
-    unsigned long long
-    inverted_cells() const;
-
     /** Before the mesh changes: the vertex positions go with the cells. */
     void
     prepare_for_change();
@@ -131,6 +120,11 @@ namespace strata::Mesh
     }
 
   private:
+    /** The number of cells (over all ranks) with a corner whose Jacobian
+     * determinant is not positive: inverted or degenerate (collective). */
+    unsigned long long
+    inverted_cells() const;
+
     /** Whether @p face of a cell lies on a free surface. */
     template <typename FaceIterator>
     bool
