@@ -127,7 +127,8 @@ namespace strata
       for (const char *key : {"Surface motion",
                               "Stabilisation theta",
                               "Initial topography",
-                              "Topography diffusivity"})
+                              "Topography diffusivity",
+                              "Surface load"})
         if (const std::string path = std::string("Free surface/") + key; reader.is_changed(path))
           Core::throw_input_error(reader,
                                   path,

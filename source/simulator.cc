@@ -94,6 +94,13 @@ namespace strata
                                         reader,
                                         "Free surface/Initial topography",
                                         upper);
+      if (parameters.free_surface.surface_load != "0")
+        surface_load = Core::make_parsed_function<dim>(parameters.free_surface.surface_load,
+                                                       1,
+                                                       parameters.scene.materials.constants,
+                                                       reader,
+                                                       "Free surface/Surface load",
+                                                       upper);
     }
     if (parameters.temperature.enabled && parameters.temperature.coupling_iterations > 1)
       time_stepper.iterate_coupling();
@@ -309,6 +316,12 @@ namespace strata
     {
       in.surface.faces    = free_surface->faces();
       in.surface.theta_dt = parameters.free_surface.theta * surface_step_length();
+    }
+    if (surface_load)
+    {
+      surface_load->set_time(time);
+      in.load.faces    = free_surface->faces();
+      in.load.pressure = [this](const dealii::Point<dim> &x) { return surface_load->value(x); };
     }
 
     const bool null_space =

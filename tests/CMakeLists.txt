@@ -1302,6 +1302,13 @@ strata_script_test(free_surface/topography_diffusion LABELS "free_surface;fast"
   SCRIPT free_surface.py ARGS ${_relax} --mode relaxation --tolerance 2e-3 --diffusivity 0.4)
 strata_script_test(free_surface/topography_diffusion_3d LABELS "free_surface;validation"
   SCRIPT free_surface.py ARGS ${_relax_3d} --diffusivity 0.2)
+# A surface load (Free surface/Surface load) q0 cos(k x), q0 = rho g h0, on
+# case 1 without its topography: the surface sinks towards -h0 cos(k x) with
+# case 1's relaxation time (to 0.2%); under the same load the topography
+# -h0 cos(k x) carries it and stays (measured: 2.5e-4 of h0 over 50 kyr,
+# the finite amplitude's; with the load's sign wrong it would invert).
+strata_script_test(free_surface/surface_load LABELS "free_surface;fast"
+  SCRIPT free_surface.py ARGS ${_relax} --mode loading --tolerance 2e-3 --agreement 1e-3)
 # The order in time of the surface motion (50 km cells, 30 kyr in steps of
 # 7.5, 3.75 and 1.875 kyr, tau = 14.8 kyr) at an amplitude of 7 m, where the
 # motion is linear: second order with the stabilisation at theta = 1/2

@@ -251,8 +251,10 @@ namespace strata
     std::unique_ptr<Mesh::MovingBox<dim>>             box;
     /** The free surface, when a face is one (null otherwise), its initial
      * topography and the step it takes next (the stabilisation's). */
-    std::unique_ptr<Mesh::FreeSurface<dim>>       free_surface;
-    std::unique_ptr<dealii::Function<dim>>        initial_topography;
+    std::unique_ptr<Mesh::FreeSurface<dim>> free_surface;
+    std::unique_ptr<dealii::Function<dim>>  initial_topography;
+    /** Free surface/Surface load (none: no load). */
+    std::unique_ptr<dealii::Function<dim>>        surface_load;
     double                                        surface_step = 0;
     std::unique_ptr<FE::GaussPoints<dim>>         gauss_points;
     std::unique_ptr<Swarm::LagrangianPoints<dim>> lagrangian;

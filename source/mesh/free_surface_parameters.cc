@@ -43,6 +43,14 @@ namespace strata::Mesh
                       "it (backward Euler: stable at any step, first order in it). A cosine "
                       "of wavenumber k decays at the rate kappa k^2 on top of its viscous "
                       "relaxation (doc/free-surface.md). 0: no diffusion.");
+    prm.declare_entry("Surface load",
+                      "0",
+                      Anything(),
+                      "muparser expression of x (2D) or x, y (3D) and t, with the constants of "
+                      "'Materials/Constants': a pressure on the free surface (Pa, positive "
+                      "pushing down, normal to the surface), such as an ice sheet or a "
+                      "volcanic edifice; the surface then sinks until its topography carries "
+                      "it (doc/free-surface.md).");
     prm.leave_subsection();
   }
 
@@ -55,6 +63,7 @@ namespace strata::Mesh
     theta              = prm.get_double("Stabilisation theta");
     initial_topography = prm.get("Initial topography");
     diffusivity        = prm.get_double("Topography diffusivity");
+    surface_load       = prm.get("Surface load");
     prm.leave_subsection();
   }
 } // namespace strata::Mesh

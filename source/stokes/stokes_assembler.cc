@@ -56,6 +56,7 @@ namespace strata::Stokes
                                                   dealii::QGauss<dim - 1>(dofs.fe().degree + 1),
                                                   dealii::update_values |
                                                     dealii::update_normal_vectors |
+                                                    dealii::update_quadrature_points |
                                                     dealii::update_JxW_values);
   }
 
@@ -115,6 +116,8 @@ namespace strata::Stokes
       if (in.surface.active())
         surface_stabilisation(cell, in, data);
       body_force(in, data);
+      if (in.load.active())
+        surface_load(cell, in, data);
       if (in.newton)
         newton_block(system.pressure_scaling, in.newton_pressure_derivative, data);
 
@@ -172,6 +175,8 @@ namespace strata::Stokes
         break;
       }
       body_force(in, data);
+      if (in.load.active())
+        surface_load(cell, in, data);
       // Prescribed velocities g enter the right-hand side through the
       // cell's matrix columns, f - A g: rebuild the matrix where they act.
       if (constraints.has_inhomogeneities())
@@ -267,6 +272,33 @@ namespace strata::Stokes
         for (const unsigned int i : u_dofs)
           for (const unsigned int j : u_dofs)
             data.matrix(i, j) += factor * normal_part[i] * normal_part[j];
+      }
+    }
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::surface_load(
+    const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+    const AssemblyInputs<dim>                                    &in,
+    CellData                                                     &data) const
+  {
+    if (!cell->at_boundary())
+      return;
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    for (const unsigned int f : cell->face_indices())
+    {
+      const auto face = cell->face(f);
+      if (!face->at_boundary() || face->boundary_id() >= in.load.faces.size() ||
+          !in.load.faces[face->boundary_id()])
+        continue;
+      face_values->reinit(cell, f);
+      const auto &fv = *face_values;
+      for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+      {
+        const double p = in.load.pressure(fv.quadrature_point(q));
+        for (const unsigned int i : u_dofs)
+          data.rhs(i) -= p * (fv[velocities].value(i, q) * fv.normal_vector(q)) * fv.JxW(q);
       }
     }
   }

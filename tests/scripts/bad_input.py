@@ -272,6 +272,14 @@ CASES = [
      "subsection Free surface\n  set Topography diffusivity = 1\nend\n", [],
      ["bad.prm:2: 'Free surface/Topography diffusivity'", "no face of 'Boundary conditions' is a "
       "free surface"]),
+    ("surface load without a free surface",
+     "subsection Free surface\n  set Surface load = 1e6\nend\n", [],
+     ["bad.prm:2: 'Free surface/Surface load'", "no face of 'Boundary conditions' is a free "
+      "surface"]),
+    ("surface load that does not parse",
+     "subsection Boundary conditions\n  set Top = free surface\nend\n"
+     "subsection Free surface\n  set Surface load = 1e6 * exp(-(x - 0.5)^2\nend\n", [],
+     ["bad.prm:5: 'Free surface/Surface load'"]),
     ("negative topography diffusivity",
      "subsection Boundary conditions\n  set Top = free surface\nend\n"
      "subsection Free surface\n  set Topography diffusivity = -1\nend\n", [],

@@ -16,6 +16,14 @@ the backward Euler step of the diffusion makes that, per step dt,
 1/tau + ln(1 + dt kappa k^2) / dt, which is what is asserted (the
 continuous rate is printed beside it).
 
+--mode loading: case 1's set-up without its topography, loaded by the
+pressure q0 cos(k x) on the surface (Free surface/Surface load), q0 =
+rho g h0: the surface sinks under the load towards -h0 cos(k x), its
+amplitude A(t) = h0 (1 - exp(-t / tau)) with the relaxation time of case 1;
+the fit of ln(h0 - A) within --tolerance of tau. And the balanced surface:
+the initial topography -h0 cos(k x) under the same load carries it, so its
+amplitude stays h0 to --agreement (relative) over the run.
+
 --mode time-order: three runs with --steps DT DT/2 DT/4 (Time/Fixed time
 step) and the order of the time error from the final amplitudes,
 log2((A1 - A2) / (A2 - A3)) of the final amplitudes, within [--min-order, --max-order].
@@ -45,7 +53,8 @@ def lost(rows):
 
 def main():
     ap = options.parser(__doc__)
-    ap.add_argument("--mode", choices=["relaxation", "time-order", "stability"], required=True)
+    ap.add_argument("--mode", choices=["relaxation", "loading", "time-order", "stability"],
+                    required=True)
     ap.add_argument("--tolerance", type=float)
     ap.add_argument("--wavenumber", type=float)
     ap.add_argument("--depth", type=float)
@@ -92,6 +101,30 @@ def main():
                     % (tau, exact, 100 * (tau / exact - 1), 100 * a.tolerance))
             if a.particles_lost:
                 c.check(lost(rows) == 0, "%d particles lost over %d steps" % (lost(rows), len(rows) - 1))
+            return c.finish()
+
+        if a.mode == "loading":
+            case = tr.CRAMERI_CASE_1
+            h0, k = case["h0"], 2 * math.pi / case["wavelength"]
+            load = "Free surface/Surface load=%r*cos(%r*x)" % (case["rho"] * case["g"] * h0, k)
+            rows = strata.statistics(os.path.join(tmp, "loading"),
+                                     [load, "Free surface/Initial topography=0"], fields=False)
+            t = [float(r["time"]) for r in rows]
+            gap = [h0 - amp for amp in tr.amplitudes(rows)]
+            keep = [i for i in range(len(gap)) if gap[i] >= h0 * math.exp(-3.0)]
+            tau = tr.fit_relaxation_time([t[i] for i in keep], [gap[i] for i in keep])
+            exact = tr.case_time(case)
+            c.check(abs(tau / exact - 1) <= a.tolerance,
+                    "loading: the surface approaches the load's equilibrium with tau %.6g, linear "
+                    "solution %.6g: %+.2f%% (at most %g%%)"
+                    % (tau, exact, 100 * (tau / exact - 1), 100 * a.tolerance))
+            rows = strata.statistics(os.path.join(tmp, "balanced"),
+                                     [load, "Free surface/Initial topography=%r*cos(%r*x)" % (-h0, k)],
+                                     fields=False)
+            drift = max(abs(amp / h0 - 1) for amp in tr.amplitudes(rows))
+            c.check(drift <= a.agreement,
+                    "balanced: the topography that carries the load stays, its amplitude within "
+                    "%.2e of h0 over %d steps (at most %g)" % (drift, len(rows) - 1, a.agreement))
             return c.finish()
 
         if a.mode == "time-order":

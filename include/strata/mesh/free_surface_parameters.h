@@ -34,6 +34,9 @@ namespace strata::Mesh
      * dh/dt = (surface motion) + kappa lap_s h, implicit in each step;
      * 0: none. */
     double diffusivity = 0;
+    /** muparser expression of x, (y,) t: the normal pressure on the
+     * surface (Pa, positive pushing down); "0": none. */
+    std::string surface_load = "0";
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -8,6 +8,7 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/vector.h>
+#include <functional>
 #include <memory>
 #include <strata/fe/field_at.h>
 #include <strata/fe/integration_points.h>
@@ -49,6 +50,24 @@ namespace strata::Stokes
     }
   };
 
+  /** A pressure on free faces (the traction -p n), at the time of the
+   * solve: a surface load. */
+  template <int dim>
+  struct SurfaceLoad
+  {
+    /** By boundary id, the faces it acts on. */
+    std::vector<bool> faces;
+    /** The pressure (Pa, positive pushing into the domain) at a point;
+     * empty: no load. */
+    std::function<double(const dealii::Point<dim> &)> pressure;
+
+    bool
+    active() const
+    {
+      return static_cast<bool>(pressure);
+    }
+  };
+
   /** Everything the assembly of one Stokes system depends on. */
   template <int dim>
   struct AssemblyInputs
@@ -79,6 +98,8 @@ namespace strata::Stokes
     bool newton_pressure_derivative = false;
     /** The free-surface stabilisation (none by default). */
     SurfaceStabilisation surface;
+    /** A load on the free surface (none by default). */
+    SurfaceLoad<dim> load;
   };
 
   /** Per-cell material summaries for output (indexed by active cell). */
@@ -185,6 +206,13 @@ namespace strata::Stokes
        * velocity shape functions at a point (newton_block). */
       std::vector<double> newton_trial, newton_test;
     };
+
+    /** The surface load's part of the cell's right-hand side,
+     * -int_F p (v.n) on its loaded faces F. */
+    void
+    surface_load(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                 const AssemblyInputs<dim>                                    &in,
+                 CellData                                                     &data) const;
 
     /** The material law at the cell's points, averaged if asked. */
     void
