@@ -1309,6 +1309,15 @@ strata_script_test(free_surface/topography_diffusion_3d LABELS "free_surface;val
 # the finite amplitude's; with the load's sign wrong it would invert).
 strata_script_test(free_surface/surface_load LABELS "free_surface;fast"
   SCRIPT free_surface.py ARGS ${_relax} --mode loading --tolerance 2e-3 --agreement 1e-3)
+# The flexure of an elastic plate under a surface load
+# (prm/benchmarks/plate-flexure.prm): after 100 kyr (the mantle relaxed
+# in about 9 kyr) the deflection of the plate over a relaxed fluid, 341.39
+# m, to 0.2% (measured -0.03%; the thin-plate solution is 1.3% lower), no
+# particle lost.
+strata_script_test(free_surface/plate_flexure LABELS "free_surface;particles;fast"
+  SCRIPT free_surface.py ARGS --prm ${STRATA_PRM}/benchmarks/plate-flexure.prm --mode flexure
+  --tolerance 2e-3 --plate 2.5e4 --shear-modulus 5e11 --depth 5e5 --density 3300 --gravity 10
+  --wavelength 5e5 --load 3.3e7)
 # The order in time of the surface motion (50 km cells, 30 kyr in steps of
 # 7.5, 3.75 and 1.875 kyr, tau = 14.8 kyr) at an amplitude of 7 m, where the
 # motion is linear: second order with the stabilisation at theta = 1/2

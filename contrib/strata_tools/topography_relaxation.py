@@ -19,6 +19,22 @@ the kinematic condition dh/dt = v gives tau = h0 / (k f(H)).
   fit_relaxation_time(times, amplitudes)  tau of a least-squares fit of ln h
   amplitudes(rows), measured_time(rows)   the same from a run's statistics
   CRAMERI_CASE_1, case_time(case)         the benchmark's set-up and its tau
+  plate_deflection(k, plate, mu, depth, rho, g, q0)  an elastic plate's
+                                          flexure under a cosine load, and
+  thin_plate_deflection(...)              its thin-plate limit
+
+The flexure of an incompressible elastic plate (shear modulus mu,
+thickness plate) over a fluid of the same density, loaded by the pressure
+q0 cos(k x), once the fluid has relaxed: by the correspondence principle
+the elastic plate obeys the Stokes equations with mu for the viscosity and
+the displacement for the velocity, and the relaxed fluid is a layer of
+vanishing viscosity, 1e-10 (k plate)^3 mu (against the plate's bending
+stiffness; the deflection changes by 4e-8 from 1e-8 on). With
+tau_e = relaxation_time(k, [depth - plate, plate], [that, mu], rho, g) the
+surface's displacement per unit load is
+1 / (rho g tau_e), so the deflection w under the load q0 + rho g w is
+w = q0 / (rho g (1 + tau_e)); for k plate << 1, tau_e -> D k^4 / (rho g)
+with D = mu plate^3 / 3 (E = 3 mu, nu = 1/2) and w -> q0 / (rho g + D k^4).
 """
 
 import math
@@ -163,3 +179,18 @@ def measured_time(rows, e_foldings=3.0):
     a = amplitudes(rows)
     keep = [i for i in range(len(a)) if a[i] >= a[0] * math.exp(-e_foldings)]
     return fit_relaxation_time([t[i] for i in keep], [a[i] for i in keep])
+
+
+def plate_deflection(k, plate, mu, depth, rho, g, q0, bottom="no slip", fluid=1e-10):
+    """The amplitude of the deflection of an elastic plate of thickness
+    @p plate and shear modulus @p mu at the top of a fluid layer (total
+    depth @p depth) of density @p rho under the load q0 cos(k x), at rest;
+    the fluid's viscosity in the correspondence is @p fluid (k plate)^3 mu."""
+    eta = fluid * (k * plate) ** 3 * mu
+    tau = relaxation_time(k, [depth - plate, plate], [eta, mu], rho, g, bottom)
+    return q0 / (rho * g * (1 + tau))
+
+
+def thin_plate_deflection(k, plate, mu, rho, g, q0):
+    """Its thin-plate limit q0 / (rho g + D k^4), D = mu plate^3 / 3."""
+    return q0 / (rho * g + mu * plate ** 3 / 3 * k ** 4)

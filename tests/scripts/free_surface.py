@@ -24,6 +24,13 @@ the fit of ln(h0 - A) within --tolerance of tau. And the balanced surface:
 the initial topography -h0 cos(k x) under the same load carries it, so its
 amplitude stays h0 to --agreement (relative) over the run.
 
+--mode flexure: one run of prm/benchmarks/plate-flexure.prm (the --set
+arguments): the surface's final amplitude within --tolerance (relative) of
+the deflection of the elastic plate over a relaxed fluid
+(topography_relaxation.plate_deflection) for --plate H, --shear-modulus
+MU, --depth, --density, --gravity, --wavelength, --load Q0; the thin-plate
+value printed beside it; no particle lost.
+
 --mode time-order: three runs with --steps DT DT/2 DT/4 (Time/Fixed time
 step) and the order of the time error from the final amplitudes,
 log2((A1 - A2) / (A2 - A3)) of the final amplitudes, within [--min-order, --max-order].
@@ -53,7 +60,7 @@ def lost(rows):
 
 def main():
     ap = options.parser(__doc__)
-    ap.add_argument("--mode", choices=["relaxation", "loading", "time-order", "stability"],
+    ap.add_argument("--mode", choices=["relaxation", "loading", "flexure", "time-order", "stability"],
                     required=True)
     ap.add_argument("--tolerance", type=float)
     ap.add_argument("--wavenumber", type=float)
@@ -65,6 +72,10 @@ def main():
     ap.add_argument("--top", type=float, help="the box top (m), for --mode stability; 5e5")
     ap.add_argument("--particles-lost", action="store_true")
     ap.add_argument("--diffusivity", type=float, default=0.0)
+    ap.add_argument("--plate", type=float)
+    ap.add_argument("--shear-modulus", type=float)
+    ap.add_argument("--wavelength", type=float)
+    ap.add_argument("--load", type=float)
     ap.add_argument("--steps", type=float, nargs=3)
     ap.add_argument("--min-order", type=float)
     ap.add_argument("--max-order", type=float)
@@ -125,6 +136,21 @@ def main():
             c.check(drift <= a.agreement,
                     "balanced: the topography that carries the load stays, its amplitude within "
                     "%.2e of h0 over %d steps (at most %g)" % (drift, len(rows) - 1, a.agreement))
+            return c.finish()
+
+        if a.mode == "flexure":
+            k = 2 * math.pi / a.wavelength
+            rho, g = a.density, a.gravity
+            exact = tr.plate_deflection(k, a.plate, a.shear_modulus, a.depth, rho, g, a.load)
+            thin = tr.thin_plate_deflection(k, a.plate, a.shear_modulus, rho, g, a.load)
+            rows = strata.statistics(os.path.join(tmp, "run"), fields=False)
+            amplitude = tr.amplitudes(rows)[-1]
+            c.check(abs(amplitude / exact - 1) <= a.tolerance,
+                    "deflection at t = %g: %.6g m, elastic plate %.6g (%+.3f%%, at most %g%%); "
+                    "thin plate %.6g (%+.2f%%)"
+                    % (float(rows[-1]["time"]), amplitude, exact, 100 * (amplitude / exact - 1),
+                       100 * a.tolerance, thin, 100 * (amplitude / thin - 1)))
+            c.check(lost(rows) == 0, "%d particles lost over %d steps" % (lost(rows), len(rows) - 1))
             return c.finish()
 
         if a.mode == "time-order":
