@@ -77,8 +77,16 @@ foreach(_np 1 2)
     --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
     --max-ratio u_L2/u_L2_interpolant=1.2 --max-ratio p_L2/p_L2_projection=8.2
     --min-ratio p_L2/p_L2_projection=0.999)
+  # Every error case on 1 rank; every second one on 2, where what is
+  # checked is that rank 0 alone prints the same message (the suite's CPU
+  # budget: the 2-rank run of all 92 cases took 190 s).
+  if(_np EQUAL 1)
+    set(_stride 1)
+  else()
+    set(_stride 2)
+  endif()
   strata_script_test(input/bad_input_np${_np} NP ${_np} LABELS "input;fast"
-    SCRIPT bad_input.py)
+    SCRIPT bad_input.py ARGS --stride ${_stride})
 endforeach()
 # Iteration ceilings of the 3D solver benchmark (prm/benchmarks/
 # sinking-sphere-3d.prm, 8^3 cells, viscosity 1e3 inside cells; issue 16,
@@ -1391,13 +1399,19 @@ endforeach()
 # the predicted time (the stored stress then a quarter of the way to the
 # yield surface per step), with the mid line on y = 0.5 to 1e-3 before yield
 # (issue 18's target; measured 1.6e-9) and no particle lost.
-strata_script_test(rheology/extension_weak_surroundings_stable LABELS "rheology;particles;fast"
-  SCRIPT extension.py ARGS --prm ${STRATA_PRM}/extension.prm
-  --set "Output/Write fields=false" --set "Time/End time=0.0995"
-  --set "Time/Fixed time step=2.5e-4"
+# The default suite runs it to t = 0.075 (past the stops of dt = dte at
+# 0.054 and dte/2 at 0.0705), the validation one through yield (dte/3
+# stops at yield).
+set(_weak --prm ${STRATA_PRM}/extension.prm
+  --set "Output/Write fields=false" --set "Time/Fixed time step=2.5e-4"
   --set "Materials/Viscosity=weak: 1, layer: 1e8"
   --set "Materials/Bulk viscosity=weak: 1, layer: 0"
   --dt-over-dte 0.25 --max-midline-departure 1e-3)
+strata_script_test(rheology/extension_weak_surroundings_stable LABELS "rheology;particles;fast"
+  SCRIPT extension.py ARGS ${_weak} --set "Time/End time=0.075")
+strata_script_test(rheology/extension_weak_surroundings_stable_yield
+  LABELS "rheology;particles;validation"
+  SCRIPT extension.py ARGS ${_weak} --set "Time/End time=0.0995")
 # The linear relaxation solution checks itself (closed forms and limits).
 add_test(NAME free_surface/relaxation_theory
   COMMAND ${STRATA_PYTHON} ${STRATA_SCRIPTS}/topography_theory.py)

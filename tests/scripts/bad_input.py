@@ -352,6 +352,10 @@ def run_case(a, tmp, name, prm, extra, expected, status, kind):
 
 def main():
     ap = options.parser(__doc__, prm=None, sets=False)
+    ap.add_argument("--stride", type=int, default=1,
+                    help="run every N-th error case only (the 2-rank run, where the messages "
+                         "are the 1-rank run's and what is checked is that rank 0 alone "
+                         "prints them)")
     a = ap.parse_args()
 
     failures = 0
@@ -359,7 +363,9 @@ def main():
         os.makedirs(os.path.join(tmp, "scenes"))
         with open(os.path.join(tmp, "scenes", "one.prm"), "w") as f:
             f.write("set Dimension = 2\n")
-        for name, text, extra, expected in CASES:
+        for index, (name, text, extra, expected) in enumerate(CASES):
+            if index % a.stride:
+                continue
             prm = os.path.join(tmp, "bad.prm" if text is not None else "missing.prm")
             if text is DIRECTORY:
                 prm = os.path.join(tmp, "scenes")

@@ -22,7 +22,8 @@ rho g h0: the surface sinks under the load towards -h0 cos(k x), its
 amplitude A(t) = h0 (1 - exp(-t / tau)) with the relaxation time of case 1;
 the fit of ln(h0 - A) within --tolerance of tau. And the balanced surface:
 the initial topography -h0 cos(k x) under the same load carries it, so its
-amplitude stays h0 to --agreement (relative) over the run.
+amplitude stays h0 to --agreement (relative) over 10 kyr (with the load's
+sign wrong it would fall to 126 m in that time).
 
 --mode flexure: one run of prm/benchmarks/plate-flexure.prm (the --set
 arguments): the surface's final amplitude within --tolerance (relative) of
@@ -130,7 +131,8 @@ def main():
                     "solution %.6g: %+.2f%% (at most %g%%)"
                     % (tau, exact, 100 * (tau / exact - 1), 100 * a.tolerance))
             rows = strata.statistics(os.path.join(tmp, "balanced"),
-                                     [load, "Free surface/Initial topography=%r*cos(%r*x)" % (-h0, k)],
+                                     [load, "Free surface/Initial topography=%r*cos(%r*x)" % (-h0, k),
+                                      "Time/End time=3.15576e11"],
                                      fields=False)
             drift = max(abs(amp / h0 - 1) for amp in tr.amplitudes(rows))
             c.check(drift <= a.agreement,
