@@ -21,9 +21,13 @@ set(STRATA_SCRIPTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
 set(STRATA_PRM ${CMAKE_SOURCE_DIR}/prm)
 set(STRATA_REFERENCE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
 set(STRATA_MPIEXEC ${DEAL_II_MPIEXEC})
+# Ranks that wait yield the core (Open MPI otherwise polls): with ctest -j2
+# two 2-rank tests share 2 cores, and polling ranks took the time of the
+# working ones (measured on two free-surface tests side by side: 96 s CPU and
+# 49 s wall polling, 64 s and 33 s yielding).
 set(STRATA_TEST_ENVIRONMENT
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-  OMPI_MCA_rmaps_base_oversubscribe=1)
+  OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1)
 
 # strata_script_test(NAME LABELS "a;b" NP n SCRIPT file ARGS ...)
 function(strata_script_test name)
