@@ -136,18 +136,13 @@ namespace strata
                                   "surface (set 'Top = free surface')");
     if (any_free_surface)
     {
-      if (temperature.enabled)
+      // Side faces that move stretch the box under the surface; a bottom
+      // that moves would move the box in the surface's direction.
+      if (scene.boundary.kind[2 * (dim - 1)] == FE::BoundaryKind::normal_velocity)
         Core::throw_input_error(reader,
-                                "Temperature/Model temperature",
-                                "is true in a scene with a free surface; the temperature on a "
-                                "moving mesh needs the mesh velocity in its advection term, "
-                                "which Strata does not have yet");
-      for (const auto kind : scene.boundary.kind)
-        if (kind == FE::BoundaryKind::normal_velocity)
-          Core::throw_input_error(reader,
-                                  "Boundary conditions/Top",
-                                  "is 'free surface' while another face moves ('normal "
-                                  "velocity'); Strata does not combine the two mesh motions yet");
+                                "Boundary conditions/Bottom",
+                                "is 'normal velocity' under a free surface; Strata moves the "
+                                "side faces under a free surface, not the bottom");
     }
     if (adaptivity.enabled())
     {

@@ -70,12 +70,6 @@ namespace strata
         parameters.postprocess.reference_nodal_velocity,
         reader,
         "Postprocess/Reference nodal velocity");
-    if (parameters.temperature.enabled && box->moves())
-      Core::throw_input_error(reader,
-                              "Temperature/Model temperature",
-                              "is true in a scene whose box faces move; the temperature "
-                              "on a moving mesh needs the mesh velocity in its advection "
-                              "term, which Strata does not have yet");
     std::vector<bool> free_faces(2 * dim, false);
     bool              any_free = false;
     for (unsigned int id = 0; id < 2 * dim; ++id)
@@ -371,7 +365,11 @@ namespace strata
   double
   Simulator<dim>::advance(const unsigned int step, const double time, double dt)
   {
-    // First, since the coupling may shorten the step.
+    // The mesh's velocity over the step first, which the temperature's
+    // advection subtracts (the free surface moves with the velocity at
+    // the start of the step); then the temperature, since the coupling
+    // may shorten the step.
+    prepare_mesh_velocity(step, time, dt, true);
     if (temperature)
       dt = step_temperature(step, time, dt);
     if (tracers)
@@ -386,18 +384,16 @@ namespace strata
       ghosted_solution = solution;
       next_initial_guess.reset();
     };
-    // The free surface moves with the velocity at the start of the step.
-    if (free_surface)
-      free_surface_velocity(step, time, dt);
     if (!lagrangian)
     {
-      if (box->moves())
+      // A free surface's motion includes that of the box faces.
+      if (free_surface)
+        move_free_surface(step, time, dt);
+      else if (box->moves())
       {
         const auto [lower, upper] = box->next(time, dt);
         box->move_to(triangulation, lower, upper);
       }
-      if (free_surface)
-        move_free_surface(step, time, dt);
       take_initial_guess();
       return dt;
     }
@@ -418,6 +414,7 @@ namespace strata
       // The stage points may reach the highest point of the surface; the
       // particles are not held below the box top (the free face counts
       // as open to the advection) but put back under the moved surface.
+      // Its motion includes that of the box faces.
       upper[dim - 1] = mesh_upper[dim - 1];
       move_mesh      = [this, step, time, dt]() { move_free_surface(step, time, dt); };
     }

@@ -87,7 +87,29 @@ namespace strata
       restore_start();
       time_stepper.coupling_failed(time, dt, shortest_box_side());
       dt = time_step(time);
+      prepare_mesh_velocity(step, time, dt, false);
     }
+  }
+
+  template <int dim>
+  void
+  Simulator<dim>::prepare_mesh_velocity(const unsigned int step,
+                                        const double       time,
+                                        const double       dt,
+                                        const bool         observe)
+  {
+    if (free_surface)
+    {
+      free_surface->set_box_motion(box->point_velocity(time, dt));
+      if (observe)
+        free_surface_velocity(step, time, dt);
+      else
+        free_surface->compute_velocity(dofs.dof_handler(), ghosted_solution, dt, false);
+      if (temperature)
+        temperature->set_mesh_velocity(free_surface->mesh_velocity());
+    }
+    else if (temperature && box->moves())
+      temperature->set_mesh_velocity(box->mesh_velocity(time, dt));
   }
 
   template class Simulator<2>;

@@ -47,7 +47,12 @@ namespace strata
   void
   Simulator<dim>::move_free_surface(const unsigned int step, const double time, const double dt)
   {
+    // The box's corners from before the move: the vertices moved with the
+    // box faces (FreeSurface::set_box_motion) and the surface.
+    const auto               corners  = box->next(time, dt);
     const unsigned long long inverted = free_surface->move(dt);
+    if (box->moves())
+      box->set_corners(corners.first, corners.second);
     if (inverted == 0)
       return;
     std::ostringstream message;

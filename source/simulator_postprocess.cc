@@ -34,6 +34,10 @@ namespace strata
     Energy::HeatFlow heat_flow;
     if (temperature)
     {
+      // On a moving mesh the heat flow's residual takes the mesh velocity
+      // of the flow now (that of the next step, with the last step's
+      // length for a surface's diffusion), not that of the last step.
+      prepare_mesh_velocity(step, time, dt, false);
       heat_flow         = temperature->heat_flow(dofs.dof_handler(), ghosted_solution);
       state.heat_flow   = &heat_flow;
       state.temperature = &temperature_report;
@@ -64,6 +68,7 @@ namespace strata
     {
       sources.temperature_dofs = &temperature->dof_handler();
       sources.temperature      = &temperature->solution();
+      sources.temperature_at   = temperature->field_at();
       sources.entropy_viscosity =
         parameters.temperature.stabilization == Energy::Stabilization::entropy_viscosity;
       sources.coupled = parameters.temperature.coupling_iterations > 1;

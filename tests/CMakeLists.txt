@@ -778,6 +778,14 @@ strata_script_test(stokes/matrix_reuse_particles LABELS "stokes;particles;fast"
 # diffusion; Nu +4.07e-4 when the boundary flux left out the SUPG rows;
 # Nu -1.19e-4, Vrms -1.37e-4 with the cell diameter as SUPG length; q1
 # +5.1e-2 as a point gradient (q1, q2 now from the consistent flux).
+# The temperature in a box that stretches with the material
+# (prm/benchmarks/stretching-diffusion.prm): A(t) cos(pi x / L(t)) at every
+# node to 6e-3 (measured 4.85e-3 and 2.45e-3 at steps of 0.0125 and 0.00625,
+# first order: the step is assembled on the mesh at its start; ignoring the
+# mesh's motion: 0.52).
+strata_script_test(energy/stretching_diffusion LABELS "energy;fast"
+  SCRIPT moving_mesh_temperature.py ARGS --prm ${STRATA_PRM}/benchmarks/stretching-diffusion.prm
+  --mode stretching --dt 0.0125 0.00625 --max-error 6e-3 --order 1)
 strata_script_test(energy/blankenbach_1a_short NP 2 LABELS "energy;fast"
   SCRIPT blankenbach.py ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm --case 1a
   --set "Geometry/Global refinement=4" --set "Output/Write fields=false"
@@ -1371,6 +1379,44 @@ strata_script_test(free_surface/drunken_sailor_np2 NP 2 LABELS "free_surface;par
 strata_script_test(free_surface/relaxation_normal_motion LABELS "free_surface;fast"
   SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=1"
   --set "Free surface/Surface motion=normal" --mode relaxation --tolerance 5e-3)
+# The temperature on a moving mesh advects with the flow's velocity less the
+# mesh's. Under case 1's relaxing surface a temperature T = y / H that is
+# only advected stays T H = y0 at each tracer (near the surface over crest,
+# node and trough, and at 200 km depth): within 1.5% of the largest
+# displacement over 20 steps of 1 kyr (measured 0.91%, at depth; it halves
+# with the step), where a temperature that ignored the mesh's motion is off
+# by 70-102% of it. On 2 ranks with particles and an adapting mesh (its
+# velocity carried through the changes): 0.85% over 10 steps.
+strata_script_test(free_surface/temperature_advection LABELS "free_surface;energy;fast"
+  SCRIPT moving_mesh_temperature.py ARGS ${_relax} --mode surface
+  --set "Time/End time=6.31152e11" --max-error 0.015)
+strata_script_test(free_surface/temperature_advection_np2 NP 2
+  LABELS "free_surface;energy;adaptivity;fast"
+  SCRIPT moving_mesh_temperature.py ARGS ${_relax} --mode surface
+  --set "Time/End time=3.15576e11" --set "Particles/Particles per cell=16"
+  --set "Adaptivity/Interval=3" --set "Adaptivity/Minimum refinement level=1"
+  --set "Adaptivity/Maximum refinement level=3" --set "Adaptivity/Criteria=velocity"
+  --max-error 0.015)
+# A box stretched under a free surface (prm/benchmarks/free-surface-
+# extension.prm): the uniform pure shear and its flat, sinking surface, the
+# conductive temperature it carries and the heat flux out of the surface,
+# all on the scheme's own recurrence to 1e-9 (measured 2e-10 and below: the
+# solver's tolerance), 16 particles per cell, none lost; the same with the
+# surface moving along its normal (w_box + ((u - w_box).n) n); in 3D on 2
+# ranks with 64 per cell, to 2e-9 (measured 9.5e-10 and below).
+strata_script_test(free_surface/extension LABELS "free_surface;energy;particles;fast"
+  SCRIPT free_surface_extension.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm)
+strata_script_test(free_surface/extension_normal_motion LABELS "free_surface;energy;particles;fast"
+  SCRIPT free_surface_extension.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm
+  --set "Free surface/Surface motion=normal")
+strata_script_test(free_surface/extension_3d_np2 NP 2 LABELS "free_surface;energy;particles;fast"
+  SCRIPT free_surface_extension.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm
+  --set "Dimension=3" --set "Geometry/Box extent=2, 1, 1"
+  --set "Geometry/Cells per direction=2, 1, 1" --set "Geometry/Global refinement=2"
+  --set "Postprocess/Tracer names=a" --set "Postprocess/Tracer points=1.5, 0.5, 0.9"
+  --set "Time/End time=0.2"
+  --set "Particles/Particles per cell=64" --set "Temperature/Initial temperature=z"
+  --tolerance 2e-9)
 # Checkpoints of a free surface keep its vertices: bit for bit on the same
 # ranks (particles, repartitioned every 4 steps; stopped at step 12 of 20,
 # resumed from step 10).
@@ -1380,6 +1426,13 @@ foreach(_np 1 2)
     --set "Particles/Particles per cell=16" --set "Particles/Repartition interval=4"
     --set "Time/End time=6.31152e11" --set "Output/Interval=5" --every 5 --stop-at 12 --mode stop)
 endforeach()
+# The same with a temperature and a face that moves, whose mesh velocity the
+# heat flux of the resumed run's first row computes again
+# (prm/benchmarks/free-surface-extension.prm, 2 ranks, particles).
+strata_script_test(restart/free_surface_extension_np2 NP 2 LABELS "restart;free_surface;energy;fast"
+  SCRIPT restart.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm
+  --set "Particles/Repartition interval=4" --set "Time/End time=0.4" --set "Output/Interval=5"
+  --every 5 --stop-at 12 --mode stop)
 # The extension scene with surroundings of viscosity 1 (doc/extension.md):
 # the stored elastic stress of the layer, carried from step to step,
 # overshoots; the layer's mid line leaves y = 0.5 alternating in sign with

@@ -95,6 +95,18 @@ namespace strata
     step_temperature(unsigned int step, double time, double dt);
 
     /**
+     * On a moving mesh (moving box faces, a free surface): give the
+     * temperature the mesh velocity of the step from @p time by @p dt (of
+     * the flow now if @p dt is 0); for a free surface, compute that
+     * velocity, which includes the motion of the box faces. With
+     * @p observe (the velocity the mesh will move with), the free surface
+     * watches it for reversals (free_surface_velocity()); without (the
+     * same step shortened, or the heat flow of a step), not.
+     */
+    void
+    prepare_mesh_velocity(unsigned int step, double time, double dt, bool observe);
+
+    /**
      * solve(); if a signal interrupts it (Checkpoint::Interrupted from the
      * Krylov or Picard loop), write a checkpoint of the state before the
      * step instead and throw Checkpoint::Stopped.

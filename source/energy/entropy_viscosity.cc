@@ -40,7 +40,7 @@ namespace strata::Energy
                                 fe,
                                 quadrature,
                                 dealii::update_values | dealii::update_JxW_values);
-    CellVelocity<dim>                   flow(mapping, stokes_dofs, quadrature);
+    CellVelocity<dim>                   flow(mapping, stokes_dofs, quadrature, mesh_velocity);
     const unsigned int                  n_q      = quadrature.size();
     const bool                          residual = dt_before > 0;
     std::vector<double>                 T(n_q), T_before(n_q), lap(n_q), lap_before(n_q);

@@ -121,7 +121,7 @@ namespace strata::Energy
     const bool                    supg = parameters.stabilization == Stabilization::supg;
     const dealii::QGauss<dim>     quadrature(k + 1);
     dealii::FEValues<dim>         values = residual_values(mapping, fe, quadrature, supg);
-    CellVelocity<dim>             flow(mapping, stokes_dofs, quadrature);
+    CellVelocity<dim>             flow(mapping, stokes_dofs, quadrature, mesh_velocity);
     const dealii::QGauss<dim - 1> face_quadrature(k + 1);
     dealii::FEFaceValues<dim>     face_values(mapping,
                                           fe,

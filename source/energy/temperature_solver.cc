@@ -214,7 +214,7 @@ namespace strata::Energy
     const bool         entropy = parameters.stabilization == Stabilization::entropy_viscosity;
     const dealii::QGauss<dim>  quadrature(k + 1);
     dealii::FEValues<dim>      values = residual_values(mapping, fe, quadrature, supg);
-    CellVelocity<dim>          flow(mapping, stokes_dofs, quadrature);
+    CellVelocity<dim>          flow(mapping, stokes_dofs, quadrature, mesh_velocity);
     const unsigned int         n = fe.n_dofs_per_cell(), n_q = quadrature.size();
     dealii::FullMatrix<double> local_matrix(n, n);
     dealii::Vector<double>     local_rhs(n);

@@ -14,6 +14,7 @@
 #include <deal.II/lac/vector.h>
 #include <limits>
 #include <strata/mesh/free_surface.h>
+#include <strata/mesh/mesh_velocity.h>
 
 namespace strata::Mesh
 {
@@ -133,14 +134,17 @@ namespace strata::Mesh
     // The lumped L2 projection onto the surface's Q1 functions phi_i:
     // vertical: w_i = int phi_i (u.n) / int phi_i n_z, the vertical speed
     // whose normal flux is that of the flow; normal: the component c of
-    // int phi_i (u.n) n / int phi_i.
+    // int phi_i (u.n) n / int phi_i. With moving box faces the vertices
+    // move horizontally with the box, and the vertical speed carries the
+    // flux relative to them, u - w_box.
     const MPI_Comm                               comm = triangulation.get_communicator();
     dealii::TrilinosWrappers::MPI::Vector        flux(owned, comm), measure(owned, comm);
     const dealii::QGauss<dim - 1>                quadrature(stokes_dofs.get_fe().degree + 1);
     dealii::FEFaceValues<dim>                    stokes_values(stokes_dofs.get_fe(),
                                             quadrature,
                                             dealii::update_values | dealii::update_normal_vectors |
-                                              dealii::update_JxW_values);
+                                              dealii::update_JxW_values |
+                                              dealii::update_quadrature_points);
     dealii::FEFaceValues<dim>                    mesh_values(fe, quadrature, dealii::update_values);
     const dealii::FEValuesExtractors::Vector     velocities(0);
     std::vector<dealii::Tensor<1, dim>>          u(quadrature.size());
@@ -167,8 +171,9 @@ namespace strata::Mesh
         stokes_values[velocities].get_function_values(solution, u);
         for (unsigned int q = 0; q < quadrature.size(); ++q)
         {
-          const auto  &n   = stokes_values.normal_vector(q);
-          const double un  = u[q] * n;
+          const auto  &n = stokes_values.normal_vector(q);
+          const double un =
+            (box_motion ? u[q] - box_motion(stokes_values.quadrature_point(q)) : u[q]) * n;
           const double JxW = stokes_values.JxW(q);
           for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
           {
@@ -211,10 +216,12 @@ namespace strata::Mesh
   void
   FreeSurface<dim>::compute_velocity(const dealii::DoFHandler<dim>                    &stokes_dofs,
                                      const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                                     const double                                      dt)
+                                     const double                                      dt,
+                                     const bool                                        observe)
   {
     const MPI_Comm comm     = triangulation.get_communicator();
     auto           boundary = surface_velocity(stokes_dofs, solution);
+    if (observe)
     {
       dealii::TrilinosWrappers::MPI::Vector surface(owned, comm);
       surface = boundary;
@@ -228,9 +235,10 @@ namespace strata::Mesh
       boundary = diffuse(boundary, dt);
 
     // Constraints of the Laplace problem, the first one a DoF gets wins:
-    // hanging nodes; the components that do not move (vertical motion:
-    // all horizontal ones); the normal component on the other faces; the
-    // surface motion on the free faces.
+    // hanging nodes; the horizontal components with vertical motion
+    // (zero, or the moving box's); the normal component on the other
+    // faces (zero, or the moving face's); the surface motion on the free
+    // faces.
     dealii::AffineConstraints<double> constraints(relevant);
     dealii::DoFTools::make_hanging_node_constraints(dof_handler, constraints);
     const auto constrain = [&](const dealii::types::global_dof_index dof, const double value)
@@ -246,7 +254,8 @@ namespace strata::Mesh
         if (cell->is_locally_owned() || cell->is_ghost())
           for (const unsigned int v : cell->vertex_indices())
             for (unsigned int c = 0; c < vertical; ++c)
-              constrain(cell->vertex_dof_index(v, c), 0.);
+              constrain(cell->vertex_dof_index(v, c),
+                        box_motion ? box_motion(cell->vertex(v))[c] : 0.);
     for (const bool surface : {false, true})
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() || cell->is_ghost())
@@ -258,9 +267,12 @@ namespace strata::Mesh
             for (const unsigned int v : face->vertex_indices())
               for (unsigned int c = 0; c < dim; ++c)
                 if (surface)
-                  constrain(face->vertex_dof_index(v, c), boundary[face->vertex_dof_index(v, c)]);
+                  constrain(face->vertex_dof_index(v, c),
+                            boundary[face->vertex_dof_index(v, c)] +
+                              (box_motion ? box_motion(face->vertex(v))[c] : 0.));
                 else if (c == face->boundary_id() / 2)
-                  constrain(face->vertex_dof_index(v, c), 0.);
+                  constrain(face->vertex_dof_index(v, c),
+                            box_motion ? box_motion(face->vertex(v))[c] : 0.);
           }
     constraints.close();
 
@@ -268,7 +280,10 @@ namespace strata::Mesh
     dealii::FEValues<dim>     values(fe,
                                  quadrature,
                                  dealii::update_gradients | dealii::update_JxW_values);
-    velocity =
+    // Into the ghosted vector (a move assignment would take the owned
+    // layout of the solution, without the ghost values that
+    // mesh_velocity() reads).
+    const dealii::TrilinosWrappers::MPI::Vector solved =
       solve(constraints,
             [&](const auto &cell, dealii::FullMatrix<double> &local, dealii::Vector<double> &)
             {
@@ -284,6 +299,7 @@ namespace strata::Mesh
                                      values.shape_grad_component(j, q, ci) * values.JxW(q);
                 }
             });
+    velocity = solved;
   }
 
   template <int dim>
@@ -412,6 +428,24 @@ namespace strata::Mesh
     dealii::TrilinosWrappers::MPI::Vector ghosted(owned, relevant, comm);
     ghosted = result;
     return ghosted;
+  }
+
+  template <int dim>
+  VelocityAt<dim>
+  FreeSurface<dim>::mesh_velocity() const
+  {
+    return [this](const auto &cell, const auto &unit, auto &w)
+    {
+      const typename dealii::DoFHandler<dim>::active_cell_iterator motion(&triangulation,
+                                                                          cell->level(),
+                                                                          cell->index(),
+                                                                          &dof_handler);
+      std::vector<dealii::Tensor<1, dim>> at_vertices(motion->n_vertices());
+      for (unsigned int v = 0; v < motion->n_vertices(); ++v)
+        for (unsigned int d = 0; d < dim; ++d)
+          at_vertices[v][d] = velocity[motion->vertex_dof_index(v, d)];
+      interpolate_vertex_values(at_vertices, unit, w);
+    };
   }
 
   template <int dim>

@@ -1,3 +1,4 @@
+#include <strata/mesh/mesh_velocity.h>
 #include <strata/mesh/moving_box.h>
 
 namespace strata::Mesh
@@ -36,6 +37,56 @@ namespace strata::Mesh
         upper[d] += dt * velocity[2 * d + 1](midpoint);
     }
     return {lower, upper};
+  }
+
+  template <int dim>
+  std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)>
+  MovingBox<dim>::point_velocity(const double time, const double dt) const
+  {
+    if (!moves())
+      return {};
+    // A point x of the box goes to to_lower + (x - lower) (to_upper -
+    // to_lower) / (upper - lower), component by component; with dt = 0
+    // the faces' velocities at @p time.
+    dealii::Tensor<1, dim> shift, stretch;
+    const auto [to_lower, to_upper] = next(time, dt);
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      const double side = current_upper[d] - current_lower[d];
+      if (dt > 0)
+      {
+        stretch[d] = ((to_upper[d] - to_lower[d]) / side - 1) / dt;
+        shift[d]   = (to_lower[d] - current_lower[d]) / dt;
+        continue;
+      }
+      const double out_lower = velocity[2 * d] ? velocity[2 * d](time) : 0.;
+      const double out_upper = velocity[2 * d + 1] ? velocity[2 * d + 1](time) : 0.;
+      stretch[d]             = (out_lower + out_upper) / side;
+      shift[d]               = -out_lower;
+    }
+    return [shift, stretch, lower = current_lower](const dealii::Point<dim> &x)
+    {
+      dealii::Tensor<1, dim> w;
+      for (unsigned int d = 0; d < dim; ++d)
+        w[d] = shift[d] + stretch[d] * (x[d] - lower[d]);
+      return w;
+    };
+  }
+
+  template <int dim>
+  VelocityAt<dim>
+  MovingBox<dim>::mesh_velocity(const double time, const double dt) const
+  {
+    const auto velocity = point_velocity(time, dt);
+    if (!velocity)
+      return {};
+    return [velocity](const auto &cell, const auto &unit, auto &w)
+    {
+      std::vector<dealii::Tensor<1, dim>> at_vertices(cell->n_vertices());
+      for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+        at_vertices[v] = velocity(cell->vertex(v));
+      interpolate_vertex_values(at_vertices, unit, w);
+    };
   }
 
   template <int dim>

@@ -10,9 +10,12 @@ namespace strata::Postprocess
     class TracerRows : public Postprocessor<dim>
     {
     public:
-      TracerRows(Tracers<dim> &tracers, Swarm::LagrangianPoints<dim> *lagrangian)
+      TracerRows(Tracers<dim>                 &tracers,
+                 Swarm::LagrangianPoints<dim> *lagrangian,
+                 FE::FieldAt<dim>              temperature)
           : tracers(tracers)
           , lagrangian(lagrangian)
+          , temperature(std::move(temperature))
       {
       }
 
@@ -24,12 +27,14 @@ namespace strata::Postprocess
                       state.dofs->dof_handler(),
                       *state.mapping,
                       *state.solution,
-                      lagrangian ? &lagrangian->swarm() : nullptr);
+                      lagrangian ? &lagrangian->swarm() : nullptr,
+                      temperature);
       }
 
     private:
       Tracers<dim>                 &tracers;
       Swarm::LagrangianPoints<dim> *lagrangian;
+      const FE::FieldAt<dim>        temperature;
     };
   } // namespace
 
@@ -37,7 +42,9 @@ namespace strata::Postprocess
   std::unique_ptr<Postprocessor<dim>>
   make_tracer_rows(const Sources<dim> &sources)
   {
-    return std::make_unique<TracerRows<dim>>(*sources.tracers, sources.lagrangian);
+    return std::make_unique<TracerRows<dim>>(*sources.tracers,
+                                             sources.lagrangian,
+                                             sources.temperature_at);
   }
 
   template std::unique_ptr<Postprocessor<2>>

@@ -179,12 +179,26 @@ namespace strata::Postprocess
                       const dealii::DoFHandler<dim>                    &dof_handler,
                       const dealii::Mapping<dim>                       &mapping,
                       const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                      const Swarm::ParticleSet<dim>                    *swarm)
+                      const Swarm::ParticleSet<dim>                    *swarm,
+                      const FE::FieldAt<dim>                           &temperature)
   {
     if (names.empty())
       return;
-    const auto             cells    = locate(dof_handler, mapping, position);
-    const auto             u        = velocity(dof_handler, mapping, cells, solution, position);
+    const auto cells = locate(dof_handler, mapping, position);
+    const auto u     = velocity(dof_handler, mapping, cells, solution, position);
+    // The temperature at the tracers (each found on one rank).
+    std::vector<double> T(names.size(), 0.);
+    if (temperature)
+    {
+      std::vector<double> value(1);
+      for (unsigned int i = 0; i < names.size(); ++i)
+        if (cells[i].state() == dealii::IteratorState::valid)
+        {
+          temperature(cells[i], {unit_point(mapping, cells[i], position[i])}, value);
+          T[i] = value[0];
+        }
+      dealii::Utilities::MPI::sum(T, comm, T);
+    }
     constexpr unsigned int n_stress = dealii::SymmetricTensor<2, dim>::n_independent_components;
     Swarm::Slot            stress, plastic, yielding;
     if (swarm)
@@ -233,6 +247,8 @@ namespace strata::Postprocess
         table.set(n + "_displacement_" + axes[d], position[i][d] - initial[i][d]);
       for (unsigned int d = 0; d < dim; ++d)
         table.set(n + "_velocity_" + axes[d], u[i][d]);
+      if (temperature)
+        table.set(n + "_temperature", T[i]);
       const double *row = &data[width * i];
       if (!stress.present() || row[0] == 0)
         continue;

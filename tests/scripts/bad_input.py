@@ -6,6 +6,7 @@ backtrace and no MPI abort noise, on 1 and on 2 MPI ranks."""
 import os
 import sys
 import tempfile
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
 from strata_tools import checks, options, run  # noqa: E402
@@ -284,14 +285,10 @@ CASES = [
      "subsection Boundary conditions\n  set Top = free surface\nend\n"
      "subsection Free surface\n  set Topography diffusivity = -1\nend\n", [],
      ["bad.prm:5: invalid value '-1' for 'Free surface/Topography diffusivity'", "expected"]),
-    ("free surface with a temperature",
-     "subsection Boundary conditions\n  set Top = free surface\nend\n"
-     "subsection Temperature\n  set Model temperature = true\nend\n", [],
-     ["bad.prm:5: 'Temperature/Model temperature'", "needs the mesh velocity in its advection"]),
-    ("free surface with a face that moves",
-     "subsection Boundary conditions\n  set Top = free surface\n  set Right = normal velocity\n"
-     "  set Right velocity = 1\nend\n", [],
-     ["bad.prm:2: 'Boundary conditions/Top'", "does not combine the two mesh motions"]),
+    ("free surface over a bottom that moves",
+     "subsection Boundary conditions\n  set Top = free surface\n  set Bottom = normal velocity\n"
+     "  set Bottom velocity = 1\nend\n", [],
+     ["bad.prm:3: 'Boundary conditions/Bottom'", "under a free surface"]),
     ("initial topography that does not parse",
      "subsection Boundary conditions\n  set Top = free surface\nend\n"
      "subsection Free surface\n  set Initial topography = 0.1 * cos(\nend\n", [],
@@ -333,7 +330,9 @@ def run_case(a, tmp, name, prm, extra, expected, status, kind):
     """Run one case in @p tmp (so that any output lands there): the exit
     @p status, one 'strata: KIND:' message (rank 0 only) with every
     @p expected substring. Returns the problems."""
+    start = time.time()
     p = run.run(a.strata, prm, a.np, a.mpiexec, args=extra, check=False, cwd=tmp)
+    seconds = time.time() - start
     err = p.stderr
     tag = "strata: %s:" % kind
     problems = checks.stop_problems(p, status, expected, FORBIDDEN if kind == "error" else (),
@@ -344,7 +343,7 @@ def run_case(a, tmp, name, prm, extra, expected, status, kind):
         shown = err.strip().splitlines()[0] if err.strip() else "(no message)"
     else:
         shown = next((line for line in err.splitlines() if tag in line), "(no warning)")
-    print("%s %-48s %s" % ("ok  " if not problems else "FAIL", name, shown))
+    print("%s %-48s %5.1f s  %s" % ("ok  " if not problems else "FAIL", name, seconds, shown))
     for pr in problems:
         print("       " + pr)
     return problems

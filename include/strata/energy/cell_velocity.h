@@ -10,13 +10,17 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <strata/mesh/mesh_velocity.h>
 #include <vector>
 
 namespace strata::Energy::internal
 {
   /**
-   * The Stokes velocity at the quadrature points of a temperature cell:
-   * the same triangulation cell seen through the Stokes DoFHandler.
+   * The velocity that advects the temperature at the quadrature points of
+   * a temperature cell: the Stokes velocity (the same triangulation cell
+   * seen through the Stokes DoFHandler), less the velocity of the mesh
+   * where the mesh moves (@p mesh_velocity not empty; doc/method.md
+   * section 7, "The temperature on a moving mesh").
    */
   template <int dim>
   class CellVelocity
@@ -24,10 +28,14 @@ namespace strata::Energy::internal
   public:
     CellVelocity(const dealii::Mapping<dim>    &mapping,
                  const dealii::DoFHandler<dim> &stokes_dofs,
-                 const dealii::Quadrature<dim> &quadrature)
+                 const dealii::Quadrature<dim> &quadrature,
+                 const Mesh::VelocityAt<dim>   &mesh_velocity)
         : stokes_dofs(stokes_dofs)
+        , mesh_velocity(mesh_velocity)
+        , unit_points(quadrature.get_points())
         , flow(mapping, stokes_dofs.get_fe(), quadrature, dealii::update_values)
         , u(quadrature.size())
+        , w(quadrature.size())
     {
     }
 
@@ -39,13 +47,21 @@ namespace strata::Energy::internal
         stokes_cell(&cell->get_triangulation(), cell->level(), cell->index(), &stokes_dofs);
       flow.reinit(stokes_cell);
       flow[dealii::FEValuesExtractors::Vector(0)].get_function_values(solution, u);
+      if (mesh_velocity)
+      {
+        mesh_velocity(cell, unit_points, w);
+        for (unsigned int q = 0; q < u.size(); ++q)
+          u[q] -= w[q];
+      }
       return u;
     }
 
   private:
-    const dealii::DoFHandler<dim>      &stokes_dofs;
-    dealii::FEValues<dim>               flow;
-    std::vector<dealii::Tensor<1, dim>> u;
+    const dealii::DoFHandler<dim>        &stokes_dofs;
+    const Mesh::VelocityAt<dim>          &mesh_velocity;
+    const std::vector<dealii::Point<dim>> unit_points;
+    dealii::FEValues<dim>                 flow;
+    std::vector<dealii::Tensor<1, dim>>   u, w;
   };
 
   /**

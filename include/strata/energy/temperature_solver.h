@@ -16,6 +16,8 @@
 #include <strata/core/prm_reader.h>
 #include <strata/energy/temperature_parameters.h>
 #include <strata/fe/field_at.h>
+#include <strata/mesh/mesh_velocity.h>
+#include <utility>
 #include <vector>
 
 namespace strata::Energy
@@ -102,6 +104,20 @@ namespace strata::Energy
          const dealii::TrilinosWrappers::MPI::BlockVector &stokes_solution,
          double                                            time,
          double                                            dt);
+
+    /**
+     * On a moving mesh: the velocity of the mesh over the steps that
+     * follow (until set again), which step(), its entropy viscosity and
+     * heat_flow() subtract from the flow's in the advection, so that the
+     * nodal temperatures, which move with the mesh, follow the material
+     * (doc/method.md section 7, "The temperature on a moving mesh"). Empty
+     * (the default): the mesh stays.
+     */
+    void
+    set_mesh_velocity(Mesh::VelocityAt<dim> velocity)
+    {
+      mesh_velocity = std::move(velocity);
+    }
 
     /** Take back the last step(): the temperature, its history and the
      * step lengths are those before it (for a step that is repeated). */
@@ -227,6 +243,8 @@ namespace strata::Energy
     /** Whether the temperature solve uses ILU(1) instead of AMG (from the
      * first step on which AMG stagnated on). */
     bool use_ilu = false;
+    /** The velocity of the mesh (empty: the mesh stays). */
+    Mesh::VelocityAt<dim> mesh_velocity;
     /** The last step and the one before it (0: none). */
     double last_dt = 0, previous_dt = 0;
     /** previous_dt before the last step (of undo_step()). */

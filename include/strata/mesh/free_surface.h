@@ -14,6 +14,7 @@
 #include <memory>
 #include <strata/core/reversal_monitor.h>
 #include <strata/mesh/free_surface_parameters.h>
+#include <strata/mesh/mesh_velocity.h>
 #include <utility>
 #include <vector>
 
@@ -80,12 +81,34 @@ namespace strata::Mesh
      * component with it as boundary value, zero normal motion on the
      * other faces. With a topography diffusivity, the surface's vertical
      * motion over the step @p dt that follows includes the diffusion of
-     * its height (diffuse()).
+     * its height (diffuse()). With @p observe false (the same step again,
+     * shortened), the surface velocity is not observed again for
+     * oscillating().
      */
     void
     compute_velocity(const dealii::DoFHandler<dim>                    &stokes_dofs,
                      const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-                     double                                            dt);
+                     double                                            dt,
+                     bool                                              observe = true);
+
+    /**
+     * With box faces that move (Left, Right, Front, Back): the velocity
+     * of the box's own motion (Mesh::MovingBox::point_velocity()) over the
+     * step that compute_velocity() is called for next, which the mesh
+     * then takes in the horizontal directions (the surface's vertical
+     * motion is relative to it); empty: the side faces stay.
+     */
+    void
+    set_box_motion(std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)> velocity)
+    {
+      box_motion = std::move(velocity);
+    }
+
+    /** The last computed velocity (compute_velocity()) as a field on the
+     * cells of the mesh, for the temperature's advection; it reads the
+     * velocity when it is called. */
+    VelocityAt<dim>
+    mesh_velocity() const;
 
     /** Move the vertices by @p dt times the last computed velocity and
      * fire the triangulation's mesh_movement signal; returns the number
@@ -185,5 +208,7 @@ namespace strata::Mesh
      * a mesh change) and the watch on its reversals. */
     dealii::TrilinosWrappers::MPI::Vector last_surface_velocity;
     Core::ReversalMonitor                 reversals;
+    /** The velocity of the moving box faces' frame (set_box_motion()). */
+    std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)> box_motion;
   };
 } // namespace strata::Mesh

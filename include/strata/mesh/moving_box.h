@@ -1,9 +1,11 @@
 #pragma once
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <functional>
 #include <strata/mesh/box.h>
+#include <strata/mesh/mesh_velocity.h>
 #include <vector>
 
 namespace strata::Mesh
@@ -49,6 +51,27 @@ namespace strata::Mesh
     /** The corners after a step from @p time by @p dt (nothing moves yet). */
     std::pair<dealii::Point<dim>, dealii::Point<dim>>
     next(double time, double dt) const;
+
+    /** The velocity of a point of the box over the step from @p time by
+     * @p dt, from the corners now to next()'s (with @p dt 0: at @p time):
+     * affine in space; empty if no face moves. */
+    std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)>
+    point_velocity(double time, double dt) const;
+
+    /** point_velocity() as a field on the cells of the mesh (d-linear on
+     * each, from the vertices); empty if no face moves. */
+    VelocityAt<dim>
+    mesh_velocity(double time, double dt) const;
+
+    /** The corners become @p lower, @p upper, the vertices having been
+     * moved by another motion of the mesh (a free surface's, which
+     * includes point_velocity()). */
+    void
+    set_corners(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper)
+    {
+      current_lower = lower;
+      current_upper = upper;
+    }
 
     /** Move the mesh to the corners @p lower, @p upper. */
     void

@@ -5,6 +5,7 @@
 #include <memory>
 #include <strata/core/steady_state.h>
 #include <strata/core/time_stepper.h>
+#include <strata/fe/field_at.h>
 #include <strata/mesh/adaptivity.h>
 #include <strata/mesh/free_surface.h>
 #include <strata/mesh/moving_box.h>
@@ -47,6 +48,8 @@ namespace strata::Postprocess
     /** The temperature field (null without one). */
     const dealii::DoFHandler<dim>               *temperature_dofs = nullptr;
     const dealii::TrilinosWrappers::MPI::Vector *temperature      = nullptr;
+    /** The temperature at points of a cell (empty without one). */
+    FE::FieldAt<dim> temperature_at;
     /** Whether the temperature is stabilised by entropy viscosity (its
      * largest value is a column). */
     bool entropy_viscosity = false;

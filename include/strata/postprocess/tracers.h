@@ -6,6 +6,7 @@
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <memory>
 #include <strata/core/prm_reader.h>
+#include <strata/fe/field_at.h>
 #include <strata/mesh/box.h>
 #include <strata/output/statistics_table.h>
 #include <strata/postprocess/postprocess_parameters.h>
@@ -47,14 +48,17 @@ namespace strata::Postprocess
             double                                            dt);
 
     /** Write one row of tracers.csv, with the velocity of @p solution
-     * (ghosted) at the tracers; @p swarm may be null. */
+     * (ghosted) at the tracers, the stress and plastic strain of the
+     * nearest particle of @p swarm (may be null) and the @p temperature
+     * (may be empty) at the tracers. */
     void
     write(unsigned int                                      step,
           double                                            time,
           const dealii::DoFHandler<dim>                    &dof_handler,
           const dealii::Mapping<dim>                       &mapping,
           const dealii::TrilinosWrappers::MPI::BlockVector &solution,
-          const Swarm::ParticleSet<dim>                    *swarm);
+          const Swarm::ParticleSet<dim>                    *swarm,
+          const FE::FieldAt<dim>                           &temperature);
 
     /** Positions, lost flags and the rows so far (for a checkpoint). */
     std::string
