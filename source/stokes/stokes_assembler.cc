@@ -7,6 +7,19 @@
 
 namespace strata::Stokes
 {
+  namespace
+  {
+    /** Whether @p face is a boundary face whose id @p faces lists (the
+     * free surfaces of the stabilisation or of the load). */
+    template <typename FaceIterator>
+    bool
+    on_listed_face(const FaceIterator &face, const std::vector<bool> &faces)
+    {
+      return face->at_boundary() && face->boundary_id() < faces.size() &&
+             faces[face->boundary_id()];
+    }
+  } // namespace
+
   template <int dim>
   StokesAssembler<dim>::CellData::CellData(const unsigned int n_dofs,
                                            const unsigned int n_pressure_dofs)
@@ -257,9 +270,7 @@ namespace strata::Stokes
     std::vector<double>                      normal_part(n);
     for (const unsigned int f : cell->face_indices())
     {
-      const auto face = cell->face(f);
-      if (!face->at_boundary() || face->boundary_id() >= surface.faces.size() ||
-          !surface.faces[face->boundary_id()])
+      if (!on_listed_face(cell->face(f), surface.faces))
         continue;
       face_values->reinit(cell, f);
       const auto &fv = *face_values;
@@ -288,9 +299,7 @@ namespace strata::Stokes
     const dealii::FEValuesExtractors::Vector velocities(0);
     for (const unsigned int f : cell->face_indices())
     {
-      const auto face = cell->face(f);
-      if (!face->at_boundary() || face->boundary_id() >= in.load.faces.size() ||
-          !in.load.faces[face->boundary_id()])
+      if (!on_listed_face(cell->face(f), in.load.faces))
         continue;
       face_values->reinit(cell, f);
       const auto &fv = *face_values;
