@@ -28,6 +28,7 @@ namespace strata
     state.time_stepper       = &time_stepper;
     state.steady_state       = &steady_state;
     state.box                = box.get();
+    state.free_surface       = free_surface.get();
     state.statistics         = &statistics;
     state.pvd                = &pvd;
     state.tracers            = tracers.get();
@@ -60,11 +61,11 @@ namespace strata
                                        comm,
                                        pcout);
     const unsigned int            n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-    if (free_surface && from.ranks() != n_ranks)
+    if (free_surface && from.ranks() != n_ranks && !from.keeps_free_surface())
       Core::throw_input_error(reader,
                               "Boundary conditions/Top",
-                              "is a free surface, whose moved vertices a checkpoint keeps rank "
-                              "by rank: resume on the " +
+                              "is a free surface, whose moved vertices this checkpoint (written "
+                              "by an older Strata) keeps rank by rank: resume on the " +
                                 std::to_string(from.ranks()) +
                                 " rank(s) that wrote it (this run has " + std::to_string(n_ranks) +
                                 ")");

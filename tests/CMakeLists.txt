@@ -82,8 +82,9 @@ foreach(_np 1 2)
     --max-ratio u_L2/u_L2_interpolant=1.2 --max-ratio p_L2/p_L2_projection=8.2
     --min-ratio p_L2/p_L2_projection=0.999)
   # Every error case on 1 rank; every second one on 2, where what is
-  # checked is that rank 0 alone prints the same message (the suite's CPU
-  # budget: the 2-rank run of all 92 cases took 190 s).
+  # checked is that rank 0 alone prints the same message (for the suite's
+  # wall time: a case takes 1.6-2.8 s on 2 ranks, mostly MPI start-up at
+  # 0.3 s of CPU; every second case 84 s).
   if(_np EQUAL 1)
     set(_stride 1)
   else()
@@ -1433,6 +1434,21 @@ strata_script_test(restart/free_surface_extension_np2 NP 2 LABELS "restart;free_
   SCRIPT restart.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm
   --set "Particles/Repartition interval=4" --set "Time/End time=0.4" --set "Output/Interval=5"
   --every 5 --stop-at 12 --mode stop)
+# On another number of ranks (the vertex positions attached to the cells):
+# case 1 from 1 rank to 2 to 1e-6 (measured 2.2e-8), the stretched box from
+# 2 to 1 (measured exact).
+strata_script_test(restart/free_surface_np1_to_np2 NP 2 LABELS "restart;free_surface;fast"
+  SCRIPT restart.py ARGS ${_relax} --set "Geometry/Global refinement=1"
+  --set "Particles/Particles per cell=16" --set "Particles/Repartition interval=4"
+  --set "Time/End time=6.31152e11" --set "Output/Interval=5" --every 5 --stop-at 12 --mode stop
+  --np 1 --resume-np 2 --close vrms max_velocity surface_min surface_max _x _y)
+strata_script_test(restart/free_surface_extension_np2_to_np1 NP 2
+  LABELS "restart;free_surface;energy;fast"
+  SCRIPT restart.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm
+  --set "Particles/Repartition interval=4" --set "Time/End time=0.4" --set "Output/Interval=5"
+  --every 5 --stop-at 12 --mode stop --np 2 --resume-np 1
+  --close vrms surface_min surface_max heat_flux_top heat_flux_bottom temperature_mean
+  _x _y _temperature)
 # The extension scene with surroundings of viscosity 1 (doc/extension.md):
 # the stored elastic stress of the layer, carried from step to step,
 # overshoots; the layer's mid line leaves y = 0.5 alternating in sign with

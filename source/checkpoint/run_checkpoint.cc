@@ -245,6 +245,8 @@ namespace strata::Checkpoint
     stokes.prepare_for_serialization(*state.ghosted_solution);
     if (state.temperature)
       state.temperature->prepare_for_serialization();
+    if (state.free_surface)
+      state.free_surface->prepare_for_serialization();
     triangulation.save(folder + "/mesh");
 
     RankState local;
@@ -288,6 +290,8 @@ namespace strata::Checkpoint
         r.set("box_upper_" + std::to_string(d), state.box->upper()[d]);
       }
       visit_census(*state.census, save);
+      if (state.free_surface)
+        r.set("free_surface_positions", 1.);
       for (unsigned int p = 0; p < n_ranks; ++p)
         r.set("particle_id_counter_" + std::to_string(p), id_counters[p]);
       if (state.temperature)
@@ -457,6 +461,10 @@ namespace strata::Checkpoint
       state.temperature_report->coupling_iterations = number("coupling_iterations");
       state.temperature_report->coupling_change     = number("coupling_change");
     }
+    // Last, as written; on the same ranks it repeats restore_mesh()'s
+    // vertices bit for bit.
+    if (state.free_surface && keeps_free_surface())
+      state.free_surface->deserialize();
 
     // The series continue; rows and entries after the checkpoint are dropped.
     state.statistics->load(read_file(slot + "/statistics.csv"));

@@ -522,6 +522,31 @@ namespace strata::Mesh
   }
 
   template <int dim>
+  void
+  FreeSurface<dim>::prepare_for_serialization()
+  {
+    transfer =
+      std::make_unique<dealii::parallel::distributed::
+                         SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector, dim>>(
+        dof_handler);
+    transfer->prepare_for_serialization(ghosted_positions);
+  }
+
+  template <int dim>
+  void
+  FreeSurface<dim>::deserialize()
+  {
+    dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector, dim>
+      reader(dof_handler);
+    reader.deserialize(positions);
+    transfer.reset();
+    hanging.distribute(positions);
+    ghosted_positions = positions;
+    write_vertices();
+    triangulation.signals.mesh_movement();
+  }
+
+  template <int dim>
   std::pair<double, double>
   FreeSurface<dim>::height_range() const
   {

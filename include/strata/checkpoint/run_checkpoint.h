@@ -11,6 +11,7 @@
 #include <strata/core/time_stepper.h>
 #include <strata/energy/temperature_solver.h>
 #include <strata/mesh/box.h>
+#include <strata/mesh/free_surface.h>
 #include <strata/mesh/moving_box.h>
 #include <strata/output/pvd_series.h>
 #include <strata/output/statistics_table.h>
@@ -45,6 +46,7 @@ namespace strata::Checkpoint
     Core::TimeStepper                          *time_stepper       = nullptr;
     Core::SteadyState                          *steady_state       = nullptr;
     Mesh::MovingBox<dim>                       *box                = nullptr;
+    Mesh::FreeSurface<dim>                     *free_surface       = nullptr;
     Output::StatisticsTable                    *statistics         = nullptr;
     Output::PvdSeries                          *pvd                = nullptr;
     Postprocess::Tracers<dim>                  *tracers            = nullptr;
@@ -100,7 +102,7 @@ namespace strata::Checkpoint
     restore_mesh(const Mesh::BoxParameters &box, const RunState<dim> &state) const;
 
     /** The data attached to the cells (particles, Stokes solution,
-     * temperature), the statistics, the PVD series (rewritten when
+     * temperature, a free surface's vertices), the statistics, the PVD series (rewritten when
      * @p write_pvd) and the tracers. */
     void
     restore_fields(const RunState<dim> &state, bool write_pvd) const;
@@ -110,6 +112,15 @@ namespace strata::Checkpoint
     ranks() const
     {
       return saved_ranks;
+    }
+
+    /** Whether the checkpoint keeps a free surface's vertex positions
+     * with the cells (so that it resumes on any number of ranks; older
+     * checkpoints keep them rank by rank only). */
+    bool
+    keeps_free_surface() const
+    {
+      return record.count("free_surface_positions") > 0;
     }
 
     /** One line for the log: what was resumed and how long it took. */

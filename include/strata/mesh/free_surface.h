@@ -125,6 +125,16 @@ namespace strata::Mesh
     void
     finish_change();
 
+    /** Attach the vertex positions to the mesh before it is saved for a
+     * checkpoint (after the other modules' data). */
+    void
+    prepare_for_serialization();
+
+    /** After the mesh was loaded and setup(): read the vertex positions
+     * back and move the vertices there (on any number of ranks). */
+    void
+    deserialize();
+
     /** Lowest and highest vertical coordinate of the free surface's
      * vertices (collective). */
     std::pair<double, double>
