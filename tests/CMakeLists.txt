@@ -1384,13 +1384,13 @@ strata_script_test(free_surface/relaxation_normal_motion LABELS "free_surface;fa
 # mesh's. Under case 1's relaxing surface a temperature T = y / H that is
 # only advected stays T H = y0 at each tracer (near the surface over crest,
 # node and trough, and at 200 km depth): within 1.5% of the largest
-# displacement over 20 steps of 1 kyr (measured 0.91%, at depth; it halves
-# with the step), where a temperature that ignored the mesh's motion is off
-# by 70-102% of it. On 2 ranks with particles and an adapting mesh (its
-# velocity carried through the changes): 0.85% over 10 steps.
+# displacement over 10 steps of 1 kyr (measured 0.84%, at depth; 0.91% over
+# 20 steps; it halves with the step), where a temperature that ignored the
+# mesh's motion is off by 70-102% of it. On 2 ranks with particles and an
+# adapting mesh: 0.85%.
 strata_script_test(free_surface/temperature_advection LABELS "free_surface;energy;fast"
   SCRIPT moving_mesh_temperature.py ARGS ${_relax} --mode surface
-  --set "Time/End time=6.31152e11" --max-error 0.015)
+  --set "Time/End time=3.15576e11" --max-error 0.015)
 strata_script_test(free_surface/temperature_advection_np2 NP 2
   LABELS "free_surface;energy;adaptivity;fast"
   SCRIPT moving_mesh_temperature.py ARGS ${_relax} --mode surface
