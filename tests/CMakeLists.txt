@@ -81,14 +81,14 @@ foreach(_np 1 2)
     --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
     --max-ratio u_L2/u_L2_interpolant=1.2 --max-ratio p_L2/p_L2_projection=8.2
     --min-ratio p_L2/p_L2_projection=0.999)
-  # Every error case on 1 rank; every second one on 2, where what is
+  # Every error case on 1 rank; every third one on 2, where what is
   # checked is that rank 0 alone prints the same message (for the suite's
-  # wall time: a case takes 1.6-2.8 s on 2 ranks, mostly MPI start-up at
-  # 0.3 s of CPU; every second case 84 s).
+  # time: a case takes 1.6-2.8 s on 2 ranks, mostly the start-up of MPI
+  # and of the shared libraries, about 0.5 s of CPU per rank).
   if(_np EQUAL 1)
     set(_stride 1)
   else()
-    set(_stride 2)
+    set(_stride 3)
   endif()
   strata_script_test(input/bad_input_np${_np} NP ${_np} LABELS "input;fast"
     SCRIPT bad_input.py ARGS --stride ${_stride})
@@ -1283,7 +1283,7 @@ strata_script_test(restart/ownership_np1 LABELS "restart;fast"
 # 14.81 kyr. Measured: +0.07% on 25 km cells (as shipped), +0.07% on
 # 12.5 km with steps of 0.5 kyr; with particles on 2 ranks repartitioned every 3 steps +0.32%
 # (over 20 kyr), adapted by the velocity between 50 and 12.5 km cells
-# +0.40%, none lost.
+# every 5 steps +0.29% (over 20 kyr; +0.40% over 30), none lost.
 set(_relax --prm ${STRATA_PRM}/benchmarks/topography-relaxation.prm)
 strata_script_test(free_surface/relaxation_crameri LABELS "free_surface;fast"
   SCRIPT free_surface.py ARGS ${_relax} --mode relaxation --tolerance 2e-3)
@@ -1296,23 +1296,23 @@ strata_script_test(free_surface/relaxation_particles_np2 NP 2 LABELS "free_surfa
   --set "Particles/Repartition interval=3" --mode relaxation --tolerance 5e-3 --particles-lost)
 strata_script_test(free_surface/relaxation_adaptive_np2 NP 2 LABELS "free_surface;adaptivity;fast"
   SCRIPT free_surface.py ARGS ${_relax} --set "Geometry/Global refinement=2"
-  --set "Time/End time=9.46728e11" --set "Particles/Particles per cell=16"
+  --set "Time/End time=6.31152e11" --set "Particles/Particles per cell=16"
   --set "Adaptivity/Interval=5" --set "Adaptivity/Minimum refinement level=1"
   --set "Adaptivity/Maximum refinement level=3" --set "Adaptivity/Criteria=velocity"
   --mode relaxation --tolerance 6e-3 --particles-lost)
 # 3D: cos(k x) cos(k y) over a quarter of the wavelength's square (the free-
 # slip sides are its symmetry planes) on a uniform layer, 16 x 16 x 8
-# cells: +1.26% (+5.5% on half the resolution: second order, as the
+# cells: +1.26% over 10 kyr, as over 20 (+5.5% on half the resolution: second order, as the
 # piecewise linear surface allows).
 set(_relax_3d ${_relax} --set "Dimension=3"
   --set "Geometry/Box origin=0,0,0" --set "Geometry/Box extent=1.4e6,1.4e6,7e5"
   --set "Geometry/Cells per direction=2,2,1" --set "Geometry/Global refinement=3"
   --set "Materials/Viscosity=mantle: 1e21, lid: 1e21" --set "Materials/Layout=lid: z > 6e5"
   --set "Free surface/Initial topography=7000*cos(2*pi*x/2.8e6)*cos(2*pi*y/2.8e6)"
-  --set "Time/End time=6.31152e11" --mode relaxation --tolerance 2e-2
+  --mode relaxation --tolerance 2e-2
   --wavenumber 3.173487812970262e-06 --depth 7e5 --viscosity 1e21 --density 3300 --gravity 10)
 strata_script_test(free_surface/relaxation_3d LABELS "free_surface;fast"
-  SCRIPT free_surface.py ARGS ${_relax_3d})
+  SCRIPT free_surface.py ARGS ${_relax_3d} --set "Time/End time=3.15576e11")
 # The diffusion of topography (Free surface/Topography diffusivity) on top
 # of case 1's relaxation, kappa k^2 = 0.94 / tau: the decay of the cosine
 # at 1/tau + ln(1 + dt kappa k^2) / dt, backward Euler's rate, to 0.2%
@@ -1320,16 +1320,19 @@ strata_script_test(free_surface/relaxation_3d LABELS "free_surface;fast"
 # this step, first order in it). In 3D (validation) over 2D faces, the
 # cosine's kappa |k|^2 = 2 kappa k^2.
 strata_script_test(free_surface/topography_diffusion LABELS "free_surface;fast"
-  SCRIPT free_surface.py ARGS ${_relax} --mode relaxation --tolerance 2e-3 --diffusivity 0.4)
+  SCRIPT free_surface.py ARGS ${_relax} --set "Time/End time=7.8894e11" --mode relaxation
+  --tolerance 2e-3 --diffusivity 0.4)
 strata_script_test(free_surface/topography_diffusion_3d LABELS "free_surface;validation"
-  SCRIPT free_surface.py ARGS ${_relax_3d} --diffusivity 0.2)
+  SCRIPT free_surface.py ARGS ${_relax_3d} --set "Time/End time=6.31152e11" --diffusivity 0.2)
 # A surface load (Free surface/Surface load) q0 cos(k x), q0 = rho g h0, on
 # case 1 without its topography: the surface sinks towards -h0 cos(k x) with
-# case 1's relaxation time (to 0.2%); under the same load the topography
-# -h0 cos(k x) carries it and stays (measured: 2.5e-4 of h0 over 50 kyr,
-# the finite amplitude's; with the load's sign wrong it would invert).
+# case 1's relaxation time (to 0.2%, measured -0.09% over 30 kyr); under
+# the same load the topography -h0 cos(k x) carries it and stays
+# (measured: 1.3e-4 of h0, the finite amplitude's; with the load's sign
+# wrong it would invert).
 strata_script_test(free_surface/surface_load LABELS "free_surface;fast"
-  SCRIPT free_surface.py ARGS ${_relax} --mode loading --tolerance 2e-3 --agreement 1e-3)
+  SCRIPT free_surface.py ARGS ${_relax} --set "Time/End time=9.46728e11" --mode loading
+  --tolerance 2e-3 --agreement 1e-3)
 # The flexure of an elastic plate under a surface load
 # (prm/benchmarks/plate-flexure.prm): after 100 kyr (the mantle relaxed
 # in about 9 kyr) the deflection of the plate over a relaxed fluid, 341.39
@@ -1361,13 +1364,14 @@ endforeach()
 # without stabilisation steps of 5 kyr make the surface slosh, and the run
 # stops with exit 3 naming the step (step 36), its statistics kept; with
 # theta = 1/2 steps of 50 and 100 kyr (10 and 20 times that) run to the
-# end, no particle lost, the topography at the end within 3.9% and 8.8% of
-# that of steps of 10 kyr.
+# end, no particle lost, the topography at the end within 1.9% and 6.9% of
+# that of steps of 20 kyr (3.9% and 8.8% of steps of 10 kyr, a reference
+# that costs twice as much).
 strata_script_test(free_surface/drunken_sailor LABELS "free_surface;particles;fast"
   SCRIPT free_surface.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-rayleigh-taylor.prm
   --set "Geometry/Global refinement=5" --set "Time/End time=9.46728e13" --mode stability
   --unstable 1.57788e11 --unstable-set "Free surface/Stabilisation theta=0"
-  --stable 1.57788e12 3.15576e12 --reference 3.15576e11 --agreement 0.1)
+  --stable 1.57788e12 3.15576e12 --reference 6.31152e11 --agreement 0.1)
 # The same scene on 2 ranks, repartitioned every 10 steps: no particle
 # lost at the free surface, and steps of 50 kyr agree with steps of 100 kyr
 # as on one rank (within 5%).
