@@ -2,6 +2,7 @@
 // they read, run on each step's state before the statistics row; the banner
 // of the run.
 
+#include <algorithm>
 #include <cstdio>
 #include <deal.II/base/mpi.h>
 #include <strata/postprocess/solution_norms.h>
@@ -127,6 +128,30 @@ namespace strata
                   " (of the initial mesh; the mesh adapts: 'Adaptivity/Maximum number of cells' "
                   "bounds it)");
     pcout << std::endl;
+    // On several ranks, the partition: what each rank owns of the Stokes
+    // DoFs and the ghost values it receives at every update of a ghosted
+    // vector (the halo exchange; doc/scaling.md).
+    const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    if (ranks > 1)
+    {
+      const auto  &handler = dofs.dof_handler();
+      const double owned   = handler.locally_owned_dofs().n_elements();
+      const double ghosts  = dofs.locally_relevant_dofs().n_elements() - owned;
+      const auto   o       = dealii::Utilities::MPI::min_max_avg(owned, comm);
+      const auto   g       = dealii::Utilities::MPI::min_max_avg(ghosts, comm);
+      const auto   share   = dealii::Utilities::MPI::max(ghosts / std::max(owned, 1.), comm);
+      char         line[256];
+      std::snprintf(line,
+                    sizeof(line),
+                    "Partition: owned DoFs per rank %.0f to %.0f, ghost DoFs per rank %.0f to "
+                    "%.0f (at most %.1f%% of the rank's owned)",
+                    o.min,
+                    o.max,
+                    g.min,
+                    g.max,
+                    100 * share);
+      pcout << line << std::endl;
+    }
   }
 
   template class Simulator<2>;

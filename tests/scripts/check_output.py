@@ -6,12 +6,13 @@ parameters.prm runs again to the same result."""
 
 import importlib.util
 import os
+import re
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "contrib"))
-from strata_tools import checks, options, run, vtu  # noqa: E402
+from strata_tools import checks, options, run, statistics, vtu  # noqa: E402
 
 CHECKS = checks.Checks()
 check = CHECKS.check
@@ -49,6 +50,26 @@ def check_stress_names(a, tmp):
           "the particles' field data names the material: %s" % vtu.material_names(particles))
 
 
+def check_partition_line(stdout, ranks):
+    """On several ranks the start-up prints the partition (doc/scaling.md):
+    on 2 ranks the owned DoFs of the two add up to all DoFs, and each rank
+    has ghosts, fewer than it owns."""
+    m = re.search(r"(\d+) DoFs \(", stdout)
+    part = re.search(r"Partition: owned DoFs per rank (\d+) to (\d+), ghost DoFs per rank "
+                     r"(\d+) to (\d+) \(at most ([0-9.]+)% of the rank's owned\)", stdout)
+    if ranks == 1:
+        check(part is None, "no partition line on one rank")
+        return
+    check(m is not None and part is not None, "the start-up prints the partition: %s"
+          % (part.group(0) if part else "(missing)"))
+    if ranks == 2 and m and part:
+        owned = int(part.group(1)) + int(part.group(2))
+        check(owned == int(m.group(1)), "the owned DoFs of the 2 ranks add up to the %s DoFs "
+              "(%d)" % (m.group(1), owned))
+        check(0 < int(part.group(3)) <= int(part.group(4)) and float(part.group(5)) < 100,
+              "each rank has ghosts, fewer than it owns")
+
+
 def main():
     ap = options.parser(__doc__, np=2, sets=False)
     ap.add_argument("--viscoelastic-prm",
@@ -63,9 +84,11 @@ def main():
         out = os.path.join(tmp, "run")
         refinement = 4
         steps = 2
-        rows = strata.statistics(out, ["Geometry/Global refinement=%d" % refinement,
-                                       "Time/Maximum number of steps=%d" % steps,
-                                       "Output/Interval=1"])
+        p = strata.run(["Geometry/Global refinement=%d" % refinement,
+                        "Time/Maximum number of steps=%d" % steps, "Output/Interval=1",
+                        "Output directory=" + out])
+        rows = statistics.read(out)
+        check_partition_line(p.stdout, a.np)
 
         pvd = os.path.join(out, "solution.pvd")
         check(os.path.exists(pvd), "solution.pvd written")
