@@ -24,7 +24,7 @@ import re
 import sys
 import tempfile
 
-from strata_tools import ROOT, options, statistics
+from strata_tools import ROOT, options, run, statistics
 
 PRM = os.path.join(ROOT, "prm")
 # name: (prm, sets of the full case, sets of the small one).
@@ -78,7 +78,6 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     ap.add_argument("--name", default="scaling")
     a = ap.parse_args()
-    from strata_tools import run
     strata = run.Strata.from_args(a)
 
     rows, failures = [], 0
