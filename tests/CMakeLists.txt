@@ -24,10 +24,15 @@ set(STRATA_MPIEXEC ${DEAL_II_MPIEXEC})
 # Ranks that wait yield the core (Open MPI otherwise polls): with ctest -j2
 # two 2-rank tests share 2 cores, and polling ranks took the time of the
 # working ones (measured on two free-surface tests side by side: 96 s CPU and
-# 49 s wall polling, 64 s and 33 s yielding).
+# 49 s wall polling, 64 s and 33 s yielding). When a rank exits with a
+# non-zero status (every test of an error or a stop), mpiexec otherwise
+# sends the job SIGCONT, SIGTERM and SIGKILL one second apart although the
+# ranks have ended: 2 s of idle wall time per such run (measured: a bad
+# input on 2 ranks 2.4 s, 1.25 s with the timeout 0).
 set(STRATA_TEST_ENVIRONMENT
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-  OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1)
+  OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
+  OMPI_MCA_odls_base_sigkill_timeout=0)
 
 # strata_script_test(NAME LABELS "a;b" NP n SCRIPT file ARGS ...)
 function(strata_script_test name)

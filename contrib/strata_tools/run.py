@@ -72,11 +72,13 @@ def command(strata, prm, np=1, mpiexec="mpiexec", sets=(), args=()):
 
 def environment():
     """The environment of a run: this one, with Open MPI allowed to run as
-    root and with more ranks than cores (as tests/CMakeLists.txt sets it)."""
+    root and with more ranks than cores, and without mpiexec's two idle
+    seconds after a rank's non-zero exit (as tests/CMakeLists.txt sets it)."""
     env = dict(os.environ)
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    env.setdefault("OMPI_MCA_odls_base_sigkill_timeout", "0")
     return env
 
 
