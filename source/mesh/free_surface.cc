@@ -500,12 +500,29 @@ namespace strata::Mesh
 
   template <int dim>
   void
-  FreeSurface<dim>::prepare_for_change()
+  FreeSurface<dim>::start_transfer()
   {
     transfer =
       std::make_unique<dealii::parallel::distributed::
                          SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector, dim>>(
         dof_handler);
+  }
+
+  template <int dim>
+  void
+  FreeSurface<dim>::adopt_transferred_positions()
+  {
+    transfer.reset();
+    hanging.distribute(positions);
+    ghosted_positions = positions;
+    write_vertices();
+  }
+
+  template <int dim>
+  void
+  FreeSurface<dim>::prepare_for_change()
+  {
+    start_transfer();
     transfer->prepare_for_coarsening_and_refinement(ghosted_positions);
   }
 
@@ -515,20 +532,14 @@ namespace strata::Mesh
   {
     distribute();
     transfer->interpolate(positions);
-    transfer.reset();
-    hanging.distribute(positions);
-    ghosted_positions = positions;
-    write_vertices();
+    adopt_transferred_positions();
   }
 
   template <int dim>
   void
   FreeSurface<dim>::prepare_for_serialization()
   {
-    transfer =
-      std::make_unique<dealii::parallel::distributed::
-                         SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector, dim>>(
-        dof_handler);
+    start_transfer();
     transfer->prepare_for_serialization(ghosted_positions);
   }
 
@@ -539,10 +550,7 @@ namespace strata::Mesh
     dealii::parallel::distributed::SolutionTransfer<dim, dealii::TrilinosWrappers::MPI::Vector, dim>
       reader(dof_handler);
     reader.deserialize(positions);
-    transfer.reset();
-    hanging.distribute(positions);
-    ghosted_positions = positions;
-    write_vertices();
+    adopt_transferred_positions();
     triangulation.signals.mesh_movement();
   }
 

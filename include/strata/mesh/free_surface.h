@@ -175,6 +175,16 @@ namespace strata::Mesh
     void
     write_vertices();
 
+    /** A transfer of the positions across a mesh change or a checkpoint
+     * (into `transfer`, kept until the change or the save is done). */
+    void
+    start_transfer();
+
+    /** positions just transferred: hanging nodes fixed, the ghosts
+     * updated and the vertices moved to them. */
+    void
+    adopt_transferred_positions();
+
     /** Free-surface boundary values (ghosted) of the mesh velocity. */
     dealii::TrilinosWrappers::MPI::Vector
     surface_velocity(const dealii::DoFHandler<dim>                    &stokes_dofs,
