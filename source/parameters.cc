@@ -75,6 +75,14 @@ namespace strata
                               "is Newton, whose tangent is that of each point's law, but "
                               "'Materials/Viscosity averaging' averages the viscosity over "
                               "each cell; set the averaging to none or the scheme to picard");
+    if (nonlinear.scheme != Stokes::NonlinearScheme::picard && swarm.enabled() &&
+        swarm.reconstruction_degree > 0)
+      Core::throw_input_error(reader,
+                              "Nonlinear solver/Scheme",
+                              "is Newton, whose tangent is assembled at the particles alone, "
+                              "but 'Particles/Coefficient reconstruction' integrates part of "
+                              "the viscous block at Gauss points; set the reconstruction to "
+                              "none or the scheme to picard");
     temperature.parse_parameters(prm, reader, dim);
     if (swarm.enabled() && swarm.advection_velocity == Swarm::AdvectionVelocity::extrapolated)
     {

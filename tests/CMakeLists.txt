@@ -256,6 +256,16 @@ strata_script_test(particles/solkz_q2_reduced_random LABELS "particles;fast"
   --set "Particles/Particles per cell=16" --set ${_random}
   --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
+# Coefficient reconstruction (doc/method.md section 3.6): the smooth part of
+# the coefficients at Gauss points, the rest at 8 random particles per cell
+# with bilinear weights. Measured at refinement 6: u_L2 4.527e-9, p_L2
+# 8.677e-5 (Gauss points 4.526e-9, 8.677e-5), rates 2.96 / 1.99.
+strata_script_test(particles/solkz_q2_reconstructed_random LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
+  --set "Particles/Particles per cell=8" --set "Particles/Weights=bilinear"
+  --set "Particles/Coefficient reconstruction=quadratic" --set ${_random}
+  --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
 strata_script_test(particles/solkz_q2_quadratic_regular LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
   --set "Particles/Particles per cell=16" --set "Particles/Weights=quadratic"
@@ -303,6 +313,16 @@ strata_script_test(particles/manufactured_3d_q2_reduced LABELS "particles;valida
   --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=64"
   --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=7.8e-4@3 --max-error p_L2=6.6e-2@3)
+# And with 27 random particles per cell, bilinear weights (8 moments) and
+# the coefficient reconstruction: measured at refinement 3 u_L2 5.249e-4,
+# p_L2 3.909e-2, last rates 3.04 / 2.93 (4 s of CPU).
+strata_script_test(particles/manufactured_3d_q2_reconstructed LABELS "particles;fast"
+  SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
+  --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=27"
+  --set ${_random} --set "Particles/Weights=bilinear"
+  --set "Particles/Coefficient reconstruction=quadratic"
+  --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
+  --max-error u_L2=7.9e-4@3 --max-error p_L2=5.9e-2@3)
 # SolCx from particles: on cell faces (x = 1/2) the material of every cell
 # is pure, so the full rates stay; inside cells (x = 1/3, harmonic
 # averaging) the rates drop to about 1 (velocity) and 1/2 (pressure).
@@ -367,6 +387,13 @@ strata_script_test(particles/hydrostatic_q2 LABELS "particles;fast"
   SCRIPT hydrostatic.py ARGS --prm ${STRATA_PRM}/hydrostatic.prm --element Q2-P1disc
   --set "Materials/Layout=dense: y < 0.5"
   --exact none bicubic reduced-bicubic gauss --report fixed linear quadratic)
+# With the coefficient reconstruction each cell's constant density is
+# integrated at Gauss points: round-off with any weights, 9 per cell.
+strata_script_test(particles/hydrostatic_q2_reconstructed LABELS "particles;fast"
+  SCRIPT hydrostatic.py ARGS --prm ${STRATA_PRM}/hydrostatic.prm --element Q2-P1disc
+  --set "Materials/Layout=dense: y < 0.5" --set "Particles/Particles per cell=9"
+  --set "Particles/Coefficient reconstruction=quadratic"
+  --exact bilinear constant fixed linear)
 # The paper's driven cavity, shortened: 24 x 24 against 96 x 96, 100 steps.
 strata_script_test(particles/driven_cavity_short LABELS "particles;fast"
   SCRIPT ../../contrib/driven_cavity_study.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm

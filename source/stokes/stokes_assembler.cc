@@ -43,6 +43,7 @@ namespace strata::Stokes
       , mapping(mapping)
       , gauss(FE::velocity_degree(dofs.element()) + 1)
       , shapes(dofs.fe())
+      , gauss_shapes(dofs.fe())
       , pressure_shapes(dofs.fe())
       , reuse_matrix(reuse_matrix)
   {
@@ -63,6 +64,11 @@ namespace strata::Stokes
                                               gauss,
                                               dealii::update_values | dealii::update_gradients |
                                                 dealii::update_JxW_values);
+    gauss_geometry = std::make_unique<dealii::FEValues<dim>>(mapping,
+                                                             dofs.fe(),
+                                                             gauss,
+                                                             dealii::update_quadrature_points |
+                                                               dealii::update_JxW_values);
     face_values =
       std::make_unique<dealii::FEFaceValues<dim>>(mapping,
                                                   dofs.fe(),
@@ -230,7 +236,47 @@ namespace strata::Stokes
       return false;
     shapes.reinit(cell, data.points.reference);
     evaluate_material(cell, in, data);
+    viscous_coefficients(cell, data);
     return true;
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::viscous_coefficients(
+    const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+    CellData                                                     &data)
+  {
+    const auto &points = data.points;
+    const auto &eta    = data.material_out.viscosity;
+    data.split_ready   = false;
+    data.gauss_coefficient.clear();
+    if (points.reconstruction_degree > 0)
+    {
+      auto &values = *gauss_geometry;
+      values.reinit(cell);
+      data.gauss_positions = values.get_quadrature_points();
+      data.gauss_weights   = values.get_JxW_values();
+      // The local frame of the weight fit (doc/method.md section 3.2).
+      const double scale = cell->diameter() / (2 * std::sqrt(static_cast<double>(dim)));
+      data.split_ready   = data.split.reinit(points.position,
+                                           data.gauss_positions,
+                                           cell->center(),
+                                           scale,
+                                           points.reconstruction_degree);
+    }
+    if (data.split_ready)
+    {
+      gauss_shapes.reinit(cell, gauss.get_points());
+      data.split.split_viscosity(eta,
+                                 points.JxW,
+                                 data.gauss_weights,
+                                 data.point_coefficient,
+                                 data.gauss_coefficient);
+      return;
+    }
+    data.point_coefficient.resize(points.size());
+    for (unsigned int q = 0; q < points.size(); ++q)
+      data.point_coefficient[q] = eta[q] * points.JxW[q];
   }
 
   template <int dim>
@@ -402,24 +448,38 @@ namespace strata::Stokes
   void
   StokesAssembler<dim>::viscous_block(CellData &data) const
   {
+    auto &matrix = data.matrix;
+    matrix       = 0;
+    add_viscous(shapes, data.point_coefficient, matrix);
+    if (!data.gauss_coefficient.empty())
+      add_viscous(gauss_shapes, data.gauss_coefficient, matrix);
+    const auto &u_shape = shapes.dofs();
+    for (unsigned int a = 0; a < u_shape.size(); ++a)
+      for (unsigned int b = 0; b < a; ++b)
+        matrix(u_shape[b].system_index, u_shape[a].system_index) =
+          matrix(u_shape[a].system_index, u_shape[b].system_index);
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::add_viscous(const FE::VelocityShapes<dim> &at,
+                                    const std::vector<double>     &coefficient,
+                                    dealii::FullMatrix<double>    &matrix) const
+  {
     // A_ij = sum_q w 2 eta eps(phi_i) : eps(phi_j) with phi = psi e_c:
     // eps_i : eps_j = (delta_cd grad psi_a . grad psi_b + d_d psi_a d_c psi_b) / 2.
-    const auto &u_shape = shapes.dofs();
-    const auto &points  = data.points;
-    const auto &out     = data.material_out;
-    auto       &matrix  = data.matrix;
-    matrix              = 0;
-    for (unsigned int q = 0; q < points.size(); ++q)
+    const auto &u_shape = at.dofs();
+    for (unsigned int q = 0; q < coefficient.size(); ++q)
     {
-      const double eta_w = out.viscosity[q] * points.JxW[q];
+      const double eta_w = coefficient[q];
       for (unsigned int a = 0; a < u_shape.size(); ++a)
       {
         const auto &ia = u_shape[a];
-        const auto &ga = shapes.gradient(ia.scalar, q);
+        const auto &ga = at.gradient(ia.scalar, q);
         for (unsigned int b = 0; b <= a; ++b)
         {
           const auto &ib = u_shape[b];
-          const auto &gb = shapes.gradient(ib.scalar, q);
+          const auto &gb = at.gradient(ib.scalar, q);
           double      v  = ga[ib.component] * gb[ia.component];
           if (ia.component == ib.component)
             v += ga * gb;
@@ -427,10 +487,6 @@ namespace strata::Stokes
         }
       }
     }
-    for (unsigned int a = 0; a < u_shape.size(); ++a)
-      for (unsigned int b = 0; b < a; ++b)
-        matrix(u_shape[b].system_index, u_shape[a].system_index) =
-          matrix(u_shape[a].system_index, u_shape[b].system_index);
   }
 
   template <int dim>
@@ -524,13 +580,15 @@ namespace strata::Stokes
 
   template <int dim>
   void
-  StokesAssembler<dim>::body_force(const AssemblyInputs<dim> &in, CellData &data) const
+  StokesAssembler<dim>::body_force(const AssemblyInputs<dim> &in, CellData &data)
   {
-    const auto &u_shape = shapes.dofs();
-    const auto &points  = data.points;
-    const auto &out     = data.material_out;
-    auto       &rhs     = data.rhs;
-    rhs                 = 0;
+    const auto        &points      = data.points;
+    const auto        &out         = data.material_out;
+    const bool         with_stress = !out.stress_memory.empty();
+    constexpr auto     n_stress    = dealii::SymmetricTensor<2, dim>::n_independent_components;
+    const unsigned int n_c         = dim + (with_stress ? n_stress : 0);
+    auto              &field       = data.point_field;
+    field.resize(points.size() * n_c);
     for (unsigned int q = 0; q < points.size(); ++q)
     {
       dealii::Tensor<1, dim> force = out.density[q] * in.gravity;
@@ -539,18 +597,54 @@ namespace strata::Stokes
                  (data.material_in.temperature[q] - in.buoyancy.reference_temperature) * in.gravity;
       if (!out.additional_force.empty())
         force += out.additional_force[q];
-      for (unsigned int a = 0; a < u_shape.size(); ++a)
+      double *f = &field[q * n_c];
+      for (unsigned int d = 0; d < dim; ++d)
+        f[d] = force[d];
+      if (with_stress)
+        for (unsigned int k = 0; k < n_stress; ++k)
+          f[dim + k] = out.stress_memory[q].access_raw_entry(k);
+    }
+    data.rhs = 0;
+    if (data.split_ready)
+    {
+      data.split.split_field(n_c, field, data.gauss_field);
+      add_force(gauss_shapes, data.gauss_field, with_stress, data.gauss_weights, data.rhs);
+    }
+    add_force(shapes, field, with_stress, points.JxW, data.rhs);
+  }
+
+  template <int dim>
+  void
+  StokesAssembler<dim>::add_force(const FE::VelocityShapes<dim> &at,
+                                  const std::vector<double>     &field,
+                                  const bool                     with_stress,
+                                  const std::vector<double>     &weights,
+                                  dealii::Vector<double>        &rhs) const
+  {
+    constexpr auto     n_stress = dealii::SymmetricTensor<2, dim>::n_independent_components;
+    const unsigned int n_c      = dim + (with_stress ? n_stress : 0);
+    const auto        &u_shape  = at.dofs();
+    dealii::SymmetricTensor<2, dim> S;
+    for (unsigned int q = 0; q < weights.size(); ++q)
+    {
+      const double *f = &field[q * n_c];
+      if (with_stress)
+        for (unsigned int k = 0; k < n_stress; ++k)
+          S.access_raw_entry(k) = f[dim + k];
+      // In this order of the operations: a census whose borderline fits
+      // depend on round-off (doc/method.md section 3.3) stays the same as
+      // before the split was added.
+      for (const auto &ia : u_shape)
       {
-        const auto &ia = u_shape[a];
-        rhs(ia.system_index) += points.JxW[q] * force[ia.component] * shapes.value(ia.scalar, q);
-        if (!out.stress_memory.empty())
+        rhs(ia.system_index) += weights[q] * f[ia.component] * at.value(ia.scalar, q);
+        if (with_stress)
         {
           // - S : eps(phi) = - sum_j S_cj d_j psi.
-          const auto &ga    = shapes.gradient(ia.scalar, q);
+          const auto &ga    = at.gradient(ia.scalar, q);
           double      s_eps = 0;
           for (unsigned int j = 0; j < dim; ++j)
-            s_eps += out.stress_memory[q][ia.component][j] * ga[j];
-          rhs(ia.system_index) -= points.JxW[q] * s_eps;
+            s_eps += S[ia.component][j] * ga[j];
+          rhs(ia.system_index) -= weights[q] * s_eps;
         }
       }
     }

@@ -317,6 +317,7 @@ namespace strata::Swarm
       points.properties[i] = props.data();
       points.JxW[i]        = props[layout.weight.first];
     }
+    points.reconstruction_degree = swarm.parameters().reconstruction_degree;
   }
 
   template class ParticlePoints<2>;

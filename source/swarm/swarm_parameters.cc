@@ -1,6 +1,7 @@
 #include <cmath>
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
+#include <strata/fe/cell_polynomial_fit.h>
 #include <strata/swarm/swarm_parameters.h>
 
 namespace strata::Swarm
@@ -40,6 +41,20 @@ namespace strata::Swarm
       "bilinear for Q1-P0 and reduced-bicubic for Q2-P1disc, the cheapest "
       "schemes that keep the elements' optimal rates and an exact "
       "hydrostatic balance (doc/particles.md).");
+    prm.declare_entry("Coefficient reconstruction",
+                      "none",
+                      Selection("none|linear|quadratic"),
+                      "none: the particles integrate the viscous block and the body force "
+                      "alone. linear, quadratic: in each cell the viscosity (its logarithm), "
+                      "the body force and the stored stress at the particles are fitted by a "
+                      "polynomial of that total degree in the least-squares sense; the fit is "
+                      "integrated at the Gauss points and the particles, with their weights, "
+                      "integrate only what the fit misses (doc/method.md section 3.6). The "
+                      "moments the weights need then no longer depend on the element: with "
+                      "quadratic and bilinear weights, Q2-P1disc keeps its optimal rates with "
+                      "far fewer particles. In a cell whose viscosity the fit misses by more "
+                      "than 10% at some particle (a material interface), the viscous block "
+                      "is integrated by the particles alone.");
     prm.declare_entry("Minimum particles per cell",
                       "0",
                       Integer(0),
@@ -119,6 +134,7 @@ namespace strata::Swarm
     layout = prm.get("Initial layout") == "random" ? InitialLayout::random : InitialLayout::regular;
     seed   = prm.get_integer("Random seed");
     const std::string w  = prm.get("Weights");
+    const std::string cr = prm.get("Coefficient reconstruction");
     min_per_cell         = prm.get_integer("Minimum particles per cell");
     max_per_cell         = prm.get_integer("Maximum particles per cell");
     split_stretch        = prm.get_double("Split stretch");
@@ -131,9 +147,10 @@ namespace strata::Swarm
     measure_floor        = prm.get_bool("Measure floor");
     prm.leave_subsection();
 
-    advection = a == "Euler" ? AdvectionScheme::euler :
-                a == "RK4"   ? AdvectionScheme::rk4 :
-                               AdvectionScheme::rk2;
+    reconstruction_degree = cr == "quadratic" ? 2 : cr == "linear" ? 1 : 0;
+    advection             = a == "Euler" ? AdvectionScheme::euler :
+                            a == "RK4"   ? AdvectionScheme::rk4 :
+                                           AdvectionScheme::rk2;
     // The moments that Q_k elements need for their optimal rates and for
     // a hydrostatic balance to round-off (doc/method.md section 3;
     // doc/particles.md has the measurements).
@@ -170,6 +187,14 @@ namespace strata::Swarm
       return;
     }
 
+    if (reconstruction_degree > 0 && weights == WeightScheme::gauss)
+      Core::throw_input_error(reader,
+                              "Particles/Coefficient reconstruction",
+                              "is '" + cr +
+                                "', but 'Weights = gauss' integrates at Gauss points "
+                                "already; choose a particle weight scheme (e.g. bilinear) or "
+                                "'Coefficient reconstruction = none'");
+
     if (layout == InitialLayout::regular)
     {
       const auto n = static_cast<unsigned int>(std::round(std::pow(particles_per_cell, 1. / dim)));
@@ -187,22 +212,33 @@ namespace strata::Swarm
       }
     }
 
-    const unsigned int needed = required_particles(weights, dim);
+    // The reconstruction's least-squares fit needs two more particles than
+    // coefficients (FE::CellPolynomialFit::reinit).
+    const unsigned int fit_needed =
+      reconstruction_degree == 0 ?
+        0 :
+        (dim == 2 ? FE::CellPolynomialFit<2>::n_coefficients(reconstruction_degree) :
+                    FE::CellPolynomialFit<3>::n_coefficients(reconstruction_degree)) +
+          2;
+    const unsigned int needed = std::max(required_particles(weights, dim), fit_needed);
     if (min_per_cell == 0)
       min_per_cell = std::max(needed, (particles_per_cell + 1) / 2);
     else if (min_per_cell < needed)
       Core::throw_input_error(reader,
                               "Particles/Minimum particles per cell",
                               "is " + std::to_string(min_per_cell) + ", but '" +
-                                to_string(weights) + "' weights need at least " +
-                                std::to_string(needed) + " particles per cell in " +
-                                std::to_string(dim) + "D");
+                                to_string(weights) + "' weights" +
+                                (fit_needed > 0 ? " and the coefficient reconstruction" : "") +
+                                " need at least " + std::to_string(needed) +
+                                " particles per cell in " + std::to_string(dim) + "D");
     if (particles_per_cell < needed)
       Core::throw_input_error(reader,
                               "Particles/Particles per cell",
                               "is " + std::to_string(particles_per_cell) + ", but '" +
-                                to_string(weights) + "' weights need at least " +
-                                std::to_string(needed) + " in " + std::to_string(dim) + "D");
+                                to_string(weights) + "' weights" +
+                                (fit_needed > 0 ? " and the coefficient reconstruction" : "") +
+                                " need at least " + std::to_string(needed) + " in " +
+                                std::to_string(dim) + "D");
     // The Q3 schemes' cells often need particles added before their
     // weights are feasible; a bound close to the initial count keeps those
     // from accumulating (doc/particles.md, population control). The other

@@ -162,6 +162,20 @@ CASES = [
      "subsection Materials\n  set Viscosity averaging = harmonic\nend\n"
      "subsection Nonlinear solver\n  set Scheme = newton\nend\n", [],
      ["bad.prm:5:", "'Nonlinear solver/Scheme'", "averaging to none"]),
+    ("Newton with the coefficient reconstruction",
+     "subsection Particles\n  set Particles per cell = 16\n"
+     "  set Coefficient reconstruction = quadratic\nend\n"
+     "subsection Nonlinear solver\n  set Scheme = newton\nend\n", [],
+     ["bad.prm:6:", "'Nonlinear solver/Scheme'", "reconstruction to none"]),
+    ("coefficient reconstruction with Gauss-point weights",
+     "subsection Particles\n  set Particles per cell = 16\n  set Weights = gauss\n"
+     "  set Coefficient reconstruction = quadratic\nend\n", [],
+     ["bad.prm:4:", "'Particles/Coefficient reconstruction'", "integrates at Gauss points"]),
+    ("too few particles for the coefficient reconstruction",
+     "subsection Particles\n  set Particles per cell = 9\n  set Weights = bilinear\n"
+     "  set Initial layout = random\n  set Coefficient reconstruction = quadratic\nend\n",
+     ["--set", "Dimension=3"],
+     ["'Particles/Particles per cell'", "coefficient reconstruction need at least 12"]),
     ("tracer point with the wrong dimension",
      "subsection Postprocess\n  set Tracer names = a\n  set Tracer points = 0.5\nend\n", [],
      ["bad.prm:3:", "expected 2"]),

@@ -33,6 +33,13 @@ namespace strata::FE
      * of the layout). Their meaning is given by the swarm's property layout.
      */
     std::vector<const double *> properties;
+    /**
+     * Total degree of the per-cell polynomial fit of the points'
+     * coefficients that is integrated at Gauss points, the points
+     * integrating what it misses (0: none; doc/method.md section 3.6).
+     * Particles only: Gauss points have nothing to add.
+     */
+    unsigned int reconstruction_degree = 0;
 
     unsigned int
     size() const
@@ -48,6 +55,7 @@ namespace strata::FE
       JxW.resize(n);
       material.resize(n);
       properties.assign(n, nullptr);
+      reconstruction_degree = 0;
     }
   };
 

@@ -17,6 +17,7 @@
 #include <strata/fe/velocity_shapes.h>
 #include <strata/rheology/averaging.h>
 #include <strata/rheology/material_model.h>
+#include <strata/stokes/coefficient_split.h>
 #include <strata/stokes/stokes_system.h>
 
 namespace strata::Stokes
@@ -205,6 +206,21 @@ namespace strata::Stokes
       /** Newton's work space: G : eps(phi_a) and H : eps(phi_a) of the
        * velocity shape functions at a point (newton_block). */
       std::vector<double> newton_trial, newton_test;
+      /** The split of the coefficients between Gauss points and particles
+       * (Particles/Coefficient reconstruction; CoefficientSplit), whether
+       * it is set up for this cell, and the Gauss points' positions and
+       * weights. */
+      CoefficientSplit<dim>           split;
+      bool                            split_ready = false;
+      std::vector<dealii::Point<dim>> gauss_positions;
+      std::vector<double>             gauss_weights;
+      /** The viscous block's coefficient (2 eta w, halved) at the points
+       * and, where split, at the Gauss points (empty otherwise). */
+      std::vector<double> point_coefficient, gauss_coefficient;
+      /** The body force and the stress memory per point (dim + the
+       * independent stress components), and their fit at the Gauss
+       * points. */
+      std::vector<double> point_field, gauss_field;
     };
 
     /** The surface load's part of the cell's right-hand side,
@@ -256,9 +272,33 @@ namespace strata::Stokes
     std::uint64_t
     global_inputs(const StokesSystem<dim> &system) const;
 
-    /** The viscous block at the integration points. */
+    /** The viscous block at the integration points (and the Gauss
+     * points, where the coefficients are split). */
     void
     viscous_block(CellData &data) const;
+
+    /** The viscous coefficients of the cell (CellData::point_coefficient,
+     * gauss_coefficient), split where the points ask for it. */
+    void
+    viscous_coefficients(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                         CellData                                                     &data);
+
+    /** The lower triangle of sum_q c_q eps(phi_i) : eps(phi_j) (times 2,
+     * halved in c) at the points of @p at, added to @p matrix. */
+    void
+    add_viscous(const FE::VelocityShapes<dim> &at,
+                const std::vector<double>     &coefficient,
+                dealii::FullMatrix<double>    &matrix) const;
+
+    /** sum_q w_q (f_q . phi_i - S_q : eps(phi_i)) at the points of @p at,
+     * with f and S packed in @p field as in CellData::point_field, added
+     * to @p rhs. */
+    void
+    add_force(const FE::VelocityShapes<dim> &at,
+              const std::vector<double>     &field,
+              bool                           with_stress,
+              const std::vector<double>     &weights,
+              dealii::Vector<double>        &rhs) const;
 
     /** Newton's part N of the viscous block at the integration points
      * (and, with @p pressure_derivative, of the velocity-pressure block at
@@ -270,7 +310,7 @@ namespace strata::Stokes
 
     /** The body force (and stress memory) at the integration points. */
     void
-    body_force(const AssemblyInputs<dim> &in, CellData &data) const;
+    body_force(const AssemblyInputs<dim> &in, CellData &data);
 
     /** The divergence block, the 1/eta pressure mass matrix and the
      * compressibility on Gauss points. */
@@ -305,10 +345,17 @@ namespace strata::Stokes
     const dealii::Mapping<dim>            &mapping;
     const dealii::QGauss<dim>              gauss;
     std::unique_ptr<dealii::FEValues<dim>> gauss_values_storage;
+    /** Positions and weights of the Gauss points, for the coefficient
+     * split (apart from gauss_values_storage, whose update flags and so
+     * whose values stay those of the runs without a split). */
+    std::unique_ptr<dealii::FEValues<dim>> gauss_geometry;
     /** Velocity on the free faces (surface_stabilisation). */
     std::unique_ptr<dealii::FEFaceValues<dim>> face_values;
     /** Velocity and pressure shape functions at the integration points. */
     FE::VelocityShapes<dim> shapes;
+    /** Velocity shape functions at the Gauss points, where coefficients
+     * are split. */
+    FE::VelocityShapes<dim> gauss_shapes;
     FE::PressureShapes<dim> pressure_shapes;
     /** Local DoFs of the velocity and of the pressure. */
     std::vector<unsigned int> u_dofs, p_dofs;

@@ -41,8 +41,11 @@ namespace strata::Swarm
     InitialLayout layout             = InitialLayout::regular;
     unsigned int  seed               = 1;
     WeightScheme  weights            = WeightScheme::linear;
-    unsigned int  min_per_cell       = 0;
-    unsigned int  max_per_cell       = 0;
+    /** Total degree of the per-cell fit of the particles' coefficients
+     * integrated at Gauss points (0: none; doc/method.md section 3.6). */
+    unsigned int reconstruction_degree = 0;
+    unsigned int min_per_cell          = 0;
+    unsigned int max_per_cell          = 0;
     /** Principal stretch of a particle's local volume beyond which it is
      * split in two; 0: no splitting (and no deformation stored). */
     double            split_stretch      = 0;
