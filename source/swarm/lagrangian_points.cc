@@ -22,8 +22,11 @@ namespace strata::Swarm
       , initial_history(std::move(initial_history))
       , dof_handler(dof_handler)
       , particles(triangulation, mapping, parameters, std::move(properties))
-      , integration_points(
-          std::make_unique<ParticlePoints<dim>>(particles, parameters.weights, n_gauss_1d, layout))
+      , integration_points(std::make_unique<ParticlePoints<dim>>(particles,
+                                                                 parameters.weights,
+                                                                 n_gauss_1d,
+                                                                 layout,
+                                                                 parameters.mixed_weights))
       , advector(mapping, dof_handler, open_faces)
       , population(layout, open_faces)
       , surface_faces(std::move(surface_faces))

@@ -53,12 +53,16 @@ namespace strata::Swarm
     ParticleSet<dim>                                       &swarm,
     const WeightScheme                                      scheme,
     const unsigned int                                      n_gauss_1d,
-    std::function<unsigned int(const dealii::Point<dim> &)> layout)
+    std::function<unsigned int(const dealii::Point<dim> &)> layout,
+    const WeightScheme                                      mixed_scheme)
       : swarm(swarm)
       , scheme(scheme)
-      , exponents(moment_exponents<dim>(scheme))
+      , exponents{{moment_exponents<dim>(scheme),
+                   mixed_scheme == scheme ? std::vector<std::array<unsigned int, dim>>() :
+                                            moment_exponents<dim>(mixed_scheme)}}
       , gauss(swarm.mapping(), n_gauss_1d, std::move(layout))
-      , moment_quadrature(moment_gauss_points<dim>(exponents))
+      , moment_quadrature(
+          std::max(moment_gauss_points<dim>(exponents[0]), moment_gauss_points<dim>(exponents[1])))
       , geometry_fe(1)
   {
     geometry_changed();
@@ -68,7 +72,8 @@ namespace strata::Swarm
   void
   ParticlePoints<dim>::geometry_changed()
   {
-    moments.clear();
+    for (auto &m : moments)
+      m.clear();
     fits.clear();
     // FEValues reuses the geometry of a translated cell (cell similarity),
     // wrong once vertices moved: rebuild it.
@@ -97,12 +102,14 @@ namespace strata::Swarm
   template <int dim>
   const std::vector<double> &
   ParticlePoints<dim>::cell_moments(
-    const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+    const unsigned int                                               set)
   {
-    const unsigned int n_cells = cell->get_triangulation().n_active_cells();
-    if (moments.size() != n_cells)
-      moments.assign(n_cells, {});
-    auto &m = moments[cell->active_cell_index()];
+    const auto        &exponents = this->exponents[set];
+    const unsigned int n_cells   = cell->get_triangulation().n_active_cells();
+    if (moments[set].size() != n_cells)
+      moments[set].assign(n_cells, {});
+    auto &m = moments[set][cell->active_cell_index()];
     if (!m.empty())
       return m;
     const auto [c, h] = local_frame<dim>(cell);
@@ -141,6 +148,27 @@ namespace strata::Swarm
                 { return lexicographically_before<dim>(a.first, b.first); });
     }
   } // namespace
+
+  template <int dim>
+  unsigned int
+  ParticlePoints<dim>::moment_set(
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
+  {
+    if (exponents[1].empty())
+      return 0;
+    const unsigned int slot     = swarm.layout().material.first;
+    bool               first    = true;
+    double             material = 0;
+    for (const auto &particle : swarm.handler().particles_in_cell(cell))
+    {
+      const double m = particle.get_properties()[slot];
+      if (!first && m != material)
+        return 1;
+      material = m;
+      first    = false;
+    }
+    return 0;
+  }
 
   template <int dim>
   double
@@ -191,7 +219,9 @@ namespace strata::Swarm
     const double sum0  = collect(cell);
     for (double &v : w0)
       v /= sum0;
-    const bool feasible = fit_weights<dim>(local, w0, exponents, cell_moments(cell), w, false);
+    const unsigned int set = moment_set(cell);
+    const bool         feasible =
+      fit_weights<dim>(local, w0, exponents[set], cell_moments(cell, set), w, false);
     if (feasible)
     {
       // Keep the weights for the assembly that follows.
@@ -245,11 +275,15 @@ namespace strata::Swarm
             fit = Fit::exact;
             break;
           default:
+          {
             for (double &v : w0)
               v /= sum0;
-            fit = fit_weights<dim>(local, w0, exponents, cell_moments(cell), w) ? Fit::exact :
-                                                                                  Fit::inexact;
+            const unsigned int set = moment_set(cell);
+            fit = fit_weights<dim>(local, w0, exponents[set], cell_moments(cell, set), w) ?
+                    Fit::exact :
+                    Fit::inexact;
             store_weights(w, volume);
+          }
         }
       }
       if (fit == Fit::inexact)

@@ -203,7 +203,8 @@ namespace strata::Swarm
 
     const unsigned int n_candidates_1d =
       std::max(4u, static_cast<unsigned int>(std::ceil(std::pow(4. * minimum, 1. / dim))));
-    const unsigned int extra   = required_particles(swarm.parameters().weights, dim);
+    const unsigned int extra   = std::max(required_particles(swarm.parameters().weights, dim),
+                                        required_particles(swarm.parameters().mixed_weights, dim));
     unsigned long      n_added = 0;
 
     for (const auto &cell : tria.active_cell_iterators())

@@ -54,7 +54,9 @@ namespace strata::Swarm
                       "quadratic and bilinear weights, Q2-P1disc keeps its optimal rates with "
                       "far fewer particles. In a cell whose viscosity the fit misses by more "
                       "than 10% at some particle (a material interface), the viscous block "
-                      "is integrated by the particles alone.");
+                      "is integrated by the particles alone, and cells whose particles "
+                      "carry more than one material fit the element's moments "
+                      "(reduced-bicubic for Q2-P1disc).");
     prm.declare_entry("Minimum particles per cell",
                       "0",
                       Integer(0),
@@ -154,9 +156,16 @@ namespace strata::Swarm
     // The moments that Q_k elements need for their optimal rates and for
     // a hydrostatic balance to round-off (doc/method.md section 3;
     // doc/particles.md has the measurements).
-    weights = w != "automatic"                    ? parse_weight_scheme(w) :
-              element == FE::StokesElement::q1_p0 ? WeightScheme::bilinear :
-                                                    WeightScheme::reduced_bicubic;
+    const WeightScheme element_weights =
+      element == FE::StokesElement::q1_p0 ? WeightScheme::bilinear : WeightScheme::reduced_bicubic;
+    weights = w != "automatic" ? parse_weight_scheme(w) : element_weights;
+    // With the reconstruction, cells with more than one material (where
+    // the particles carry the interface alone) keep the element's moments.
+    mixed_weights =
+      reconstruction_degree > 0 && weights != WeightScheme::gauss &&
+          required_particles(element_weights, dim) > required_particles(weights, dim) ?
+        element_weights :
+        weights;
     if (!enabled())
     {
       // Every other parameter of the subsection acts on particles only.

@@ -109,7 +109,12 @@ main(int argc, char **argv)
       p.get_properties()[swarm.layout().reference_weight.first] *=
         0.5 + std::uniform_real_distribution<double>(0, 1)(random);
 
-    Swarm::ParticlePoints<2>     points(swarm, scheme, 2, [](const auto &) { return 0u; });
+    Swarm::ParticlePoints<2> points(
+      swarm,
+      scheme,
+      2,
+      [](const auto &) { return 0u; },
+      scheme);
     FE::CellIntegrationPoints<2> cell_points;
     // Reading before fitting is refused (fitting and reading are separate).
     bool refused = false;
@@ -187,10 +192,12 @@ main(int argc, char **argv)
                                 Swarm::make_property_layout(parameters, 2));
     swarm.generate([](const dealii::Point<2> &) { return 1u; });
     swarm.handler().clear_particles();
-    Swarm::ParticlePoints<2>     points(swarm,
-                                    Swarm::WeightScheme::bilinear,
-                                    2,
-                                    [](const auto &) { return 0u; });
+    Swarm::ParticlePoints<2> points(
+      swarm,
+      Swarm::WeightScheme::bilinear,
+      2,
+      [](const auto &) { return 0u; },
+      Swarm::WeightScheme::bilinear);
     FE::CellIntegrationPoints<2> cell_points;
     points.fit_all();
     points.fill(cell, cell_points);

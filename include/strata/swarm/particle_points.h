@@ -26,10 +26,14 @@ namespace strata::Swarm
   class ParticlePoints : public FE::IntegrationPointSource<dim>
   {
   public:
+    /** With @p mixed_scheme, cells whose particles carry more than one
+     * material fit that scheme's moments instead of @p scheme's (the
+     * coefficient reconstruction, doc/method.md section 3.6). */
     ParticlePoints(ParticleSet<dim>                                       &swarm,
                    WeightScheme                                            scheme,
                    unsigned int                                            n_gauss_1d,
-                   std::function<unsigned int(const dealii::Point<dim> &)> layout);
+                   std::function<unsigned int(const dealii::Point<dim> &)> layout,
+                   WeightScheme                                            mixed_scheme);
 
     /**
      * The particles of @p cell in the order of their positions (so that
@@ -105,9 +109,16 @@ namespace strata::Swarm
     double
     collect(const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
 
-    /** int_K m_k((x - c)/h) dx / |K| for the scheme's basis functions. */
+    /** int_K m_k((x - c)/h) dx / |K| for the basis functions of moment
+     * set @p set (0: the scheme's, 1: that of mixed cells). */
     const std::vector<double> &
-    cell_moments(const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
+    cell_moments(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+                 unsigned int                                                     set);
+
+    /** The moment set of @p cell: 1 if its particles carry more than one
+     * material and mixed cells have their own set, else 0. */
+    unsigned int
+    moment_set(const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const;
 
     /** Store @p weights (physical) on the particles of order. */
     void
@@ -121,14 +132,16 @@ namespace strata::Swarm
       inexact
     };
 
-    ParticleSet<dim>                                &swarm;
-    const WeightScheme                               scheme;
-    const std::vector<std::array<unsigned int, dim>> exponents;
-    FE::GaussPoints<dim>                             gauss;
-    const dealii::QGauss<dim>                        moment_quadrature;
-    const dealii::FE_Q<dim>                          geometry_fe;
-    std::unique_ptr<dealii::FEValues<dim>>           geometry;
-    std::vector<std::vector<double>>                 moments;
+    ParticleSet<dim>  &swarm;
+    const WeightScheme scheme;
+    /** The exponents of the scheme's moments, and of the mixed cells'. */
+    const std::array<std::vector<std::array<unsigned int, dim>>, 2> exponents;
+    FE::GaussPoints<dim>                                            gauss;
+    const dealii::QGauss<dim>                                       moment_quadrature;
+    const dealii::FE_Q<dim>                                         geometry_fe;
+    std::unique_ptr<dealii::FEValues<dim>>                          geometry;
+    /** Per moment set and active cell, the cached moments. */
+    std::array<std::vector<std::vector<double>>, 2> moments;
     /** Per active cell: whether the particles' weight slots hold current
      * weights, and whether they meet the moments. */
     std::vector<Fit>                fits;

@@ -44,8 +44,12 @@ namespace strata::Swarm
     /** Total degree of the per-cell fit of the particles' coefficients
      * integrated at Gauss points (0: none; doc/method.md section 3.6). */
     unsigned int reconstruction_degree = 0;
-    unsigned int min_per_cell          = 0;
-    unsigned int max_per_cell          = 0;
+    /** The weights of cells whose particles carry more than one material:
+     * with a reconstruction, the element's moments if they are more than
+     * those of 'weights'; otherwise 'weights'. */
+    WeightScheme mixed_weights = WeightScheme::linear;
+    unsigned int min_per_cell  = 0;
+    unsigned int max_per_cell  = 0;
     /** Principal stretch of a particle's local volume beyond which it is
      * split in two; 0: no splitting (and no deformation stored). */
     double            split_stretch      = 0;
