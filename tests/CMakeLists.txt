@@ -394,6 +394,14 @@ strata_script_test(particles/hydrostatic_q2_reconstructed LABELS "particles;fast
   --set "Materials/Layout=dense: y < 0.5" --set "Particles/Particles per cell=9"
   --set "Particles/Coefficient reconstruction=quadratic"
   --exact bilinear constant fixed linear)
+# The step inside cells (y < 0.43), 9 random per cell: the mixed cells fit
+# the element's moments (measured vrms 5.2e-5; 1.6e-4 with bilinear weights
+# there too; the default with 16 per cell 4.5e-5). Bound 1.5 times.
+strata_script_test(particles/hydrostatic_q2_reconstructed_inside LABELS "particles;fast"
+  SCRIPT hydrostatic.py ARGS --prm ${STRATA_PRM}/hydrostatic.prm --element Q2-P1disc
+  --set "Particles/Particles per cell=9"
+  --set "Particles/Coefficient reconstruction=quadratic"
+  --exact bilinear --tolerance 7.8e-5)
 # The paper's driven cavity, shortened: 24 x 24 against 96 x 96, 100 steps.
 strata_script_test(particles/driven_cavity_short LABELS "particles;fast"
   SCRIPT ../../contrib/driven_cavity_study.py ARGS --prm ${STRATA_PRM}/driven-cavity.prm
