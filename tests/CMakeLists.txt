@@ -423,6 +423,15 @@ strata_script_test(particles/sinking_block_population LABELS "particles;fast"
   --set "Geometry/Global refinement=4" --set "Time/End time=1e9"
   --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
   --min-per-cell 13 --max-mean-per-cell 24)
+# The same with bilinear weights and the coefficient reconstruction:
+# measured largest mean 19.58 (fewest 10); bound 21, so that a return to the
+# default's growth (22.9) fails.
+strata_script_test(particles/sinking_block_population_reconstructed LABELS "particles;fast"
+  SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+  --set "Geometry/Global refinement=4" --set "Time/End time=1e9"
+  --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
+  --set "Particles/Weights=bilinear" --set "Particles/Coefficient reconstruction=quadratic"
+  --min-per-cell 8 --max-mean-per-cell 21)
 # Adaptivity (doc/adaptivity.md): the sinking block on 16 x 16 cells, adapted
 # twice before the first solve and then at every step of 100 (1 rank; every
 # one changes the mesh) or every 5 steps of 30 (2 ranks: repartitioned at
