@@ -424,7 +424,7 @@ strata_script_test(particles/sinking_block_population LABELS "particles;fast"
   --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
   --min-per-cell 13 --max-mean-per-cell 24)
 # The same with bilinear weights and the coefficient reconstruction:
-# measured largest mean 19.58 (fewest 10); bound 21, so that a return to the
+# measured largest mean 18.45 (fewest 10); bound 21, so that a return to the
 # default's growth (22.9) fails.
 strata_script_test(particles/sinking_block_population_reconstructed LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/sinking-block.prm

@@ -154,20 +154,7 @@ namespace strata::Swarm
   ParticlePoints<dim>::moment_set(
     const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
   {
-    if (exponents[1].empty())
-      return 0;
-    const unsigned int slot     = swarm.layout().material.first;
-    bool               first    = true;
-    double             material = 0;
-    for (const auto &particle : swarm.handler().particles_in_cell(cell))
-    {
-      const double m = particle.get_properties()[slot];
-      if (!first && m != material)
-        return 1;
-      material = m;
-      first    = false;
-    }
-    return 0;
+    return !exponents[1].empty() && swarm.mixed_materials(cell) ? 1 : 0;
   }
 
   template <int dim>

@@ -107,6 +107,34 @@ namespace strata::Swarm
     return n;
   }
 
+  template <int dim>
+  bool
+  ParticleSet<dim>::mixed_materials(
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
+  {
+    const unsigned int slot     = property_layout.material.first;
+    bool               first    = true;
+    double             material = 0;
+    for (const auto &particle : particles.particles_in_cell(cell))
+    {
+      const double m = particle.get_properties()[slot];
+      if (!first && m != material)
+        return true;
+      material = m;
+      first    = false;
+    }
+    return false;
+  }
+
+  template <int dim>
+  unsigned int
+  ParticleSet<dim>::max_particles(
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const
+  {
+    return prm.mixed_weights != prm.weights && mixed_materials(cell) ? prm.max_per_mixed_cell :
+                                                                       prm.max_per_cell;
+  }
+
   template class ParticleSet<2>;
   template class ParticleSet<3>;
 } // namespace strata::Swarm

@@ -107,7 +107,6 @@ namespace strata::Swarm
   PopulationControl<dim>::thin_out(ParticleSet<dim> &swarm)
   {
     const auto        &layout  = swarm.layout();
-    const unsigned int maximum = swarm.parameters().max_per_cell;
     const unsigned int slot    = layout.reference_weight.first;
     auto              &handler = swarm.handler();
     using Iterator = typename dealii::Particles::ParticleHandler<dim>::particle_iterator;
@@ -119,7 +118,10 @@ namespace strata::Swarm
 
     for (const auto &cell : swarm.triangulation().active_cell_iterators())
     {
-      if (!cell->is_locally_owned() || handler.n_particles_in_cell(cell) <= maximum)
+      if (!cell->is_locally_owned())
+        continue;
+      const unsigned int maximum = swarm.max_particles(cell);
+      if (handler.n_particles_in_cell(cell) <= maximum)
         continue;
       p.clear();
       const auto range = handler.particles_in_cell(cell);
@@ -179,7 +181,6 @@ namespace strata::Swarm
                                unsigned long     &from_layout)
   {
     const unsigned int minimum = swarm.parameters().min_per_cell;
-    const unsigned int maximum = swarm.parameters().max_per_cell;
     auto              &handler = swarm.handler();
     const auto        &tria    = swarm.triangulation();
     const MPI_Comm     comm    = tria.get_communicator();
@@ -224,6 +225,7 @@ namespace strata::Swarm
           n_new = minimum - n;
         else if (!feasible(cell))
         {
+          const unsigned int maximum = swarm.max_particles(cell);
           n_new = n + batch <= maximum ? batch : std::max(1u, maximum > n ? maximum - n : 1u);
           batch *= 2;
         }

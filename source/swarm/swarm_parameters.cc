@@ -75,7 +75,9 @@ namespace strata::Swarm
                       "automatic: for bicubic and reduced-bicubic weights 1.5 "
                       "times 'Particles per cell' (rounded up), which bounds "
                       "the particles added to cells those weights cannot "
-                      "integrate; for the other schemes four times.");
+                      "integrate; for the other schemes four times; with a "
+                      "coefficient reconstruction 1.5 times for cells of one "
+                      "material and four times for cells of mixed materials.");
     prm.declare_entry("Split stretch",
                       "0",
                       Double(0),
@@ -254,9 +256,17 @@ namespace strata::Swarm
     // schemes rarely add and keep a wide band, so less is thinned.
     const bool q3_moments =
       weights == WeightScheme::bicubic || weights == WeightScheme::reduced_bicubic;
+    // With the reconstruction, the cells of one material need few
+    // particles, those of mixed materials the element's moments: the
+    // former keep a band like the Q3 schemes', so that particles added
+    // while a cell was mixed are thinned once it is not; the latter a wide
+    // one (doc/particles.md, coefficient reconstruction).
+    const bool mixed_differ = mixed_weights != weights;
+    max_per_mixed_cell      = max_per_cell != 0 ? max_per_cell : 4 * particles_per_cell;
     if (max_per_cell == 0)
-      max_per_cell = q3_moments ? std::max(min_per_cell + 1, (3 * particles_per_cell + 1) / 2) :
-                                  4 * particles_per_cell;
+      max_per_cell = q3_moments || mixed_differ ?
+                       std::max(min_per_cell + 1, (3 * particles_per_cell + 1) / 2) :
+                       4 * particles_per_cell;
     if (max_per_cell < min_per_cell + 1)
       Core::throw_input_error(reader,
                               "Particles/Maximum particles per cell",

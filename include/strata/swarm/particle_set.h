@@ -77,6 +77,16 @@ namespace strata::Swarm
       return tria;
     }
 
+    /** Whether the particles of @p cell carry more than one material. */
+    bool
+    mixed_materials(const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const;
+
+    /** The most particles @p cell should keep: 'Maximum particles per
+     * cell', or for a cell of mixed materials whose weights differ
+     * (SwarmParameters::mixed_weights) the mixed cells' maximum. */
+    unsigned int
+    max_particles(const typename dealii::Triangulation<dim>::active_cell_iterator &cell) const;
+
     /** Seconds spent in sort() since the last call, this rank. */
     double
     take_sort_seconds();

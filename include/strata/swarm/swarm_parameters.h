@@ -48,8 +48,11 @@ namespace strata::Swarm
      * with a reconstruction, the element's moments if they are more than
      * those of 'weights'; otherwise 'weights'. */
     WeightScheme mixed_weights = WeightScheme::linear;
-    unsigned int min_per_cell  = 0;
-    unsigned int max_per_cell  = 0;
+    /** The maximum per cell of the cells that fit mixed_weights, where
+     * those differ from 'weights' (max_per_cell: that of the others). */
+    unsigned int max_per_mixed_cell = 0;
+    unsigned int min_per_cell       = 0;
+    unsigned int max_per_cell       = 0;
     /** Principal stretch of a particle's local volume beyond which it is
      * split in two; 0: no splitting (and no deformation stored). */
     double            split_stretch      = 0;
