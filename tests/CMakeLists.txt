@@ -1153,9 +1153,11 @@ strata_script_test(tools/study_runner LABELS "tools;fast" SCRIPT study_runner.py
 # And the memory: the peak resident memory of one-step runs with 16 and 64
 # particles per cell gives the cost of a particle, at least its stored data
 # (8 (2 dim + K) + 8 bytes) and at most 1.5 times the measured (viscous,
-# refinement 5: 189 bytes; viscoelastic-plastic, refinement 4: 308; thermal,
-# refinement 4: 243); the start-up line's estimate within 15% of the peak
-# (measured 1-2%).
+# refinement 5: 189 bytes; viscoelastic-plastic, refinement 5: 232; thermal,
+# refinement 6: 125); the start-up line's estimate within 15% of the peak
+# (measured 1-4%). Refinements at which the particles' memory (15-23 MB)
+# stands above the peak's noise of a few MB: at refinement 4 (4 MB) a run
+# beside the suite measured 82 bytes, below the 104 stored.
 strata_script_test(footprint/viscous LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${_sb} --set "Geometry/Global refinement=3"
   --properties material reference_weight weight
@@ -1163,12 +1165,12 @@ strata_script_test(footprint/viscous LABELS "footprint;fast" SCRIPT footprint.py
 strata_script_test(footprint/viscoelastic_plastic LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/extension.prm --set "Geometry/Global refinement=3"
   --properties material reference_weight weight stress_xx stress_yy stress_xy plastic_strain yielding
-  --memory-refinement 4 --memory-ppc 16 64 --max-bytes-per-particle 460 --estimate-factor 1.15)
+  --memory-refinement 5 --memory-ppc 16 64 --max-bytes-per-particle 348 --estimate-factor 1.15)
 strata_script_test(footprint/thermal LABELS "footprint;fast" SCRIPT footprint.py
   ARGS --prm ${STRATA_PRM}/crystals.prm --set "Geometry/Global refinement=3"
   --set "Temperature/Initial temperature file=" --set "Temperature/Initial temperature=1 - y"
   --properties material reference_weight weight --temperature
-  --memory-refinement 4 --memory-ppc 16 64 --max-bytes-per-particle 365 --estimate-factor 1.15)
+  --memory-refinement 6 --memory-ppc 16 64 --max-bytes-per-particle 188 --estimate-factor 1.15)
 
 # Checkpoint and restart (tests/scripts/restart.py, doc/restart.md): the
 # extension scene shortened to 24 x 8 cells and 30 steps (viscoelastic-
