@@ -1,5 +1,6 @@
 #include <cmath>
 #include <deal.II/base/exceptions.h>
+#include <strata/core/dense_solve.h>
 #include <strata/fe/cell_polynomial_fit.h>
 
 namespace strata::FE
@@ -53,27 +54,7 @@ namespace strata::FE
         for (unsigned int j = 0; j <= i; ++j)
           factor[i * n_c + j] += v[i] * v[j];
     }
-    double largest = 0;
-    for (unsigned int i = 0; i < n_c; ++i)
-      largest = std::max(largest, factor[i * n_c + i]);
-    for (unsigned int j = 0; j < n_c; ++j)
-    {
-      double d = factor[j * n_c + j];
-      for (unsigned int k = 0; k < j; ++k)
-        d -= factor[j * n_c + k] * factor[j * n_c + k];
-      if (!(d > 1e-6 * largest))
-        return false;
-      d                   = std::sqrt(d);
-      factor[j * n_c + j] = d;
-      for (unsigned int i = j + 1; i < n_c; ++i)
-      {
-        double v = factor[i * n_c + j];
-        for (unsigned int k = 0; k < j; ++k)
-          v -= factor[i * n_c + k] * factor[j * n_c + k];
-        factor[i * n_c + j] = v / d;
-      }
-    }
-    return true;
+    return Core::cholesky_factor(factor, n_c, 1e-6);
   }
 
   template <int dim>
@@ -86,21 +67,7 @@ namespace strata::FE
     for (unsigned int p = 0; p < n_p; ++p)
       for (unsigned int i = 0; i < n_c; ++i)
         coefficients[i] += V[p * n_c + i] * values[p];
-    auto &c = coefficients;
-    for (unsigned int i = 0; i < n_c; ++i)
-    {
-      double v = c[i];
-      for (unsigned int k = 0; k < i; ++k)
-        v -= factor[i * n_c + k] * c[k];
-      c[i] = v / factor[i * n_c + i];
-    }
-    for (unsigned int i = n_c; i-- > 0;)
-    {
-      double v = c[i];
-      for (unsigned int k = i + 1; k < n_c; ++k)
-        v -= factor[k * n_c + i] * c[k];
-      c[i] = v / factor[i * n_c + i];
-    }
+    Core::cholesky_substitute(factor, coefficients.data(), n_c);
   }
 
   template <int dim>

@@ -67,11 +67,13 @@ namespace strata::Core
   }
 
   /**
-   * Solve the symmetric positive semi-definite system G y = r (n x n,
-   * row-major) by Cholesky; false if G is singular to working precision.
+   * Overwrite the lower triangle of the symmetric positive semi-definite
+   * n x n matrix G (row-major) with its Cholesky factor L, G = L L^T; false
+   * if a pivot falls to relative_pivot times G's largest diagonal entry or
+   * below (G singular to that tolerance). The upper triangle is not read.
    */
   inline bool
-  cholesky_solve(std::vector<double> &G, std::vector<double> &r, const unsigned int n)
+  cholesky_factor(std::vector<double> &G, const unsigned int n, const double relative_pivot)
   {
     double scale = 0;
     for (unsigned int i = 0; i < n; ++i)
@@ -81,7 +83,7 @@ namespace strata::Core
       double d = G[j * n + j];
       for (unsigned int k = 0; k < j; ++k)
         d -= G[j * n + k] * G[j * n + k];
-      if (!(d > 1e-13 * scale))
+      if (!(d > relative_pivot * scale))
         return false;
       d            = std::sqrt(d);
       G[j * n + j] = d;
@@ -93,20 +95,40 @@ namespace strata::Core
         G[i * n + j] = v / d;
       }
     }
+    return true;
+  }
+
+  /** Solve L L^T y = r in place, with L from cholesky_factor. */
+  inline void
+  cholesky_substitute(const std::vector<double> &L, double *r, const unsigned int n)
+  {
     for (unsigned int i = 0; i < n; ++i)
     {
       double v = r[i];
       for (unsigned int k = 0; k < i; ++k)
-        v -= G[i * n + k] * r[k];
-      r[i] = v / G[i * n + i];
+        v -= L[i * n + k] * r[k];
+      r[i] = v / L[i * n + i];
     }
     for (unsigned int i = n; i-- > 0;)
     {
       double v = r[i];
       for (unsigned int k = i + 1; k < n; ++k)
-        v -= G[k * n + i] * r[k];
-      r[i] = v / G[i * n + i];
+        v -= L[k * n + i] * r[k];
+      r[i] = v / L[i * n + i];
     }
+  }
+
+  /**
+   * Solve the symmetric positive semi-definite system G y = r (n x n,
+   * row-major) by Cholesky; false if G is singular to working precision.
+   * G is overwritten by its factor.
+   */
+  inline bool
+  cholesky_solve(std::vector<double> &G, std::vector<double> &r, const unsigned int n)
+  {
+    if (!cholesky_factor(G, n, 1e-13))
+      return false;
+    cholesky_substitute(G, r.data(), n);
     return true;
   }
 } // namespace strata::Core
