@@ -2,8 +2,11 @@
 """Cost of the particle work against the Stokes solve, next to deal.II's floor.
 
 Runs the sinking block (2D, 25 random particles per cell) and the sinking
-sphere (3D, 27 random per cell for Q1-P0, 64 for Q2-P1disc) on a few mesh
-sizes, both elements with their default weights, on 1 and 2 ranks, and
+sphere (3D, 27 random per cell; 64 for Q2-P1disc with reduced-bicubic
+weights, which need 51) on a few mesh sizes, both elements with their
+default weights (for Q2-P1disc bilinear with the coefficient
+reconstruction) and, for Q2-P1disc, the --q2-weights given besides (by
+default reduced-bicubic alone, the earlier default), on 1 and 2 ranks, and
 reports per time step (mean over steps 2..N): advection (RK2: velocity
 evaluation and position updates) and sorting in ns per particle, next to
 deal.II's floor measured in the same run on the same particles
@@ -16,6 +19,7 @@ excluded). Times are those of the slowest rank, per particle of all ranks.
   /usr/bin/python3 contrib/benchmark_particles.py [--steps 6] [--dims 2 3]
         [--ranks 1 2] [--elements Q1-P0 Q2-P1disc] [--out doc/benchmarks]
         [--sizes-2d 64 110 200] [--sizes-3d-q1 16 24] [--sizes-3d-q2 8 12]
+        [--q2-weights automatic reduced-bicubic]
 
 writes particles.csv and particles-table.md into --out.
 """
@@ -30,8 +34,14 @@ PRM = {2: os.path.join(ROOT, "prm", "sinking-block.prm"),
        3: os.path.join(ROOT, "prm", "benchmarks", "sinking-sphere-3d.prm")}
 
 
-def per_cell(dim, element):
-    return 25 if dim == 2 else (27 if element == "Q1-P0" else 64)
+def per_cell(dim, weights):
+    return 25 if dim == 2 else (64 if weights == "reduced-bicubic" else 27)
+
+
+def weights_label(element, weights):
+    if weights != "automatic":
+        return weights
+    return "bilinear" if element == "Q1-P0" else "bilinear + reconstruction"
 
 
 def main():
@@ -44,7 +54,10 @@ def main():
     ap.add_argument("--sizes-3d-q1", type=int, nargs="+", default=[16, 24],
                     help="cells per direction in 3D, Q1-P0: 27 n^3 ~ 1.1e5, 3.7e5")
     ap.add_argument("--sizes-3d-q2", type=int, nargs="+", default=[8, 12],
-                    help="cells per direction in 3D, Q2-P1disc: 64 n^3 ~ 3.3e4, 1.1e5")
+                    help="cells per direction in 3D, Q2-P1disc: 27 n^3 ~ 1.4e4, 4.7e4 "
+                         "(64 n^3 with reduced-bicubic)")
+    ap.add_argument("--q2-weights", nargs="+", default=["automatic", "reduced-bicubic"],
+                    help="'Particles/Weights' of the Q2-P1disc runs (automatic: the default)")
     ap.add_argument("--elements", nargs="+", default=["Q1-P0", "Q2-P1disc"])
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks"))
     a = ap.parse_args()
@@ -55,18 +68,21 @@ def main():
             for element in a.elements:
                 sizes = a.sizes_2d if dim == 2 else (
                     a.sizes_3d_q1 if element == "Q1-P0" else a.sizes_3d_q2)
+                schemes = a.q2_weights if element == "Q2-P1disc" else ["automatic"]
                 for n in sizes:
-                    for np in a.ranks:
-                        rows.append(measure(strata, tmp, a.steps, dim, element, n, np))
+                    for weights in schemes:
+                        for np in a.ranks:
+                            rows.append(measure(strata, tmp, a.steps, dim, element, weights,
+                                                n, np))
     os.makedirs(a.out, exist_ok=True)
     statistics.write_csv(os.path.join(a.out, "particles.csv"), rows)
     statistics.write_markdown(
         os.path.join(a.out, "particles-table.md"),
-        ["dim", "element", "ranks", "cells", "particles", "advection ns/particle",
+        ["dim", "element", "weights", "ranks", "cells", "particles", "advection ns/particle",
          "sorting ns/particle", "floor Euler ns/particle", "floor sort ns/particle",
          "(advection + sorting) / floor", "population control ns/particle",
          "weights us/cell", "solve s", "step s", "particle share", "peak MB"],
-        [["%d" % r["dim"], r["element"], "%d" % r["ranks"], "%d" % r["cells"],
+        [["%d" % r["dim"], r["element"], r["weights"], "%d" % r["ranks"], "%d" % r["cells"],
           "%.0f" % r["particles"], "%.0f" % r["advect_ns_per_particle"],
           "%.0f" % r["sort_ns_per_particle"], "%.0f" % r["floor_euler_ns_per_particle"],
           "%.0f" % r["floor_sort_ns_per_particle"], "%.2f" % r["advect_sort_over_floor"],
@@ -77,12 +93,13 @@ def main():
     print("wrote", os.path.join(a.out, "particles.csv"))
 
 
-def measure(strata, tmp, n_steps, dim, element, n, np):
+def measure(strata, tmp, n_steps, dim, element, weights, n, np):
     s = strata.statistics(os.path.join(tmp, "run"), [
         "Discretization/Stokes element=" + element,
         "Geometry/Cells per direction=%s" % ", ".join([str(n)] * dim),
         "Geometry/Global refinement=0",
-        "Particles/Particles per cell=%d" % per_cell(dim, element),
+        "Particles/Particles per cell=%d" % per_cell(dim, weights),
+        "Particles/Weights=" + weights,
         "Particles/Initial layout=random", "Particles/Measure floor=true",
         "Time/Maximum number of steps=%d" % n_steps, "Time/End time=0"],
         prm=PRM[dim], np=np, fields=False)
@@ -99,7 +116,7 @@ def measure(strata, tmp, n_steps, dim, element, n, np):
                      + mean("particle_control_seconds") + mean("particle_weights_seconds"))
     ns = lambda key: 1e9 * mean(key) / particles  # noqa: E731
     row = {
-        "dim": dim, "element": element, "ranks": np, "cells": cells, "dofs": s[-1]["dofs"],
+        "dim": dim, "element": element, "weights": weights_label(element, weights), "ranks": np, "cells": cells, "dofs": s[-1]["dofs"],
         "particles": particles,
         "advect_ns_per_particle": ns("particle_advect_seconds"),
         "sort_ns_per_particle": ns("particle_sort_seconds"),

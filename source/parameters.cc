@@ -32,7 +32,12 @@ namespace strata
     const unsigned int dim = run.dimension;
     scene.box.parse_parameters(prm, reader, dim);
     element.parse_parameters(prm);
-    swarm.parse_parameters(prm, reader, element.element, dim);
+    nonlinear.parse_parameters(prm, reader);
+    swarm.parse_parameters(prm,
+                           reader,
+                           element.element,
+                           dim,
+                           nonlinear.scheme != Stokes::NonlinearScheme::picard);
     scene.materials.parse_parameters(prm, reader, dim);
     scene.timed.parse_parameters(prm, reader, scene.materials);
     scene.boundary.parse_parameters(prm, reader, dim);
@@ -40,7 +45,6 @@ namespace strata
     scene.benchmark.parse_parameters(prm, reader);
     solver.parse_parameters(prm, reader);
     solver.resolve(element.element, reader);
-    nonlinear.parse_parameters(prm, reader);
 
     // Viscoelastic laws need an elastic time step before the first solve.
     const auto &m = scene.materials;

@@ -249,21 +249,22 @@ strata_script_test(particles/solkz_q2_bicubic_random LABELS "particles;fast"
   --set "Particles/Particles per cell=16" --set "Particles/Weights=bicubic" --set ${_random}
   --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
-# The default for Q2 (reduced-bicubic, 13 moments): measured u_L2 4.58e-9,
-# p_L2 8.72e-5 at refinement 6, rates 2.96 / 1.98, 20.0 particles per cell.
+# reduced-bicubic (13 moments; Q2's default before the coefficient
+# reconstruction): measured u_L2 4.58e-9, p_L2 8.72e-5 at refinement 6,
+# rates 2.96 / 1.98, 20.0 particles per cell.
 strata_script_test(particles/solkz_q2_reduced_random LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
-  --set "Particles/Particles per cell=16" --set ${_random}
+  --set "Particles/Particles per cell=16" --set "Particles/Weights=reduced-bicubic" --set ${_random}
   --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
-# Coefficient reconstruction (doc/method.md section 3.6): the smooth part of
-# the coefficients at Gauss points, the rest at 8 random particles per cell
-# with bilinear weights. Measured at refinement 6: u_L2 4.527e-9, p_L2
-# 8.677e-5 (Gauss points 4.526e-9, 8.677e-5), rates 2.96 / 1.99.
+# Q2's default, the quadratic coefficient reconstruction (doc/method.md
+# section 3.6): the smooth part of the coefficients at Gauss points, the
+# rest at 8 random particles per cell with bilinear weights. Measured at
+# refinement 6: u_L2 4.527e-9, p_L2 8.677e-5 (Gauss points 4.526e-9,
+# 8.677e-5), rates 2.96 / 1.99.
 strata_script_test(particles/solkz_q2_reconstructed_random LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${_kz} --refinements 3 4 5 6
-  --set "Particles/Particles per cell=8" --set "Particles/Weights=bilinear"
-  --set "Particles/Coefficient reconstruction=quadratic" --set ${_random}
+  --set "Particles/Particles per cell=8" --set ${_random}
   --rate u_L2=3 --rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=6.8e-9@6 --max-error p_L2=1.3e-4@6)
 strata_script_test(particles/solkz_q2_quadratic_regular LABELS "particles;fast"
@@ -305,22 +306,22 @@ strata_script_test(particles/manufactured_3d_q2_bicubic LABELS "particles;valida
   --set "Particles/Weights=bicubic"
   --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=7.8e-4@3 --max-error p_L2=6.0e-2@3)
-# And with the default reduced-bicubic (51 monomials): measured at
+# And with reduced-bicubic (51 monomials): measured at
 # refinement 3 u_L2 5.181e-4, p_L2 4.371e-2, rates 2.97, 2.73 (regular);
 # 5.283e-4, 4.882e-2, rates 2.97, 2.40 with 64 random particles.
 strata_script_test(particles/manufactured_3d_q2_reduced LABELS "particles;validation"
   SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
   --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=64"
+  --set "Particles/Weights=reduced-bicubic"
   --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=7.8e-4@3 --max-error p_L2=6.6e-2@3)
-# And with 27 random particles per cell, bilinear weights (8 moments) and
-# the coefficient reconstruction: measured at refinement 3 u_L2 5.249e-4,
-# p_L2 3.909e-2, last rates 3.04 / 2.93 (4 s of CPU).
+# And with Q2's default, 27 random particles per cell, bilinear weights (8
+# moments) and the coefficient reconstruction: measured at refinement 3
+# u_L2 5.249e-4, p_L2 3.909e-2, last rates 3.04 / 2.93 (4 s of CPU).
 strata_script_test(particles/manufactured_3d_q2_reconstructed LABELS "particles;fast"
   SCRIPT convergence.py ARGS --prm ${STRATA_PRM}/benchmarks/manufactured-3d.prm
   --set "Stokes solver/Relative tolerance=1e-12" --set "Particles/Particles per cell=27"
-  --set ${_random} --set "Particles/Weights=bilinear"
-  --set "Particles/Coefficient reconstruction=quadratic"
+  --set ${_random}
   --refinements 1 2 3 --min-rate u_L2=3 --min-rate p_L2=2 --rate-tolerance 0.15
   --max-error u_L2=7.9e-4@3 --max-error p_L2=5.9e-2@3)
 # SolCx from particles: on cell faces (x = 1/2) the material of every cell
@@ -409,28 +410,30 @@ strata_script_test(particles/driven_cavity_short LABELS "particles;fast"
   --out ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short
   --work ${CMAKE_CURRENT_BINARY_DIR}/work/driven_cavity_short/runs --check 1.1)
 # Particles leave through an open outlet and are refilled at the inlet; no
-# cell ever drops below the minimum (13: the moments of Q2's default
-# reduced-bicubic weights, more than half of the 16 per cell).
+# cell ever drops below the minimum (8: the points Q2's default quadratic
+# coefficient reconstruction needs, half of the 16 per cell).
 strata_script_test(particles/channel_census_np2 NP 2 LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/channel.prm
-  --min-per-cell 13 --expect-lost --expect-added)
-# Q2's default weights over 200 steps of the sinking block (256 cells, 16
-# per cell): the mean count stays within 1.5 times the initial one
-# (measured 23.39 at most; 500 steps at 1024 cells: 23.32 at most, 22.54 at
-# the end). With bicubic and the earlier bound 4n it rose to 39 in 52 steps.
+  --min-per-cell 8 --expect-lost --expect-added)
+# reduced-bicubic weights alone (Q2's default before the coefficient
+# reconstruction) over 200 steps of the sinking block (256 cells, 16 per
+# cell): the mean count stays within 1.5 times the initial one (measured
+# 23.39 at most; 500 steps at 1024 cells: 23.32 at most, 22.54 at the end).
+# With bicubic and the earlier bound 4n it rose to 39 in 52 steps.
 strata_script_test(particles/sinking_block_population LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
   --set "Geometry/Global refinement=4" --set "Time/End time=1e9"
   --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
+  --set "Particles/Weights=reduced-bicubic"
   --min-per-cell 13 --max-mean-per-cell 24)
-# The same with bilinear weights and the coefficient reconstruction:
-# measured largest mean 18.45 (fewest 10); bound 21, so that a return to the
-# default's growth (22.9) fails.
+# The same with Q2's default, bilinear weights and the quadratic coefficient
+# reconstruction: measured largest mean 17.25 (fewest 10; 18.45 when mixed
+# cells kept up to 4n); bound 21, so that a return to reduced-bicubic's
+# growth (22.9) fails.
 strata_script_test(particles/sinking_block_population_reconstructed LABELS "particles;fast"
   SCRIPT check_census.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
   --set "Geometry/Global refinement=4" --set "Time/End time=1e9"
   --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
-  --set "Particles/Weights=bilinear" --set "Particles/Coefficient reconstruction=quadratic"
   --min-per-cell 8 --max-mean-per-cell 21)
 # Adaptivity (doc/adaptivity.md): the sinking block on 16 x 16 cells, adapted
 # twice before the first solve and then at every step of 100 (1 rank; every
@@ -439,22 +442,24 @@ strata_script_test(particles/sinking_block_population_reconstructed LABELS "part
 # are refined and coarsened, and every particle is accounted for at every
 # step (the count is the last step's plus added and split minus removed and
 # lost: none lost or duplicated through the adaptations); no cell below the
-# minimum of 13 or above 30 particles (the maximum, 24, gives way where the
-# weights need more: the uniform mesh reaches 30 too).
+# minimum of 8 or above 40 particles (the maximum of mixed cells, 26 = twice
+# the 13 moments they fit, gives way where the weights need more: measured
+# 27-36 in these runs; with reduced-bicubic everywhere, the earlier
+# default, 30).
 strata_script_test(adaptivity/sinking_block_census_np1 LABELS "adaptivity;particles;fast"
   SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
   --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=1"
   --set "Adaptivity/Initial adaptation steps=2"
   --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
   --set "Time/Maximum number of steps=100" --set "Time/End time=1e9"
-  --min-per-cell 13 --max-per-cell 30 --min-adaptations 100)
+  --min-per-cell 8 --max-per-cell 40 --min-adaptations 100)
 strata_script_test(adaptivity/sinking_block_census_np2 NP 2 LABELS "adaptivity;particles;fast"
   SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
   --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=5"
   --set "Adaptivity/Initial adaptation steps=2"
   --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
   --set "Time/Maximum number of steps=30" --set "Time/End time=1e9"
-  --min-per-cell 13 --max-per-cell 30 --min-adaptations 7)
+  --min-per-cell 8 --max-per-cell 40 --min-adaptations 7)
 # Each other criterion adapts the mesh (measured: every adaptation changed
 # it): Kelly on the temperature in Blankenbach 1a (8 x 8 cells, levels 3 to
 # 5, no particles: the mesh adapts at the start of the step; the test of
@@ -474,7 +479,7 @@ foreach(_criterion "strain rate" "viscosity" "velocity")
     --set "Adaptivity/Criteria=${_criterion}"
     --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
     --set "Time/Maximum number of steps=20" --set "Time/End time=1e9"
-    --min-per-cell 13 --max-per-cell 30 --min-adaptations 10)
+    --min-per-cell 8 --max-per-cell 40 --min-adaptations 10)
 endforeach()
 # SolCx with the jump inside cells (x = 1/3, harmonic averaging, 16 random
 # particles per cell): two initial adaptations by the material interface
@@ -1085,8 +1090,8 @@ foreach(_e Q2-P1disc Q1-P0)
 endforeach()
 # A Courant number far too large. With particles: refused at the start.
 # A fixed step 1e6 (the flow crosses a cell in about 145): capped at one
-# cell, said so; no particle lost, no cell below the minimum (13, the
-# moments of Q2's default weights). Without particles
+# cell, said so; no particle lost, no cell below the minimum (8, the
+# points of Q2's default coefficient reconstruction). Without particles
 # (Blankenbach 1a, 16 x 16, Courant number 100): capped at a quarter of the
 # box, said so, and the same steady state as the shipped Courant number 8
 # (Nu and Vrms within the bounds of energy/blankenbach_1a_short; uncapped,
@@ -1097,7 +1102,7 @@ strata_extreme(courant_5_particles FAST ARGS --prm ${_sb} --set "Time/Courant nu
 strata_extreme(fixed_step_1e6_particles FAST ARGS --prm ${_sb}
   --set "Time/Fixed time step=1e6" --set "Time/End time=0" --set "Time/Maximum number of steps=10"
   --set "Output/Write fields=false" --expect-output "steps are capped"
-  --check "last['capped_time_steps'] == 10" "min(col('particles_min_per_cell')) >= 13"
+  --check "last['capped_time_steps'] == 10" "min(col('particles_min_per_cell')) >= 8"
           "sum(col('particles_lost')) == 0")
 strata_extreme(courant_100_temperature FAST ARGS --prm ${STRATA_PRM}/blankenbach-1a.prm
   --set "Geometry/Global refinement=4" --set "Time/Courant number=100" --set "Time/End time=2"
@@ -1424,12 +1429,12 @@ strata_script_test(free_surface/drunken_sailor LABELS "free_surface;particles;fa
   --unstable 1.57788e11 --unstable-set "Free surface/Stabilisation theta=0"
   --stable 1.57788e12 3.15576e12 --reference 6.31152e11 --agreement 0.1)
 # The same scene on 2 ranks, repartitioned every 10 steps: no particle
-# lost at the free surface, and steps of 50 kyr agree with steps of 100 kyr
-# as on one rank (within 5%).
+# lost at the free surface, and steps of 50 kyr agree with steps of 20 kyr
+# as on one rank (within 5%; measured 2.69%, the same as on one rank).
 strata_script_test(free_surface/drunken_sailor_np2 NP 2 LABELS "free_surface;particles;fast"
   SCRIPT free_surface.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-rayleigh-taylor.prm
   --set "Geometry/Global refinement=5" --set "Time/End time=9.46728e13" --mode stability
-  --stable 1.57788e12 --reference 3.15576e12 --agreement 0.1)
+  --stable 1.57788e12 --reference 6.31152e11 --agreement 0.05)
 # The surface moving along its normal instead of vertically: the same
 # relaxation time on 50 km cells (-0.20% both).
 strata_script_test(free_surface/relaxation_normal_motion LABELS "free_surface;fast"
@@ -1459,7 +1464,8 @@ strata_script_test(free_surface/temperature_advection_np2 NP 2
 # all on the scheme's own recurrence to 1e-9 (measured 2e-10 and below: the
 # solver's tolerance), 16 particles per cell, none lost; the same with the
 # surface moving along its normal (w_box + ((u - w_box).n) n); in 3D on 2
-# ranks with 64 per cell, to 2e-9 (measured 9.5e-10 and below).
+# ranks with 64 per cell and the solver's tolerance 1e-11, to 1e-10
+# (measured 3e-12 and below; at the default tolerance 1e-8: 3.6e-9).
 strata_script_test(free_surface/extension LABELS "free_surface;energy;particles;fast"
   SCRIPT free_surface_extension.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm)
 strata_script_test(free_surface/extension_normal_motion LABELS "free_surface;energy;particles;fast"
@@ -1472,7 +1478,7 @@ strata_script_test(free_surface/extension_3d_np2 NP 2 LABELS "free_surface;energ
   --set "Postprocess/Tracer names=a" --set "Postprocess/Tracer points=1.5, 0.5, 0.9"
   --set "Time/End time=0.2"
   --set "Particles/Particles per cell=64" --set "Temperature/Initial temperature=z"
-  --tolerance 2e-9)
+  --set "Stokes solver/Relative tolerance=1e-11" --tolerance 1e-10)
 # Checkpoints of a free surface keep its vertices: bit for bit on the same
 # ranks (particles, repartitioned every 4 steps; stopped at step 12 of 20,
 # resumed from step 10).

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
@@ -38,12 +39,17 @@ namespace strata::Swarm
       "monomial of Q3 exact (16 in 2D, 64 in 3D); reduced-bicubic: the "
       "monomials of Q3 that Q2 elements need (13 in 2D, 51 in 3D); gauss: "
       "Gauss points with the material of the nearest particle. automatic: "
-      "bilinear for Q1-P0 and reduced-bicubic for Q2-P1disc, the cheapest "
-      "schemes that keep the elements' optimal rates and an exact "
-      "hydrostatic balance (doc/particles.md).");
+      "bilinear for Q1-P0; for Q2-P1disc bilinear with the coefficient "
+      "reconstruction (and reduced-bicubic in cells of more than one "
+      "material), reduced-bicubic without it: the cheapest schemes that keep "
+      "the elements' optimal rates and an exact hydrostatic balance "
+      "(doc/particles.md).");
     prm.declare_entry("Coefficient reconstruction",
-                      "none",
-                      Selection("none|linear|quadratic"),
+                      "automatic",
+                      Selection("automatic|none|linear|quadratic"),
+                      "automatic: quadratic for Q2-P1disc when 'Weights' is automatic too "
+                      "and the nonlinear scheme is picard (Newton's tangent is assembled at "
+                      "the particles alone), none otherwise. "
                       "none: the particles integrate the viscous block and the body force "
                       "alone. linear, quadratic: in each cell the viscosity (its logarithm), "
                       "the body force and the stored stress at the particles are fitted by a "
@@ -131,7 +137,8 @@ namespace strata::Swarm
   SwarmParameters::parse_parameters(dealii::ParameterHandler &prm,
                                     const Core::PrmReader    &reader,
                                     const FE::StokesElement   element,
-                                    const unsigned int        dim)
+                                    const unsigned int        dim,
+                                    const bool                newton)
   {
     prm.enter_subsection("Particles");
     particles_per_cell = prm.get_integer("Particles per cell");
@@ -151,7 +158,12 @@ namespace strata::Swarm
     measure_floor        = prm.get_bool("Measure floor");
     prm.leave_subsection();
 
-    reconstruction_degree = cr == "quadratic" ? 2 : cr == "linear" ? 1 : 0;
+    // The reconstruction lets Q2-P1disc keep its optimal rates with
+    // bilinear weights and few particles (doc/particles.md, coefficient
+    // reconstruction); a weight scheme chosen by hand integrates alone.
+    const bool automatic_fit =
+      cr == "automatic" && w == "automatic" && element == FE::StokesElement::q2_p1disc && !newton;
+    reconstruction_degree = cr == "quadratic" || automatic_fit ? 2 : cr == "linear" ? 1 : 0;
     advection             = a == "Euler" ? AdvectionScheme::euler :
                             a == "RK4"   ? AdvectionScheme::rk4 :
                                            AdvectionScheme::rk2;
@@ -160,7 +172,9 @@ namespace strata::Swarm
     // doc/particles.md has the measurements).
     const WeightScheme element_weights =
       element == FE::StokesElement::q1_p0 ? WeightScheme::bilinear : WeightScheme::reduced_bicubic;
-    weights = w != "automatic" ? parse_weight_scheme(w) : element_weights;
+    weights = w != "automatic"          ? parse_weight_scheme(w) :
+              reconstruction_degree > 0 ? WeightScheme::bilinear :
+                                          element_weights;
     // With the reconstruction, cells with more than one material (where
     // the particles carry the interface alone) keep the element's moments.
     mixed_weights =
@@ -259,10 +273,15 @@ namespace strata::Swarm
     // With the reconstruction, the cells of one material need few
     // particles, those of mixed materials the element's moments: the
     // former keep a band like the Q3 schemes', so that particles added
-    // while a cell was mixed are thinned once it is not; the latter a wide
-    // one (doc/particles.md, coefficient reconstruction).
+    // while a cell was mixed are thinned once it is not; the latter keep
+    // up to twice the element's moments (random points are feasible for M
+    // moments from about 1.5 M in 2D, 1.85 M in 3D; doc/particles.md,
+    // coefficient reconstruction), at least the band of the others.
     const bool mixed_differ = mixed_weights != weights;
-    max_per_mixed_cell      = max_per_cell != 0 ? max_per_cell : 4 * particles_per_cell;
+    max_per_mixed_cell      = max_per_cell != 0 ? max_per_cell :
+                                                  std::max({min_per_cell + 1,
+                                                            (3 * particles_per_cell + 1) / 2,
+                                                            2 * required_particles(mixed_weights, dim)});
     if (max_per_cell == 0)
       max_per_cell = q3_moments || mixed_differ ?
                        std::max(min_per_cell + 1, (3 * particles_per_cell + 1) / 2) :

@@ -75,11 +75,14 @@ namespace strata::Swarm
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /** Parse and resolve the automatic choices for @p element and @p dim. */
+    /** Parse and resolve the automatic choices for @p element and @p dim;
+     * @p newton: the nonlinear scheme assembles Newton's tangent at the
+     * particles (no automatic coefficient reconstruction). */
     void
     parse_parameters(dealii::ParameterHandler &prm,
                      const Core::PrmReader    &reader,
                      FE::StokesElement         element,
-                     unsigned int              dim);
+                     unsigned int              dim,
+                     bool                      newton);
   };
 } // namespace strata::Swarm
