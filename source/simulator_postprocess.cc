@@ -104,9 +104,16 @@ namespace strata
     if (lagrangian)
     {
       // What each particle stores: only what the scene's physics needs.
-      pcout << ", " << census.n_particles << " particles ("
-            << Swarm::to_string(parameters.swarm.weights) << " weights; "
-            << properties.n_properties() << " properties:";
+      const auto &swarm = parameters.swarm;
+      pcout << ", " << census.n_particles << " particles (" << Swarm::to_string(swarm.weights)
+            << " weights";
+      if (swarm.reconstruction_degree > 0)
+        pcout << " with the " << (swarm.reconstruction_degree == 2 ? "quadratic" : "linear")
+              << " coefficient reconstruction"
+              << (swarm.mixed_weights != swarm.weights ?
+                    ", " + Swarm::to_string(swarm.mixed_weights) + " in mixed cells" :
+                    std::string());
+      pcout << "; " << properties.n_properties() << " properties:";
       for (const auto &name : properties.names())
         pcout << " " << name;
       pcout << ")";
