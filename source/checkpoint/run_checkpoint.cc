@@ -201,6 +201,8 @@ namespace strata::Checkpoint
       visit("census_removed", c.removed);
       visit("census_lost", c.lost);
       visit("census_from_layout", c.from_layout);
+      visit("census_mixed_cells", c.mixed_cells);
+      visit("census_particles_in_mixed_cells", c.particles_in_mixed_cells);
       visit("census_advect_seconds", c.advect_seconds);
       visit("census_sort_seconds", c.sort_seconds);
       visit("census_control_seconds", c.control_seconds);

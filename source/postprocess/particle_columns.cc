@@ -26,6 +26,8 @@ namespace strata::Postprocess
         s.set("particles_min_per_cell", census.min_per_cell);
         s.set("particles_mean_per_cell", census.mean_per_cell);
         s.set("particles_max_per_cell", census.max_per_cell);
+        s.set("cells_mixed_materials", static_cast<double>(census.mixed_cells));
+        s.set("particles_in_mixed_cells", static_cast<double>(census.particles_in_mixed_cells));
         s.set("particles_added", static_cast<double>(census.added));
         s.set("particles_split", static_cast<double>(census.split));
         s.set("particles_removed", static_cast<double>(census.removed));

@@ -370,22 +370,30 @@ namespace strata::Swarm
   Census
   PopulationControl<dim>::count(const ParticleSet<dim> &swarm)
   {
-    const auto    &handler = swarm.handler();
-    const auto    &tria    = swarm.triangulation();
-    const MPI_Comm comm    = tria.get_communicator();
-    unsigned int   lo = std::numeric_limits<unsigned int>::max(), hi = 0;
+    const auto        &handler = swarm.handler();
+    const auto        &tria    = swarm.triangulation();
+    const MPI_Comm     comm    = tria.get_communicator();
+    unsigned int       lo = std::numeric_limits<unsigned int>::max(), hi = 0;
+    unsigned long long mixed = 0, in_mixed = 0;
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned())
       {
         const unsigned int n = handler.n_particles_in_cell(cell);
         lo                   = std::min(lo, n);
         hi                   = std::max(hi, n);
+        if (swarm.mixed_materials(cell))
+        {
+          ++mixed;
+          in_mixed += n;
+        }
       }
     Census c;
-    c.n_particles   = handler.n_global_particles();
-    c.min_per_cell  = dealii::Utilities::MPI::min(lo, comm);
-    c.max_per_cell  = dealii::Utilities::MPI::max(hi, comm);
-    c.mean_per_cell = static_cast<double>(c.n_particles) / tria.n_global_active_cells();
+    c.mixed_cells              = dealii::Utilities::MPI::sum(mixed, comm);
+    c.particles_in_mixed_cells = dealii::Utilities::MPI::sum(in_mixed, comm);
+    c.n_particles              = handler.n_global_particles();
+    c.min_per_cell             = dealii::Utilities::MPI::min(lo, comm);
+    c.max_per_cell             = dealii::Utilities::MPI::max(hi, comm);
+    c.mean_per_cell            = static_cast<double>(c.n_particles) / tria.n_global_active_cells();
     return c;
   }
 

@@ -55,7 +55,7 @@ SOLVER = ("outer_iterations", "inner_iterations", "cg_fallbacks", "nonlinear_ite
 # Particle census columns: integers, exact on any number of ranks.
 CENSUS = ("step", "particles", "particles_min_per_cell", "particles_max_per_cell",
           "particles_added", "particles_split", "particles_removed", "particles_lost",
-          "converged")
+          "cells_mixed_materials", "particles_in_mixed_cells", "converged")
 
 
 def compare_tables(reference, resumed, exact, tolerance, name, close=()):

@@ -16,9 +16,13 @@ namespace strata::Swarm
     unsigned int       min_per_cell  = 0;
     unsigned int       max_per_cell  = 0;
     double             mean_per_cell = 0;
-    unsigned long long added         = 0;
-    unsigned long long split         = 0;
-    unsigned long long removed       = 0;
+    /** Cells whose particles carry more than one material (an interface
+     * inside them), and the particles those hold. */
+    unsigned long long mixed_cells              = 0;
+    unsigned long long particles_in_mixed_cells = 0;
+    unsigned long long added                    = 0;
+    unsigned long long split                    = 0;
+    unsigned long long removed                  = 0;
     /** Left the domain through open faces. */
     unsigned long long lost = 0;
     /** Filled particles that took the initial layout's material because no
