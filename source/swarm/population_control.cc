@@ -4,6 +4,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/grid/grid_tools.h>
 #include <limits>
+#include <strata/swarm/fill_donor.h>
 #include <strata/swarm/population_control.h>
 #include <strata/swarm/position_order.h>
 #include <strata/swarm/weight_fitting.h>
@@ -298,28 +299,33 @@ namespace strata::Swarm
       reference.push_back(best_point);
       const dealii::Point<dim> x = swarm.mapping().transform_unit_to_real_cell(cell, best_point);
 
-      // Properties of the nearest particle of this cell or, if it is
-      // empty, of the cells around it.
-      std::vector<double> properties;
-      double              nearest = std::numeric_limits<double>::max();
-      const auto          search  = [&](const auto &c)
+      // Properties of a particle of this cell or, if it is empty, of the
+      // cells around it: of the material most of the nearest few carry,
+      // the nearest (fill_donor).
+      donor_distance.clear();
+      donor_material.clear();
+      donor_properties.clear();
+      const auto search = [&](const auto &c)
       {
         for (const auto &p : handler.particles_in_cell(c))
         {
-          const double d = p.get_location().distance_square(x);
-          if (d < nearest)
-          {
-            nearest = d;
-            properties.assign(p.get_properties().begin(), p.get_properties().end());
-          }
+          donor_distance.push_back(p.get_location().distance_square(x));
+          donor_material.push_back(p.get_properties()[layout.material.first]);
+          donor_properties.push_back(p.get_properties());
         }
       };
       search(cell);
-      if (properties.empty() && !vertex_cells.empty())
+      if (donor_distance.empty() && !vertex_cells.empty())
         for (unsigned int v = 0; v < cell->n_vertices(); ++v)
           for (const auto &neighbour : vertex_cells[cell->vertex_index(v)])
             if (!neighbour->is_artificial())
               search(neighbour);
+      std::vector<double> properties;
+      if (!donor_distance.empty())
+      {
+        const auto &donor = donor_properties[fill_donor(donor_distance, donor_material)];
+        properties.assign(donor.begin(), donor.end());
+      }
       if (properties.empty())
       {
         properties.assign(layout.n_properties(), 0.);

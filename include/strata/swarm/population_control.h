@@ -1,6 +1,7 @@
 #pragma once
 
 #include <boost/signals2/connection.hpp>
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/point.h>
 #include <functional>
 #include <set>
@@ -118,5 +119,9 @@ namespace strata::Swarm
      * which keeps the topology). */
     std::vector<std::set<typename dealii::Triangulation<dim>::active_cell_iterator>> vertex_cells;
     boost::signals2::connection                                                      mesh_changed;
+    /** add_particles' scratch: the candidate donors of a new particle's
+     * properties, their squared distances and materials. */
+    std::vector<double>                          donor_distance, donor_material;
+    std::vector<dealii::ArrayView<const double>> donor_properties;
   };
 } // namespace strata::Swarm
