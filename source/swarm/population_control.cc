@@ -316,10 +316,17 @@ namespace strata::Swarm
       };
       search(cell);
       if (donor_distance.empty() && !vertex_cells.empty())
+      {
+        // Each cell around the vertices once (a face neighbour shares
+        // several), so that no particle votes twice.
+        std::set<typename dealii::Triangulation<dim>::active_cell_iterator> around;
         for (unsigned int v = 0; v < cell->n_vertices(); ++v)
           for (const auto &neighbour : vertex_cells[cell->vertex_index(v)])
             if (!neighbour->is_artificial())
-              search(neighbour);
+              around.insert(neighbour);
+        for (const auto &neighbour : around)
+          search(neighbour);
+      }
       std::vector<double> properties;
       if (!donor_distance.empty())
       {
