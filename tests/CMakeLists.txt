@@ -419,17 +419,23 @@ strata_script_test(particles/channel_census_np2 NP 2 LABELS "particles;fast"
 # weights with the quadratic coefficient reconstruction under Picard (8 per
 # cell at least), reduced-bicubic alone under Newton (13 at least), whose
 # tangent is the particles'.
-strata_script_test(particles/q2_automatic_integration LABELS "particles;fast"
-  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
-  --set "Time/Maximum number of steps=1" --set "Output/Write fields=false"
-  --expect-output "bilinear weights with the quadratic coefficient reconstruction"
-  --check "min(col('particles_min_per_cell')) >= 8")
-strata_script_test(particles/q2_automatic_integration_newton LABELS "particles;fast"
-  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
-  --set "Time/Maximum number of steps=1" --set "Output/Write fields=false"
-  --set "Nonlinear solver/Scheme=newton" --set "Materials/Viscosity averaging=none"
-  --expect-output "(reduced-bicubic weights;"
-  --check "min(col('particles_min_per_cell')) >= 13")
+foreach(_scheme picard newton)
+  if(_scheme STREQUAL "picard")
+    set(_suffix "")
+    set(_weights "bilinear weights with the quadratic coefficient reconstruction")
+    set(_min 8)
+  else()
+    set(_suffix "_newton")
+    set(_weights "reduced-bicubic weights")
+    set(_min 13)
+  endif()
+  strata_script_test(particles/q2_automatic_integration${_suffix} LABELS "particles;fast"
+    SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
+    --set "Time/Maximum number of steps=1" --set "Output/Write fields=false"
+    --set "Nonlinear solver/Scheme=${_scheme}" --set "Materials/Viscosity averaging=none"
+    --expect-output "particles (${_weights}"
+    --check "min(col('particles_min_per_cell')) >= ${_min}")
+endforeach()
 # reduced-bicubic weights alone (Q2's default before the coefficient
 # reconstruction) over 200 steps of the sinking block (256 cells, 16 per
 # cell): the mean count stays within 1.5 times the initial one (measured
