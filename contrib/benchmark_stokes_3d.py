@@ -29,6 +29,10 @@ SOLVERS = {
     "V-cycle then CG, restart 50": ["Stokes solver/Restart length=50"],
     "CG, restart 50": ["Stokes solver/Velocity block solve=CG", "Stokes solver/Restart length=50"],
     "CG": ["Stokes solver/Velocity block solve=CG"],
+    "default, weighted mass": ["Stokes solver/Schur complement approximation="
+                               "viscosity-weighted mass"],
+    "CG, weighted mass": ["Stokes solver/Velocity block solve=CG",
+                          "Stokes solver/Schur complement approximation=viscosity-weighted mass"],
 }
 COLUMNS = ["dofs", "outer_iterations", "inner_iterations", "cg_fallbacks", "converged",
            "preconditioner_seconds", "solve_seconds", "wall_seconds", "peak_memory_MB", "vrms"]

@@ -198,6 +198,9 @@ namespace strata
     system.pressure_scaling =
       scene.reference_viscosity / parameters.scene.box.smallest_cell_side(dim);
     system.augmentation = parameters.solver.augmentation;
+    system.cell_schur_complement =
+      parameters.solver.schur_approximation ==
+      Stokes::SolverParameters::SchurApproximation::cell_schur_complement;
 
     solution.reinit(dofs.owned_partitioning(), comm);
     ghosted_solution.reinit(dofs.owned_partitioning(), dofs.relevant_partitioning(), comm);

@@ -100,16 +100,18 @@ foreach(_np 1 2)
 endforeach()
 # Iteration ceilings of the 3D solver benchmark (prm/benchmarks/
 # sinking-sphere-3d.prm, 8^3 cells, viscosity 1e3 inside cells; issue 16,
-# doc/benchmarks/stokes-solver-3d.md): the measured value + 20%. Measured:
-# default (V-cycles, restart 100) 117 outer iterations on 1 rank, 109 on 2;
-# CG inner solves 34 outer (652 inner) on 1 rank, 33 on 2.
+# doc/benchmarks/stokes-solver-3d.md): the measured value + 20%. Measured
+# with the cell Schur complement (the default): V-cycles (restart 100) 71
+# outer iterations on 1 rank, 80 on 2; CG inner solves 21 outer (309
+# inner) on 1 rank, 21 on 2. With the viscosity-weighted mass matrix, 117
+# and 109; 34 and 33.
 foreach(_np 1 2)
   if(_np EQUAL 1)
-    set(_vcycle 140)
-    set(_cg 41)
+    set(_vcycle 85)
+    set(_cg 25)
   else()
-    set(_vcycle 131)
-    set(_cg 40)
+    set(_vcycle 96)
+    set(_cg 25)
   endif()
   strata_script_test(stokes/sphere_3d_iterations_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
@@ -121,6 +123,26 @@ foreach(_np 1 2)
     --set "Output/Write fields=false" --set "Stokes solver/Velocity block solve=CG" --timeout 120
     --check "last['converged'] == 1" "last['outer_iterations'] <= ${_cg}")
 endforeach()
+# The viscosity-weighted mass matrix, kept as an option: the same sphere
+# in 117 V-cycle iterations (ceiling + 20%), the same vrms as the default
+# to the solver tolerance (3.3891e-05 either way).
+strata_script_test(stokes/sphere_3d_iterations_weighted_mass LABELS "stokes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
+  --set "Output/Write fields=false" --timeout 120
+  --set "Stokes solver/Schur complement approximation=viscosity-weighted mass"
+  --check "last['converged'] == 1" "last['outer_iterations'] <= 140"
+          "abs(last['vrms'] / 3.3891e-05 - 1) < 1e-4")
+# SolCx with the jump inside cells (x = 1/3), contrast 1e4, no averaging,
+# 64^2 cells: the cell Schur complement converges in 67 V-cycle iterations
+# (the viscosity-weighted mass matrix: 315); ceiling + 20%, and the errors
+# of either (u_L2 1.9173e-05, p_L2 8.8965e-04).
+strata_script_test(stokes/solcx_jump_inside_cells_iterations LABELS "stokes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
+  --set "Geometry/Global refinement=6" --set "Benchmark/SolCx/Jump position=0.33333333333333331"
+  --set "Benchmark/SolCx/Viscosity right=1e4" --set "Materials/Viscosity averaging=none"
+  --set "Output/Write fields=false"
+  --check "last['converged'] == 1" "last['outer_iterations'] <= 80"
+          "abs(last['u_L2'] / 1.9173e-05 - 1) < 1e-3" "abs(last['p_L2'] / 8.8965e-04 - 1) < 1e-3")
 # 'V-cycle then CG' when the V-cycles do not converge: SolCx on 32^2 cells
 # needs about 50 V-cycle iterations; allowed 10, CG inner solves take over
 # (from the initial guess) and reach the published errors (ASPECT's, in
@@ -1535,9 +1557,11 @@ strata_script_test(restart/free_surface_extension_np2_to_np1 NP 2
 # the stored elastic stress of the layer, carried from step to step,
 # overshoots; the layer's mid line leaves y = 0.5 alternating in sign with
 # a factor of about -2 per step. The run stops at step 54 (the mid line
-# then 1.3e-9 off) with exit 3 naming the step, where before it ran on to
-# velocities 50 times the imposed one, particles lost, exit status 0. The
-# shipped scene (viscosity 100) runs to its end (checked by hand, 255 steps).
+# then 1.3e-9 off; step 60 with the cell Schur complement, whose round-off
+# seeds the growth lower; 64 on 2 ranks) with exit 3 naming the step, where before it ran
+# on to velocities 50 times the imposed one, particles lost, exit status 0:
+# asserted from step 45 to 80 (t = 0.1 is step 100). The shipped scene
+# (viscosity 100) runs to its end (checked by hand, 255 steps).
 foreach(_np 1 2)
   strata_script_test(rheology/extension_weak_surroundings_stop_np${_np} NP ${_np}
     LABELS "rheology;particles;fast"
@@ -1545,7 +1569,7 @@ foreach(_np 1 2)
     --set "Output/Write fields=false" --set "Time/End time=0.1"
     --set "Materials/Viscosity=weak: 1, layer: 1e8"
     --set "Materials/Bulk viscosity=weak: 1, layer: 0"
-    --expect "reversed direction and grew" "(step 5" "doc/extension.md")
+    --expect "reversed direction and grew" "doc/extension.md" --stop-step 45 80)
 endforeach()
 # The remedy (doc/extension.md): advection steps a quarter of the elastic
 # step, so that each step moves the stored stress by a quarter of its

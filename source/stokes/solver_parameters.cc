@@ -97,6 +97,19 @@ namespace strata::Stokes
                       Double(0, 1),
                       "Strength-of-connection threshold of the ML AMG "
                       "aggregation (dimensionless).");
+    prm.declare_entry("Schur complement approximation",
+                      "cell Schur complement",
+                      Selection("cell Schur complement|viscosity-weighted mass"),
+                      "What the preconditioner inverts, cell by cell (the pressure is "
+                      "discontinuous), in place of the Schur complement B A^-1 B^T. cell "
+                      "Schur complement: B_K A_K^+ B_K^T from the cell's own viscous block "
+                      "at its integration points, so that a viscosity varying inside the "
+                      "cell is seen (3D sinking sphere, jump 1e3 inside cells: 71 and 119 "
+                      "outer iterations on 8^3 and 16^3 cells against 117 and 201); equal "
+                      "to the other where the viscosity is constant in the cell. "
+                      "viscosity-weighted mass: the pressure mass matrix weighted by 1 / "
+                      "eta_K (eta_K: the harmonic mean of the cell's viscosities). "
+                      "doc/benchmarks/stokes-solver-3d.md.");
     prm.declare_entry("Augmented Lagrangian",
                       "automatic",
                       Anything(),
@@ -167,6 +180,9 @@ namespace strata::Stokes
     max_v_cycle_iterations = prm.get_integer("Maximum V-cycle iterations");
     inner_tolerance        = prm.get_double("Inner tolerance");
     stop_on_failure        = prm.get("On nonconvergence") == "stop";
+    schur_approximation    = prm.get("Schur complement approximation") == "cell Schur complement" ?
+                               SchurApproximation::cell_schur_complement :
+                               SchurApproximation::weighted_mass;
     amg_smoother_sweeps    = prm.get_integer("AMG smoother sweeps");
     amg_threshold          = prm.get_double("AMG aggregation threshold");
     augmentation_text      = prm.get("Augmented Lagrangian");

@@ -132,6 +132,7 @@ namespace strata::Stokes
       if (reuse_matrix)
         cell_inputs[cell->active_cell_index()] = matrix_inputs(data);
       local_matrix(cell, system, data);
+      const bool cell_schur = system.cell_schur_complement && cell_schur_complement(data);
       if (in.surface.active())
         surface_stabilisation(cell, in, data);
       body_force(in, data);
@@ -147,8 +148,10 @@ namespace strata::Stokes
                                                     system.rhs);
       for (unsigned int a = 0; a < p_dofs.size(); ++a)
         data.pressure_indices[a] = data.dof_indices[p_dofs[a]] - dofs.n_velocity_dofs();
-      // With augmentation, S^{-1} ~ W^{-1} + gamma W^{-1}.
-      data.mass *= 1. / (1. + system.augmentation);
+      // With augmentation, S^{-1} ~ W^{-1} + gamma W^{-1} (the cell's own
+      // Schur complement has the augmentation in it).
+      if (!cell_schur)
+        data.mass *= 1. / (1. + system.augmentation);
       system.schur_inverse.add_inverse_of(data.pressure_indices, data.mass);
       if (fields)
         record_fields(cell, data, *fields);

@@ -3,6 +3,7 @@
 // compressibility terms); the loops over cells that call them and scatter
 // their results are in stokes_assembler.cc.
 #include <deal.II/fe/fe_values_extractors.h>
+#include <strata/core/dense_solve.h>
 #include <strata/stokes/stokes_assembler.h>
 
 namespace strata::Stokes
@@ -270,6 +271,53 @@ namespace strata::Stokes
   }
 
   template <int dim>
+  bool
+  StokesAssembler<dim>::cell_schur_complement(CellData &data) const
+  {
+    // S_K = B_K A_K^+ B_K^T. A_K is singular along the rigid motions of
+    // the cell, which B_K maps to zero (they are divergence-free), so the
+    // columns of B_K^T lie in its range and A_K + delta I, delta a
+    // relative 1e-10 of its mean diagonal, gives their solutions to about
+    // that relative accuracy, with nothing along the rigid motions.
+    const unsigned int nu = u_dofs.size(), np = p_dofs.size();
+    auto              &G = data.schur_factor;
+    auto              &r = data.schur_column;
+    G.resize(nu * nu);
+    r.resize(nu);
+    double trace = 0;
+    for (unsigned int i = 0; i < nu; ++i)
+    {
+      for (unsigned int j = 0; j <= i; ++j)
+        G[i * nu + j] = data.matrix(u_dofs[i], u_dofs[j]);
+      trace += G[i * nu + i];
+    }
+    const double delta = 1e-10 * trace / nu;
+    for (unsigned int i = 0; i < nu; ++i)
+      G[i * nu + i] += delta;
+    if (!Core::cholesky_factor(G, nu, 0.))
+      return false; // not positive definite: keep the 1/eta mass matrix
+    for (unsigned int a = 0; a < np; ++a)
+    {
+      for (unsigned int i = 0; i < nu; ++i)
+        r[i] = data.matrix(u_dofs[i], p_dofs[a]);
+      Core::cholesky_substitute(G, r.data(), nu);
+      for (unsigned int c = 0; c <= a; ++c)
+      {
+        double sum = 0;
+        for (unsigned int i = 0; i < nu; ++i)
+          sum += data.matrix(p_dofs[c], u_dofs[i]) * r[i];
+        data.mass(c, a) = sum;
+        data.mass(a, c) = sum;
+      }
+    }
+    if (data.inverse_bulk > 0)
+      for (unsigned int a = 0; a < np; ++a)
+        for (unsigned int c = 0; c < np; ++c)
+          data.mass(a, c) += data.compressibility(a, c);
+    return true;
+  }
+
+  template <int dim>
   void
   StokesAssembler<dim>::add_compressibility(CellData &data) const
   {
@@ -301,7 +349,8 @@ namespace strata::Stokes
     double,                                                                            \
     CellData &);                                                                       \
   template void StokesAssembler<D>::augment(double, CellData &) const;                 \
-  template void StokesAssembler<D>::add_compressibility(CellData &) const;
+  template void StokesAssembler<D>::add_compressibility(CellData &) const;             \
+  template bool StokesAssembler<D>::cell_schur_complement(CellData &) const;
 
   STRATA_INSTANTIATE(2)
   STRATA_INSTANTIATE(3)

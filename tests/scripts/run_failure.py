@@ -4,9 +4,14 @@ exit status 3, the step, the field and the place named, no backtrace and
 no MPI abort noise, and the statistics of the steps before it kept.
 
   run_failure.py --strata build/strata --prm P [--np 2] --set ... --expect TEXT ...
+      [--stop-step LO HI]
+
+--stop-step: the message's "(step N" must have LO <= N <= HI (a stop whose
+step depends on the round-off that seeds an instability).
 """
 
 import os
+import re
 import sys
 import tempfile
 
@@ -20,6 +25,7 @@ NOISE = ("Traceback", "backtrace", "MPI_ABORT", "Stacktrace",
 def main():
     ap = options.parser(__doc__)
     ap.add_argument("--expect", nargs="+", required=True)
+    ap.add_argument("--stop-step", type=int, nargs=2, metavar=("LO", "HI"))
     a = ap.parse_args()
     c = checks.Checks()
     with tempfile.TemporaryDirectory() as tmp:
@@ -31,6 +37,12 @@ def main():
         for e in a.expect:
             if e not in text:
                 c.fail("message lacks '%s'" % e)
+        if a.stop_step:
+            m = re.search(r"\(step (\d+)", text)
+            if not m:
+                c.fail("message names no step")
+            elif not a.stop_step[0] <= int(m.group(1)) <= a.stop_step[1]:
+                c.fail("stopped at step %s, expected %d to %d" % (m.group(1), *a.stop_step))
         for noise in NOISE:
             if noise in text:
                 c.fail("output has '%s'" % noise)

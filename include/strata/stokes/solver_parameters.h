@@ -47,8 +47,20 @@ namespace strata::Stokes
     bool         stop_on_failure     = true;
     unsigned int amg_smoother_sweeps = 2;
     double       amg_threshold       = 0.001;
-    double       augmentation        = 0;
-    std::string  augmentation_text   = "automatic";
+    /** What the preconditioner inverts, cell by cell, for the Schur
+     * complement B A^{-1} B^T (doc/method.md section 9). */
+    enum class SchurApproximation
+    {
+      /** S_K = B_K A_K^+ B_K^T from the cell's own viscous block: sees how
+       * the viscosity varies inside the cell. */
+      cell_schur_complement,
+      /** The pressure mass matrix weighted by 1 / eta_K, eta_K the harmonic
+       * mean of the cell's integration-point viscosities. */
+      weighted_mass
+    };
+    SchurApproximation schur_approximation = SchurApproximation::cell_schur_complement;
+    double             augmentation        = 0;
+    std::string        augmentation_text   = "automatic";
     /** Inner iterations (V-cycles or CG steps) allowed in one solve, summed
      * over all applications of the velocity block inverse. */
     unsigned int max_inner_iterations = 20000;

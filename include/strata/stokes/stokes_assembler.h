@@ -199,8 +199,12 @@ namespace strata::Stokes
       /** The prescribed velocities of the cell's DoFs (0 elsewhere) and
        * A times them (the right-hand side of a kept matrix). */
       dealii::Vector<double> prescribed, correction;
-      /** The scaled 1/eta pressure mass matrix, and the compressibility. */
-      dealii::FullMatrix<double>                   mass, compressibility;
+      /** The scaled 1/eta pressure mass matrix (or, replacing it, the
+       * cell's Schur complement), and the compressibility. */
+      dealii::FullMatrix<double> mass, compressibility;
+      /** cell_schur_complement's work space: the factor of the velocity
+       * block and a column of it times B_K^T. */
+      std::vector<double>                          schur_factor, schur_column;
       std::vector<dealii::types::global_dof_index> dof_indices, pressure_indices;
       std::vector<double>                          solution_values;
       /** Newton's work space: G : eps(phi_a) and H : eps(phi_a) of the
@@ -329,6 +333,15 @@ namespace strata::Stokes
     /** A += gamma B_K^T W_K^{-1} B_K (incompressible cells). */
     void
     augment(double gamma, CellData &data) const;
+
+    /** Replace the Schur approximation of the cell by its own Schur
+     * complement B_K A_K^+ B_K^T (plus the compressibility), A_K the
+     * cell's viscous block as assembled so far (with the augmentation),
+     * B_K its divergence block (doc/method.md section 9); false (and
+     * the 1/eta mass matrix kept) if A_K + delta I is not positive
+     * definite. */
+    bool
+    cell_schur_complement(CellData &data) const;
 
     /** The pressure block -C of a compressible cell, added to the Schur
      * approximation as well. */

@@ -21,7 +21,7 @@ namespace strata::Stokes
    *   [s B  0  ] [p/s] = [s g]
    * with the pressure scaled by s (see pressure_scaling), the matching
    * right-hand side, and the cell-wise inverse of the scaled Schur complement
-   * approximation s^2 M_p(1/eta).
+   * approximation (the cells' own Schur complements, or s^2 M_p(1/eta)).
    */
   template <int dim>
   struct StokesSystem
@@ -48,6 +48,12 @@ namespace strata::Stokes
      * 1/eta-weighted pressure mass matrix); 0 for none.
      */
     double augmentation = 0;
+
+    /**
+     * Whether schur_inverse holds the inverses of the cells' own Schur
+     * complements B_K A_K^+ B_K^T (true) or of s^2 M_p(1/eta_K) (false).
+     */
+    bool cell_schur_complement = true;
 
     /**
      * Changes whenever the matrix does (a new assembly of it, or reinit);
