@@ -6,14 +6,18 @@
 namespace strata::Swarm
 {
   unsigned int
-  fill_donor(const std::vector<double> &distance_squared, const std::vector<double> &material)
+  fill_donor(const std::vector<double> &distance_squared,
+             const std::vector<double> &material,
+             const unsigned int         fill_voters)
   {
     AssertDimension(distance_squared.size(), material.size());
     Assert(!distance_squared.empty(), dealii::ExcMessage("fill_donor: no candidates"));
+    Assert(fill_voters >= 1 && fill_voters <= max_fill_voters,
+           dealii::ExcMessage("fill_donor: voters out of range"));
     // The fill_voters nearest, by insertion into a short sorted list (a
     // tie in distance keeps the earlier candidate first).
-    std::array<unsigned int, fill_voters> voters{};
-    unsigned int                          n_voters = 0;
+    std::array<unsigned int, max_fill_voters> voters{};
+    unsigned int                              n_voters = 0;
     for (unsigned int i = 0; i < distance_squared.size(); ++i)
     {
       unsigned int at = n_voters;

@@ -300,8 +300,8 @@ namespace strata::Swarm
       const dealii::Point<dim> x = swarm.mapping().transform_unit_to_real_cell(cell, best_point);
 
       // Properties of a particle of this cell or, if it is empty, of the
-      // cells around it: of the material most of the nearest few carry,
-      // the nearest (fill_donor).
+      // cells around it: the nearest, or of the material most of the
+      // nearest 'Fill voters' carry, the nearest (fill_donor).
       donor_distance.clear();
       donor_material.clear();
       donor_properties.clear();
@@ -330,7 +330,9 @@ namespace strata::Swarm
       std::vector<double> properties;
       if (!donor_distance.empty())
       {
-        const auto &donor = donor_properties[fill_donor(donor_distance, donor_material)];
+        const auto &donor = donor_properties[fill_donor(donor_distance,
+                                                        donor_material,
+                                                        swarm.parameters().fill_voters)];
         properties.assign(donor.begin(), donor.end());
       }
       if (properties.empty())

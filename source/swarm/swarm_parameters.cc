@@ -83,7 +83,19 @@ namespace strata::Swarm
                       "the particles added to cells those weights cannot "
                       "integrate; for the other schemes four times; with a "
                       "coefficient reconstruction 1.5 times for cells of one "
-                      "material and four times for cells of mixed materials.");
+                      "material and, for cells of mixed materials, the larger of that "
+                      "and twice the moments they fit.");
+    prm.declare_entry("Fill voters",
+                      "1",
+                      Integer(1, 16),
+                      "A particle added by the population control copies the "
+                      "properties of a particle near it: with 1 the nearest (the "
+                      "material field the particles describe is kept, features one "
+                      "particle thin included); with k > 1, of the material most of "
+                      "the k nearest carry, the nearest (a stray particle is not "
+                      "copied, and cells of mixed materials stay fewer, but a feature "
+                      "thinner than the particles' spacing is eroded: doc/particles.md, "
+                      "section 3D).");
     prm.declare_entry("Split stretch",
                       "0",
                       Double(0),
@@ -149,6 +161,7 @@ namespace strata::Swarm
     min_per_cell         = prm.get_integer("Minimum particles per cell");
     max_per_cell         = prm.get_integer("Maximum particles per cell");
     split_stretch        = prm.get_double("Split stretch");
+    fill_voters          = prm.get_integer("Fill voters");
     const std::string a  = prm.get("Advection scheme");
     advection_velocity   = prm.get("Advection velocity") == "extrapolated" ?
                              AdvectionVelocity::extrapolated :

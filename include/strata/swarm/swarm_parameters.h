@@ -53,6 +53,9 @@ namespace strata::Swarm
     unsigned int max_per_mixed_cell = 0;
     unsigned int min_per_cell       = 0;
     unsigned int max_per_cell       = 0;
+    /** How many of a new particle's nearest particles vote on its
+     * material (1: it copies the nearest; fill_donor). */
+    unsigned int fill_voters = 1;
     /** Principal stretch of a particle's local volume beyond which it is
      * split in two; 0: no splitting (and no deformation stored). */
     double            split_stretch      = 0;
