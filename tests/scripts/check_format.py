@@ -47,12 +47,16 @@ def main():
               % (VERSION, version.strip()))
         return SKIP
     files = cpp_files(a.root)
-    unformatted = []
-    for f in files:
-        p = subprocess.run([program, "--dry-run", "--Werror", "--style=file", f],
-                           cwd=a.root, capture_output=True, text=True)
-        if p.returncode != 0:
-            unformatted.append(os.path.relpath(f, a.root))
+    # One clang-format for all files (its start-up, once per file, took 20 s
+    # of the 22 s this check took); it names each violation's file.
+    p = subprocess.run([program, "--dry-run", "--Werror", "--style=file"] + files,
+                       cwd=a.root, capture_output=True, text=True)
+    named = set(m.group(1) for m in re.finditer(
+        r"^(.+?):\d+:\d+: error: code should be clang-formatted", p.stderr, re.M))
+    unformatted = sorted(os.path.relpath(f, a.root) for f in files if f in named)
+    if p.returncode != 0 and not unformatted:
+        print("FAIL: clang-format failed: " + p.stderr.strip()[:2000])
+        return 1
     for f in unformatted:
         print("FAIL: %s is not formatted as .clang-format says" % f)
     print("%d of %d files formatted" % (len(files) - len(unformatted), len(files)))
