@@ -14,8 +14,8 @@ namespace strata::Stokes
                       Selection("FGMRES|Uzawa"),
                       "FGMRES: flexible GMRES right-preconditioned by a block upper-"
                       "triangular preconditioner (AMG on the velocity block, the cell-wise "
-                      "exact inverse of the 1/viscosity-weighted pressure mass matrix for "
-                      "the Schur complement). Uzawa: the paper's scheme, conjugate gradients "
+                      "exact inverse of the 'Schur complement approximation' for the Schur "
+                      "complement). Uzawa: the paper's scheme, conjugate gradients "
                       "on the pressure Schur complement with an inner velocity solve per "
                       "iteration; offered for comparison.");
     prm.declare_entry("Relative tolerance",

@@ -11,8 +11,9 @@ namespace strata::Stokes
   /**
    * A block-diagonal operator with one small dense block per cell, applied to
    * the locally owned part of a distributed vector. It holds the exact
-   * inverse of the viscosity-weighted pressure mass matrix, which is block
-   * diagonal because the pressure is discontinuous (every pressure DoF
+   * inverse of the Schur complement approximation (the cells' own Schur
+   * complements, or the viscosity-weighted pressure mass matrix), which is
+   * block diagonal because the pressure is discontinuous (every pressure DoF
    * belongs to exactly one locally owned cell).
    */
   class CellBlockInverse

@@ -14,7 +14,7 @@ namespace strata::Stokes
     {
       /** FGMRES, right-preconditioned by the block-triangular
        * [A B^T; 0 -S]^{-1} with AMG on A and the cell-wise inverse of the
-       * viscosity-weighted pressure mass matrix for S. */
+       * Schur approximation (schur_approximation) for S. */
       fgmres,
       /** The paper's scheme: CG on the pressure Schur complement
        * B A^{-1} B^T with an inner CG/AMG solve for every application. */
