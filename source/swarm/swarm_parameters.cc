@@ -3,6 +3,7 @@
 #include <strata/core/input_error.h>
 #include <strata/core/named_list.h>
 #include <strata/fe/cell_polynomial_fit.h>
+#include <strata/swarm/fill_donor.h>
 #include <strata/swarm/swarm_parameters.h>
 
 namespace strata::Swarm
@@ -87,7 +88,7 @@ namespace strata::Swarm
                       "and twice the moments they fit.");
     prm.declare_entry("Fill voters",
                       "1",
-                      Integer(1, 16),
+                      Integer(1, max_fill_voters),
                       "A particle added by the population control copies the "
                       "properties of a particle near it: with 1 the nearest (the "
                       "material field the particles describe is kept, features one "
