@@ -3,16 +3,18 @@
 prm/benchmarks/sinking-sphere-3d.prm (viscosity 1e3 in a unit cube of
 viscosity 1, Q2-P1disc, the material at the Gauss points, no averaging:
 the jump lies inside the cells the sphere cuts) on 8^3 and 16^3 cells,
-with each way of applying the velocity block's inverse.
+with each way of applying the velocity block's inverse (geometric
+multigrid, the default, or AMG; V-cycles or CG inner solves) and each
+Schur complement approximation.
 
   /usr/bin/python3 contrib/benchmark_stokes_3d.py [--refinements 3 4] [--np 1]
       [--contrasts 1e3] [--out doc/benchmarks]
 
-For each run it prints DoFs, outer and inner iterations, AMG set-up and
+For each run it prints DoFs, outer and inner iterations, preconditioner set-up and
 solve seconds, whole-run wall seconds and peak memory, and writes
 stokes-solver-3d.csv and stokes-solver-3d-table.md into --out. Seconds are
 wall-clock seconds of one run each: compare them within one run of this
-script. 8^3 and 16^3 with the three solver settings take about 3 minutes
+script. 8^3 and 16^3 with the six solver settings take about 5 minutes
 on one core; refinement 5 (32^3, 960,000 DoFs) about half an hour per
 setting and 4-6 GB.
 """
@@ -23,16 +25,18 @@ import tempfile
 
 from strata_tools import ROOT, options, run, statistics
 
-# label: settings of subsection 'Stokes solver'.
+# label: settings of subsection 'Stokes solver'. The default V-cycle is
+# geometric multigrid; "AMG" rows use Trilinos ML's instead.
+AMG = "Stokes solver/Velocity preconditioner=AMG"
+CG = "Stokes solver/Velocity block solve=CG"
+WEIGHTED = "Stokes solver/Schur complement approximation=viscosity-weighted mass"
 SOLVERS = {
     "default": [],
-    "V-cycle then CG, restart 50": ["Stokes solver/Restart length=50"],
-    "CG, restart 50": ["Stokes solver/Velocity block solve=CG", "Stokes solver/Restart length=50"],
-    "CG": ["Stokes solver/Velocity block solve=CG"],
-    "default, weighted mass": ["Stokes solver/Schur complement approximation="
-                               "viscosity-weighted mass"],
-    "CG, weighted mass": ["Stokes solver/Velocity block solve=CG",
-                          "Stokes solver/Schur complement approximation=viscosity-weighted mass"],
+    "CG": [CG],
+    "AMG": [AMG],
+    "AMG, CG": [AMG, CG],
+    "default, weighted mass": [WEIGHTED],
+    "AMG, weighted mass": [AMG, WEIGHTED],
 }
 COLUMNS = ["dofs", "outer_iterations", "inner_iterations", "cg_fallbacks", "converged",
            "preconditioner_seconds", "solve_seconds", "wall_seconds", "peak_memory_MB", "vrms"]
@@ -62,7 +66,7 @@ def main():
                     row.update({c: s[c] for c in COLUMNS})
                     rows.append(row)
                     print("contrast %-5g %3d^3 cells, %d rank(s), %-28s %8d DoFs: %4d outer "
-                          "(%5d inner)%s, AMG %.2f s, solve %.2f s, wall %.2f s, %.0f MB"
+                          "(%5d inner)%s, preconditioner %.2f s, solve %.2f s, wall %.2f s, %.0f MB"
                           % (contrast, 2 ** r, a.np, label, s["dofs"], s["outer_iterations"],
                              s["inner_iterations"], "" if s["converged"] else " NOT CONVERGED",
                              s["preconditioner_seconds"], s["solve_seconds"], s["wall_seconds"],
@@ -74,7 +78,7 @@ def main():
     statistics.write_markdown(
         os.path.join(a.out, a.name + "-table.md"),
         ["contrast", "cells", "ranks", "velocity block solve", "DoFs", "outer", "inner",
-         "CG took over", "AMG s", "solve s", "wall s", "peak MB"],
+         "CG took over", "preconditioner s", "solve s", "wall s", "peak MB"],
         [["%g" % r["contrast"], "%d^3" % r["cells"], "%d" % r["ranks"], r["solver"],
           "%d" % r["dofs"],
           "%d%s" % (r["outer_iterations"], "" if r["converged"] else " (not converged)"),

@@ -10,6 +10,7 @@
 #include <strata/scenes/moving_faces.h>
 #include <strata/simulator.h>
 #include <strata/stokes/history_update.h>
+#include <strata/stokes/velocity_multigrid.h>
 
 namespace strata
 {
@@ -22,6 +23,33 @@ namespace strata
       for (const auto &c : timed.changes)
         times.push_back(c.time);
       return times;
+    }
+
+    /** Geometric multigrid needs the levels' DoFs on every rank and at
+     * most one level between cells that share a vertex. */
+    bool
+    geometric_multigrid(const Parameters &parameters)
+    {
+      return parameters.solver.velocity_preconditioner ==
+             Stokes::SolverParameters::VelocityPreconditioner::geometric_multigrid;
+    }
+
+    template <int dim>
+    typename dealii::Triangulation<dim>::MeshSmoothing
+    mesh_smoothing(const Parameters &parameters)
+    {
+      return geometric_multigrid(parameters) ?
+               dealii::Triangulation<dim>::limit_level_difference_at_vertices :
+               dealii::Triangulation<dim>::none;
+    }
+
+    template <int dim>
+    typename dealii::parallel::distributed::Triangulation<dim>::Settings
+    mesh_settings(const Parameters &parameters)
+    {
+      using Tria = dealii::parallel::distributed::Triangulation<dim>;
+      return geometric_multigrid(parameters) ? Tria::construct_multigrid_hierarchy :
+                                               Tria::default_setting;
     }
   } // namespace
 
@@ -38,7 +66,7 @@ namespace strata
       , comm(comm)
       , resume_requested(resume)
       , pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      , triangulation(comm)
+      , triangulation(comm, mesh_smoothing<dim>(parameters), mesh_settings<dim>(parameters))
       , properties(Swarm::make_property_layout(parameters.swarm,
                                                dim,
                                                Scenes::history_fields(parameters.scene, dim)))
@@ -193,6 +221,20 @@ namespace strata
   {
     dofs.distribute();
     dofs.make_constraints(scene.boundary, mapping, 0.);
+    if (geometric_multigrid(parameters) && !system.multigrid)
+    {
+      std::vector<bool> regions(2 * dim);
+      for (unsigned int id = 0; id < 2 * dim; ++id)
+        regions[id] = scene.boundary.region[id] != nullptr;
+      typename Stokes::VelocityMultigrid<dim>::Settings settings;
+      settings.smoother_degree     = parameters.solver.multigrid_smoother_degree;
+      settings.amg_smoother_sweeps = parameters.solver.amg_smoother_sweeps;
+      settings.amg_threshold       = parameters.solver.amg_threshold;
+      system.multigrid             = std::make_unique<Stokes::VelocityMultigrid<dim>>(mapping,
+                                                                          scene.boundary.kind,
+                                                                          regions,
+                                                                          settings);
+    }
     system.reinit(dofs, comm);
 
     system.pressure_scaling =

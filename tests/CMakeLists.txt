@@ -101,54 +101,74 @@ endforeach()
 # Iteration ceilings of the 3D solver benchmark (prm/benchmarks/
 # sinking-sphere-3d.prm, 8^3 cells, viscosity 1e3 inside cells; issue 16,
 # doc/benchmarks/stokes-solver-3d.md): the measured value + 20%. Measured
-# with the cell Schur complement (the default): V-cycles (restart 100) 71
-# outer iterations on 1 rank, 80 on 2; CG inner solves 21 outer (309
-# inner) on 1 rank, 21 on 2. With the viscosity-weighted mass matrix, 117
-# and 109; 34 and 33.
+# with the defaults (geometric multigrid, the cell Schur complement):
+# V-cycles (restart 100) 33 outer iterations, CG inner solves 17 (144
+# inner), on 1 rank and on 2 alike (its smoother and coarse levels do not
+# depend on the partition). With AMG's V-cycles: 71 and 21 (309 inner) on 1
+# rank; 80 and 21 on 2.
 foreach(_np 1 2)
-  if(_np EQUAL 1)
-    set(_vcycle 85)
-    set(_cg 25)
-  else()
-    set(_vcycle 96)
-    set(_cg 25)
-  endif()
   strata_script_test(stokes/sphere_3d_iterations_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
     --set "Output/Write fields=false" --timeout 120
     --check "last['converged'] == 1" "last['cg_fallbacks'] == 0"
-            "last['outer_iterations'] <= ${_vcycle}")
+            "last['outer_iterations'] <= 40" "abs(last['vrms'] / 3.3891e-05 - 1) < 1e-4")
   strata_script_test(stokes/sphere_3d_iterations_cg_np${_np} NP ${_np} LABELS "stokes;fast"
     SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
     --set "Output/Write fields=false" --set "Stokes solver/Velocity block solve=CG" --timeout 120
-    --check "last['converged'] == 1" "last['outer_iterations'] <= ${_cg}")
+    --check "last['converged'] == 1" "last['outer_iterations'] <= 21")
 endforeach()
+strata_script_test(stokes/sphere_3d_iterations_amg LABELS "stokes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
+  --set "Output/Write fields=false" --set "Stokes solver/Velocity preconditioner=AMG" --timeout 120
+  --check "last['converged'] == 1" "last['cg_fallbacks'] == 0"
+          "last['outer_iterations'] <= 85" "abs(last['vrms'] / 3.3891e-05 - 1) < 1e-4")
+strata_script_test(stokes/sphere_3d_iterations_amg_cg LABELS "stokes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
+  --set "Output/Write fields=false" --set "Stokes solver/Velocity preconditioner=AMG"
+  --set "Stokes solver/Velocity block solve=CG" --timeout 120
+  --check "last['converged'] == 1" "last['outer_iterations'] <= 25")
 # The viscosity-weighted mass matrix, kept as an option: the same sphere
-# in 117 V-cycle iterations (ceiling + 20%), the same vrms as the default
-# to the solver tolerance (3.3891e-05 either way).
+# in 35 V-cycle iterations (117 with AMG; ceiling + 20%), the same vrms as
+# the default to the solver tolerance (3.3891e-05 either way).
 strata_script_test(stokes/sphere_3d_iterations_weighted_mass LABELS "stokes;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/sinking-sphere-3d.prm
   --set "Output/Write fields=false" --timeout 120
   --set "Stokes solver/Schur complement approximation=viscosity-weighted mass"
-  --check "last['converged'] == 1" "last['outer_iterations'] <= 140"
+  --check "last['converged'] == 1" "last['outer_iterations'] <= 42"
           "abs(last['vrms'] / 3.3891e-05 - 1) < 1e-4")
 # SolCx with the jump inside cells (x = 1/3), contrast 1e4, no averaging,
-# 64^2 cells: the cell Schur complement converges in 67 V-cycle iterations
-# (the viscosity-weighted mass matrix: 315); ceiling + 20%, and the errors
-# of either (u_L2 1.9173e-05, p_L2 8.8965e-04).
+# 64^2 cells: 27 V-cycle iterations (AMG's V-cycles: 67; with the
+# viscosity-weighted mass matrix and AMG: 315); ceiling + 20%, and the
+# errors of either (u_L2 1.9173e-05, p_L2 8.8965e-04).
 strata_script_test(stokes/solcx_jump_inside_cells_iterations LABELS "stokes;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
   --set "Geometry/Global refinement=6" --set "Benchmark/SolCx/Jump position=0.33333333333333331"
   --set "Benchmark/SolCx/Viscosity right=1e4" --set "Materials/Viscosity averaging=none"
   --set "Output/Write fields=false"
-  --check "last['converged'] == 1" "last['outer_iterations'] <= 80"
+  --check "last['converged'] == 1" "last['outer_iterations'] <= 33"
           "abs(last['u_L2'] / 1.9173e-05 - 1) < 1e-3" "abs(last['p_L2'] / 8.8965e-04 - 1) < 1e-3")
+# Q1-P0 with the same jump (CG inner solves, augmentation 10): 17 / 25 /
+# 15 / 22 outer iterations on 32^2 ... 256^2 (AMG: 23 / 33 / 62 / 65);
+# 128^2 asserted (+ 20%) with its errors (u_L2 1.9520e-05, p_L2
+# 1.6731e-03).
+strata_script_test(stokes/solcx_q1_p0_jump_inside_cells_iterations LABELS "stokes;fast"
+  SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
+  --set "Discretization/Stokes element=Q1-P0"
+  --set "Geometry/Global refinement=7" --set "Benchmark/SolCx/Jump position=0.33333333333333331"
+  --set "Benchmark/SolCx/Viscosity right=1e4" --set "Materials/Viscosity averaging=none"
+  --set "Output/Write fields=false"
+  --check "last['converged'] == 1" "last['outer_iterations'] <= 18"
+          "abs(last['u_L2'] / 1.9520e-05 - 1) < 1e-3" "abs(last['p_L2'] / 1.6731e-03 - 1) < 1e-3")
 # 'V-cycle then CG' when the V-cycles do not converge: SolCx on 32^2 cells
 # needs about 50 V-cycle iterations; allowed 10, CG inner solves take over
 # (from the initial guess) and reach the published errors (ASPECT's, in
 # tests/reference/solcx-q2-p1disc.csv) to 1e-3.
+# With AMG's V-cycles, whose 10 iterations do not converge SolCx; CG inner
+# solves then take over (geometric multigrid's V-cycles need 19, its CG
+# inner solves one or two steps each).
 strata_script_test(stokes/v_cycle_then_cg LABELS "stokes;fast"
   SCRIPT extreme.py ARGS --prm ${STRATA_PRM}/benchmarks/solcx.prm
+  --set "Stokes solver/Velocity preconditioner=AMG"
   --set "Stokes solver/Maximum V-cycle iterations=10" --set "Output/Write fields=false"
   --check "last['converged'] == 1" "last['cg_fallbacks'] == 1"
           "last['inner_iterations'] > 2 * last['outer_iterations']"
@@ -156,10 +176,14 @@ strata_script_test(stokes/v_cycle_then_cg LABELS "stokes;fast"
 # SolKz as an ordinary scene (issue 15): its viscosity and density as
 # material expressions give the built-in benchmark's errors to 1e-10
 # (measured: the same to the 10 digits printed then), on Gauss points and
-# on particles (the expressions evaluated at each particle).
+# on particles (the expressions evaluated at each particle). The solver's
+# tolerance 1e-11: these are errors of the discretisation, and at the
+# default 1e-8 the two solves (whose viscosities differ in round-off) part
+# by 1.1e-7 in u_L2 with geometric multigrid (identical at 1e-11).
 strata_script_test(rheology/solkz_expression LABELS "rheology;fast"
   SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/benchmarks/solkz-expression.prm
   --reference-prm ${STRATA_PRM}/benchmarks/solkz.prm --set "Geometry/Global refinement=4"
+  --set "Stokes solver/Relative tolerance=1e-11"
   --close u_L2 p_L2 u_L1 p_L1 --tolerance 1e-10)
 strata_script_test(rheology/solkz_expression_particles LABELS "rheology;fast"
   SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/benchmarks/solkz-expression.prm
@@ -479,8 +503,10 @@ strata_script_test(particles/sinking_block_population_reconstructed LABELS "part
   --set "Time/Maximum number of steps=200" --set "Output/Write fields=false"
   --min-per-cell 8 --max-mean-per-cell 21)
 # Adaptivity (doc/adaptivity.md): the sinking block on 16 x 16 cells, adapted
-# twice before the first solve and then at every step of 100 (1 rank; every
-# one changes the mesh) or every 5 steps of 30 (2 ranks: repartitioned at
+# twice before the first solve and then at every step of 103 (1 rank; 100
+# of them change the mesh: geometric multigrid's mesh, no two cells at a
+# vertex more than a level apart, leaves the marking of 3 without effect)
+# or every 5 steps of 30 (2 ranks: repartitioned at
 # each adaptation), between levels 3 and 6 by the material interface. Cells
 # are refined and coarsened, and every particle is accounted for at every
 # step (the count is the last step's plus added and split minus removed and
@@ -494,7 +520,7 @@ strata_script_test(adaptivity/sinking_block_census_np1 LABELS "adaptivity;partic
   --set "Geometry/Global refinement=4" --set "Adaptivity/Interval=1"
   --set "Adaptivity/Initial adaptation steps=2"
   --set "Adaptivity/Minimum refinement level=3" --set "Adaptivity/Maximum refinement level=6"
-  --set "Time/Maximum number of steps=100" --set "Time/End time=1e9"
+  --set "Time/Maximum number of steps=103" --set "Time/End time=1e9"
   --min-per-cell 8 --max-per-cell 40 --min-adaptations 100)
 strata_script_test(adaptivity/sinking_block_census_np2 NP 2 LABELS "adaptivity;particles;fast"
   SCRIPT check_adaptivity.py ARGS --prm ${STRATA_PRM}/sinking-block.prm
@@ -741,8 +767,12 @@ strata_script_test(rheology/newton_power_law LABELS "rheology;fast"
   --set "Nonlinear solver/Scheme=picard then newton"
   --check "last['converged'] == 1" "last['nonlinear_iterations'] <= 7"
           "last['newton_iterations'] >= 2" "last['nonlinear_residual'] <= 1e-8")
+# The linear tolerance 1e-10, below the nonlinear one: at the default 1e-8
+# the last linear solve's error alone parts the answers by 3.7e-6 in the
+# maximum velocity (geometric multigrid; 8.8e-8 at 1e-10).
 strata_script_test(rheology/newton_power_law_agrees LABELS "rheology;fast"
   SCRIPT compare_scenes.py ARGS --prm ${STRATA_PRM}/sinking-block.prm ${_newton} ${_power_law}
+  --set "Stokes solver/Relative tolerance=1e-10"
   --scene-set "Nonlinear solver/Scheme=picard then newton"
   --close vrms max_velocity --tolerance 1e-6)
 # Drucker-Prager with an absolute pressure: 11 solves to 1e-8 with the
@@ -772,8 +802,11 @@ strata_script_test(rheology/newton_wedge LABELS "rheology;fast"
 set(_c20 --prm ${STRATA_PRM}/sinking-block.prm --set "Geometry/Global refinement=3"
   --set "Materials/Viscosity=fluid: 1, block: 1e20" --set "Time/Maximum number of steps=1"
   --set "Output/Write fields=false")
+# (With AMG, whose inner CG solves use up their budget; geometric
+# multigrid's V-cycles stagnate instead, and that stop is the next test's.)
 strata_script_test(rheology/contrast_1e20_stops_early LABELS "rheology;extremes;fast"
   SCRIPT extreme.py ARGS ${_c20} --set "Materials/Viscosity averaging=none" --timeout 60
+  --set "Stokes solver/Velocity preconditioner=AMG"
   --stop "did not converge" "inner velocity solves used" "More iterations will not help")
 strata_script_test(rheology/contrast_1e20_harmonic_no_false_convergence
   LABELS "rheology;extremes;fast" SCRIPT extreme.py ARGS ${_c20} --timeout 60
@@ -1504,16 +1537,18 @@ strata_script_test(free_surface/temperature_advection_np2 NP 2
 # A box stretched under a free surface (prm/benchmarks/free-surface-
 # extension.prm): the uniform pure shear and its flat, sinking surface, the
 # conductive temperature it carries and the heat flux out of the surface,
-# all on the scheme's own recurrence to 1e-9 (measured 2e-10 and below: the
-# solver's tolerance), 16 particles per cell, none lost; the same with the
+# all on the scheme's own recurrence to 1e-9 (measured 6e-12 and below with
+# the solver's tolerance 1e-10; at the default 1e-8, 2e-9 with geometric
+# multigrid, 2e-10 with AMG), 16 particles per cell, none lost; the same with the
 # surface moving along its normal (w_box + ((u - w_box).n) n); in 3D on 2
 # ranks with 64 per cell and the solver's tolerance 1e-11, to 1e-10
 # (measured 3e-12 and below; at the default tolerance 1e-8: 3.6e-9).
 strata_script_test(free_surface/extension LABELS "free_surface;energy;particles;fast"
-  SCRIPT free_surface_extension.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm)
+  SCRIPT free_surface_extension.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm
+  --set "Stokes solver/Relative tolerance=1e-10")
 strata_script_test(free_surface/extension_normal_motion LABELS "free_surface;energy;particles;fast"
   SCRIPT free_surface_extension.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm
-  --set "Free surface/Surface motion=normal")
+  --set "Stokes solver/Relative tolerance=1e-10" --set "Free surface/Surface motion=normal")
 strata_script_test(free_surface/extension_3d_np2 NP 2 LABELS "free_surface;energy;particles;fast"
   SCRIPT free_surface_extension.py ARGS --prm ${STRATA_PRM}/benchmarks/free-surface-extension.prm
   --set "Dimension=3" --set "Geometry/Box extent=2, 1, 1"
@@ -1560,7 +1595,9 @@ strata_script_test(restart/free_surface_extension_np2_to_np1 NP 2
 # then 1.3e-9 off; step 60 with the cell Schur complement, whose round-off
 # seeds the growth lower; 64 on 2 ranks) with exit 3 naming the step, where before it ran
 # on to velocities 50 times the imposed one, particles lost, exit status 0:
-# asserted from step 45 to 80 (t = 0.1 is step 100). The shipped scene
+# asserted from step 45 to 80 (t = 0.1 is step 100), with AMG. Geometric
+# multigrid's smaller round-off seeds it later still: stopped at step 99
+# (1 rank) and 97 (2 ranks), near the end of this run. The shipped scene
 # (viscosity 100) runs to its end (checked by hand, 255 steps).
 foreach(_np 1 2)
   strata_script_test(rheology/extension_weak_surroundings_stop_np${_np} NP ${_np}
@@ -1569,6 +1606,7 @@ foreach(_np 1 2)
     --set "Output/Write fields=false" --set "Time/End time=0.1"
     --set "Materials/Viscosity=weak: 1, layer: 1e8"
     --set "Materials/Bulk viscosity=weak: 1, layer: 0"
+    --set "Stokes solver/Velocity preconditioner=AMG"
     --expect "reversed direction and grew" "doc/extension.md" --stop-step 45 80)
 endforeach()
 # The remedy (doc/extension.md): advection steps a quarter of the elastic

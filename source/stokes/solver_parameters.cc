@@ -43,6 +43,25 @@ namespace strata::Stokes
                       "Q1-P0 (whose augmented velocity block a single V-cycle "
                       "approximates poorly); measured in "
                       "doc/benchmarks/stokes-solver-3d.md. Uzawa always uses CG.");
+    prm.declare_entry("Velocity preconditioner",
+                      "geometric multigrid",
+                      Selection("AMG|geometric multigrid"),
+                      "The V-cycle that approximates the inverse of the velocity "
+                      "block (in 'Velocity block solve'). geometric multigrid: a V-cycle "
+                      "on the levels of the mesh, whose finest level is the assembled "
+                      "velocity block itself (particles included) and whose coarser "
+                      "cells carry the arithmetic mean of the viscosity below them, "
+                      "with a Chebyshev smoother and one AMG V-cycle on the coarse mesh. "
+                      "AMG: Trilinos ML's algebraic multigrid on the velocity block (the "
+                      "default before 2026-12-25). Measured: 3D sinking sphere 16^3 44 "
+                      "outer iterations against 119, SolCx 256^2 19 against 79 (doc/"
+                      "benchmarks/stokes-solver-3d.md; doc/method.md section 9).");
+    prm.declare_entry("Multigrid smoother degree",
+                      "4",
+                      Integer(1, 20),
+                      "With 'Velocity preconditioner = geometric multigrid': the degree "
+                      "of the Chebyshev smoother before and after each coarse "
+                      "correction (matrix products per level and sweep).");
     prm.declare_entry("Maximum V-cycle iterations",
                       "500",
                       Integer(1),
@@ -172,23 +191,27 @@ namespace strata::Stokes
   SolverParameters::parse_parameters(dealii::ParameterHandler &prm, const Core::PrmReader &)
   {
     prm.enter_subsection("Stokes solver");
-    method                 = prm.get("Method") == "Uzawa" ? Method::uzawa : Method::fgmres;
-    tolerance              = prm.get_double("Relative tolerance");
-    max_iterations         = prm.get_integer("Maximum iterations");
-    velocity_solve_text    = prm.get("Velocity block solve");
-    restart_length         = prm.get_integer("Restart length");
-    max_v_cycle_iterations = prm.get_integer("Maximum V-cycle iterations");
-    inner_tolerance        = prm.get_double("Inner tolerance");
-    stop_on_failure        = prm.get("On nonconvergence") == "stop";
-    schur_approximation    = prm.get("Schur complement approximation") == "cell Schur complement" ?
-                               SchurApproximation::cell_schur_complement :
-                               SchurApproximation::weighted_mass;
-    amg_smoother_sweeps    = prm.get_integer("AMG smoother sweeps");
-    amg_threshold          = prm.get_double("AMG aggregation threshold");
-    augmentation_text      = prm.get("Augmented Lagrangian");
-    inner_budget_text      = prm.get("Maximum inner iterations");
-    stagnation_window      = prm.get_integer("Stagnation iterations");
-    reuse_matrix           = prm.get_bool("Reuse unchanged matrix");
+    method                    = prm.get("Method") == "Uzawa" ? Method::uzawa : Method::fgmres;
+    tolerance                 = prm.get_double("Relative tolerance");
+    max_iterations            = prm.get_integer("Maximum iterations");
+    velocity_solve_text       = prm.get("Velocity block solve");
+    restart_length            = prm.get_integer("Restart length");
+    velocity_preconditioner   = prm.get("Velocity preconditioner") == "AMG" ?
+                                  VelocityPreconditioner::amg :
+                                  VelocityPreconditioner::geometric_multigrid;
+    multigrid_smoother_degree = prm.get_integer("Multigrid smoother degree");
+    max_v_cycle_iterations    = prm.get_integer("Maximum V-cycle iterations");
+    inner_tolerance           = prm.get_double("Inner tolerance");
+    stop_on_failure           = prm.get("On nonconvergence") == "stop";
+    schur_approximation = prm.get("Schur complement approximation") == "cell Schur complement" ?
+                            SchurApproximation::cell_schur_complement :
+                            SchurApproximation::weighted_mass;
+    amg_smoother_sweeps = prm.get_integer("AMG smoother sweeps");
+    amg_threshold       = prm.get_double("AMG aggregation threshold");
+    augmentation_text   = prm.get("Augmented Lagrangian");
+    inner_budget_text   = prm.get("Maximum inner iterations");
+    stagnation_window   = prm.get_integer("Stagnation iterations");
+    reuse_matrix        = prm.get_bool("Reuse unchanged matrix");
     prm.leave_subsection();
   }
 } // namespace strata::Stokes

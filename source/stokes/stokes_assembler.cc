@@ -4,6 +4,7 @@
 #include <strata/core/fingerprint.h>
 #include <strata/core/input_error.h>
 #include <strata/stokes/stokes_assembler.h>
+#include <strata/stokes/velocity_multigrid.h>
 
 namespace strata::Stokes
 {
@@ -113,6 +114,8 @@ namespace strata::Stokes
     system.rhs          = 0;
     system.schur_inverse.reinit(dofs.owned_partitioning()[1]);
     ++system.matrix_version;
+    if (system.multigrid)
+      system.multigrid->begin_assembly();
     if (fields)
       fields->reinit(handler.get_triangulation().n_active_cells());
     if (reuse_matrix)
@@ -140,6 +143,8 @@ namespace strata::Stokes
         surface_load(cell, in, data);
       if (in.newton)
         newton_block(system.pressure_scaling, in.newton_pressure_derivative, data);
+      if (system.multigrid)
+        system.multigrid->add_cell(cell, data.matrix);
 
       dofs.constraints().distribute_local_to_global(data.matrix,
                                                     data.rhs,

@@ -11,6 +11,7 @@
 #include <strata/core/input_error.h>
 #include <strata/stokes/pressure_null_space.h>
 #include <strata/stokes/stokes_solver.h>
+#include <strata/stokes/velocity_multigrid.h>
 #include <string>
 #include <vector>
 
@@ -168,20 +169,47 @@ namespace strata::Stokes
       }
     }
 
+    /** One V-cycle of the velocity block: AMG's or geometric multigrid's. */
+    template <int dim>
+    class VelocityCycle
+    {
+    public:
+      VelocityCycle(const dealii::TrilinosWrappers::PreconditionAMG *amg,
+                    const VelocityMultigrid<dim>                    *multigrid)
+          : amg(amg)
+          , multigrid(multigrid)
+      {
+      }
+
+      void
+      vmult(Vector &dst, const Vector &src) const
+      {
+        if (multigrid)
+          multigrid->vmult(dst, src);
+        else
+          amg->vmult(dst, src);
+      }
+
+    private:
+      const dealii::TrilinosWrappers::PreconditionAMG *amg;
+      const VelocityMultigrid<dim>                    *multigrid;
+    };
+
     /**
-     * Applies A^{-1}: one AMG V-cycle, or CG + AMG to a relative tolerance
-     * (use_cg, which may change between solves).
+     * Applies A^{-1}: one V-cycle, or CG preconditioned by V-cycles to a
+     * relative tolerance (use_cg, which may change between solves).
      */
+    template <int dim>
     class VelocityInverse
     {
     public:
-      VelocityInverse(const Matrix                                    &A,
-                      const dealii::TrilinosWrappers::PreconditionAMG &amg,
-                      const bool                                       use_cg,
-                      const double                                     tolerance)
+      VelocityInverse(const Matrix             &A,
+                      const VelocityCycle<dim> &cycle,
+                      const bool                use_cg,
+                      const double              tolerance)
           : use_cg(use_cg)
           , A(A)
-          , amg(amg)
+          , cycle(cycle)
           , tolerance(tolerance)
       {
       }
@@ -191,7 +219,7 @@ namespace strata::Stokes
       {
         if (!use_cg)
         {
-          amg.vmult(dst, src);
+          cycle.vmult(dst, src);
           ++iterations;
           return;
         }
@@ -200,7 +228,7 @@ namespace strata::Stokes
         dst = 0;
         try
         {
-          cg.solve(A, dst, src, amg);
+          cg.solve(A, dst, src, cycle);
         }
         catch (const dealii::SolverControl::NoConvergence &)
         {
@@ -214,17 +242,18 @@ namespace strata::Stokes
       bool                 use_cg;
 
     private:
-      const Matrix                                    &A;
-      const dealii::TrilinosWrappers::PreconditionAMG &amg;
-      const double                                     tolerance;
+      const Matrix             &A;
+      const VelocityCycle<dim> &cycle;
+      const double              tolerance;
     };
 
     /** P^{-1} for P = [A B^T; 0 -S]: z_p = -S^{-1} r_p, z_u = A^{-1}(r_u - B^T z_p). */
+    template <int dim>
     class BlockTriangular
     {
     public:
       BlockTriangular(const dealii::TrilinosWrappers::BlockSparseMatrix &K,
-                      const VelocityInverse                             &A_inverse,
+                      const VelocityInverse<dim>                        &A_inverse,
                       const CellBlockInverse                            &S_inverse)
           : K(K)
           , A_inverse(A_inverse)
@@ -245,17 +274,18 @@ namespace strata::Stokes
 
     private:
       const dealii::TrilinosWrappers::BlockSparseMatrix &K;
-      const VelocityInverse                             &A_inverse;
+      const VelocityInverse<dim>                        &A_inverse;
       const CellBlockInverse                            &S_inverse;
       mutable Vector                                     tmp;
     };
 
     /** S = B A^{-1} B^T applied with an inner solve. */
+    template <int dim>
     class SchurComplement
     {
     public:
       SchurComplement(const dealii::TrilinosWrappers::BlockSparseMatrix &K,
-                      const VelocityInverse                             &A_inverse)
+                      const VelocityInverse<dim>                        &A_inverse)
           : K(K)
           , A_inverse(A_inverse)
       {
@@ -277,7 +307,7 @@ namespace strata::Stokes
 
     private:
       const dealii::TrilinosWrappers::BlockSparseMatrix &K;
-      const VelocityInverse                             &A_inverse;
+      const VelocityInverse<dim>                        &A_inverse;
       mutable Vector                                     u1, u2, p1;
     };
 
@@ -329,37 +359,52 @@ namespace strata::Stokes
     const MPI_Comm comm = dofs.dof_handler().get_communicator();
     const double   s    = system.pressure_scaling;
 
-    // AMG on the velocity block, with the constant modes of each component;
-    // kept while the matrix is (an assembly that found its inputs unchanged
-    // keeps the matrix: StokesAssembler).
-    if (!system.velocity_amg || system.amg_version != system.matrix_version)
+    // The velocity block's V-cycle (AMG with the constant modes of each
+    // component, or geometric multigrid), kept while the matrix is (an
+    // assembly that found its inputs unchanged keeps the matrix:
+    // StokesAssembler).
+    if (system.amg_version != system.matrix_version || (!system.multigrid && !system.velocity_amg))
     {
-      system.velocity_amg.reset();
-      auto amg = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
-      dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-      std::vector<bool>                                         velocity_mask(dim + 1, true);
-      velocity_mask[dim] = false;
-      dealii::DoFTools::extract_constant_modes(dofs.dof_handler(),
-                                               velocity_mask,
-                                               amg_data.constant_modes);
-      amg_data.elliptic              = true;
-      amg_data.higher_order_elements = dofs.fe().degree > 1;
-      amg_data.smoother_sweeps       = parameters.amg_smoother_sweeps;
-      amg_data.aggregation_threshold = parameters.amg_threshold;
-      try
+      if (system.multigrid)
       {
-        amg->initialize(system.matrix.block(0, 0), amg_data);
+        try
+        {
+          system.multigrid->build(system.matrix.block(0, 0), system.augmentation);
+        }
+        catch (const dealii::ExceptionBase &e)
+        {
+          throw_solver_failure("building the geometric multigrid of the velocity block", e);
+        }
       }
-      catch (const dealii::ExceptionBase &e)
+      else
       {
-        throw_solver_failure("building the AMG preconditioner of the velocity block", e);
+        system.velocity_amg.reset();
+        auto amg = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
+        dealii::TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+        std::vector<bool>                                         velocity_mask(dim + 1, true);
+        velocity_mask[dim] = false;
+        dealii::DoFTools::extract_constant_modes(dofs.dof_handler(),
+                                                 velocity_mask,
+                                                 amg_data.constant_modes);
+        amg_data.elliptic              = true;
+        amg_data.higher_order_elements = dofs.fe().degree > 1;
+        amg_data.smoother_sweeps       = parameters.amg_smoother_sweeps;
+        amg_data.aggregation_threshold = parameters.amg_threshold;
+        try
+        {
+          amg->initialize(system.matrix.block(0, 0), amg_data);
+        }
+        catch (const dealii::ExceptionBase &e)
+        {
+          throw_solver_failure("building the AMG preconditioner of the velocity block", e);
+        }
+        system.velocity_amg = std::move(amg);
       }
-      system.velocity_amg = std::move(amg);
-      system.amg_version  = system.matrix_version;
+      system.amg_version = system.matrix_version;
     }
     else
       report.preconditioner_reused = true;
-    const dealii::TrilinosWrappers::PreconditionAMG &amg = *system.velocity_amg;
+    const VelocityCycle<dim> cycle(system.velocity_amg.get(), system.multigrid.get());
 
     std::unique_ptr<PressureNullSpace<dim>> null_space;
     BlockVector                             rhs(system.rhs);
@@ -393,11 +438,11 @@ namespace strata::Stokes
     else if (parameters.method == SolverParameters::Method::fgmres)
     {
       using VelocitySolve = SolverParameters::VelocitySolve;
-      VelocityInverse       A_inverse(system.matrix.block(0, 0),
-                                amg,
-                                parameters.velocity_solve == VelocitySolve::cg,
-                                parameters.inner_tolerance);
-      const BlockTriangular preconditioner(system.matrix, A_inverse, system.schur_inverse);
+      VelocityInverse<dim>       A_inverse(system.matrix.block(0, 0),
+                                     cycle,
+                                     parameters.velocity_solve == VelocitySolve::cg,
+                                     parameters.inner_tolerance);
+      const BlockTriangular<dim> preconditioner(system.matrix, A_inverse, system.schur_inverse);
       // With 'V-cycle then CG', a solve of cheap V-cycle iterations that
       // stops without converging is followed by one with inner CG solves
       // from the same initial guess, with the limits counted afresh (from
@@ -441,9 +486,9 @@ namespace strata::Stokes
     else
     {
       // Uzawa: S p = B A^{-1} f - g, then u = A^{-1} (f - B^T p).
-      const double                           inner = 1e-2 * parameters.tolerance;
-      const VelocityInverse                  A_inverse(system.matrix.block(0, 0), amg, true, inner);
-      const SchurComplement                  S(system.matrix, A_inverse);
+      const double               inner = 1e-2 * parameters.tolerance;
+      const VelocityInverse<dim> A_inverse(system.matrix.block(0, 0), cycle, true, inner);
+      const SchurComplement<dim> S(system.matrix, A_inverse);
       const FilteredSchurPreconditioner<dim> preconditioner(system.schur_inverse, null_space.get());
 
       Vector u(rhs.block(0)), schur_rhs(rhs.block(1));

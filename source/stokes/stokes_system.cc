@@ -3,6 +3,7 @@
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <strata/stokes/stokes_system.h>
+#include <strata/stokes/velocity_multigrid.h>
 
 namespace strata::Stokes
 {
@@ -43,6 +44,8 @@ namespace strata::Stokes
     matrix.reinit(dofs.owned_partitioning(), dsp, comm);
     rhs.reinit(dofs.owned_partitioning(), comm);
     schur_inverse.reinit(dofs.owned_partitioning()[1]);
+    if (multigrid)
+      multigrid->reinit(dofs);
   }
 
   template struct StokesSystem<2>;

@@ -36,8 +36,19 @@ namespace strata::Stokes
       v_cycle_then_cg
     };
 
-    VelocitySolve velocity_solve      = VelocitySolve::v_cycle_then_cg;
-    std::string   velocity_solve_text = "automatic";
+    VelocitySolve velocity_solve = VelocitySolve::v_cycle_then_cg;
+    /** What a V-cycle of the velocity block is. */
+    enum class VelocityPreconditioner
+    {
+      /** Trilinos ML's algebraic multigrid. */
+      amg,
+      /** Geometric multigrid on the mesh's levels (VelocityMultigrid). */
+      geometric_multigrid
+    };
+    VelocityPreconditioner velocity_preconditioner = VelocityPreconditioner::geometric_multigrid;
+    /** Degree of the geometric multigrid's Chebyshev smoother. */
+    unsigned int multigrid_smoother_degree = 4;
+    std::string  velocity_solve_text       = "automatic";
     /** Outer iterations of the V-cycle solve before CG takes over
      * (v_cycle_then_cg). */
     unsigned int max_v_cycle_iterations = 500;

@@ -15,6 +15,9 @@ namespace dealii::TrilinosWrappers
 
 namespace strata::Stokes
 {
+  template <int dim>
+  class VelocityMultigrid;
+
   /**
    * The discrete Stokes saddle-point system
    *   [A  s B^T] [u  ]   [f  ]
@@ -68,5 +71,13 @@ namespace strata::Stokes
      */
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> velocity_amg;
     std::uint64_t                                              amg_version = 0;
+
+    /**
+     * With 'Velocity preconditioner = geometric multigrid': the V-cycle in
+     * place of velocity_amg; the assembler gives it the cells' matrices, the
+     * solver builds it for the matrix of version amg_version, reinit()
+     * gives it the new DoFs. nullptr: AMG.
+     */
+    std::unique_ptr<VelocityMultigrid<dim>> multigrid;
   };
 } // namespace strata::Stokes
