@@ -21,6 +21,7 @@
 #include <deal.II/multigrid/mg_smoother.h>
 #include <deal.II/multigrid/mg_tools.h>
 #include <deal.II/multigrid/mg_transfer.h>
+#include <deal.II/multigrid/mg_transfer_internal.h>
 #include <deal.II/multigrid/mg_transfer_matrix_free.h>
 #include <deal.II/multigrid/multigrid.h>
 #include <set>
@@ -144,8 +145,21 @@ namespace strata::Stokes
     dealii::MGSmootherPrecondition<Matrix, Smoother, Vector> smoother;
     dealii::mg::Matrix<Vector>                               level_operator, edge_in, edge_out;
     std::unique_ptr<dealii::Multigrid<Vector>>               multigrid;
-    std::unique_ptr<dealii::PreconditionMG<dim, Vector, Transfer>> preconditioner;
-    mutable Vector                                                 v_src, v_dst;
+    mutable Vector                                           v_src, v_dst;
+    /**
+     * Where the active DoFs are on the levels (deal.II's copy indices of
+     * its multigrid transfer, converted to local positions): both owned
+     * here (active position, level position); the active one owned here
+     * (active position, level index); the level one owned here (active
+     * index, level position). vmult() copies through them into level
+     * vectors that persist (deal.II's PreconditionMG builds them afresh at
+     * every cycle: 15% of a 2D run's time, measured).
+     */
+    std::vector<std::vector<std::pair<unsigned int, unsigned int>>> copy_local;
+    std::vector<std::vector<std::pair<unsigned int, dealii::types::global_dof_index>>>
+      copy_active_mine;
+    std::vector<std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>>
+      copy_level_mine;
     /** add_cell's work space. */
     CellMatrix                                   cell_matrix;
     std::vector<dealii::types::global_dof_index> indices;
@@ -281,7 +295,6 @@ namespace strata::Stokes
   VelocityMultigrid<dim>::reinit(const FE::StokesDofs<dim> &dofs)
   {
     Data &d = *data;
-    d.preconditioner.reset();
     d.multigrid.reset();
     d.coarse.reset();
     d.dofs                    = &dofs;
@@ -398,6 +411,30 @@ namespace strata::Stokes
                              "Stokes numbering");
     d.v_src.reinit(owned, comm);
     d.v_dst.reinit(owned, comm);
+    {
+      using Pairs = std::vector<
+        std::vector<std::pair<dealii::types::global_dof_index, dealii::types::global_dof_index>>>;
+      Pairs both, active_mine, level_mine;
+      dealii::internal::MGTransfer::fill_copy_indices(d.handler,
+                                                      &d.constrained,
+                                                      both,
+                                                      active_mine,
+                                                      level_mine);
+      d.copy_local.assign(n_levels, {});
+      d.copy_active_mine.assign(n_levels, {});
+      d.copy_level_mine.assign(n_levels, {});
+      for (unsigned int level = 0; level < n_levels; ++level)
+      {
+        const dealii::IndexSet &level_owned = d.handler.locally_owned_mg_dofs(level);
+        for (const auto &[active, level_index] : both[level])
+          d.copy_local[level].emplace_back(owned.index_within_set(active),
+                                           level_owned.index_within_set(level_index));
+        for (const auto &[active, level_index] : active_mine[level])
+          d.copy_active_mine[level].emplace_back(owned.index_within_set(active), level_index);
+        for (const auto &[active, level_index] : level_mine[level])
+          d.copy_level_mine[level].emplace_back(active, level_owned.index_within_set(level_index));
+      }
+    }
 
     d.dg_handler.reinit(tria);
     d.dg_handler.distribute_dofs(d.dg0);
@@ -414,7 +451,6 @@ namespace strata::Stokes
   VelocityMultigrid<dim>::begin_assembly()
   {
     Data &d = *data;
-    d.preconditioner.reset();
     d.multigrid.reset();
     d.coarse.reset();
     for (unsigned int level = d.matrices.min_level(); level <= d.matrices.max_level(); ++level)
@@ -570,9 +606,8 @@ namespace strata::Stokes
                                                               d.smoother,
                                                               d.smoother);
     d.multigrid->set_edge_matrices(d.edge_out, d.edge_in);
-    d.preconditioner = std::make_unique<dealii::PreconditionMG<dim, Vector, Transfer>>(d.handler,
-                                                                                       *d.multigrid,
-                                                                                       *d.transfer);
+    for (unsigned int level = 0; level < n_levels; ++level)
+      d.multigrid->defect[level].reinit(d.handler.locally_owned_mg_dofs(level), comm);
 
     // The system's constrained rows (hanging nodes, prescribed values) hold
     // their diagonal only: their inverse is exact.
@@ -603,7 +638,32 @@ namespace strata::Stokes
     double       *v = d.v_src.begin();
     for (unsigned int k = 0; k < d.to_system.size(); ++k)
       v[k] = d.system_constrained[d.to_system[k]] ? 0. : s[d.to_system[k]];
-    d.preconditioner->vmult(d.v_dst, d.v_src);
+
+    // What deal.II's PreconditionMG does, into the persistent level vectors.
+    auto &defect = d.multigrid->defect;
+    for (unsigned int level = defect.min_level(); level <= defect.max_level(); ++level)
+    {
+      Vector &level_vector = defect[level];
+      level_vector         = 0;
+      double *l            = level_vector.begin();
+      for (const auto &[k, m] : d.copy_local[level])
+        l[m] = v[k];
+      for (const auto &[k, index] : d.copy_active_mine[level])
+        level_vector(index) = v[k];
+      level_vector.compress(dealii::VectorOperation::insert);
+    }
+    d.multigrid->cycle();
+    d.v_dst       = 0;
+    double *w_out = d.v_dst.begin();
+    for (unsigned int level = defect.min_level(); level <= defect.max_level(); ++level)
+    {
+      const double *l = d.multigrid->solution[level].begin();
+      for (const auto &[k, m] : d.copy_local[level])
+        w_out[k] = l[m];
+      for (const auto &[index, m] : d.copy_level_mine[level])
+        d.v_dst(index) = l[m];
+    }
+    d.v_dst.compress(dealii::VectorOperation::insert);
     double       *out = dst.begin();
     const double *w   = d.v_dst.begin();
     for (unsigned int k = 0; k < d.to_system.size(); ++k)
