@@ -153,7 +153,7 @@ namespace strata::Stokes
      * (active position, level index); the level one owned here (active
      * index, level position). vmult() copies through them into level
      * vectors that persist (deal.II's PreconditionMG builds them afresh at
-     * every cycle: 15% of a 2D run's time, measured).
+     * every cycle: some 5% of a 2D Q1-P0 run's profile, measured).
      */
     std::vector<std::vector<std::pair<unsigned int, unsigned int>>> copy_local;
     std::vector<std::vector<std::pair<unsigned int, dealii::types::global_dof_index>>>
