@@ -222,19 +222,9 @@ namespace strata
     dofs.distribute();
     dofs.make_constraints(scene.boundary, mapping, 0.);
     if (geometric_multigrid(parameters) && !system.multigrid)
-    {
-      std::vector<bool> regions(2 * dim);
-      for (unsigned int id = 0; id < 2 * dim; ++id)
-        regions[id] = scene.boundary.region[id] != nullptr;
-      typename Stokes::VelocityMultigrid<dim>::Settings settings;
-      settings.smoother_degree     = parameters.solver.multigrid_smoother_degree;
-      settings.amg_smoother_sweeps = parameters.solver.amg_smoother_sweeps;
-      settings.amg_threshold       = parameters.solver.amg_threshold;
-      system.multigrid             = std::make_unique<Stokes::VelocityMultigrid<dim>>(mapping,
-                                                                          scene.boundary.kind,
-                                                                          regions,
-                                                                          settings);
-    }
+      system.multigrid = std::make_unique<Stokes::VelocityMultigrid<dim>>(mapping,
+                                                                          scene.boundary,
+                                                                          parameters.solver);
     system.reinit(dofs, comm);
 
     system.pressure_scaling =

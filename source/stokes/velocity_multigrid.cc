@@ -98,22 +98,26 @@ namespace strata::Stokes
   template <int dim>
   struct VelocityMultigrid<dim>::Data
   {
-    Data(const dealii::Mapping<dim>          &mapping,
-         const std::vector<FE::BoundaryKind> &kinds,
-         const std::vector<bool>             &regions,
-         const Settings                      &settings)
+    Data(const dealii::Mapping<dim>      &mapping,
+         const FE::VelocityBoundary<dim> &boundary,
+         const SolverParameters          &parameters)
         : mapping(mapping)
-        , kinds(kinds)
-        , regions(regions)
-        , settings(settings)
+        , kinds(boundary.kind)
+        , smoother_degree(parameters.multigrid_smoother_degree)
+        , amg_smoother_sweeps(parameters.amg_smoother_sweeps)
+        , amg_threshold(parameters.amg_threshold)
         , dg0(0)
     {
+      for (const auto &region : boundary.region)
+        regions.push_back(region != nullptr);
     }
 
-    const dealii::Mapping<dim>                              &mapping;
-    const std::vector<FE::BoundaryKind>                      kinds;
-    const std::vector<bool>                                  regions;
-    const Settings                                           settings;
+    const dealii::Mapping<dim>         &mapping;
+    const std::vector<FE::BoundaryKind> kinds;
+    /** By face: whether a velocity is prescribed on a region of it only. */
+    std::vector<bool>                                        regions;
+    const unsigned int                                       smoother_degree, amg_smoother_sweeps;
+    const double                                             amg_threshold;
     const FE::StokesDofs<dim>                               *dofs = nullptr;
     std::unique_ptr<dealii::FESystem<dim>>                   fe;
     std::unique_ptr<dealii::FE_DGP<dim>>                     pressure_fe;
@@ -129,9 +133,9 @@ namespace strata::Stokes
      * same DoF in the system's velocity block. */
     std::vector<unsigned int> to_system;
     /** By local position in the system's velocity block: constrained in
-     * the system, and then 1 / A_ii. */
-    std::vector<char>   system_constrained;
-    std::vector<double> constrained_inverse_diagonal;
+     * the system; and the constrained ones' positions with 1 / A_ii. */
+    std::vector<char>                            system_constrained;
+    std::vector<std::pair<unsigned int, double>> constrained_inverse_diagonal;
     /** The trace of the active cells' velocity blocks (by active cell
      * index) and the piecewise constant field that averages their
      * viscosities onto the levels. */
@@ -178,6 +182,36 @@ namespace strata::Stokes
             interface[level].add(indices[i], indices[j], cell_matrix(i, j));
     }
 
+    /**
+     * The cell's divergence block B_ai = -int psi_a div phi_i and its
+     * inverse pressure mass matrix, on Gauss points, for the augmentation
+     * gamma eta B^T M^{-1} B (@p values reinit on the cell).
+     */
+    void
+    augmentation_blocks(const typename dealii::DoFHandler<dim>::level_cell_iterator &cell,
+                        const dealii::FEValues<dim>                                 &values,
+                        dealii::FEValues<dim>                                       &p_values,
+                        CellMatrix                                                  &B,
+                        CellMatrix &M_inverse) const
+    {
+      const unsigned int                       n  = fe->n_dofs_per_cell();
+      const unsigned int                       np = pressure_fe->n_dofs_per_cell();
+      const dealii::FEValuesExtractors::Vector u(0);
+      p_values.reinit(typename dealii::Triangulation<dim>::cell_iterator(cell));
+      B.reinit(np, n);
+      M_inverse.reinit(np, np);
+      for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
+        for (unsigned int a = 0; a < np; ++a)
+        {
+          const double w_psi = values.JxW(q) * p_values.shape_value(a, q);
+          for (unsigned int i = 0; i < n; ++i)
+            B(a, i) -= w_psi * values[u].divergence(i, q);
+          for (unsigned int b = 0; b < np; ++b)
+            M_inverse(a, b) += w_psi * p_values.shape_value(b, q);
+        }
+      M_inverse.gauss_jordan();
+    }
+
     /** The trace of coarse_cell_matrix() for eta = 1. */
     double
     unit_trace(const typename dealii::DoFHandler<dim>::level_cell_iterator &cell,
@@ -186,36 +220,23 @@ namespace strata::Stokes
                dealii::FEValues<dim>                                       &p_values) const
     {
       values.reinit(cell);
-      const unsigned int                       n  = fe->n_dofs_per_cell();
-      const unsigned int                       np = pressure_fe->n_dofs_per_cell();
+      const unsigned int                       n = fe->n_dofs_per_cell();
       const dealii::FEValuesExtractors::Vector u(0);
-      CellMatrix                               B(np, n), M(np, np);
-      if (gamma > 0)
-        p_values.reinit(typename dealii::Triangulation<dim>::cell_iterator(cell));
-      double trace = 0;
+      double                                   trace = 0;
       for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
-      {
-        const double w = values.JxW(q);
         for (unsigned int i = 0; i < n; ++i)
         {
           const auto eps = values[u].symmetric_gradient(i, q);
-          trace += 2 * w * (eps * eps);
-          if (gamma > 0)
-            for (unsigned int a = 0; a < np; ++a)
-              B(a, i) -= w * p_values.shape_value(a, q) * values[u].divergence(i, q);
+          trace += 2 * values.JxW(q) * (eps * eps);
         }
-        if (gamma > 0)
-          for (unsigned int a = 0; a < np; ++a)
-            for (unsigned int b = 0; b < np; ++b)
-              M(a, b) += w * p_values.shape_value(a, q) * p_values.shape_value(b, q);
-      }
       if (gamma > 0)
       {
-        M.gauss_jordan();
+        CellMatrix B, M_inverse;
+        augmentation_blocks(cell, values, p_values, B, M_inverse);
         for (unsigned int i = 0; i < n; ++i)
-          for (unsigned int a = 0; a < np; ++a)
-            for (unsigned int b = 0; b < np; ++b)
-              trace += gamma * B(a, i) * M(a, b) * B(b, i);
+          for (unsigned int a = 0; a < B.m(); ++a)
+            for (unsigned int b = 0; b < B.m(); ++b)
+              trace += gamma * B(a, i) * M_inverse(a, b) * B(b, i);
       }
       return trace;
     }
@@ -234,32 +255,15 @@ namespace strata::Stokes
       const unsigned int                           n = fe->n_dofs_per_cell();
       const dealii::FEValuesExtractors::Vector     u(0);
       std::vector<dealii::SymmetricTensor<2, dim>> eps(n);
-      std::vector<double>                          div(n);
-      const unsigned int                           np = pressure_fe->n_dofs_per_cell();
-      CellMatrix                                   B(np, n), M(np, np);
-      if (gamma > 0)
-        p_values.reinit(typename dealii::Triangulation<dim>::cell_iterator(cell));
       matrix = 0;
       for (unsigned int q = 0; q < values.n_quadrature_points; ++q)
       {
         const double w = values.JxW(q);
         for (unsigned int i = 0; i < n; ++i)
-        {
           eps[i] = values[u].symmetric_gradient(i, q);
-          div[i] = values[u].divergence(i, q);
-        }
         for (unsigned int i = 0; i < n; ++i)
           for (unsigned int j = 0; j <= i; ++j)
             matrix(i, j) += 2 * eta * w * (eps[i] * eps[j]);
-        if (gamma > 0)
-          for (unsigned int a = 0; a < np; ++a)
-          {
-            const double psi = p_values.shape_value(a, q);
-            for (unsigned int i = 0; i < n; ++i)
-              B(a, i) -= w * psi * div[i];
-            for (unsigned int b = 0; b < np; ++b)
-              M(a, b) += w * psi * p_values.shape_value(b, q);
-          }
       }
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int j = 0; j < i; ++j)
@@ -268,9 +272,10 @@ namespace strata::Stokes
       {
         // gamma eta B^T M^{-1} B: the fine level's gamma B^T W^{-1} B with
         // W = M(1/eta) for one viscosity per cell.
-        M.gauss_jordan();
-        CellMatrix MB(np, n);
-        M.mmult(MB, B);
+        CellMatrix B, M_inverse;
+        augmentation_blocks(cell, values, p_values, B, M_inverse);
+        CellMatrix MB(B.m(), n);
+        M_inverse.mmult(MB, B);
         CellMatrix BMB(n, n);
         B.Tmmult(BMB, MB);
         matrix.add(gamma * eta, BMB);
@@ -279,11 +284,10 @@ namespace strata::Stokes
   };
 
   template <int dim>
-  VelocityMultigrid<dim>::VelocityMultigrid(const dealii::Mapping<dim>          &mapping,
-                                            const std::vector<FE::BoundaryKind> &boundary_kinds,
-                                            const std::vector<bool>             &region_faces,
-                                            const Settings                      &settings)
-      : data(std::make_unique<Data>(mapping, boundary_kinds, region_faces, settings))
+  VelocityMultigrid<dim>::VelocityMultigrid(const dealii::Mapping<dim>      &mapping,
+                                            const FE::VelocityBoundary<dim> &boundary,
+                                            const SolverParameters          &parameters)
+      : data(std::make_unique<Data>(mapping, boundary, parameters))
   {
   }
 
@@ -572,7 +576,7 @@ namespace strata::Stokes
       vector.compress(dealii::VectorOperation::insert);
       auto &sd               = smoother_data[level];
       sd.preconditioner      = diagonal;
-      sd.degree              = d.settings.smoother_degree;
+      sd.degree              = d.smoother_degree;
       sd.smoothing_range     = 20;
       sd.eig_cg_n_iterations = 12;
     }
@@ -594,8 +598,8 @@ namespace strata::Stokes
       d.coarse = std::make_unique<CoarseSolve>(d.matrices[0],
                                                modes,
                                                degree > 1,
-                                               d.settings.amg_smoother_sweeps,
-                                               d.settings.amg_threshold);
+                                               d.amg_smoother_sweeps,
+                                               d.amg_threshold);
     }
     d.level_operator.initialize(d.matrices);
     d.edge_in.initialize(d.interface);
@@ -614,15 +618,15 @@ namespace strata::Stokes
     const dealii::IndexSet &system_owned = d.dofs->owned_partitioning()[0];
     const auto             &constraints  = d.dofs->constraints();
     d.system_constrained.assign(system_owned.n_elements(), 0);
-    d.constrained_inverse_diagonal.assign(system_owned.n_elements(), 0.);
+    d.constrained_inverse_diagonal.clear();
     unsigned int k = 0;
     for (const auto i : system_owned)
     {
       if (constraints.is_constrained(i))
       {
-        d.system_constrained[k]           = 1;
-        const double a                    = A.diag_element(i);
-        d.constrained_inverse_diagonal[k] = a != 0 ? 1. / a : 0.;
+        d.system_constrained[k] = 1;
+        const double a          = A.diag_element(i);
+        d.constrained_inverse_diagonal.emplace_back(k, a != 0 ? 1. / a : 0.);
       }
       ++k;
     }
@@ -668,16 +672,8 @@ namespace strata::Stokes
     const double *w   = d.v_dst.begin();
     for (unsigned int k = 0; k < d.to_system.size(); ++k)
       out[d.to_system[k]] = w[k];
-    for (unsigned int k = 0; k < d.system_constrained.size(); ++k)
-      if (d.system_constrained[k])
-        out[k] = s[k] * d.constrained_inverse_diagonal[k];
-  }
-
-  template <int dim>
-  unsigned int
-  VelocityMultigrid<dim>::n_levels() const
-  {
-    return data->matrices.max_level() + 1;
+    for (const auto &[k, inverse] : d.constrained_inverse_diagonal)
+      out[k] = s[k] * inverse;
   }
 
   template class VelocityMultigrid<2>;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <strata/fe/stokes_dofs.h>
 #include <strata/fe/velocity_boundary.h>
+#include <strata/stokes/solver_parameters.h>
 #include <vector>
 
 namespace strata::Stokes
@@ -42,20 +43,11 @@ namespace strata::Stokes
   class VelocityMultigrid
   {
   public:
-    struct Settings
-    {
-      /** Degree of the Chebyshev smoother on every level. */
-      unsigned int smoother_degree = 4;
-      /** The coarse level's AMG (as 'AMG smoother sweeps' and 'AMG
-       * aggregation threshold'). */
-      unsigned int amg_smoother_sweeps = 2;
-      double       amg_threshold       = 0.001;
-    };
-
-    VelocityMultigrid(const dealii::Mapping<dim>          &mapping,
-                      const std::vector<FE::BoundaryKind> &boundary_kinds,
-                      const std::vector<bool>             &region_faces,
-                      const Settings                      &settings);
+    /** Face kinds and regions from @p boundary; the smoother's degree and
+     * the coarse AMG's settings from @p parameters. */
+    VelocityMultigrid(const dealii::Mapping<dim>      &mapping,
+                      const FE::VelocityBoundary<dim> &boundary,
+                      const SolverParameters          &parameters);
     ~VelocityMultigrid();
 
     /** The velocity DoFs on every level, the level constraints and matrix
@@ -89,10 +81,6 @@ namespace strata::Stokes
     void
     vmult(dealii::TrilinosWrappers::MPI::Vector       &dst,
           const dealii::TrilinosWrappers::MPI::Vector &src) const;
-
-    /** Levels of the hierarchy (after build). */
-    unsigned int
-    n_levels() const;
 
   private:
     struct Data;
